@@ -1,0 +1,15 @@
+"""Exceptions of the ``learner`` package; all derive from :class:`LearnerError`."""
+
+from __future__ import annotations
+
+
+class LearnerError(Exception):
+    """Root of every error raised on purpose by ``learner``."""
+
+
+class PolicyFormatError(LearnerError, ValueError):
+    """A policy document or file that cannot be read or does not fit its world."""
+
+
+class UsageError(LearnerError, ValueError):
+    """A bad command-line argument; the message names the value and the valid choices."""

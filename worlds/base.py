@@ -1,0 +1,349 @@
+"""The domain contract every task world implements.
+
+A *world* module defines one environment domain of the dissertation (chapter 5): a
+frozen, hashable configuration type and a :class:`World` subclass whose instances are
+*instance environments* (the domain's specification parameters plus the start
+configuration). The class itself carries what is common to the whole domain: the
+descriptor table, the training examples, the random instance generator and the
+configuration counts.
+
+Terms follow sections 2.5 to 2.7 of the seed:
+
+* a *configuration* is the complete physical and mental arrangement (robot pose,
+  objects, focus pointer, sticker, hands);
+* an *action* is physical (moves the robot or objects) or a focus action (moves the
+  mental focus pointer); the learner's own policy actions ``x1..xk``, ``q`` and ``Q``
+  are not world actions;
+* the *deictic descriptor* is computed from what the robot may perceive and numbered
+  ``D1..Dn`` as in the seed's tables.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from collections.abc import Callable, Hashable, Sequence
+from dataclasses import dataclass, field
+from typing import Any, ClassVar, Generic, Literal, Self, TypeVar
+
+import numpy as np
+
+from worlds.errors import (
+    InvalidInstanceError,
+    SizeOutOfRangeError,
+    UnknownActionError,
+    UnknownVariantError,
+)
+
+Config = TypeVar("Config", bound=Hashable)
+
+ActionKind = Literal["physical", "focus"]
+PolicySwitch = Literal["sub", "main"]
+
+#: The feature value of a descriptor-table cell that matches anything ("don't care").
+DONT_CARE = None
+
+
+@dataclass(frozen=True, slots=True)
+class Action:
+    """One world action.
+
+    Attributes:
+        name: The seed's name of the action, e.g. ``"F"`` or ``"MOVS"``.
+        kind: ``"physical"`` (costs energy, moves things) or ``"focus"`` (a mental
+            focus-pointer action).
+        cost: Energy units debited when the action is attempted (legal or not).
+        switch: For the compound actions of binary addition (5.5.3): after the
+            physical part, switch to the sub-policy (``"sub"``) or back to the main
+            policy (``"main"``). ``None`` for ordinary actions.
+    """
+
+    name: str
+    kind: ActionKind
+    cost: float = 1.0
+    switch: PolicySwitch | None = None
+
+    def __post_init__(self) -> None:
+        if self.kind not in ("physical", "focus"):
+            raise ValueError(f"action kind {self.kind!r} is not 'physical' or 'focus'")
+        if self.cost < 0:
+            raise ValueError(f"action {self.name} has a negative cost {self.cost}")
+
+
+@dataclass(frozen=True)
+class DescriptorTable:
+    """The numbered deictic descriptors of a task, as in the seed's tables.
+
+    Attributes:
+        features: Feature names, in the seed's column order.
+        rows: One tuple per descriptor ``D1..Dn``; a cell equal to :data:`DONT_CARE`
+            matches any value.
+    """
+
+    features: tuple[str, ...]
+    rows: tuple[tuple[Any, ...], ...]
+    _cache: dict[tuple[Any, ...], int] = field(default_factory=dict, compare=False, repr=False)
+
+    def __post_init__(self) -> None:
+        for number, row in enumerate(self.rows, start=1):
+            if len(row) != len(self.features):
+                raise ValueError(
+                    f"descriptor D{number} has {len(row)} cells, expected {len(self.features)}"
+                )
+
+    def __len__(self) -> int:
+        return len(self.rows)
+
+    def index(self, values: tuple[Any, ...]) -> int:
+        """Return the descriptor number (1-based) that the feature values fall under.
+
+        Args:
+            values: Feature values in :attr:`features` order.
+
+        Returns:
+            The number ``n`` of the first row ``Dn`` that matches.
+
+        Raises:
+            ValueError: If no row matches (a bug in the world's feature function).
+        """
+        cached = self._cache.get(values)
+        if cached is not None:
+            return cached
+        for number, row in enumerate(self.rows, start=1):
+            if all(
+                cell is DONT_CARE or cell == value for cell, value in zip(row, values, strict=True)
+            ):
+                self._cache[values] = number
+                return number
+        raise ValueError(f"feature values {values} match no descriptor of {self.features}")
+
+    @staticmethod
+    def label(number: int) -> str:
+        """Return the seed's name ``"Dn"`` of descriptor number ``n``."""
+        return f"D{number}"
+
+
+class World(ABC, Generic[Config]):
+    """An instance environment of one task domain.
+
+    Subclasses set the class attributes, implement the abstract methods and register
+    themselves with :func:`worlds.registry.register`.
+
+    Class attributes:
+        name: Registry key, e.g. ``"name_tags"``.
+        title: The task in a few words.
+        section: Where the seed describes it, e.g. ``"5.2"``.
+        variants: Names of the action sets; the first is the default.
+        size_name: What ``--size`` counts for this world (``"tags"``, ``"blocks"``...).
+        size_limits: The inclusive range of sizes the generator accepts.
+        parameters: One line per specification parameter, for ``deictic worlds``.
+    """
+
+    name: ClassVar[str]
+    title: ClassVar[str]
+    section: ClassVar[str]
+    variants: ClassVar[tuple[str, ...]] = ("default",)
+    size_name: ClassVar[str]
+    size_limits: ClassVar[tuple[int, int]]
+    parameters: ClassVar[tuple[str, ...]]
+
+    def __init__(self, variant: str | None = None) -> None:
+        self.variant = self.check_variant(variant)
+
+    @classmethod
+    def check_variant(cls, variant: str | None) -> str:
+        """Return ``variant`` (or the default one) after checking it exists."""
+        if variant is None:
+            return cls.variants[0]
+        if variant not in cls.variants:
+            raise UnknownVariantError(cls.name, variant, cls.variants)
+        return variant
+
+    # ----------------------------------------------------------------- actions
+    @property
+    @abstractmethod
+    def actions(self) -> tuple[Action, ...]:
+        """The task's action set for this instance's variant, in the seed's order."""
+
+    @property
+    def reversal_actions(self) -> tuple[Action, ...]:
+        """Extra actions used only to undo transitions while learning (section 6.4)."""
+        return ()
+
+    def action(self, name: str) -> Action:
+        """Return the action (task or reversal) called ``name``.
+
+        Raises:
+            UnknownActionError: If the world has no such action.
+        """
+        for action in (*self.actions, *self.reversal_actions):
+            if action.name == name:
+                return action
+        raise UnknownActionError(name, [a.name for a in (*self.actions, *self.reversal_actions)])
+
+    # ------------------------------------------------------------ transitions
+    @abstractmethod
+    def start(self) -> Config:
+        """Return the instance's start configuration."""
+
+    @abstractmethod
+    def step(self, config: Config, action: str) -> Config:
+        """Return the configuration after attempting ``action``.
+
+        An action that is illegal in ``config`` returns ``config`` itself, unchanged.
+        Reversal actions are accepted as well as task actions.
+        """
+
+    @abstractmethod
+    def is_goal(self, config: Config) -> bool:
+        """Return whether ``config`` is a task-complete configuration."""
+
+    @abstractmethod
+    def undo(self, before: Config, action: str, after: Config) -> tuple[str, ...]:
+        """Return the actions that take ``after`` back to ``before`` (section 6.4).
+
+        Args:
+            before: The configuration the action was attempted in.
+            action: The action attempted.
+            after: ``step(before, action)``.
+
+        Returns:
+            A sequence of task or reversal action names; empty when the action
+            changed nothing.
+        """
+
+    # ------------------------------------------------------------ perception
+    @property
+    @abstractmethod
+    def descriptor_table(self) -> DescriptorTable:
+        """The numbered descriptors of this task (and variant)."""
+
+    @abstractmethod
+    def features(self, config: Config) -> tuple[Any, ...]:
+        """Return the deictic feature values the robot perceives in ``config``.
+
+        Only what the robot can sense may enter here (section 2.6.4; in ``inspect``,
+        never the contents of a closed box). Values are in
+        ``descriptor_table.features`` order; a feature that is not perceived in this
+        mode may be ``None``.
+        """
+
+    def descriptor(self, config: Config) -> int:
+        """Return the descriptor number ``n`` (of ``Dn``) of ``config``."""
+        return self.descriptor_table.index(self.features(config))
+
+    @abstractmethod
+    def propositional(self, config: Config) -> tuple[tuple[str, Any], ...]:
+        """Return the seed's propositional features as ``(name, value)`` pairs."""
+
+    # ---------------------------------------------------------- the domain
+    @classmethod
+    @abstractmethod
+    def training_examples(cls, variant: str | None = None) -> list[Self]:
+        """Return the seed's training examples for this task, in the seed's order."""
+
+    @classmethod
+    @abstractmethod
+    def random(cls, rng: np.random.Generator, size: int, variant: str | None = None) -> Self:
+        """Draw a random instance whose size parameter is ``size``.
+
+        Every other specification parameter is drawn from ``rng`` within the seed's
+        ranges.
+
+        Raises:
+            SizeOutOfRangeError: If ``size`` is outside :attr:`size_limits`.
+        """
+
+    @abstractmethod
+    def to_json(self) -> dict[str, Any]:
+        """Return the instance as a JSON-ready dictionary (documented per world)."""
+
+    @classmethod
+    @abstractmethod
+    def from_json(cls, document: dict[str, Any], variant: str | None = None) -> Self:
+        """Build an instance from :meth:`to_json`'s format.
+
+        Raises:
+            InvalidInstanceError: If the document is malformed or describes an
+                illegal instance; the message names the bad value.
+        """
+
+    @abstractmethod
+    def relabelled(self, rng: np.random.Generator) -> tuple[Self, Callable[[Config], Config]]:
+        """Return an equivalent instance with other object names, and the config map.
+
+        Used to check that descriptors do not depend on names: for every
+        configuration ``c`` of ``self``, ``descriptor(c)`` equals
+        ``other.descriptor(mapping(c))``.
+        """
+
+    #: The options ``deictic count`` accepts for this world (``size``, ``colours``,
+    #: ``room``); the CLI rejects the others.
+    count_options: ClassVar[frozenset[str]] = frozenset({"size"})
+
+    @classmethod
+    @abstractmethod
+    def count(cls, **options: Any) -> dict[str, int]:
+        """Count configurations for ``deictic count`` (keys documented per world).
+
+        Args:
+            **options: A subset of :attr:`count_options`: ``size`` (int), ``colours``
+                (int) or ``room`` (``(columns, rows)``); missing ones take the
+                seed's default instance.
+
+        Raises:
+            InvalidInstanceError: On an option value the world cannot count.
+        """
+
+    def optimum(self) -> int | None:
+        """Return the least number of physical actions that solves the instance.
+
+        ``None`` where the world has no closed-form optimum (the evaluator then
+        reports no optimality ratio).
+        """
+        return None
+
+    def describe(self) -> str:
+        """Return a one-line human description of the instance."""
+        return f"{self.name} {self.to_json()}"
+
+
+def check_size(cls: type[World[Any]], size: int) -> int:
+    """Return ``size`` after checking it lies in ``cls.size_limits``.
+
+    Raises:
+        SizeOutOfRangeError: If it does not.
+    """
+    low, high = cls.size_limits
+    if not low <= size <= high:
+        raise SizeOutOfRangeError(cls.name, cls.size_name, size, low, high)
+    return size
+
+
+def require(document: dict[str, Any], key: str, kind: type | tuple[type, ...]) -> Any:
+    """Return ``document[key]`` after checking it exists and has the expected type.
+
+    Raises:
+        InvalidInstanceError: Naming the missing or mistyped key.
+    """
+    if not isinstance(document, dict):
+        raise InvalidInstanceError(f"instance must be a JSON object, got {type(document).__name__}")
+    if key not in document:
+        raise InvalidInstanceError(f"instance is missing the key {key!r}")
+    value = document[key]
+    if not isinstance(value, kind) or (kind is int and isinstance(value, bool)):
+        names = kind.__name__ if isinstance(kind, type) else "/".join(k.__name__ for k in kind)
+        raise InvalidInstanceError(f"instance key {key!r} must be {names}, got {value!r}")
+    return value
+
+
+def as_names(values: Sequence[Any], key: str) -> tuple[str, ...]:
+    """Return ``values`` as a tuple of distinct non-empty strings.
+
+    Raises:
+        InvalidInstanceError: If an element is not a string or names repeat.
+    """
+    if not all(isinstance(v, str) and v for v in values):
+        raise InvalidInstanceError(f"{key} must be a list of non-empty strings, got {values!r}")
+    if len(set(values)) != len(values):
+        raise InvalidInstanceError(f"{key} must not repeat names, got {values!r}")
+    return tuple(values)

@@ -1,0 +1,128 @@
+"""The Env protocol (what the learner sees) and its symbolic implementation.
+
+The learner talks to a world only through :class:`Env`, so the same learning code
+runs on the exact symbolic model (:class:`SymbolicEnv`) and on the MuJoCo scenes.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Hashable
+from dataclasses import dataclass
+from typing import Any, Protocol
+
+from worlds.base import World
+
+
+@dataclass
+class Counters:
+    """What an environment has been asked to do so far.
+
+    Attributes:
+        physical_actions: Physical actions attempted (legal or not).
+        mental_actions: Focus actions performed by the env, plus the policy actions
+            (``x1..xk``, ``q``, ``Q``) that the executor or learner records.
+        episodes: Calls to ``reset`` (the seed's ``Env.Init``).
+        cost: Energy debited, in the world's cost units.
+        sim_seconds: Simulated time spent (0 on the symbolic backend).
+    """
+
+    physical_actions: int = 0
+    mental_actions: int = 0
+    episodes: int = 0
+    cost: float = 0.0
+    sim_seconds: float = 0.0
+
+
+@dataclass(frozen=True, slots=True)
+class StepResult:
+    """The outcome of one ``Env.act``.
+
+    Attributes:
+        cost: Energy debited for the attempt.
+        changed: Whether the configuration changed (``False`` for an illegal action).
+        complete: Whether the task is complete after the action.
+    """
+
+    cost: float
+    changed: bool
+    complete: bool
+
+
+class Env(Protocol):
+    """The environment interface of DESIGN.md.
+
+    Implementations: :class:`SymbolicEnv` here, and the MuJoCo ``PhysicalEnv`` in
+    ``scenes``.
+    """
+
+    counters: Counters
+
+    @property
+    def world(self) -> World[Any]:
+        """The instance environment currently set up."""
+        ...
+
+    def reset(self, instance: World[Any]) -> None:
+        """Set ``instance`` up in its start configuration; counts one episode."""
+        ...
+
+    def state(self) -> Hashable:
+        """Return the full Markov state (hidden information included)."""
+        ...
+
+    def descriptor(self) -> int:
+        """Return the deictic descriptor number from what the robot perceives."""
+        ...
+
+    def act(self, action: str) -> StepResult:
+        """Attempt one physical or focus action (task or reversal action)."""
+        ...
+
+
+class SymbolicEnv:
+    """The Env protocol on a world's exact transition model."""
+
+    def __init__(self) -> None:
+        self.counters = Counters()
+        self._world: World[Any] | None = None
+        self._config: Hashable | None = None
+
+    @property
+    def world(self) -> World[Any]:
+        """The instance environment currently set up.
+
+        Raises:
+            RuntimeError: Before the first :meth:`reset`.
+        """
+        if self._world is None:
+            raise RuntimeError("SymbolicEnv.reset must be called before use")
+        return self._world
+
+    def reset(self, instance: World[Any]) -> None:
+        """Set ``instance`` up in its start configuration; counts one episode."""
+        self._world = instance
+        self._config = instance.start()
+        self.counters.episodes += 1
+
+    def state(self) -> Hashable:
+        """Return the current configuration (it is the full Markov state)."""
+        self.world  # noqa: B018 - raises before reset
+        return self._config
+
+    def descriptor(self) -> int:
+        """Return the descriptor number of the current configuration."""
+        return self.world.descriptor(self._config)
+
+    def act(self, action: str) -> StepResult:
+        """Attempt ``action`` on the current configuration."""
+        world = self.world
+        spec = world.action(action)
+        after = world.step(self._config, action)
+        changed = after != self._config
+        self._config = after
+        if spec.kind == "physical":
+            self.counters.physical_actions += 1
+        else:
+            self.counters.mental_actions += 1
+        self.counters.cost += spec.cost
+        return StepResult(cost=spec.cost, changed=changed, complete=world.is_goal(after))
