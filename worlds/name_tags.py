@@ -51,8 +51,34 @@ _TABLE = DescriptorTable(
 
 #: A pool of distinct first names for random instances (any distinct strings work).
 NAME_POOL = tuple(
-    "Ann Bob Cal Dan Eve Fay Gus Hal Ivy Jan Kim Lea Max Ned Oda Pam Quy Rex Sam Tia "
-    "Uma Val Wes Xia Yul Zoe".split()
+    [
+        "Ann",
+        "Bob",
+        "Cal",
+        "Dan",
+        "Eve",
+        "Fay",
+        "Gus",
+        "Hal",
+        "Ivy",
+        "Jan",
+        "Kim",
+        "Lea",
+        "Max",
+        "Ned",
+        "Oda",
+        "Pam",
+        "Quy",
+        "Rex",
+        "Sam",
+        "Tia",
+        "Uma",
+        "Val",
+        "Wes",
+        "Xia",
+        "Yul",
+        "Zoe",
+    ]
 )
 
 
