@@ -1,0 +1,9 @@
+"""Sub-commands of the ``deictic`` CLI, one module each (see :mod:`learner.cli`)."""
+
+COMMAND_MODULES: tuple[str, ...] = (
+    "learner.commands.worlds",
+    "learner.commands.show",
+    "learner.commands.count",
+    "learner.commands.evaluate",
+    "learner.commands.reproduce",
+)

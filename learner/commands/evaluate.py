@@ -1,0 +1,78 @@
+"""``deictic evaluate``: run a policy on held-out instances."""
+
+from __future__ import annotations
+
+import argparse
+import inspect
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from tqdm import tqdm
+
+from learner.commands.common import (
+    add_world_argument,
+    load_policy,
+    parse_range,
+    print_json,
+    world_class,
+)
+from learner.errors import UsageError
+from learner.evaluate import evaluate, random_instances, read_instances
+
+NAME = "evaluate"
+HELP = "run a policy (the published one, or a learned policy file) on held-out instances"
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """``WORLD --policy reference|PATH (--random N --size A:B --seed S | --instances F)``."""
+    add_world_argument(parser)
+    parser.add_argument("--policy", required=True, metavar="reference|PATH")
+    source = parser.add_mutually_exclusive_group(required=True)
+    source.add_argument("--random", type=int, metavar="N", help="N random instances")
+    source.add_argument("--instances", metavar="FILE.jsonl", help="instances, one JSON a line")
+    parser.add_argument("--size", metavar="A:B", help="bounds of the size parameter (--random)")
+    parser.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    parser.add_argument("--colours", type=int, help="box colours for green_box (default 5)")
+    parser.add_argument("--json", action="store_true", help="print a JSON object")
+
+
+def run(args: argparse.Namespace) -> int:
+    """Evaluate and print the report."""
+    cls = world_class(args)
+    options: dict[str, Any] = {}
+    if args.colours is not None:
+        if "colours" not in inspect.signature(cls.random).parameters:
+            raise UsageError(f"--colours does not apply to {cls.name}")
+        options["colours"] = args.colours
+    if args.instances is not None:
+        instances = read_instances(Path(args.instances), cls, args.variant)
+        total = len(instances)
+    else:
+        low, high = cls.size_limits
+        sizes = parse_range(args.size, "--size") if args.size else (low, high)
+        if sizes[0] < low or sizes[1] > high:
+            raise UsageError(
+                f"--size {sizes[0]}:{sizes[1]} is out of range for {cls.name}; "
+                f"valid: {low} to {high} {cls.size_name}"
+            )
+        rng = np.random.default_rng(args.seed)
+        instances = random_instances(cls, args.random, sizes, rng, args.variant, **options)
+        total = args.random
+    first = cls.training_examples(args.variant)[0]
+    policy = load_policy(args.policy, first)
+    with tqdm(total=total, desc=f"evaluate {cls.name}", file=sys.stderr, leave=False) as bar:
+        report = evaluate(policy, instances, progress=lambda done: bar.update(1))
+    if args.json:
+        print_json(report.to_json())
+    else:
+        ratio = "n/a" if report.optimal_ratio is None else f"{report.optimal_ratio:.3f}"
+        print(
+            f"{cls.name}: solved {report.solved}/{report.instances}, "
+            f"mean actions {report.mean_actions:.1f}, max {report.max_actions}, "
+            f"optimal ratio {ratio}"
+        )
+        for failure in report.failures:
+            print(f"  failed: {failure['reason']}: {failure['instance']}")
+    return 0 if report.solved == report.instances else 1

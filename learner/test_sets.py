@@ -1,0 +1,77 @@
+"""The held-out test sets of the foundation issue, one builder per world.
+
+Each builder returns named parts (a description and the instances). ``full=False``
+gives the reduced sets that the main job and the tests run; ``full=True`` the sizes
+the seed reports (run by ``benchmarks/reference_policies.py``).
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from learner.evaluate import random_instances
+from worlds.base import World
+from worlds.name_tags import NameTags
+
+
+@dataclass(frozen=True)
+class TestSetPart:
+    """One part of a world's held-out test set.
+
+    Attributes:
+        description: What the part is, e.g. ``"all 720 orders of 6 tags"``.
+        instances: The instance environments.
+    """
+
+    description: str
+    instances: Iterable[World[Any]]
+
+    __test__ = False  # not a pytest class
+
+
+Builder = Callable[[type[World[Any]], str, bool, np.random.Generator], list[TestSetPart]]
+
+
+def _random_part(
+    cls: type[World[Any]],
+    variant: str,
+    rng: np.random.Generator,
+    count: int,
+    sizes: tuple[int, int],
+    **options: Any,
+) -> TestSetPart:
+    low, high = sizes
+    return TestSetPart(
+        f"{count} random, {low}-{high} {cls.size_name}",
+        list(random_instances(cls, count, sizes, rng, variant, **options)),
+    )
+
+
+def _name_tags(cls: type[World[Any]], variant: str, full: bool, rng: np.random.Generator):
+    names = NameTags.figure_5_1().names
+    orders = [NameTags(list(order), variant) for order in itertools.permutations(names)]
+    return [
+        TestSetPart("all 720 orders of Figure 5.1's six tags", orders),
+        _random_part(cls, variant, rng, 2000 if full else 200, (2, 15)),
+    ]
+
+
+BUILDERS: dict[str, Builder] = {
+    "name_tags": _name_tags,
+}
+
+
+def held_out(
+    cls: type[World[Any]], variant: str, full: bool = False, seed: int = 0
+) -> list[TestSetPart]:
+    """Return the held-out test set of ``cls`` (``variant``).
+
+    Raises:
+        KeyError: If the world has no test set builder (a registry test guards this).
+    """
+    return BUILDERS[cls.name](cls, variant, full, np.random.default_rng(seed))

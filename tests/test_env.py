@@ -1,0 +1,32 @@
+"""SymbolicEnv: the Env protocol on the exact model."""
+
+from __future__ import annotations
+
+import pytest
+
+from worlds.env import SymbolicEnv
+from worlds.name_tags import NameTags
+
+
+def test_reset_counts_episodes_and_act_counts_attempts_and_cost() -> None:
+    env = SymbolicEnv()
+    env.reset(NameTags(["Bob", "Ann"]))
+    env.reset(NameTags(["Bob", "Ann"]))
+    first = env.act("L")  # illegal at the left end: attempted, billed, no change
+    second = env.act("R")
+    assert (first.changed, first.cost, second.changed) == (False, 1.0, True)
+    counters = env.counters
+    assert (counters.episodes, counters.physical_actions, counters.cost) == (2, 2, 2.0)
+
+
+def test_the_state_and_descriptor_follow_the_world() -> None:
+    world = NameTags(["Ann", "Bob"])
+    env = SymbolicEnv()
+    env.reset(world)
+    assert (env.state(), env.descriptor()) == (world.start(), 1)
+    assert env.act("R").complete and env.descriptor() == 5
+
+
+def test_using_the_env_before_reset_is_an_error() -> None:
+    with pytest.raises(RuntimeError, match="reset must be called"):
+        SymbolicEnv().state()

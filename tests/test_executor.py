@@ -1,0 +1,67 @@
+"""The policy executor: the perceive-act cycle and its failure modes."""
+
+from __future__ import annotations
+
+from learner.executor import execute
+from learner.policy import Policy
+from worlds.env import SymbolicEnv
+from worlds.name_tags import NameTags
+
+WORLD = NameTags(["Ann", "Bob"])  # D1 at the start; R then reaches the goal (D5)
+
+
+def policy(**entries: str) -> Policy:
+    table = {}
+    for key, action in entries.items():
+        column, descriptor = key.split("_")
+        table[(0 if column == "main" else int(column[1:]), int(descriptor[1:]))] = action
+    return Policy("name_tags", "default", table)
+
+
+def test_a_complete_policy_solves_and_counts_physical_and_mental_actions() -> None:
+    env = SymbolicEnv()
+    run = execute(policy(main_D1="R", main_D5="Q"), env, WORLD)
+    assert (run.solved, run.physical_actions, run.mental_actions, run.cost) == (True, 1, 1, 1.0)
+    assert (env.counters.episodes, env.counters.physical_actions) == (1, 1)
+
+
+def test_a_missing_entry_stops_the_run_and_names_the_descriptor() -> None:
+    run = execute(policy(main_D1="R"), SymbolicEnv(), WORLD)
+    assert not run.solved and run.reason == "no entry for D5 in main"
+
+
+def test_a_repeated_configuration_is_detected_as_a_loop() -> None:
+    run = execute(policy(main_D1="L"), SymbolicEnv(), WORLD)  # L at the left end: no change
+    assert run.reason.startswith("loop") and run.physical_actions == 1
+
+
+def test_declaring_completion_too_early_is_a_failure() -> None:
+    run = execute(policy(main_D1="Q"), SymbolicEnv(), WORLD)
+    assert not run.solved and "before the task was complete" in run.reason
+
+
+def test_a_switch_is_followed_by_the_sub_policy_action_in_the_same_cycle() -> None:
+    run = execute(policy(main_D1="x1", x1_D1="R", x1_D5="q", main_D5="Q"), SymbolicEnv(), WORLD,
+                  trace=True)  # fmt: skip
+    assert run.solved
+    assert [c.actions for c in run.trace] == [("x1", "R"), ("q", "Q")]
+
+
+def test_switching_from_a_sub_policy_again_is_refused() -> None:
+    run = execute(policy(main_D1="x1", x1_D1="R", x1_D5="x2"), SymbolicEnv(), WORLD)
+    assert run.reason == "illegal switch x2 in x1"
+
+
+def test_two_switches_in_one_cycle_are_refused() -> None:
+    run = execute(policy(main_D1="x1", x1_D1="x2"), SymbolicEnv(), WORLD)
+    assert run.reason == "two switches in one cycle at D1"
+
+
+def test_returning_from_the_main_policy_is_refused() -> None:
+    run = execute(policy(main_D1="q"), SymbolicEnv(), WORLD)
+    assert run.reason == "illegal switch q in main"
+
+
+def test_an_action_bound_stops_a_long_run() -> None:
+    run = execute(policy(main_D1="R", main_D5="Q"), SymbolicEnv(), WORLD, max_actions=0)
+    assert run.reason == "more than 0 actions"
