@@ -45,7 +45,7 @@ def test_every_world_is_registered_once_under_its_own_name() -> None:
 
 
 def test_an_unknown_world_names_the_registered_ones() -> None:
-    with pytest.raises(UnknownWorldError, match="valid worlds: .*name_tags"):
+    with pytest.raises(UnknownWorldError, match=r"valid worlds: .*name_tags"):
         get_world("no_such_world")
 
 
