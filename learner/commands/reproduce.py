@@ -31,13 +31,32 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Evaluate every published policy; exit 1 if any instance is not solved."""
+    rows = published_policy_rows(full=args.full, seed=args.seed)
+    if args.json:
+        print_json(rows)
+    else:
+        print(format_rows(rows), end="")
+    return 0 if all(row["solved"] == row["instances"] for row in rows) else 1
+
+
+def published_policy_rows(full: bool = False, seed: int = 0) -> list[dict]:
+    """Run every world's published policy on its held-out test set.
+
+    Args:
+        full: The seed's full test-set sizes instead of the reduced ones.
+        seed: Seed of the random test instances.
+
+    Returns:
+        One row per (world, variant, test-set part) with the evaluation report and
+        the wall time in seconds.
+    """
     rows = []
     for cls in all_worlds():
         for variant in cls.variants:
             if not reference_path(cls, variant).exists():
                 continue
             policy = reference_policy(cls.training_examples(variant)[0])
-            for part in held_out(cls, variant, full=args.full, seed=args.seed):
+            for part in held_out(cls, variant, full=full, seed=seed):
                 started = time.perf_counter()
                 instances = list(part.instances)
                 label = f"{cls.name}/{variant}"
@@ -53,11 +72,7 @@ def run(args: argparse.Namespace) -> int:
                         "wall_seconds": round(time.perf_counter() - started, 3),
                     }
                 )
-    if args.json:
-        print_json(rows)
-    else:
-        print(format_rows(rows), end="")
-    return 0 if all(row["solved"] == row["instances"] for row in rows) else 1
+    return rows
 
 
 def format_rows(rows: list[dict]) -> str:
