@@ -18,6 +18,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from itertools import pairwise
 from typing import Any, Self
 
 import numpy as np
@@ -118,9 +119,8 @@ class Hanoi(World[HanoiConfig]):
         sizes = tuple(range(1, boxes + 1)) if sizes is None else tuple(sizes)
         if len(sizes) != boxes:
             raise InvalidInstanceError(f"sizes must list {boxes} box sizes, got {list(sizes)}")
-        if not all(isinstance(s, int) and not isinstance(s, bool) and s > 0 for s in sizes) or any(
-            a >= b for a, b in zip(sizes, sizes[1:], strict=False)
-        ):
+        positive = all(isinstance(s, int) and not isinstance(s, bool) and s > 0 for s in sizes)
+        if not positive or any(a >= b for a, b in pairwise(sizes)):
             raise InvalidInstanceError(
                 f"sizes must be strictly increasing positive integers, got {list(sizes)}"
             )
