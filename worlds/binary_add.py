@@ -66,18 +66,6 @@ _CARRY_TABLE = DescriptorTable(
     rows=tuple((value, carry) for carry in (False, True) for value in ADD_INFO),
 )
 
-#: The digit each write action puts in the result cell.
-_WRITTEN_DIGIT = {
-    "W0": "0",
-    "W1": "1",
-    "W0.s": "0",
-    "W1.s": "1",
-    "W0.q": "0",
-    "W1.q": "1",
-    "W0C": "0",
-    "W1C": "1",
-}
-
 
 @dataclass(frozen=True, slots=True)
 class BinaryAddConfig:
@@ -162,7 +150,8 @@ class BinaryAdd(World[BinaryAddConfig]):
         return (_ERASE,) if self.variant == "compound" else _CARRY_REVERSALS
 
     def start(self) -> BinaryAddConfig:
-        """Addends padded (or cut) to the sum's length, blank result, hand at column 0."""
+        """Addends shown at the sum's length (leading zeros added or dropped), a blank
+        result line, the hand over column 0."""
         width = len(self.sum_digits)
         return BinaryAddConfig(
             addend1=format(int(self.addend1, 2), f"0{width}b"),
@@ -191,13 +180,9 @@ class BinaryAdd(World[BinaryAddConfig]):
             return replace(config, carries=_set(config.carries, hand + 1, mark))
         if not over_cell:
             return config
-        digit = None if action == "E" else _WRITTEN_DIGIT[action]
-        carries = _set(config.carries, hand + 1, True) if action in ("W0C", "W1C") else None
-        after = replace(
-            config,
-            result=_set(config.result, hand, digit),
-            carries=config.carries if carries is None else carries,
-        )
+        digit = None if action == "E" else action[1]  # W0, W1.s, W0C... write action[1]
+        marks = _set(config.carries, hand + 1, True) if action in ("W0C", "W1C") else config.carries
+        after = replace(config, result=_set(config.result, hand, digit), carries=marks)
         return config if after == config else after
 
     def is_goal(self, config: BinaryAddConfig) -> bool:
