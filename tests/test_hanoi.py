@@ -6,6 +6,8 @@ import itertools
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from tests.world_checks import assert_undo_restores, run_reference, task_reachable
 from worlds.errors import InvalidInstanceError, SizeOutOfRangeError, UnknownActionError
@@ -237,3 +239,22 @@ def test_relabelled_sizes_keep_every_descriptor_and_propositional_feature() -> N
         assert world.propositional(config) == other.propositional(mapped)
         for action in ("MLR", "MRL", "MLF", "MRF", "MFL", "MFR"):
             assert mapping(world.step(config, action)) == other.step(mapped, action)
+
+
+@settings(max_examples=50, deadline=None)
+@given(boxes=st.integers(1, 8), moves=st.lists(st.sampled_from(list(range(6))), max_size=60))
+def test_random_move_sequences_keep_stacks_ordered_and_a_seed_descriptor(
+    boxes: int, moves: list[int]
+) -> None:
+    world = Hanoi(boxes)
+    names = [a.name for a in world.actions]
+    config = world.start()
+    for move in moves:
+        before, config = config, world.step(config, names[move])
+        assert all(list(stack) == sorted(stack, reverse=True) for stack in config.stacks)
+        assert sorted(box for stack in config.stacks for box in stack) == list(world.sizes)
+        assert 1 <= world.descriptor(config) <= 10
+        restored = config
+        for reverse in world.undo(before, names[move], config):
+            restored = world.step(restored, reverse)
+        assert restored == before

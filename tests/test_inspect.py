@@ -7,6 +7,8 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from learner.executor import execute
 from learner.reference import reference_policy
@@ -240,3 +242,20 @@ def test_relabelled_boxes_keep_every_descriptor() -> None:
     for config in task_reachable(world):
         assert world.descriptor(config) == other.descriptor(mapping(config))
         assert world.is_goal(config) == other.is_goal(mapping(config))
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    contents=st.lists(st.sampled_from(["ok", "nok"]), min_size=1, max_size=6),
+    actions=st.lists(st.sampled_from(["O", "C", "MOV_OK", "MOV_NOK", "NEXT"]), max_size=40),
+)
+def test_random_action_sequences_never_reveal_a_closed_box(
+    contents: list[str], actions: list[str]
+) -> None:
+    world = Inspect(contents)
+    config = world.start()
+    for action in actions:
+        config = world.step(config, action)
+        flipped = replace(config, ok_boxes=frozenset(world.names) - config.ok_boxes)
+        box_open = config.inspection is not None and config.lid_open
+        assert (world.descriptor(config) == world.descriptor(flipped)) != box_open
