@@ -16,6 +16,8 @@ import numpy as np
 
 from learner.evaluate import random_instances
 from worlds.base import World
+from worlds.binary_add import BinaryAdd
+from worlds.hanoi import Hanoi
 from worlds.name_tags import NameTags
 
 
@@ -61,8 +63,32 @@ def _name_tags(cls: type[World[Any]], variant: str, full: bool, rng: np.random.G
     ]
 
 
+def _binary_add(cls: type[World[Any]], variant: str, full: bool, rng: np.random.Generator):
+    exhaustive = [
+        BinaryAdd(format(a, f"0{bits}b"), format(b, f"0{bits}b"), variant)
+        for bits in (2, 3)
+        for a in range(2**bits)
+        for b in range(2**bits)
+    ]
+    return [
+        TestSetPart("all 2- and 3-bit additions", exhaustive),
+        _random_part(cls, variant, rng, 2000 if full else 200, (1, 64)),
+    ]
+
+
+def _hanoi(cls: type[World[Any]], variant: str, full: bool, rng: np.random.Generator):
+    return [TestSetPart("1 to 12 boxes", [Hanoi(n, variant=variant) for n in range(1, 13)])]
+
+
+def _inspect(cls: type[World[Any]], variant: str, full: bool, rng: np.random.Generator):
+    return [_random_part(cls, variant, rng, 2000 if full else 200, (1, 50))]
+
+
 BUILDERS: dict[str, Builder] = {
     "name_tags": _name_tags,
+    "binary_add": _binary_add,
+    "hanoi": _hanoi,
+    "inspect": _inspect,
 }
 
 

@@ -18,7 +18,7 @@ WORLD_MODULES: tuple[str, ...] = (
     "worlds.name_tags",
     "worlds.binary_add",
     "worlds.hanoi",
-    "worlds.inspect",
+    "worlds.box_inspection",
 )
 
 _REGISTRY: dict[str, type[World[Any]]] = {}

@@ -13,9 +13,9 @@ from hypothesis import strategies as st
 from learner.executor import execute
 from learner.reference import reference_policy
 from tests.world_checks import assert_undo_restores, run_reference, task_reachable
+from worlds.box_inspection import Inspect
 from worlds.env import SymbolicEnv
 from worlds.errors import InvalidInstanceError, SizeOutOfRangeError, UnknownActionError
-from worlds.inspect import Inspect
 from worlds.registry import get_world
 from worlds.search import reachable
 
