@@ -1,0 +1,95 @@
+"""Physical parameters of the robot, in one place (SI units: m, kg, s, rad, N, N m).
+
+The MJCF file ``robot.xml`` is the source the simulator reads; the constants here are the values
+the controllers rely on, and ``tests/test_robot_model.py`` checks that both agree.
+"""
+
+import math
+
+TILE_SIZE: float = 1.0
+"""Edge length of one square floor tile, in metres."""
+
+WHEEL_RADIUS: float = 0.09
+"""Radius of each drive wheel, in metres."""
+
+WHEEL_TRACK: float = 0.36
+"""Distance between the two drive wheel contact points, in metres."""
+
+FOOTPRINT_RADIUS: float = 0.262
+"""Radius of the circle containing the base and its bumper ring seen from above, in metres."""
+
+RANGEFINDER_RADIUS: float = 0.245
+"""Distance from the base centre to each range finder along its ray, in metres."""
+
+RANGEFINDER_NAMES: tuple[str, ...] = (
+    "range_front",
+    "range_front_left",
+    "range_left",
+    "range_back_left",
+    "range_back",
+    "range_back_right",
+    "range_right",
+    "range_front_right",
+)
+"""Range finder sensor names, counter-clockwise from the front, 45 degrees apart."""
+
+BUMPER_NAMES: tuple[str, ...] = tuple(name.replace("range", "bumper") for name in RANGEFINDER_NAMES)
+"""Bumper touch sensor names, counter-clockwise from the front, 45 degrees apart."""
+
+FINGERTIP_NAMES: tuple[str, ...] = (
+    "left_fingertip_a",
+    "left_fingertip_b",
+    "right_fingertip_a",
+    "right_fingertip_b",
+)
+"""Fingertip touch sensor names."""
+
+TOTAL_MASS: float = 52.1
+"""Mass of the whole robot, in kilograms."""
+
+MAX_WHEEL_SPEED: float = 17.0
+"""Wheel velocity command limit, in rad/s (1.53 m/s at the rim)."""
+
+MAX_WHEEL_TORQUE: float = 15.0
+"""Wheel actuator torque limit, in N m."""
+
+TORSO_LIFT_RANGE: tuple[float, float] = (0.0, 0.7)
+"""Travel of the torso lift joint, in metres; the shoulders sit 0.55 m above the floor at 0."""
+
+ARM_JOINT_SUFFIXES: tuple[str, ...] = (
+    "shoulder_pitch",
+    "shoulder_roll",
+    "shoulder_yaw",
+    "elbow",
+    "forearm_roll",
+    "wrist_pitch",
+    "wrist_roll",
+)
+"""Joint names of one arm, from the shoulder outward, without the ``left_``/``right_`` prefix."""
+
+ARM_TUCKED_POSE: tuple[float, ...] = (0.7, 0.0, 0.0, -2.3, 0.0, -1.5, 0.0)
+"""Arm joint angles, in radians, that fold each hand inside the footprint while driving."""
+
+GRIPPER_OPEN: float = 0.04
+"""Finger travel of an open gripper (each finger), in metres."""
+
+DRIVE_MAX_SPEED: float = 1.5
+"""Cruise speed limit of the drive skill, in m/s."""
+
+DRIVE_MAX_ACCELERATION: float = 2.5
+"""Acceleration limit of the drive skill, in m/s^2."""
+
+DRIVE_MAX_JERK: float = 15.0
+"""Jerk limit of the drive skill, in m/s^3."""
+
+TURN_MAX_RATE: float = 3.0
+"""Yaw rate limit of the turn skill, in rad/s."""
+
+TURN_MAX_ACCELERATION: float = 6.0
+"""Yaw acceleration limit of the turn skill, in rad/s^2."""
+
+TURN_MAX_JERK: float = 40.0
+"""Yaw jerk limit of the turn skill, in rad/s^3."""
+
+DIAGONAL_TILE: float = math.sqrt(2.0) * TILE_SIZE
+"""Distance between the centres of two diagonally adjacent tiles, in metres."""

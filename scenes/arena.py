@@ -1,0 +1,173 @@
+"""A tiled floor arena with RFID tags, optional walls, and the robot attached on a tile.
+
+Grid convention: tile ``(col, row)`` covers ``[col, col + 1] x [row, row + 1]`` tiles of
+``TILE_SIZE`` metres, so its centre is at ``((col + 0.5) * TILE_SIZE, (row + 0.5) * TILE_SIZE)``
+in the world frame. Headings are in degrees, counter-clockwise from the world +x axis. Walls
+stand on tile edges, centred on the edge line; a wall endpoint is a tile corner ``(x, y)`` given
+in tile units (integers).
+"""
+
+import dataclasses
+import math
+
+from dm_control import mjcf
+
+from robot_model import TILE_SIZE, load_robot
+
+WALL_THICKNESS: float = 0.1
+"""Thickness of every wall, in metres; a wall face is half of it away from its tile edge."""
+
+WALL_HEIGHT: float = 0.5
+"""Height of every wall, in metres."""
+
+ROBOT_PREFIX: str = "deictic_robot/"
+"""Name prefix dm_control gives to the attached robot's elements."""
+
+
+class ArenaError(ValueError):
+    """Raised for an arena specification that cannot be built."""
+
+
+@dataclasses.dataclass(frozen=True)
+class WallSegment:
+    """An axis-aligned wall along tile edges, between two tile corners.
+
+    Attributes:
+        start: First corner ``(x, y)``, in tile units.
+        end: Second corner ``(x, y)``, in tile units; shares ``x`` or ``y`` with ``start``.
+    """
+
+    start: tuple[int, int]
+    end: tuple[int, int]
+
+    def __post_init__(self) -> None:
+        (x0, y0), (x1, y1) = self.start, self.end
+        if (x0 != x1) == (y0 != y1):
+            raise ArenaError(f"wall {self} must be axis-aligned and of non-zero length")
+
+
+def tile_centre(col: int, row: int) -> tuple[float, float]:
+    """Returns the world position of a tile centre.
+
+    Args:
+        col: Tile column (along world x).
+        row: Tile row (along world y).
+
+    Returns:
+        ``(x, y)`` of the tile centre, in metres.
+    """
+    return ((col + 0.5) * TILE_SIZE, (row + 0.5) * TILE_SIZE)
+
+
+def _add_wall(worldbody: mjcf.Element, name: str, wall: WallSegment) -> None:
+    (x0, y0), (x1, y1) = wall.start, wall.end
+    half_length = 0.5 * TILE_SIZE * (abs(x1 - x0) + abs(y1 - y0)) + 0.5 * WALL_THICKNESS
+    horizontal = y0 == y1
+    worldbody.add(
+        "geom",
+        name=name,
+        type="box",
+        pos=(0.5 * TILE_SIZE * (x0 + x1), 0.5 * TILE_SIZE * (y0 + y1), 0.5 * WALL_HEIGHT),
+        size=(half_length, 0.5 * WALL_THICKNESS, 0.5 * WALL_HEIGHT)
+        if horizontal
+        else (0.5 * WALL_THICKNESS, half_length, 0.5 * WALL_HEIGHT),
+        material="wall",
+    )
+
+
+def build_arena(
+    cols: int,
+    rows: int,
+    robot_tile: tuple[int, int] = (0, 0),
+    robot_heading_deg: float = 0.0,
+    outer_walls: bool = True,
+    interior_walls: tuple[WallSegment, ...] = (),
+) -> mjcf.RootElement:
+    """Builds a ``cols x rows`` tiled arena with the robot standing on one tile.
+
+    Every tile carries an RFID tag, a site named ``tag_<col>_<row>`` lying on the floor at the
+    tile centre. The robot is attached through a frame with a free joint, so its elements are
+    named with the prefix ``ROBOT_PREFIX``.
+
+    Args:
+        cols: Number of tile columns (along world x), at least 1.
+        rows: Number of tile rows (along world y), at least 1.
+        robot_tile: ``(col, row)`` of the tile the robot starts on.
+        robot_heading_deg: Initial robot heading, in degrees counter-clockwise from world +x.
+        outer_walls: Whether to surround the arena with walls.
+        interior_walls: Extra wall segments on tile edges inside the arena.
+
+    Returns:
+        The arena's MJCF root element, with the robot attached.
+
+    Raises:
+        ArenaError: If the size is not positive or the robot tile lies outside the arena.
+    """
+    if cols < 1 or rows < 1:
+        raise ArenaError(f"arena size must be positive, got {cols} x {rows}")
+    if not (0 <= robot_tile[0] < cols and 0 <= robot_tile[1] < rows):
+        raise ArenaError(f"robot tile {robot_tile} lies outside the {cols} x {rows} arena")
+
+    arena = mjcf.RootElement(model="arena")
+    arena.compiler.angle = "radian"
+    arena.option.timestep = 0.002
+    arena.option.integrator = "implicitfast"
+    arena.option.cone = "elliptic"
+    arena.option.impratio = 10
+    arena.visual.headlight.ambient = (0.4, 0.4, 0.4)
+    arena.asset.add(
+        "texture",
+        name="tiles",
+        type="2d",
+        builtin="checker",
+        width=256,
+        height=256,
+        rgb1=(0.78, 0.76, 0.72),
+        rgb2=(0.70, 0.68, 0.64),
+        mark="edge",
+        markrgb=(0.3, 0.3, 0.3),
+    )
+    arena.asset.add("material", name="floor", texture="tiles", texrepeat=(cols, rows))
+    arena.asset.add("material", name="wall", rgba=(0.55, 0.60, 0.66, 1))
+    arena.asset.add("material", name="tag", rgba=(0.9, 0.9, 0.2, 1))
+
+    width, depth = cols * TILE_SIZE, rows * TILE_SIZE
+    arena.worldbody.add("light", pos=(0.5 * width, 0.5 * depth, 4.0), dir=(0, 0, -1))
+    arena.worldbody.add(
+        "geom",
+        name="floor",
+        type="plane",
+        pos=(0.5 * width, 0.5 * depth, 0),
+        size=(0.5 * width, 0.5 * depth, 0.1),
+        material="floor",
+    )
+    for col in range(cols):
+        for row in range(rows):
+            x, y = tile_centre(col, row)
+            arena.worldbody.add(
+                "site",
+                name=f"tag_{col}_{row}",
+                type="cylinder",
+                pos=(x, y, 0.001),
+                size=(0.03, 0.001),
+                material="tag",
+            )
+
+    walls = list(interior_walls)
+    if outer_walls:
+        walls += [
+            WallSegment((0, 0), (cols, 0)),
+            WallSegment((0, rows), (cols, rows)),
+            WallSegment((0, 0), (0, rows)),
+            WallSegment((cols, 0), (cols, rows)),
+        ]
+    for index, wall in enumerate(walls):
+        _add_wall(arena.worldbody, f"wall_{index}", wall)
+
+    x, y = tile_centre(*robot_tile)
+    half_yaw = 0.5 * math.radians(robot_heading_deg)
+    frame = arena.attach(load_robot())
+    frame.pos = (x, y, 0.0)
+    frame.quat = (math.cos(half_yaw), 0.0, 0.0, math.sin(half_yaw))
+    frame.add("freejoint", name="base")
+    return arena

@@ -1,0 +1,50 @@
+"""Typed outcomes of skills."""
+
+import dataclasses
+import enum
+
+
+class SkillStatus(enum.Enum):
+    """How a skill ended."""
+
+    DONE = "done"
+    """The skill reached its goal."""
+    REFUSED = "refused"
+    """The skill was attempted, judged illegal from what the robot senses, and not carried out."""
+    FAILED = "failed"
+    """The skill started but could not reach its goal (bumper contact, budget, tipping...)."""
+
+
+@dataclasses.dataclass(frozen=True)
+class SkillOutcome:
+    """What a skill reports when it ends, before the runner adds the time it took.
+
+    Attributes:
+        status: How the skill ended.
+        reason: Human-readable explanation, empty when done.
+    """
+
+    status: SkillStatus
+    reason: str = ""
+
+
+@dataclasses.dataclass(frozen=True)
+class SkillResult:
+    """The full result of running one skill.
+
+    Attributes:
+        status: How the skill ended.
+        reason: Human-readable explanation, empty when done.
+        sim_seconds: Simulated time the skill took, in seconds.
+        steps: Number of physics steps (``mj_step`` calls' worth) the skill took.
+    """
+
+    status: SkillStatus
+    reason: str
+    sim_seconds: float
+    steps: int
+
+    @property
+    def done(self) -> bool:
+        """Whether the skill reached its goal."""
+        return self.status is SkillStatus.DONE

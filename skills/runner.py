@@ -1,0 +1,110 @@
+"""Runs skills against the simulation with a control period and a simulated-time budget."""
+
+import math
+from typing import Protocol
+
+import mujoco
+
+from skills.base_io import BaseIO
+from skills.errors import SimulationWarningError, SkillParameterError
+from skills.result import SkillOutcome, SkillResult, SkillStatus
+
+DEFAULT_CONTROL_STEPS: int = 5
+"""Physics steps per control period (10 ms at the 2 ms timestep)."""
+
+DEFAULT_BUDGET_SECONDS: float = 6.0
+"""Simulated-time budget of a skill unless the caller gives another, in seconds."""
+
+MAX_TILT: float = math.radians(15.0)
+"""Tilt of the IMU from the vertical beyond which the robot counts as tipping, in radians."""
+
+
+class Skill(Protocol):
+    """What the runner needs from a skill."""
+
+    def start(self) -> None:
+        """Prepares the skill from the current sensor readings."""
+
+    def control(self, time: float) -> SkillOutcome | None:
+        """Runs one control period at ``time`` seconds since the start; returns the outcome."""
+
+    def stop(self) -> None:
+        """Commands the actuators the skill uses to rest."""
+
+
+def _warning_count(data: mujoco.MjData) -> int:
+    return sum(warning.number for warning in data.warning)
+
+
+class SkillRunner:
+    """Steps the physics between the control periods of a skill until it ends.
+
+    Args:
+        model: Compiled model containing the robot.
+        data: Its simulation data, advanced in place.
+        base_io: Sensor access of the base (for the tipping check).
+        control_steps: Physics steps per control period, at least 1.
+
+    Raises:
+        SkillParameterError: If ``control_steps`` is smaller than 1.
+    """
+
+    def __init__(
+        self,
+        model: mujoco.MjModel,
+        data: mujoco.MjData,
+        base_io: BaseIO,
+        control_steps: int = DEFAULT_CONTROL_STEPS,
+    ) -> None:
+        if control_steps < 1:
+            raise SkillParameterError(f"control_steps must be at least 1, got {control_steps}")
+        self.model = model
+        self.data = data
+        self.base_io = base_io
+        self.control_steps = control_steps
+        self.control_period = control_steps * model.opt.timestep
+        """Control period, in seconds."""
+
+    def run(self, skill: Skill, budget_seconds: float = DEFAULT_BUDGET_SECONDS) -> SkillResult:
+        """Runs a skill until it ends, its budget is spent, or the robot tips.
+
+        Args:
+            skill: The skill to run.
+            budget_seconds: Simulated time the skill may take, in seconds, positive.
+
+        Returns:
+            The skill's result, with the simulated time and physics steps it took.
+
+        Raises:
+            SkillParameterError: If the budget is not positive.
+            SimulationWarningError: If MuJoCo raised a warning while the skill ran.
+        """
+        if budget_seconds <= 0.0:
+            raise SkillParameterError(f"budget_seconds must be positive, got {budget_seconds}")
+        model, data, control_steps = self.model, self.data, self.control_steps
+        warnings_before = _warning_count(data)
+        min_uprightness = math.cos(MAX_TILT)
+        max_periods = math.ceil(budget_seconds / self.control_period - 1e-9)
+        skill.start()
+        outcome = None
+        periods = 0
+        while outcome is None:
+            outcome = skill.control(periods * self.control_period)
+            if outcome is not None:
+                break
+            if periods == max_periods:
+                skill.stop()
+                outcome = SkillOutcome(
+                    SkillStatus.FAILED, f"budget of {budget_seconds} s simulated time spent"
+                )
+                break
+            if self.base_io.imu_uprightness() < min_uprightness:
+                skill.stop()
+                outcome = SkillOutcome(SkillStatus.FAILED, "the robot is tipping over")
+                break
+            mujoco.mj_step(model, data, nstep=control_steps)
+            periods += 1
+        if _warning_count(data) != warnings_before:
+            raise SimulationWarningError(f"MuJoCo warned while running {type(skill).__name__}")
+        steps = periods * control_steps
+        return SkillResult(outcome.status, outcome.reason, steps * model.opt.timestep, steps)
