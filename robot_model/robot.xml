@@ -56,27 +56,27 @@
         <site type="cylinder" size="0.008 0.004" rgba="0.1 0.8 0.3 1" group="2"/>
       </default>
       <default class="shoulder">
-        <joint damping="2" armature="0.05" actuatorgravcomp="true"/>
+        <joint damping="2" armature="0.05"/>
         <position kp="300" kv="20" forcerange="-60 60"/>
       </default>
       <default class="elbow">
-        <joint damping="1.5" armature="0.04" actuatorgravcomp="true"/>
+        <joint damping="1.5" armature="0.04"/>
         <position kp="200" kv="12" forcerange="-40 40"/>
       </default>
       <default class="wrist">
-        <joint damping="0.5" armature="0.01" actuatorgravcomp="true"/>
+        <joint damping="0.5" armature="0.01"/>
         <position kp="40" kv="2" forcerange="-10 10"/>
       </default>
       <default class="finger">
         <joint type="slide" range="0 0.04" damping="5" armature="0.01"
-               actuatorgravcomp="true"/>
+              />
         <geom type="box" size="0.008 0.006 0.025" mass="0.05" material="rubber"
               friction="1.5 0.01 0.001" condim="4"/>
         <position kp="500" kv="20" ctrlrange="0 0.04" forcerange="-40 40"/>
         <site type="box" size="0.01 0.003 0.012" rgba="1 0 0 0.3"/>
       </default>
       <default class="head">
-        <joint damping="0.5" armature="0.01" actuatorgravcomp="true"/>
+        <joint damping="0.5" armature="0.01"/>
         <position kp="30" kv="2" forcerange="-5 5"/>
       </default>
       <default class="upper_arm">
@@ -160,9 +160,9 @@
       </body>
 
       <!-- Telescoping torso: the frame sits on the shoulder line, 0.55 m to 1.25 m high. -->
-      <body name="torso" pos="0 0 0.55" gravcomp="1">
+      <body name="torso" pos="0 0 0.55">
         <joint name="torso_lift" type="slide" axis="0 0 1" range="0 0.7" damping="200"
-               armature="1" actuatorgravcomp="true"/>
+               armature="1"/>
         <geom name="torso_column" type="box" pos="-0.04 0 -0.25" size="0.06 0.07 0.22"
               mass="4" material="metal"/>
         <geom name="chest" type="box" pos="-0.02 0 0" size="0.09 0.15 0.08" mass="5"
@@ -170,11 +170,11 @@
         <geom name="chest_stripe" type="box" pos="0.072 0 0.01" size="0.001 0.12 0.02"
               mass="0" material="accent" contype="0" conaffinity="0"/>
 
-        <body name="head_pan_link" pos="-0.02 0 0.1" gravcomp="1">
+        <body name="head_pan_link" pos="-0.02 0 0.1">
           <joint name="head_pan" type="hinge" axis="0 0 1" range="-1.75 1.75" class="head"/>
           <geom name="neck" type="cylinder" pos="0 0 0.03" size="0.025 0.03" mass="0.3"
                 material="metal"/>
-          <body name="head" pos="0 0 0.1" gravcomp="1">
+          <body name="head" pos="0 0 0.1">
             <joint name="head_tilt" type="hinge" axis="0 1 0" range="-0.6 1.2" class="head"/>
             <geom name="head" type="box" size="0.06 0.1 0.05" mass="1.0" material="shell"/>
             <geom name="head_visor" type="box" pos="0.058 0 0.005" size="0.004 0.085 0.022"
@@ -183,23 +183,23 @@
           </body>
         </body>
 
-        <body name="left_shoulder_link" pos="0 0.2 0" gravcomp="1">
+        <body name="left_shoulder_link" pos="0 0.2 0">
           <joint name="left_shoulder_pitch" type="hinge" axis="0 1 0" range="-3.0 1.2"
                  class="shoulder"/>
           <geom name="left_shoulder" type="sphere" size="0.05" mass="0.8" material="accent"/>
-          <body name="left_upper_arm" pos="0 0.02 0" gravcomp="1">
+          <body name="left_upper_arm" pos="0 0.02 0">
             <joint name="left_shoulder_roll" type="hinge" axis="1 0 0" range="-0.2 2.6"
                    class="shoulder"/>
             <joint name="left_shoulder_yaw" type="hinge" axis="0 0 1" range="-2.6 2.6"
                    class="shoulder"/>
             <geom name="left_upper_arm" class="upper_arm"/>
-            <body name="left_forearm" pos="0 0 -0.28" gravcomp="1">
+            <body name="left_forearm" pos="0 0 -0.28">
               <joint name="left_elbow" type="hinge" axis="0 1 0" range="-2.5 0" class="elbow"/>
               <joint name="left_forearm_roll" type="hinge" axis="0 0 1" range="-2.8 2.8"
                      class="wrist"/>
               <geom name="left_elbow" type="sphere" size="0.04" mass="0.3" material="accent"/>
               <geom name="left_forearm" class="forearm"/>
-              <body name="left_wrist" pos="0 0 -0.26" gravcomp="1">
+              <body name="left_wrist" pos="0 0 -0.26">
                 <joint name="left_wrist_pitch" type="hinge" axis="0 1 0" range="-1.8 1.8"
                        class="wrist"/>
                 <joint name="left_wrist_roll" type="hinge" axis="0 0 1" range="-2.9 2.9"
@@ -213,12 +213,12 @@
                 <site name="left_hand_rfid_reader" type="box" pos="0 0 -0.07"
                       size="0.02 0.02 0.002" rgba="0.9 0.2 0.9 0.5"/>
                 <site name="left_hand" pos="0 0 -0.11" size="0.01" rgba="1 1 0 1"/>
-                <body name="left_finger_a" pos="0 0.006 -0.095" gravcomp="1">
+                <body name="left_finger_a" pos="0 0.006 -0.095">
                   <joint name="left_finger_a" class="finger" axis="0 1 0"/>
                   <geom name="left_finger_a" class="finger" pos="0 0.006 0"/>
                   <site name="left_fingertip_a" class="finger" pos="0 0 -0.012"/>
                 </body>
-                <body name="left_finger_b" pos="0 -0.006 -0.095" gravcomp="1">
+                <body name="left_finger_b" pos="0 -0.006 -0.095">
                   <joint name="left_finger_b" class="finger" axis="0 -1 0"/>
                   <geom name="left_finger_b" class="finger" pos="0 -0.006 0"/>
                   <site name="left_fingertip_b" class="finger" pos="0 0 -0.012"/>
@@ -228,24 +228,24 @@
           </body>
         </body>
 
-        <body name="right_shoulder_link" pos="0 -0.2 0" gravcomp="1">
+        <body name="right_shoulder_link" pos="0 -0.2 0">
           <joint name="right_shoulder_pitch" type="hinge" axis="0 1 0" range="-3.0 1.2"
                  class="shoulder"/>
           <geom name="right_shoulder" type="sphere" size="0.05" mass="0.8" material="accent"/>
-          <body name="right_upper_arm" pos="0 -0.02 0" gravcomp="1">
+          <body name="right_upper_arm" pos="0 -0.02 0">
             <joint name="right_shoulder_roll" type="hinge" axis="1 0 0" range="-2.6 0.2"
                    class="shoulder"/>
             <joint name="right_shoulder_yaw" type="hinge" axis="0 0 1" range="-2.6 2.6"
                    class="shoulder"/>
             <geom name="right_upper_arm" class="upper_arm"/>
-            <body name="right_forearm" pos="0 0 -0.28" gravcomp="1">
+            <body name="right_forearm" pos="0 0 -0.28">
               <joint name="right_elbow" type="hinge" axis="0 1 0" range="-2.5 0"
                      class="elbow"/>
               <joint name="right_forearm_roll" type="hinge" axis="0 0 1" range="-2.8 2.8"
                      class="wrist"/>
               <geom name="right_elbow" type="sphere" size="0.04" mass="0.3" material="accent"/>
               <geom name="right_forearm" class="forearm"/>
-              <body name="right_wrist" pos="0 0 -0.26" gravcomp="1">
+              <body name="right_wrist" pos="0 0 -0.26">
                 <joint name="right_wrist_pitch" type="hinge" axis="0 1 0" range="-1.8 1.8"
                        class="wrist"/>
                 <joint name="right_wrist_roll" type="hinge" axis="0 0 1" range="-2.9 2.9"
@@ -259,12 +259,12 @@
                 <site name="right_hand_rfid_reader" type="box" pos="0 0 -0.07"
                       size="0.02 0.02 0.002" rgba="0.9 0.2 0.9 0.5"/>
                 <site name="right_hand" pos="0 0 -0.11" size="0.01" rgba="1 1 0 1"/>
-                <body name="right_finger_a" pos="0 0.006 -0.095" gravcomp="1">
+                <body name="right_finger_a" pos="0 0.006 -0.095">
                   <joint name="right_finger_a" class="finger" axis="0 1 0"/>
                   <geom name="right_finger_a" class="finger" pos="0 0.006 0"/>
                   <site name="right_fingertip_a" class="finger" pos="0 0 -0.012"/>
                 </body>
-                <body name="right_finger_b" pos="0 -0.006 -0.095" gravcomp="1">
+                <body name="right_finger_b" pos="0 -0.006 -0.095">
                   <joint name="right_finger_b" class="finger" axis="0 -1 0"/>
                   <geom name="right_finger_b" class="finger" pos="0 -0.006 0"/>
                   <site name="right_fingertip_b" class="finger" pos="0 0 -0.012"/>

@@ -12,6 +12,13 @@ TILE_SIZE: float = 1.0
 WHEEL_RADIUS: float = 0.09
 """Radius of each drive wheel, in metres."""
 
+ROLLING_RADIUS: float = 0.089987
+"""Loaded rolling radius of the wheels (centre travel per radian), in metres.
+
+Measured with ``skills.calibration.calibrate_rolling_radius`` (range finder against a wall); it
+is 13 micrometres less than ``WHEEL_RADIUS`` because the tyres sink into the floor under load.
+"""
+
 WHEEL_TRACK: float = 0.36
 """Distance between the two drive wheel contact points, in metres."""
 

@@ -6,7 +6,7 @@ from robot_model.specs import (
     DRIVE_MAX_ACCELERATION,
     DRIVE_MAX_JERK,
     DRIVE_MAX_SPEED,
-    WHEEL_RADIUS,
+    ROLLING_RADIUS,
     WHEEL_TRACK,
 )
 from skills.base_io import BaseIO
@@ -57,9 +57,7 @@ class DriveStraight(ProfileTrackingSkill):
         origin: tuple[float, float] | None = None,
         heading: float | None = None,
     ) -> None:
-        super().__init__(
-            base_io, odometry, DRIVE_MAX_SPEED, DRIVE_MAX_ACCELERATION, DRIVE_MAX_JERK
-        )
+        super().__init__(base_io, odometry, DRIVE_MAX_SPEED, DRIVE_MAX_ACCELERATION, DRIVE_MAX_JERK)
         self.distance = distance
         self._origin = origin
         self._heading = heading
@@ -92,7 +90,7 @@ class DriveStraight(ProfileTrackingSkill):
         yaw_rate = HEADING_GAIN * heading_error - direction * CROSS_TRACK_GAIN * cross
         half_track = 0.5 * WHEEL_TRACK * yaw_rate
         self.base_io.command_wheels(
-            (speed - half_track) / WHEEL_RADIUS, (speed + half_track) / WHEEL_RADIUS
+            (speed - half_track) / ROLLING_RADIUS, (speed + half_track) / ROLLING_RADIUS
         )
 
     def _settled(self, reference: float) -> bool:

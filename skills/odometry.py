@@ -2,7 +2,7 @@
 
 import math
 
-from robot_model.specs import WHEEL_RADIUS
+from robot_model.specs import ROLLING_RADIUS
 from skills.base_io import BaseIO
 
 
@@ -45,7 +45,7 @@ class Odometry:
     def update(self) -> None:
         """Integrates the motion since the previous update from the current sensor readings."""
         left, right = self._base_io.wheel_angles()
-        travel = 0.5 * WHEEL_RADIUS * ((left - self._left) + (right - self._right))
+        travel = 0.5 * ROLLING_RADIUS * ((left - self._left) + (right - self._right))
         self._left, self._right = left, right
         heading = self.heading + wrap_angle(self._base_io.imu_yaw() - self.heading)
         mid_heading = 0.5 * (self.heading + heading)

@@ -3,10 +3,10 @@
 import math
 
 from robot_model.specs import (
+    ROLLING_RADIUS,
     TURN_MAX_ACCELERATION,
     TURN_MAX_JERK,
     TURN_MAX_RATE,
-    WHEEL_RADIUS,
     WHEEL_TRACK,
 )
 from skills.base_io import BaseIO
@@ -57,9 +57,7 @@ class TurnInPlace(ProfileTrackingSkill):
 
     def _prepare(self) -> None:
         self._hold = (
-            self._hold_point
-            if self._hold_point is not None
-            else (self.odometry.x, self.odometry.y)
+            self._hold_point if self._hold_point is not None else (self.odometry.x, self.odometry.y)
         )
         self._target_heading = self.odometry.heading + self.angle
 
@@ -78,7 +76,7 @@ class TurnInPlace(ProfileTrackingSkill):
         speed = HOLD_GAIN * along
         half_track = 0.5 * WHEEL_TRACK * yaw_rate
         self.base_io.command_wheels(
-            (speed - half_track) / WHEEL_RADIUS, (speed + half_track) / WHEEL_RADIUS
+            (speed - half_track) / ROLLING_RADIUS, (speed + half_track) / ROLLING_RADIUS
         )
 
     def _settled(self, reference: float) -> bool:

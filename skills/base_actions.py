@@ -1,0 +1,185 @@
+"""The high-level base actions F, L and R of the tile worlds, built on the motion skills.
+
+The robot keeps a nominal grid pose: the tile it stands on and a heading that is a multiple of
+the turn step (45 degrees in an eight-direction world, 90 in a four-direction one). F drives to
+the centre of the next tile in the heading direction (a diagonal tile is ``sqrt(2)`` tiles
+away); L and R turn by one step. Every motion targets the nominal pose in the odometry frame, so
+tracking errors of one action do not add up over the next ones.
+"""
+
+import math
+
+from robot_model.specs import FOOTPRINT_RADIUS, RANGEFINDER_RADIUS, TILE_SIZE
+from scenes.arena import tile_centre
+from skills.base_io import BaseIO
+from skills.drive import DriveStraight
+from skills.errors import SkillParameterError
+from skills.odometry import Odometry, wrap_angle
+from skills.result import SkillOutcome, SkillResult, SkillStatus
+from skills.runner import SkillRunner
+from skills.turn import TurnInPlace
+
+CLEARANCE_MARGIN: float = 0.05
+"""Free space required between the footprint and an obstacle at the end of an F, in metres."""
+
+SENSING_PERIODS: int = 3
+"""Control periods during which F reads the front range finder before deciding, at rest."""
+
+FRONT_RANGEFINDER: int = 0
+"""Index of the range finder looking straight ahead."""
+
+ACTIONS: tuple[str, ...] = ("F", "L", "R")
+"""Names of the base actions."""
+
+
+def grid_step(heading_deg: float) -> tuple[int, int]:
+    """Returns the tile offset of one F at a heading that is a multiple of 45 degrees.
+
+    Args:
+        heading_deg: Heading, in degrees counter-clockwise from world +x.
+
+    Returns:
+        ``(d_col, d_row)``, each in ``{-1, 0, 1}``.
+    """
+    heading = math.radians(heading_deg)
+    return round(math.cos(heading)), round(math.sin(heading))
+
+
+class ForwardMove:
+    """F: senses the way ahead at rest, then drives to the next tile centre or refuses.
+
+    The move is refused when the front range finder sees an obstacle so close that the
+    footprint would end less than ``CLEARANCE_MARGIN`` from it.
+
+    Args:
+        base_io: Sensor and actuator access of the base.
+        drive: The drive along the grid line to the next tile centre.
+    """
+
+    def __init__(self, base_io: BaseIO, drive: DriveStraight) -> None:
+        self._base_io = base_io
+        self._drive = drive
+        self._nearest_obstacle = math.inf
+        self._sensing_periods = 0
+        self._driving = False
+        self._drive_start_time = 0.0
+
+    def start(self) -> None:
+        """Holds the base still while the front range finder is read."""
+        self._base_io.command_wheels(0.0, 0.0)
+        self._nearest_obstacle = math.inf
+        self._sensing_periods = 0
+        self._driving = False
+
+    def control(self, time: float) -> SkillOutcome | None:
+        """Runs one control period; see ``ProfileTrackingSkill.control``."""
+        if self._driving:
+            return self._drive.control(time - self._drive_start_time)
+        reading = self._base_io.range(FRONT_RANGEFINDER)
+        if reading >= 0.0:
+            self._nearest_obstacle = min(self._nearest_obstacle, reading + RANGEFINDER_RADIUS)
+        self._sensing_periods += 1
+        if self._sensing_periods < SENSING_PERIODS:
+            return None
+        free_after_move = self._nearest_obstacle - self._drive.distance - FOOTPRINT_RADIUS
+        if free_after_move < CLEARANCE_MARGIN:
+            return SkillOutcome(
+                SkillStatus.REFUSED,
+                f"obstacle {self._nearest_obstacle:.3f} m ahead, closer than the next tile",
+            )
+        self._driving = True
+        self._drive_start_time = time
+        self._drive.start()
+        return self._drive.control(0.0)
+
+    def stop(self) -> None:
+        """Commands both wheels to stand still."""
+        self._drive.stop()
+
+
+class BaseActions:
+    """Executes F, L and R from a nominal grid pose and keeps that pose up to date.
+
+    Args:
+        runner: Runner of the robot's skills.
+        odometry: Pose estimate of the robot, started at the centre of ``tile``.
+        tile: ``(col, row)`` of the tile the robot stands on.
+        heading_deg: Nominal heading, in degrees counter-clockwise from world +x; a multiple of
+            ``turn_step_deg``.
+        turn_step_deg: Angle of one L or R, 45 (eight directions) or 90 (four directions).
+
+    Raises:
+        SkillParameterError: If the turn step or the heading is not allowed.
+    """
+
+    def __init__(
+        self,
+        runner: SkillRunner,
+        odometry: Odometry,
+        tile: tuple[int, int],
+        heading_deg: float,
+        turn_step_deg: float,
+    ) -> None:
+        if turn_step_deg not in (45.0, 90.0):
+            raise SkillParameterError(f"turn_step_deg must be 45 or 90, got {turn_step_deg}")
+        if heading_deg % turn_step_deg != 0.0:
+            raise SkillParameterError(
+                f"heading {heading_deg} is not a multiple of the turn step {turn_step_deg}"
+            )
+        self.runner = runner
+        self.odometry = odometry
+        self.tile = tile
+        self.heading_deg = heading_deg % 360.0
+        self.turn_step_deg = turn_step_deg
+
+    def act(self, action: str) -> SkillResult:
+        """Executes one action by name.
+
+        Args:
+            action: ``"F"``, ``"L"`` or ``"R"``.
+
+        Returns:
+            The result of the action.
+
+        Raises:
+            SkillParameterError: If the action name is unknown.
+        """
+        if action == "F":
+            return self.forward()
+        if action == "L":
+            return self.turn(1)
+        if action == "R":
+            return self.turn(-1)
+        raise SkillParameterError(f"unknown action {action!r}, expected one of {ACTIONS}")
+
+    def forward(self) -> SkillResult:
+        """F: moves to the next tile in the heading direction, unless an obstacle is sensed."""
+        d_col, d_row = grid_step(self.heading_deg)
+        drive = DriveStraight(
+            self.runner.base_io,
+            self.odometry,
+            distance=TILE_SIZE * math.hypot(d_col, d_row),
+            origin=tile_centre(*self.tile),
+            heading=math.radians(self.heading_deg),
+        )
+        move = ForwardMove(self.runner.base_io, drive)
+        result = self.runner.run(move)
+        if result.done:
+            self.tile = (self.tile[0] + d_col, self.tile[1] + d_row)
+        return result
+
+    def turn(self, steps: int) -> SkillResult:
+        """L (``steps=1``) or R (``steps=-1``): turns in place to the next nominal heading.
+
+        Args:
+            steps: Signed number of turn steps, counter-clockwise positive.
+        """
+        target_deg = (self.heading_deg + steps * self.turn_step_deg) % 360.0
+        angle = wrap_angle(math.radians(target_deg) - self.odometry.heading)
+        turn = TurnInPlace(
+            self.runner.base_io, self.odometry, angle, hold_point=tile_centre(*self.tile)
+        )
+        result = self.runner.run(turn)
+        if result.done:
+            self.heading_deg = target_deg
+        return result
