@@ -119,11 +119,10 @@ def build_arena(
         "texture",
         name="tiles",
         type="2d",
-        builtin="checker",
+        builtin="flat",
         width=256,
         height=256,
-        rgb1=(0.78, 0.76, 0.72),
-        rgb2=(0.70, 0.68, 0.64),
+        rgb1=(0.76, 0.74, 0.70),
         mark="edge",
         markrgb=(0.3, 0.3, 0.3),
     )
