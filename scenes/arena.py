@@ -10,9 +10,11 @@ in tile units (integers).
 import dataclasses
 import math
 
+import mujoco
 from dm_control import mjcf
 
 from robot_model import TILE_SIZE, load_robot
+from robot_model.home import ROBOT_MODEL_NAME, reset_to_home
 
 WALL_THICKNESS: float = 0.1
 """Thickness of every wall, in metres; a wall face is half of it away from its tile edge."""
@@ -20,7 +22,7 @@ WALL_THICKNESS: float = 0.1
 WALL_HEIGHT: float = 0.5
 """Height of every wall, in metres."""
 
-ROBOT_PREFIX: str = "deictic_robot/"
+ROBOT_PREFIX: str = f"{ROBOT_MODEL_NAME}/"
 """Name prefix dm_control gives to the attached robot's elements."""
 
 
@@ -168,5 +170,40 @@ def build_arena(
     frame = arena.attach(load_robot())
     frame.pos = (x, y, 0.0)
     frame.quat = (math.cos(half_yaw), 0.0, 0.0, math.sin(half_yaw))
-    frame.add("freejoint", name="base")
+    frame.add("freejoint")
     return arena
+
+
+def compile_arena(arena: mjcf.RootElement) -> tuple[mujoco.MjModel, mujoco.MjData]:
+    """Compiles an arena and puts its robot at the home pose (see ``robot_model.home``).
+
+    Args:
+        arena: An arena built by ``build_arena`` (possibly extended).
+
+    Returns:
+        The compiled model and its data, forwarded, with the robot at rest.
+    """
+    model = mujoco.MjModel.from_xml_string(arena.to_xml_string(), arena.get_assets())
+    data = mujoco.MjData(model)
+    reset_to_home(model, data, ROBOT_PREFIX)
+    return model, data
+
+
+def ground_truth_base_pose(
+    model: mujoco.MjModel, data: mujoco.MjData
+) -> tuple[float, float, float]:
+    """Returns the simulator's true planar pose of the robot base.
+
+    For tests, benchmarks and rendering only: controllers and skills must never use it.
+
+    Args:
+        model: Compiled model containing the robot (attached with ``ROBOT_PREFIX``).
+        data: Its data, after ``mj_forward`` or ``mj_step``.
+
+    Returns:
+        ``(x, y, yaw)`` of the base frame in the world, in metres and radians.
+    """
+    body_id = model.body(f"{ROBOT_PREFIX}base").id
+    x, y, _ = data.xpos[body_id]
+    rotation = data.xmat[body_id]
+    return float(x), float(y), math.atan2(rotation[3], rotation[0])

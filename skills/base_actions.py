@@ -9,7 +9,7 @@ tracking errors of one action do not add up over the next ones.
 
 import math
 
-from robot_model.specs import FOOTPRINT_RADIUS, RANGEFINDER_RADIUS, TILE_SIZE
+from robot_model.specs import FOOTPRINT_RADIUS, RANGEFINDER_RADIUS
 from scenes.arena import tile_centre
 from skills.base_io import BaseIO
 from skills.drive import DriveStraight
@@ -43,6 +43,32 @@ def grid_step(heading_deg: float) -> tuple[int, int]:
     """
     heading = math.radians(heading_deg)
     return round(math.cos(heading)), round(math.sin(heading))
+
+
+def next_grid_pose(
+    tile: tuple[int, int], heading_deg: float, action: str, turn_step_deg: float
+) -> tuple[tuple[int, int], float]:
+    """Returns the nominal grid pose after an action that succeeds.
+
+    Args:
+        tile: ``(col, row)`` before the action.
+        heading_deg: Heading before the action, in degrees.
+        action: ``"F"``, ``"L"`` or ``"R"``.
+        turn_step_deg: Angle of one L or R, in degrees.
+
+    Returns:
+        ``(tile, heading_deg)`` after the action, the heading in ``[0, 360)``.
+
+    Raises:
+        SkillParameterError: If the action name is unknown.
+    """
+    if action == "F":
+        d_col, d_row = grid_step(heading_deg)
+        return (tile[0] + d_col, tile[1] + d_row), heading_deg
+    if action in ("L", "R"):
+        step = turn_step_deg if action == "L" else -turn_step_deg
+        return tile, (heading_deg + step) % 360.0
+    raise SkillParameterError(f"unknown action {action!r}, expected one of {ACTIONS}")
 
 
 class ForwardMove:
@@ -133,7 +159,7 @@ class BaseActions:
         self.turn_step_deg = turn_step_deg
 
     def act(self, action: str) -> SkillResult:
-        """Executes one action by name.
+        """Executes one action by name and updates the nominal pose if it succeeds.
 
         Args:
             action: ``"F"``, ``"L"`` or ``"R"``.
@@ -144,42 +170,36 @@ class BaseActions:
         Raises:
             SkillParameterError: If the action name is unknown.
         """
+        tile, heading_deg = next_grid_pose(self.tile, self.heading_deg, action, self.turn_step_deg)
         if action == "F":
-            return self.forward()
-        if action == "L":
-            return self.turn(1)
-        if action == "R":
-            return self.turn(-1)
-        raise SkillParameterError(f"unknown action {action!r}, expected one of {ACTIONS}")
+            skill = ForwardMove(
+                self.runner.base_io,
+                DriveStraight(
+                    self.runner.base_io,
+                    self.odometry,
+                    distance=math.dist(tile_centre(*self.tile), tile_centre(*tile)),
+                    origin=tile_centre(*self.tile),
+                    heading=math.radians(heading_deg),
+                ),
+            )
+        else:
+            angle = wrap_angle(math.radians(heading_deg) - self.odometry.heading)
+            skill = TurnInPlace(
+                self.runner.base_io, self.odometry, angle, hold_point=tile_centre(*self.tile)
+            )
+        result = self.runner.run(skill)
+        if result.done:
+            self.tile, self.heading_deg = tile, heading_deg
+        return result
 
     def forward(self) -> SkillResult:
         """F: moves to the next tile in the heading direction, unless an obstacle is sensed."""
-        d_col, d_row = grid_step(self.heading_deg)
-        drive = DriveStraight(
-            self.runner.base_io,
-            self.odometry,
-            distance=TILE_SIZE * math.hypot(d_col, d_row),
-            origin=tile_centre(*self.tile),
-            heading=math.radians(self.heading_deg),
-        )
-        move = ForwardMove(self.runner.base_io, drive)
-        result = self.runner.run(move)
-        if result.done:
-            self.tile = (self.tile[0] + d_col, self.tile[1] + d_row)
-        return result
+        return self.act("F")
 
-    def turn(self, steps: int) -> SkillResult:
-        """L (``steps=1``) or R (``steps=-1``): turns in place to the next nominal heading.
+    def left(self) -> SkillResult:
+        """L: turns in place counter-clockwise by one turn step."""
+        return self.act("L")
 
-        Args:
-            steps: Signed number of turn steps, counter-clockwise positive.
-        """
-        target_deg = (self.heading_deg + steps * self.turn_step_deg) % 360.0
-        angle = wrap_angle(math.radians(target_deg) - self.odometry.heading)
-        turn = TurnInPlace(
-            self.runner.base_io, self.odometry, angle, hold_point=tile_centre(*self.tile)
-        )
-        result = self.runner.run(turn)
-        if result.done:
-            self.heading_deg = target_deg
-        return result
+    def right(self) -> SkillResult:
+        """R: turns in place clockwise by one turn step."""
+        return self.act("R")

@@ -1,6 +1,7 @@
 """Runs skills against the simulation with a control period and a simulated-time budget."""
 
 import math
+from collections.abc import Callable
 from typing import Protocol
 
 import mujoco
@@ -44,6 +45,8 @@ class SkillRunner:
         data: Its simulation data, advanced in place.
         base_io: Sensor access of the base (for the tipping check).
         control_steps: Physics steps per control period, at least 1.
+        observer: Called with the data after every control period, just before the physics
+            advances (commands set, state not yet stepped); for logging and benchmarks.
 
     Raises:
         SkillParameterError: If ``control_steps`` is smaller than 1.
@@ -55,6 +58,7 @@ class SkillRunner:
         data: mujoco.MjData,
         base_io: BaseIO,
         control_steps: int = DEFAULT_CONTROL_STEPS,
+        observer: Callable[[mujoco.MjData], None] | None = None,
     ) -> None:
         if control_steps < 1:
             raise SkillParameterError(f"control_steps must be at least 1, got {control_steps}")
@@ -62,6 +66,7 @@ class SkillRunner:
         self.data = data
         self.base_io = base_io
         self.control_steps = control_steps
+        self.observer = observer
         self.control_period = control_steps * model.opt.timestep
         """Control period, in seconds."""
 
@@ -81,7 +86,7 @@ class SkillRunner:
         """
         if budget_seconds <= 0.0:
             raise SkillParameterError(f"budget_seconds must be positive, got {budget_seconds}")
-        model, data, control_steps = self.model, self.data, self.control_steps
+        model, data = self.model, self.data
         warnings_before = _warning_count(data)
         min_uprightness = math.cos(MAX_TILT)
         max_periods = math.ceil(budget_seconds / self.control_period - 1e-9)
@@ -102,9 +107,11 @@ class SkillRunner:
                 skill.stop()
                 outcome = SkillOutcome(SkillStatus.FAILED, "the robot is tipping over")
                 break
-            mujoco.mj_step(model, data, nstep=control_steps)
+            if self.observer is not None:
+                self.observer(data)
+            mujoco.mj_step(model, data, nstep=self.control_steps)
             periods += 1
         if _warning_count(data) != warnings_before:
             raise SimulationWarningError(f"MuJoCo warned while running {type(skill).__name__}")
-        steps = periods * control_steps
+        steps = periods * self.control_steps
         return SkillResult(outcome.status, outcome.reason, steps * model.opt.timestep, steps)

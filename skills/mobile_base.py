@@ -1,0 +1,66 @@
+"""Assembly of the base skill stack (sensors, odometry, runner, actions) for one robot."""
+
+import dataclasses
+from collections.abc import Callable
+
+import mujoco
+
+from scenes.arena import ROBOT_PREFIX, tile_centre
+from skills.base_actions import BaseActions
+from skills.base_io import BaseIO
+from skills.odometry import Odometry
+from skills.runner import SkillRunner
+
+
+@dataclasses.dataclass
+class MobileBase:
+    """The base skill stack of one robot in a compiled tile scene.
+
+    Attributes:
+        model: Compiled model of the scene.
+        data: Its simulation data.
+        base_io: Sensor and actuator access of the base.
+        odometry: Pose estimate, started at the centre of the start tile.
+        runner: Runner of the robot's skills.
+        actions: The F/L/R actions.
+    """
+
+    model: mujoco.MjModel
+    data: mujoco.MjData
+    base_io: BaseIO
+    odometry: Odometry
+    runner: SkillRunner
+    actions: BaseActions
+
+
+def make_mobile_base(
+    model: mujoco.MjModel,
+    data: mujoco.MjData,
+    tile: tuple[int, int],
+    heading_deg: float,
+    turn_step_deg: float,
+    prefix: str = ROBOT_PREFIX,
+    observer: Callable[[mujoco.MjData], None] | None = None,
+) -> MobileBase:
+    """Builds the skill stack of a robot known to stand on ``tile`` facing ``heading_deg``.
+
+    The start tile and heading are the robot's prior knowledge (where it was put down); from
+    then on it only knows what its sensors tell it.
+
+    Args:
+        model: Compiled model of the scene.
+        data: Its simulation data, with the robot at rest at its home pose.
+        tile: ``(col, row)`` of the start tile.
+        heading_deg: Start heading, in degrees counter-clockwise from world +x.
+        turn_step_deg: Angle of one L or R, 45 or 90 degrees.
+        prefix: Name prefix of the robot's elements in the model.
+        observer: Passed to the ``SkillRunner``.
+
+    Returns:
+        The assembled stack.
+    """
+    base_io = BaseIO(model, data, prefix)
+    odometry = Odometry(base_io, *tile_centre(*tile))
+    runner = SkillRunner(model, data, base_io, observer=observer)
+    actions = BaseActions(runner, odometry, tile, heading_deg, turn_step_deg)
+    return MobileBase(model, data, base_io, odometry, runner, actions)
