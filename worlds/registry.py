@@ -14,7 +14,6 @@ from worlds.base import World
 from worlds.errors import UnknownWorldError
 
 #: The world modules, in the seed's order (chapter 1, then chapter 5).
-<<<<<<< HEAD
 WORLD_MODULES: tuple[str, ...] = (
     "worlds.two_rooms",
     "worlds.name_tags",
@@ -23,9 +22,6 @@ WORLD_MODULES: tuple[str, ...] = (
     "worlds.hanoi",
     "worlds.box_inspection",
 )
-=======
-WORLD_MODULES: tuple[str, ...] = ("worlds.two_rooms", "worlds.name_tags", "worlds.keyed_rooms")
->>>>>>> worlds-grid
 
 _REGISTRY: dict[str, type[World[Any]]] = {}
 
