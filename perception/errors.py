@@ -12,3 +12,7 @@ class UnknownSensorError(PerceptionError, KeyError):
 
     def __str__(self) -> str:
         return str(self.args[0])
+
+
+class FeatureNotSeenError(PerceptionError):
+    """A feature the sensors cannot settle (a marker out of sight, no tag in range)."""
