@@ -1,0 +1,99 @@
+"""The two-rooms world acted out by the robot: skills for F/L/R, perception for state.
+
+A :class:`TwoRoomsStage` owns the compiled scene of one set of rooms, the robot's base
+skill stack and its perception. :class:`scenes.physical_env.PhysicalEnv` drives it and
+compares what it perceives with the symbolic prediction.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from perception.two_rooms import TwoRoomsPerception
+from scenes.arena import ROBOT_PREFIX
+from scenes.two_rooms import HEAD_CAMERAS, LOOK, CompiledScene, compile_scene, heading_degrees
+from scenes.two_rooms import same_rooms as _same_rooms
+from skills.mobile_base import make_mobile_base
+from skills.result import SkillResult
+from worlds.two_rooms import TwoRooms, TwoRoomsConfig
+from worlds.grid import HEADINGS
+
+#: Turn of one L or R, degrees.
+TURN_STEP = 45.0
+#: The LED colour of each room (first, second), as the scene paints them.
+ROOM_LEDS = ("red", "blue")
+
+
+class TwoRoomsStage:
+    """The robot in the MuJoCo scene of a two-rooms instance.
+
+    Scenes are rebuilt only when the rooms change; a new start in the same rooms resets
+    the simulation and writes the robot's start pose.
+    """
+
+    def __init__(self) -> None:
+        self.scene: CompiledScene | None = None
+        self.perception: TwoRoomsPerception | None = None
+        self.world: TwoRooms | None = None
+        self._tags: dict[str, tuple[int, int]] = {}
+        self._base: Any = None
+
+    def close(self) -> None:
+        """Free the rendering context."""
+        if self.perception is not None:
+            self.perception.close()
+            self.perception = None
+
+    def reset(self, world: TwoRooms) -> None:
+        """Set the robot down at ``world``'s start tile and heading."""
+        if self.scene is None or not _same_rooms(self.scene.world, world):
+            self.close()
+            self.scene = compile_scene(world)
+            self.perception = TwoRoomsPerception(
+                self.scene.model, ROBOT_PREFIX, HEAD_CAMERAS, LOOK
+            )
+        else:
+            self.scene.place_robot(world.start_tile, world.heading)
+        self.world = world
+        self._tags = dict(zip(world.tags, world.tiles, strict=True))
+        self._base = make_mobile_base(
+            self.scene.model,
+            self.scene.data,
+            self.scene.placement.arena_tile(world.start_tile),
+            heading_degrees(world.heading),
+            TURN_STEP,
+        )
+
+    def act(self, action: str) -> SkillResult:
+        """Run the skill of ``action`` (``F``, ``L`` or ``R``)."""
+        return self._base.actions.act(action)
+
+    def perceive(self) -> tuple[TwoRoomsConfig, dict[str, Any]]:
+        """Return the perceived configuration and every perceived quantity by name."""
+        percept = self.perception.perceive(self.scene.data)
+        tile = self._tags.get(percept.tag)
+        config = TwoRoomsConfig(tile, percept.heading)
+        return config, {
+            "tile": f"{percept.tag} {tile}",
+            "heading": HEADINGS[percept.heading],
+            "ChargeTileDir": percept.charge,
+            "DoorwayDir": percept.doorway,
+            "LED": percept.led,
+        }
+
+    def expected(self, config: TwoRoomsConfig) -> dict[str, Any]:
+        """Return what the robot should perceive in ``config``, named as :meth:`perceive`."""
+        world = self.world
+        charge, doorway = world.features(config)
+        tag = dict(world.propositional(config))["Tile"]
+        return {
+            "tile": f"{tag} {config.tile}",
+            "heading": HEADINGS[config.heading],
+            "ChargeTileDir": charge,
+            "DoorwayDir": doorway,
+            "LED": ROOM_LEDS[world.room_of(config.tile)],
+        }
+
+    def features(self, perceived: dict[str, Any]) -> tuple[Any, ...]:
+        """The descriptor features among the perceived quantities."""
+        return (perceived["ChargeTileDir"], perceived["DoorwayDir"])
