@@ -15,8 +15,8 @@ from scenes.two_rooms import HEAD_CAMERAS, LOOK, CompiledScene, compile_scene, h
 from scenes.two_rooms import same_rooms as _same_rooms
 from skills.mobile_base import make_mobile_base
 from skills.result import SkillResult
-from worlds.two_rooms import TwoRooms, TwoRoomsConfig
 from worlds.grid import HEADINGS
+from worlds.two_rooms import TwoRooms, TwoRoomsConfig
 
 #: Turn of one L or R, degrees.
 TURN_STEP = 45.0
@@ -49,9 +49,7 @@ class TwoRoomsStage:
         if self.scene is None or not _same_rooms(self.scene.world, world):
             self.close()
             self.scene = compile_scene(world)
-            self.perception = TwoRoomsPerception(
-                self.scene.model, ROBOT_PREFIX, HEAD_CAMERAS, LOOK
-            )
+            self.perception = TwoRoomsPerception(self.scene.model, ROBOT_PREFIX, HEAD_CAMERAS, LOOK)
         else:
             self.scene.place_robot(world.start_tile, world.heading)
         self.world = world

@@ -1,0 +1,30 @@
+"""Camera-to-base transforms from the robot's kinematics match the simulator's."""
+
+import mujoco
+import numpy as np
+
+from perception.head_views import HeadViews
+from scenes.arena import ROBOT_PREFIX
+from scenes.two_rooms import HEAD_CAMERAS, compile_scene
+from worlds.two_rooms import TwoRooms
+
+
+def test_the_head_cameras_pose_from_encoders_matches_the_simulated_pose_at_any_pan_and_tilt():
+    scene = compile_scene(TwoRooms("east-west", ((2, 2), (2, 2)), 0, (3, 1), (0, 0), "NE"))
+    model, data = scene.model, scene.data
+    for joint, value in (("head_pan", 0.7), ("head_tilt", -0.3)):
+        data.qpos[model.joint(ROBOT_PREFIX + joint).qposadr[0]] = value
+    mujoco.mj_forward(model, data)
+    views = HeadViews(model, ROBOT_PREFIX, HEAD_CAMERAS)
+    base = model.body(ROBOT_PREFIX + "base").id
+    base_rotation = data.xmat[base].reshape(3, 3)
+    for camera in views.cameras:
+        pose = views.camera_pose(data, camera)
+        index = model.camera(camera).id
+        truth = base_rotation.T @ (data.cam_xpos[index] - data.xpos[base])
+        np.testing.assert_allclose(pose.translation, truth, atol=1e-9)
+        np.testing.assert_allclose(
+            pose.rotation, base_rotation.T @ data.cam_xmat[index].reshape(3, 3), atol=1e-9
+        )
+    np.testing.assert_allclose(views.level(data), base_rotation, atol=1e-6)
+    views.close()

@@ -1,0 +1,107 @@
+"""Perception of the two_rooms features on rendered scenes, in both orientations."""
+
+import pytest
+
+from perception.two_rooms import TwoRoomsPerception
+from scenes.arena import ROBOT_PREFIX
+from scenes.two_rooms import HEAD_CAMERAS, LOOK, compile_scene
+from worlds.two_rooms import TwoRooms, TwoRoomsConfig
+
+# Two 3 x 3 rooms; the robot stands in the first room's centre tile facing east (side
+# by side) or south (stacked), i.e. facing the second room.
+LAYOUTS = {
+    "east-west": {"rooms": [[3, 3], [3, 3]], "doorway": 1, "robot": (1, 1), "heading": "E"},
+    "north-south": {"rooms": [[3, 3], [3, 3]], "doorway": 1, "robot": (1, 1), "heading": "S"},
+}
+
+
+def _world(orientation: str, charger: tuple[int, int]) -> TwoRooms:
+    layout = LAYOUTS[orientation]
+    return TwoRooms(
+        orientation,
+        layout["rooms"],
+        layout["doorway"],
+        charger,
+        layout["robot"],
+        layout["heading"],
+    )
+
+
+def _perceive(world: TwoRooms, tile: tuple[int, int] | None = None, heading: int | None = None):
+    scene = compile_scene(world)
+    if tile is not None:
+        scene.place_robot(tile, world.heading if heading is None else heading)
+    perception = TwoRoomsPerception(scene.model, ROBOT_PREFIX, HEAD_CAMERAS, LOOK)
+    try:
+        return perception.perceive(scene.data)
+    finally:
+        perception.close()
+
+
+def _beside(orientation: str, ahead: int, side: int) -> tuple[int, int]:
+    """A first-room tile ``ahead`` tiles toward the second room, ``side`` to the left."""
+    if orientation == "east-west":  # facing east: left is north (smaller rows)
+        return (1 + ahead, 1 - side)
+    return (1 + side, 1 + ahead)  # facing south: left is east
+
+
+@pytest.mark.parametrize("orientation", list(LAYOUTS))
+@pytest.mark.parametrize(
+    ("ahead", "side", "expected"),
+    [(1, 0, "Front"), (0, 1, "Left"), (0, -1, "Right"), (-1, 0, "Left"), (1, 1, "Left")],
+)
+def test_moving_the_charging_tile_changes_charge_tile_dir_as_the_robot_sees_it(
+    orientation, ahead, side, expected
+):
+    world = _world(orientation, _beside(orientation, ahead, side))
+    percept = _perceive(world)
+    assert percept.charge == expected
+    assert percept.features == world.features(world.start())
+
+
+@pytest.mark.parametrize("orientation", list(LAYOUTS))
+def test_a_charging_tile_in_the_other_room_reads_none_even_seen_through_the_doorway(
+    orientation,
+):
+    through_doorway = (4, 1) if orientation == "east-west" else (1, 4)
+    world = _world(orientation, through_doorway)
+    percept = _perceive(world)
+    assert percept.charge == "None"
+    assert percept.doorway == "Front"
+
+
+@pytest.mark.parametrize("orientation", list(LAYOUTS))
+def test_the_robot_on_the_charging_tile_reads_under(orientation):
+    percept = _perceive(_world(orientation, (1, 1)))
+    assert percept.charge == "Under"
+
+
+@pytest.mark.parametrize("orientation", list(LAYOUTS))
+def test_the_led_colour_tells_the_rooms_apart(orientation):
+    world = _world(orientation, (0, 0))
+    second_room = (4, 1) if orientation == "east-west" else (1, 4)
+    assert _perceive(world).led == "red"
+    assert _perceive(world, second_room).led == "blue"
+
+
+@pytest.mark.parametrize("orientation", list(LAYOUTS))
+def test_every_pose_of_small_rooms_perceives_the_symbolic_features(orientation):
+    world = TwoRooms(
+        orientation,
+        ((2, 3), (3, 2)),
+        1,
+        (3, 1) if orientation == "east-west" else (1, 3),
+        (0, 0),
+        "N",
+    )
+    scene = compile_scene(world)
+    perception = TwoRoomsPerception(scene.model, ROBOT_PREFIX, HEAD_CAMERAS, LOOK)
+    tags = dict(zip(world.tiles, world.tags, strict=True))
+    for tile in world.tiles:
+        for heading in range(8):
+            scene.place_robot(tile, heading)
+            percept = perception.perceive(scene.data)
+            config = TwoRoomsConfig(tile, heading)
+            assert (percept.tag, percept.heading) == (tags[tile], heading)
+            assert percept.features == world.features(config), (tile, heading)
+    perception.close()

@@ -1,0 +1,69 @@
+"""PhysicalEnv: the Env protocol on MuJoCo agrees with SymbolicEnv, deterministically."""
+
+import numpy as np
+import pytest
+
+from scenes.errors import PerceptionMismatchError, UnknownSceneError
+from scenes.physical_env import PhysicalEnv
+from scenes.registry import make_stage
+from worlds.env import SymbolicEnv
+from worlds.two_rooms import TwoRooms
+
+
+def test_physical_env_agrees_with_symbolic_env_on_300_random_actions_in_three_instances():
+    rng = np.random.default_rng(2026)
+    physical, symbolic = PhysicalEnv("two_rooms"), SymbolicEnv()
+    blocked = 0
+    for _ in range(3):
+        world = TwoRooms.random(rng, 5)
+        physical.reset(world)
+        symbolic.reset(world)
+        for _ in range(100):
+            action = "FLR"[int(rng.choice(3, p=[0.6, 0.2, 0.2]))]
+            outcome = physical.act(action)
+            assert outcome == symbolic.act(action)
+            assert physical.state() == symbolic.state()
+            assert physical.descriptor() == symbolic.descriptor()
+            blocked += action == "F" and not outcome.changed
+    physical.close()
+    assert blocked > 10  # walls were really driven at, and the robot really refused
+    assert physical.counters.physical_actions == 300
+    assert physical.counters.sim_seconds > 0
+
+
+def _trajectory(env: PhysicalEnv, world: TwoRooms, actions: str) -> list[bytes]:
+    env.reset(world)
+    states = []
+    for action in actions:
+        env.act(action)
+        data = env.stage.scene.data
+        states.append(data.qpos.tobytes() + data.qvel.tobytes())
+    return states
+
+
+def test_an_episode_run_twice_is_bit_identical_in_the_same_and_in_a_new_scene():
+    world = TwoRooms("east-west", ((3, 3), (2, 3)), 1, (4, 2), (0, 0), "SE")
+    actions = "FFLFRFF"
+    first = PhysicalEnv("two_rooms")
+    once = _trajectory(first, world, actions)
+    assert _trajectory(first, world, actions) == once
+    second = PhysicalEnv("two_rooms")
+    assert _trajectory(second, world, actions) == once
+    first.close()
+    second.close()
+
+
+def test_a_perception_that_contradicts_the_prediction_stops_the_run_naming_the_feature():
+    world = TwoRooms("east-west", ((3, 3), (2, 3)), 1, (4, 2), (0, 0), "E")
+    env = PhysicalEnv("two_rooms")
+    env.reset(world)
+    moved = TwoRooms("east-west", ((3, 3), (2, 3)), 1, (1, 0), (0, 0), "E")
+    env.stage.world = moved  # the symbolic model now expects the charger beside the robot
+    with pytest.raises(PerceptionMismatchError, match="ChargeTileDir perceived 'None', predicted"):
+        env.act("L")
+    env.close()
+
+
+def test_a_world_without_a_scene_is_refused_naming_the_worlds_with_scenes():
+    with pytest.raises(UnknownSceneError, match="worlds with scenes: two_rooms"):
+        make_stage("hanoi")
