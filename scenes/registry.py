@@ -9,7 +9,11 @@ from __future__ import annotations
 import importlib
 from typing import Any
 
+import gymnasium
+
 from scenes.errors import UnknownSceneError
+from worlds.gym_env import MAX_EPISODE_STEPS, env_id
+from worlds.registry import get_world
 
 #: World name -> ``"module:Class"`` of its stage (scene, skills and perception).
 STAGES: dict[str, str] = {
@@ -42,3 +46,19 @@ def make_env(world: str) -> Any:
     from scenes.physical_env import PhysicalEnv
 
     return PhysicalEnv(world)
+
+
+def register_gym_envs() -> None:
+    """Register ``deictic/<Name>-MuJoCo-v0`` for every world with a scene (idempotent)."""
+    for name in scene_worlds():
+        world = get_world(name)
+        for variant in world.variants:
+            identifier = env_id(world, variant, "MuJoCo")
+            if identifier in gymnasium.registry:
+                continue
+            gymnasium.register(
+                id=identifier,
+                entry_point="scenes.gym_env:MuJoCoDeicticEnv",
+                kwargs={"world": name, "variant": variant},
+                max_episode_steps=MAX_EPISODE_STEPS,
+            )

@@ -7,7 +7,10 @@ compares what it perceives with the symbolic prediction.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
+
+import mujoco
 
 from perception.two_rooms import TwoRoomsPerception
 from scenes.arena import ROBOT_PREFIX
@@ -37,6 +40,8 @@ class TwoRoomsStage:
         self.world: TwoRooms | None = None
         self._tags: dict[str, tuple[int, int]] = {}
         self._base: Any = None
+        self.observer: Callable[[mujoco.MjData], None] | None = None
+        """Called after every control period of a skill (videos record through it)."""
 
     def close(self) -> None:
         """Free the rendering context."""
@@ -60,7 +65,12 @@ class TwoRoomsStage:
             self.scene.placement.arena_tile(world.start_tile),
             heading_degrees(world.heading),
             TURN_STEP,
+            observer=self._observe,
         )
+
+    def _observe(self, data: mujoco.MjData) -> None:
+        if self.observer is not None:
+            self.observer(data)
 
     def act(self, action: str) -> SkillResult:
         """Run the skill of ``action`` (``F``, ``L`` or ``R``)."""

@@ -1,0 +1,220 @@
+"""``deictic render``: an MP4 of the robot performing a policy on the MuJoCo backend.
+
+The policy runs on the physics backend (every action by the robot's skills, every
+descriptor from its perception, checked against the symbolic model). A camera follows
+the robot; each frame shows the descriptor, the action, the active sub-policy and the
+energy left (the seed's 100-unit battery, 1.1.6). The labels come from the same run on
+the symbolic model, which the cross-check holds equal to the physical one.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Hashable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from tqdm import tqdm
+
+from learner.commands.common import add_world_argument, load_policy, world_class
+from learner.errors import LearnerError, UsageError
+from learner.evaluate import read_instances
+from learner.executor import Execution, execute
+from learner.policy import Policy, policy_column
+from worlds.base import World
+from worlds.env import Counters, Env, StepResult, SymbolicEnv
+
+NAME = "render"
+HELP = "render an MP4 of the robot performing a policy in a random or given instance"
+
+#: The battery the robot starts with, in energy units (seed 1.1.6).
+ENERGY = 100.0
+#: Control periods (10 ms of simulated time) between two frames: real time at 20 fps.
+PERIODS_PER_FRAME = 5
+#: Frames held at the start and at the end of the video.
+HOLD_FRAMES = 20
+
+
+class RenderFailedError(LearnerError):
+    """The physical run could not be rendered (a skill failed or perception disagreed)."""
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """``WORLD --policy P --out FILE.mp4 [--seed S] [--size N] [--instance FILE]``."""
+    add_world_argument(parser)
+    parser.add_argument("--policy", required=True, help="'reference' or a policy.json file")
+    parser.add_argument("--out", required=True, metavar="FILE.mp4", help="the video to write")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the random instance")
+    parser.add_argument("--size", type=int, default=5, help="size of the random instance")
+    parser.add_argument("--instance", metavar="FILE", help="a JSON instance (first line used)")
+    parser.add_argument("--width", type=int, default=640, help="frame width, pixels")
+    parser.add_argument("--height", type=int, default=480, help="frame height, pixels")
+
+
+def _instance(args: argparse.Namespace, cls: type[World[Any]]) -> World[Any]:
+    if args.instance is not None:
+        return read_instances(Path(args.instance), cls, args.variant)[0]
+    low, high = cls.size_limits
+    if not low <= args.size <= high:
+        raise UsageError(f"--size {args.size} is out of range; valid: {low} to {high}")
+    return cls.random(np.random.default_rng(args.seed), args.size, args.variant)
+
+
+def labels(policy: Policy, instance: World[Any]) -> list[list[str]]:
+    """The overlay lines of each physical action of ``policy``'s run on ``instance``."""
+    run = execute(policy, SymbolicEnv(), instance, trace=True)
+    table = instance.descriptor_table
+    energy, lines = ENERGY, []
+    for cycle in run.trace:
+        row = table.rows[cycle.descriptor - 1]
+        features = " ".join(
+            f"{name}={value}" for name, value in zip(table.features, row, strict=True) if value
+        )
+        for action in cycle.actions:
+            if action in {a.name for a in instance.actions}:
+                lines.append(
+                    [
+                        f"{table.label(cycle.descriptor)}: {features}",
+                        f"policy {policy_column(cycle.subpolicy)}, action "
+                        f"{' '.join(cycle.actions)}",
+                        f"energy left {energy:.0f}",
+                    ]
+                )
+                energy -= instance.action(action).cost
+    return lines
+
+
+class FilmingEnv:
+    """An Env that runs a physical env and films every skill it performs.
+
+    Args:
+        env: The physical env (``scenes.physical_env.PhysicalEnv``).
+        captions: Overlay lines of each physical action, in order.
+        out: The MP4 file.
+        size: ``(width, height)`` of the frames.
+        progress: Updated once per action.
+    """
+
+    def __init__(
+        self, env: Any, captions: list[list[str]], out: Path, size: tuple[int, int], progress: tqdm
+    ) -> None:
+        from scenes.video import Mp4Writer
+
+        self.env = env
+        self.captions = captions
+        self.size = size
+        self.progress = progress
+        self.writer = Mp4Writer(out, *size)
+        self.camera: Any = None
+        self.caption: list[str] = captions[0] if captions else []
+        self._index = self._periods = 0
+
+    @property
+    def counters(self) -> Counters:
+        """The physical env's counters."""
+        return self.env.counters
+
+    @property
+    def world(self) -> World[Any]:
+        """The instance being run."""
+        return self.env.world
+
+    def reset(self, instance: World[Any]) -> None:
+        """Reset the physical env, point the camera at the robot, hold the first frame."""
+        from scenes.arena import ROBOT_PREFIX
+        from scenes.video import FollowCamera
+
+        self.env.reset(instance)
+        scene = self.env.stage.scene
+        self.camera = FollowCamera(scene.model, ROBOT_PREFIX + "base", *self.size)
+        self.env.stage.observer = self._observe
+        self.hold(self.caption)
+
+    def state(self) -> Hashable:
+        """The perceived configuration."""
+        return self.env.state()
+
+    def descriptor(self) -> int:
+        """The perceived descriptor."""
+        return self.env.descriptor()
+
+    def act(self, action: str) -> StepResult:
+        """Perform ``action`` physically while filming it."""
+        self.caption = self.captions[min(self._index, len(self.captions) - 1)]
+        self._index += 1
+        outcome = self.env.act(action)
+        self.progress.update(1)
+        return outcome
+
+    def hold(self, caption: list[str]) -> None:
+        """Write :data:`HOLD_FRAMES` frames of the current scene with ``caption``."""
+        from scenes.video import overlay
+
+        frame = overlay(self.camera.render(self.env.stage.scene.data), caption)
+        for _ in range(HOLD_FRAMES):
+            self.writer.write(frame)
+
+    def _observe(self, data: Any) -> None:
+        from scenes.video import overlay
+
+        self._periods += 1
+        if self._periods % PERIODS_PER_FRAME == 0:
+            self.writer.write(overlay(self.camera.render(data), self.caption))
+
+    def close(self) -> None:
+        """Finish the video and free the renderers."""
+        self.writer.close()
+        if self.camera is not None:
+            self.camera.close()
+        self.env.close()
+
+
+def render(
+    policy: Policy, instance: World[Any], out: Path, size: tuple[int, int] = (640, 480)
+) -> tuple[Execution, int]:
+    """Film ``policy`` on ``instance`` on the MuJoCo backend into ``out``.
+
+    Returns:
+        The execution record and the number of frames written.
+
+    Raises:
+        UsageError: If the world has no MuJoCo scene.
+        RenderFailedError: If a skill fails or perception disagrees with the model.
+    """
+    from scenes.errors import SceneError
+    from scenes.registry import make_env
+
+    captions = labels(policy, instance)
+    try:
+        env: Env = make_env(instance.name)
+    except SceneError as error:
+        raise UsageError(str(error)) from None
+    with tqdm(total=len(captions), desc=f"render {instance.name}", file=sys.stderr) as bar:
+        filming = FilmingEnv(env, captions, out, size, bar)
+        try:
+            run = execute(policy, filming, instance)
+            final = "task complete (Q)" if run.solved else f"stopped: {run.reason}"
+            filming.hold([final, f"energy left {ENERGY - run.cost:.0f}"])
+        except SceneError as error:
+            raise RenderFailedError(str(error)) from None
+        finally:
+            filming.close()
+    return run, filming.writer.frames
+
+
+def run(args: argparse.Namespace) -> int:
+    """Render the video; print a one-line summary."""
+    cls = world_class(args)
+    if args.width % 16 or args.height % 16 or args.width <= 0 or args.height <= 0:
+        raise UsageError(f"--width/--height {args.width}x{args.height}: positive multiples of 16")
+    instance = _instance(args, cls)
+    policy = load_policy(args.policy, instance)
+    out = Path(args.out)
+    execution, frames = render(policy, instance, out, (args.width, args.height))
+    print(
+        f"{cls.name}: {'solved' if execution.solved else 'not solved'} in "
+        f"{execution.physical_actions} physical actions; wrote {frames} frames to {out}"
+    )
+    return 0 if execution.solved else 1

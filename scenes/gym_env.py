@@ -1,0 +1,71 @@
+"""Gymnasium environments of the worlds that have a MuJoCo scene.
+
+``import scenes`` registers ``deictic/<Name>-MuJoCo-v0`` for every world of
+:data:`scenes.registry.STAGES` (:func:`scenes.registry.register_gym_envs`; the entry
+point is a string, so nothing heavy is imported until ``gymnasium.make``).
+Observations, rewards and ``info`` are those of :class:`worlds.gym_env.DeicticEnv`;
+``render_mode="rgb_array"`` returns frames of a
+camera following the robot.
+"""
+
+from __future__ import annotations
+
+from typing import Any, ClassVar
+
+import numpy as np
+
+from scenes.physical_env import PhysicalEnv
+from worlds.env import Env
+from worlds.gym_env import DeicticEnv
+
+#: Frame size of ``rgb_array`` renders, pixels.
+FRAME_SIZE = (320, 240)
+
+
+class MuJoCoDeicticEnv(DeicticEnv):
+    """A world on the MuJoCo backend as a Gymnasium environment.
+
+    Args:
+        world: Registry name of a world with a scene.
+        variant: Its action-set variant (default: the first).
+        size: Size of the random instance drawn at each reset (``None``: the first
+            training example).
+        render_mode: ``"rgb_array"``, ``"ansi"`` or ``None``.
+    """
+
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array", "ansi"], "render_fps": 4}
+
+    def __init__(
+        self,
+        world: str,
+        variant: str | None = None,
+        size: int | None = None,
+        render_mode: str | None = None,
+    ) -> None:
+        self._camera: Any = None
+        super().__init__(world, variant, size, render_mode)
+
+    def make_backend(self) -> Env:
+        """Return the physics backend."""
+        return PhysicalEnv(self.world_class.name)
+
+    def render(self) -> np.ndarray | str | None:
+        """Return an RGB frame (``rgb_array``) or the propositional state (``ansi``)."""
+        if self.render_mode != "rgb_array":
+            return super().render()
+        from scenes.arena import ROBOT_PREFIX
+        from scenes.video import FollowCamera
+
+        scene = self.backend.stage.scene
+        if self._camera is None or self._camera.model is not scene.model:
+            if self._camera is not None:
+                self._camera.close()
+            self._camera = FollowCamera(scene.model, ROBOT_PREFIX + "base", *FRAME_SIZE)
+        return self._camera.render(scene.data)
+
+    def close(self) -> None:
+        """Free the renderers."""
+        if self._camera is not None:
+            self._camera.close()
+            self._camera = None
+        self.backend.close()

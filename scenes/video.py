@@ -1,0 +1,110 @@
+"""Offscreen H.264 videos of a scene: a camera following the robot, text overlays.
+
+The video camera is not perception: it may follow the robot's body. Frames keep
+shadows; text is drawn with OpenCV and the MP4 is written as H.264 ``yuv420p``
+through ``imageio-ffmpeg`` (browsers and GitHub play it; OpenCV's own FFmpeg writes
+only MPEG-4 Part 2).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+import cv2
+import imageio_ffmpeg
+import mujoco
+import numpy as np
+
+from scenes.errors import SceneError
+
+FPS = 20
+"""Frames per second of the videos."""
+
+
+class FollowCamera:
+    """Renders a scene from a camera that keeps the robot's base in view.
+
+    Args:
+        model: The compiled scene.
+        body: Name of the body to follow.
+        width: Frame width, pixels (a multiple of 16).
+        height: Frame height, pixels (a multiple of 16).
+        distance: Camera distance from the body, metres.
+        elevation: Camera elevation, degrees (negative looks down).
+        azimuth: Camera azimuth, degrees.
+    """
+
+    def __init__(
+        self,
+        model: mujoco.MjModel,
+        body: str,
+        width: int = 640,
+        height: int = 480,
+        distance: float = 7.0,
+        elevation: float = -76.0,
+        azimuth: float = 90.0,
+    ) -> None:
+        if width % 16 or height % 16 or width <= 0 or height <= 0:
+            raise SceneError(f"frame size {width}x{height} must be positive multiples of 16")
+        self.model = model
+        self.width, self.height = width, height
+        self._renderer = mujoco.Renderer(model, height, width)
+        self._options = mujoco.MjvOption()
+        self._options.flags[mujoco.mjtVisFlag.mjVIS_RANGEFINDER] = False
+        self._camera = mujoco.MjvCamera()
+        self._camera.type = mujoco.mjtCamera.mjCAMERA_TRACKING
+        self._camera.trackbodyid = model.body(body).id
+        self._camera.distance, self._camera.elevation = distance, elevation
+        self._camera.azimuth = azimuth
+
+    def close(self) -> None:
+        """Free the rendering context."""
+        self._renderer.close()
+
+    def render(self, data: mujoco.MjData) -> np.ndarray:
+        """Return the ``(height, width, 3)`` uint8 RGB frame of ``data``."""
+        self._renderer.update_scene(data, self._camera, scene_option=self._options)
+        flags = self._renderer.scene.flags
+        flags[mujoco.mjtRndFlag.mjRND_SHADOW] = True
+        return self._renderer.render().copy()
+
+
+def overlay(frame: np.ndarray, lines: Sequence[str]) -> np.ndarray:
+    """Draw ``lines`` of text in a band at the top of an RGB frame (in place); return it."""
+    band = 10 + 22 * len(lines)
+    frame[:band] = (0.35 * frame[:band]).astype(np.uint8)
+    for index, line in enumerate(lines):
+        origin = (10, 24 + 22 * index)
+        cv2.putText(
+            frame, line, origin, cv2.FONT_HERSHEY_SIMPLEX, 0.6, (255, 255, 255), 1, cv2.LINE_AA
+        )
+    return frame
+
+
+class Mp4Writer:
+    """Writes RGB frames to an H.264 MP4 file.
+
+    Args:
+        path: Output file; parent folders are created.
+        width: Frame width, pixels.
+        height: Frame height, pixels.
+        fps: Frames per second.
+    """
+
+    def __init__(self, path: Path, width: int, height: int, fps: int = FPS) -> None:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        self.frames = 0
+        self._writer = imageio_ffmpeg.write_frames(
+            str(path), (width, height), fps=fps, codec="libx264", pix_fmt_out="yuv420p"
+        )
+        self._writer.send(None)
+
+    def write(self, frame: np.ndarray) -> None:
+        """Append one ``(height, width, 3)`` uint8 RGB frame."""
+        self._writer.send(np.ascontiguousarray(frame))
+        self.frames += 1
+
+    def close(self) -> None:
+        """Finish the file."""
+        self._writer.close()
