@@ -52,6 +52,8 @@ LED_RADIUS = 0.1
 """Radius of each room's LED, metres."""
 LED_SPAN = (0.6, 1.0)
 """Bottom and top heights of the LEDs, metres (in the corner, out of the robot's way)."""
+LED_BLINK = (1.0, 0.8, 0.15)
+"""Blink period (s), and the LEDs' emission when lit and when dark."""
 LED_INSET = 0.15
 """Distance of an LED's axis from the two wall lines of its corner, metres."""
 CHARGER_TAG = "rfid_charger_pad"
@@ -333,6 +335,15 @@ class CompiledScene:
     placement: Placement
     model: mujoco.MjModel
     data: mujoco.MjData
+
+    def blink(self) -> None:
+        """Light or darken the LEDs for the simulated time: on for the first half of
+        each :data:`LED_BLINK` period (a scene mechanism; perception reads the LED's
+        hue, which holds both ways)."""
+        period, lit, dark = LED_BLINK
+        on = self.data.time % period < 0.5 * period
+        for colour in LED_COLOURS:
+            self.model.mat_emission[self.model.material(colour).id] = lit if on else dark
 
     def place_robot(self, tile: tuple[int, int], heading: int) -> None:
         """Reset the simulation with the robot at rest at home on ``tile`` facing ``heading``.

@@ -70,6 +70,7 @@ class TwoRoomsStage:
 
     def _observe(self, data: mujoco.MjData) -> None:
         if self.observer is not None:
+            self.scene.blink()
             self.observer(data)
 
     def act(self, action: str) -> SkillResult:
@@ -78,6 +79,7 @@ class TwoRoomsStage:
 
     def perceive(self) -> tuple[TwoRoomsConfig, dict[str, Any]]:
         """Return the perceived configuration and every perceived quantity by name."""
+        self.scene.blink()
         percept = self.perception.perceive(self.scene.data)
         tile = self._tags.get(percept.tag)
         config = TwoRoomsConfig(tile, percept.heading)

@@ -27,10 +27,12 @@ def _world(orientation: str, charger: tuple[int, int]) -> TwoRooms:
     )
 
 
-def _perceive(world: TwoRooms, tile: tuple[int, int] | None = None, heading: int | None = None):
+def _perceive(world: TwoRooms, tile: tuple[int, int] | None = None, time: float = 0.0):
     scene = compile_scene(world)
     if tile is not None:
-        scene.place_robot(tile, world.heading if heading is None else heading)
+        scene.place_robot(tile, world.heading)
+    scene.data.time = time
+    scene.blink()
     perception = TwoRoomsPerception(scene.model, ROBOT_PREFIX, HEAD_CAMERAS, LOOK)
     try:
         return perception.perceive(scene.data)
@@ -77,11 +79,12 @@ def test_the_robot_on_the_charging_tile_reads_under(orientation):
 
 
 @pytest.mark.parametrize("orientation", list(LAYOUTS))
-def test_the_led_colour_tells_the_rooms_apart(orientation):
+@pytest.mark.parametrize("time", [0.25, 0.75], ids=["lit", "dark"])
+def test_the_led_colour_tells_the_rooms_apart_whether_the_led_is_lit_or_dark(orientation, time):
     world = _world(orientation, (0, 0))
     second_room = (4, 1) if orientation == "east-west" else (1, 4)
-    assert _perceive(world).led == "red"
-    assert _perceive(world, second_room).led == "blue"
+    assert _perceive(world, time=time).led == "red"
+    assert _perceive(world, second_room, time).led == "blue"
 
 
 @pytest.mark.parametrize("orientation", list(LAYOUTS))
