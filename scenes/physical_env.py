@@ -12,6 +12,7 @@ from __future__ import annotations
 from collections.abc import Hashable
 from typing import Any
 
+from perception.errors import PerceptionError
 from scenes.errors import PerceptionMismatchError, SkillFailedError
 from scenes.registry import make_stage
 from skills.result import SkillStatus
@@ -52,7 +53,8 @@ class PhysicalEnv:
         """Set the scene up in ``instance``'s start configuration; counts one episode.
 
         Raises:
-            PerceptionMismatchError: If the robot does not perceive the start.
+            PerceptionMismatchError: If the robot does not perceive the start, or
+                cannot perceive it at all.
         """
         self.stage.reset(instance)
         self._world = instance
@@ -73,7 +75,8 @@ class PhysicalEnv:
 
         Raises:
             SkillFailedError: If the skill fails instead of succeeding or refusing.
-            PerceptionMismatchError: If the perceived outcome differs from the prediction.
+            PerceptionMismatchError: If the perceived outcome differs from the
+                prediction, or a feature cannot be perceived.
         """
         world = self.world
         spec = world.action(action)
@@ -91,7 +94,10 @@ class PhysicalEnv:
         )
 
     def _check(self, what: str, predicted: Hashable) -> None:
-        config, perceived = self.stage.perceive()
+        try:
+            config, perceived = self.stage.perceive()
+        except PerceptionError as error:
+            raise PerceptionMismatchError(f"after {what}: {error}") from error
         expected = self.stage.expected(predicted)
         differing = [
             f"{name} perceived {perceived[name]!r}, predicted {expected[name]!r}"

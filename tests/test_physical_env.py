@@ -67,3 +67,15 @@ def test_a_perception_that_contradicts_the_prediction_stops_the_run_naming_the_f
 def test_a_world_without_a_scene_is_refused_naming_the_worlds_with_scenes():
     with pytest.raises(UnknownSceneError, match="worlds with scenes: two_rooms"):
         make_stage("hanoi")
+
+
+def test_a_feature_the_cameras_cannot_see_stops_the_run_saying_what_is_missing():
+    world = TwoRooms("east-west", ((3, 3), (2, 3)), 1, (4, 2), (0, 0), "E")
+    env = PhysicalEnv("two_rooms")
+    env.reset(world)
+    model = env.stage.scene.model
+    model.mat_rgba[model.material("yellow").id] = (0.6, 0.6, 0.6, 1.0)  # paint the posts grey
+    model.mat_emission[model.material("yellow").id] = 0.0
+    with pytest.raises(PerceptionMismatchError, match="expected the two door posts, saw 0"):
+        env.act("R")
+    env.close()
