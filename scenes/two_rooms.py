@@ -44,6 +44,9 @@ WALL_THICKNESS = 0.1
 """Thickness of the walls, metres."""
 POST_RADIUS = 0.1
 """Radius of the two door posts, metres; their axes stand on the doorway's corners."""
+POST_HEIGHT = 2.6
+"""Height of the door posts, metres: their tops stand above the walls, so a post seen
+along a wall that hides its foot still shows its top."""
 LAMP_RADIUS = 0.2
 """Radius of the charger lamp, metres."""
 LAMP_SPAN = (1.0, 1.6)
@@ -191,7 +194,7 @@ def _materials(root: mjcf.RootElement, cols: int, rows: int) -> None:
     root.asset.add("material", name="wall", rgba=(0.62, 0.64, 0.68, 1))
     root.asset.add("material", name="pad", rgba=(0.25, 0.45, 0.30, 1))
     for colour, rgb in _RGB.items():
-        root.asset.add("material", name=colour, rgba=(*rgb, 1), emission=0.8)
+        root.asset.add("material", name=colour, rgba=(*rgb, 1), emission=0.8, specular=0.0)
 
 
 def _marker(
@@ -290,7 +293,7 @@ def build_scene(world: TwoRooms) -> mjcf.RootElement:
             f"door_post_{index}",
             place.corner(corner),
             POST_RADIUS,
-            (0.0, WALL_HEIGHT),
+            (0.0, POST_HEIGHT),
             DOOR_POST_COLOUR,
             solid=True,
         )

@@ -2,7 +2,8 @@
 
 import pytest
 
-from perception.two_rooms import TwoRoomsPerception
+from perception.errors import FeatureNotSeenError
+from perception.two_rooms import Doorway, TwoRoomsPerception
 from scenes.arena import ROBOT_PREFIX
 from scenes.two_rooms import HEAD_CAMERAS, LOOK, compile_scene
 from worlds.two_rooms import TwoRooms, TwoRoomsConfig
@@ -108,3 +109,26 @@ def test_every_pose_of_small_rooms_perceives_the_symbolic_features(orientation):
             assert (percept.tag, percept.heading) == (tags[tile], heading)
             assert percept.features == world.features(config), (tile, heading)
     perception.close()
+
+
+def test_door_posts_locate_the_doorway_tiles_on_both_sides_of_the_wall():
+    door = Doorway.from_posts([(2.5, -0.5), (2.45, 0.52)])  # wall line 2.5 tiles east
+    assert (door.across, door.wall, door.along) == (0, 5, 0)
+    assert door.target() == (2, 0)  # the doorway tile on the robot's side
+    assert door.mine((1.0, 3.0)) and not door.mine((4.0, 0.0))
+    beside = Doorway.from_posts([(0.5, -0.5), (0.5, 0.5)])  # the robot is on the doorway tile
+    assert beside.target() == (1, 0)
+
+
+def test_a_door_post_hidden_behind_the_other_is_one_tile_farther_along_the_wall():
+    door = Doorway.from_posts([(0.5, -3.5)])  # seen down the wall line from 3.5 tiles
+    assert (door.across, door.wall, door.along) == (0, 1, -8)
+
+
+def test_door_posts_that_do_not_frame_a_one_tile_doorway_are_an_error():
+    with pytest.raises(FeatureNotSeenError, match="not one tile apart"):
+        Doorway.from_posts([(0.5, 0.5), (2.5, 0.5)])
+    with pytest.raises(FeatureNotSeenError, match="hides no other"):
+        Doorway.from_posts([(1.5, 1.5)])
+    with pytest.raises(FeatureNotSeenError, match="saw 0"):
+        Doorway.from_posts([])
