@@ -91,6 +91,7 @@ class TwoRoomsPerception:
         prefix: Name prefix of the robot's elements.
         cameras: Head camera names (without the prefix) that together see all round.
         look: The scene's markers and tags.
+        image_size: ``(width, height)`` of the camera images, pixels.
     """
 
     def __init__(
@@ -99,9 +100,10 @@ class TwoRoomsPerception:
         prefix: str,
         cameras: tuple[str, ...],
         look: TwoRoomsLook,
+        image_size: tuple[int, int] = (160, 120),
     ) -> None:
         self.look = look
-        self.views = HeadViews(model, prefix, cameras)
+        self.views = HeadViews(model, prefix, cameras, *image_size)
         reader = prefix + "base_rfid_reader"
         self.tile_reader = RfidReader(model, reader, prefix=look.tile_tag_prefix)
         self.charger_reader = RfidReader(model, reader, prefix=look.charger_tag_prefix)

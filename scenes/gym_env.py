@@ -60,7 +60,12 @@ class MuJoCoDeicticEnv(DeicticEnv):
         if self._camera is None or self._camera.model is not scene.model:
             if self._camera is not None:
                 self._camera.close()
-            self._camera = FollowCamera(scene.model, ROBOT_PREFIX + "base", *FRAME_SIZE)
+            self._camera = FollowCamera(
+                scene.model,
+                ROBOT_PREFIX + "base",
+                *FRAME_SIZE,
+                see_through=self.backend.stage.see_through,
+            )
         return self._camera.render(scene.data)
 
     def close(self) -> None:

@@ -96,6 +96,9 @@ _SURROUND = (
     ("head_rear_rgbd", (-0.065, 0.0, 0.005), (0, 1, 0, 0, 0, 1)),
     ("head_right_rgbd", (0.0, -0.105, 0.005), (-1, 0, 0, 0, 0, 1)),
 )
+PERCEPTION_IMAGE_SIZE = (320, 240)
+"""Width and height of the perception images, pixels: a 0.2 m door post 20 m away is
+still three pixels wide in the 112-degree cameras."""
 #: Every head camera, the robot's own ``head_rgbd`` first (names without the prefix).
 HEAD_CAMERAS = ("head_rgbd", *(name for name, _, _ in _SURROUND))
 

@@ -14,17 +14,23 @@ import mujoco
 
 from perception.two_rooms import TwoRoomsPerception
 from scenes.arena import ROBOT_PREFIX
-from scenes.two_rooms import HEAD_CAMERAS, LOOK, CompiledScene, compile_scene, heading_degrees
-from scenes.two_rooms import same_rooms as _same_rooms
-from skills.mobile_base import make_mobile_base
+from scenes.two_rooms import (
+    CHARGER_COLOUR,
+    HEAD_CAMERAS,
+    LOOK,
+    PERCEPTION_IMAGE_SIZE,
+    CompiledScene,
+    compile_scene,
+    heading_degrees,
+    same_rooms,
+)
+from skills.mobile_base import MobileBase, make_mobile_base
 from skills.result import SkillResult
 from worlds.grid import HEADINGS
 from worlds.two_rooms import TwoRooms, TwoRoomsConfig
 
 #: Turn of one L or R, degrees.
 TURN_STEP = 45.0
-#: The LED colour of each room (first, second), as the scene paints them.
-ROOM_LEDS = ("red", "blue")
 
 
 class TwoRoomsStage:
@@ -34,12 +40,15 @@ class TwoRoomsStage:
     the simulation and writes the robot's start pose.
     """
 
+    see_through: tuple[str, ...] = (CHARGER_COLOUR,)
+    """Materials videos draw translucent: the lamp over the charger would hide the robot."""
+
     def __init__(self) -> None:
         self.scene: CompiledScene | None = None
         self.perception: TwoRoomsPerception | None = None
         self.world: TwoRooms | None = None
         self._tags: dict[str, tuple[int, int]] = {}
-        self._base: Any = None
+        self._base: MobileBase | None = None
         self.observer: Callable[[mujoco.MjData], None] | None = None
         """Called after every control period of a skill (videos record through it)."""
 
@@ -51,10 +60,12 @@ class TwoRoomsStage:
 
     def reset(self, world: TwoRooms) -> None:
         """Set the robot down at ``world``'s start tile and heading."""
-        if self.scene is None or not _same_rooms(self.scene.world, world):
+        if self.scene is None or not same_rooms(self.scene.world, world):
             self.close()
             self.scene = compile_scene(world)
-            self.perception = TwoRoomsPerception(self.scene.model, ROBOT_PREFIX, HEAD_CAMERAS, LOOK)
+            self.perception = TwoRoomsPerception(
+                self.scene.model, ROBOT_PREFIX, HEAD_CAMERAS, LOOK, PERCEPTION_IMAGE_SIZE
+            )
         else:
             self.scene.place_robot(world.start_tile, world.heading)
         self.world = world
@@ -101,7 +112,7 @@ class TwoRoomsStage:
             "heading": HEADINGS[config.heading],
             "ChargeTileDir": charge,
             "DoorwayDir": doorway,
-            "LED": ROOM_LEDS[world.room_of(config.tile)],
+            "LED": world.leds()[world.room_of(config.tile)][1],
         }
 
     def features(self, perceived: dict[str, Any]) -> tuple[Any, ...]:

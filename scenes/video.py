@@ -20,6 +20,8 @@ from scenes.errors import SceneError
 
 FPS = 20
 """Frames per second of the videos."""
+SEE_THROUGH_ALPHA = 0.3
+"""Opacity of the materials a :class:`FollowCamera` draws translucent."""
 
 
 class FollowCamera:
@@ -33,6 +35,8 @@ class FollowCamera:
         distance: Camera distance from the body, metres.
         elevation: Camera elevation, degrees (negative looks down).
         azimuth: Camera azimuth, degrees.
+        see_through: Materials drawn translucent (alpha :data:`SEE_THROUGH_ALPHA`) in
+            the video only, so that what hangs over the robot does not hide it.
     """
 
     def __init__(
@@ -44,6 +48,7 @@ class FollowCamera:
         distance: float = 7.0,
         elevation: float = -76.0,
         azimuth: float = 90.0,
+        see_through: Sequence[str] = (),
     ) -> None:
         if width % 16 or height % 16 or width <= 0 or height <= 0:
             raise SceneError(f"frame size {width}x{height} must be positive multiples of 16")
@@ -57,6 +62,7 @@ class FollowCamera:
         self._camera.trackbodyid = model.body(body).id
         self._camera.distance, self._camera.elevation = distance, elevation
         self._camera.azimuth = azimuth
+        self._see_through = [model.material(name).id for name in see_through]
 
     def close(self) -> None:
         """Free the rendering context."""
@@ -64,7 +70,12 @@ class FollowCamera:
 
     def render(self, data: mujoco.MjData) -> np.ndarray:
         """Return the ``(height, width, 3)`` uint8 RGB frame of ``data``."""
-        self._renderer.update_scene(data, self._camera, scene_option=self._options)
+        alphas = self.model.mat_rgba[self._see_through, 3].copy()
+        self.model.mat_rgba[self._see_through, 3] = SEE_THROUGH_ALPHA
+        try:
+            self._renderer.update_scene(data, self._camera, scene_option=self._options)
+        finally:
+            self.model.mat_rgba[self._see_through, 3] = alphas
         flags = self._renderer.scene.flags
         flags[mujoco.mjtRndFlag.mjRND_SHADOW] = True
         return self._renderer.render().copy()

@@ -5,7 +5,7 @@ import pytest
 from perception.errors import FeatureNotSeenError
 from perception.two_rooms import Doorway, TwoRoomsPerception
 from scenes.arena import ROBOT_PREFIX
-from scenes.two_rooms import HEAD_CAMERAS, LOOK, compile_scene
+from scenes.two_rooms import HEAD_CAMERAS, LOOK, PERCEPTION_IMAGE_SIZE, compile_scene
 from worlds.two_rooms import TwoRooms, TwoRoomsConfig
 
 # Two 3 x 3 rooms; the robot stands in the first room's centre tile facing east (side
@@ -34,7 +34,9 @@ def _perceive(world: TwoRooms, tile: tuple[int, int] | None = None, time: float 
         scene.place_robot(tile, world.heading)
     scene.data.time = time
     scene.blink()
-    perception = TwoRoomsPerception(scene.model, ROBOT_PREFIX, HEAD_CAMERAS, LOOK)
+    perception = TwoRoomsPerception(
+        scene.model, ROBOT_PREFIX, HEAD_CAMERAS, LOOK, PERCEPTION_IMAGE_SIZE
+    )
     try:
         return perception.perceive(scene.data)
     finally:
@@ -99,7 +101,9 @@ def test_every_pose_of_small_rooms_perceives_the_symbolic_features(orientation):
         "N",
     )
     scene = compile_scene(world)
-    perception = TwoRoomsPerception(scene.model, ROBOT_PREFIX, HEAD_CAMERAS, LOOK)
+    perception = TwoRoomsPerception(
+        scene.model, ROBOT_PREFIX, HEAD_CAMERAS, LOOK, PERCEPTION_IMAGE_SIZE
+    )
     tags = dict(zip(world.tiles, world.tags, strict=True))
     for tile in world.tiles:
         for heading in range(8):

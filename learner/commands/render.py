@@ -128,7 +128,9 @@ class FilmingEnv:
 
         self.env.reset(instance)
         scene = self.env.stage.scene
-        self.camera = FollowCamera(scene.model, ROBOT_PREFIX + "base", *self.size)
+        self.camera = FollowCamera(
+            scene.model, ROBOT_PREFIX + "base", *self.size, see_through=self.env.stage.see_through
+        )
         self.env.stage.observer = self._observe
         self.hold(self.caption)
 
