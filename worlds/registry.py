@@ -14,7 +14,7 @@ from worlds.base import World
 from worlds.errors import UnknownWorldError
 
 #: The world modules, in the seed's order (chapter 1, then chapter 5).
-WORLD_MODULES: tuple[str, ...] = ("worlds.name_tags",)
+WORLD_MODULES: tuple[str, ...] = ("worlds.name_tags", "worlds.blocks", "worlds.green_box")
 
 _REGISTRY: dict[str, type[World[Any]]] = {}
 
