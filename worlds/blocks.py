@@ -397,17 +397,19 @@ class Blocks(World[BlocksConfig]):
         """The least number of block moves that puts A on B from the start.
 
         Every block above A or above B, except A itself, must move off at least once,
-        and A must move once; moving those blocks to the table and then A onto B
-        achieves it.
+        and A must move onto B; when A lies above B in B's stack, not directly on it,
+        A must first move off the blocks between them too. Moving the blocks in the
+        way to the table, then A onto B, achieves this bound.
         """
         stacks = canonical(self.stacks)
         if support(stacks, "A") == "B":
             return 0
-        in_the_way = set()
+        above: dict[str, set[str]] = {}
         for block in ("A", "B"):
             index, height = locate(stacks, block)
-            in_the_way.update(stacks[index][height + 1 :])
-        return len(in_the_way - {"A"}) + 1
+            above[block] = set(stacks[index][height + 1 :])
+        twice = "A" in above["B"]
+        return len((above["A"] | above["B"]) - {"A"}) + 1 + twice
 
 
 def _label(block: str) -> str:

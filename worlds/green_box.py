@@ -41,8 +41,9 @@ _ACTIONS = (
     Action("NXT", "physical"),
     Action("U", "focus", 0.0),
     Action("G", "physical"),
-    # Putting a box on the floor costs more than on a stack (5.4.5).
-    Action("PP", "physical", 2.0),
+    # Carrying a box to an empty pallet (PP) must cost more than driving on (NXT) and
+    # putting it on that stack (PS) together (5.4.5): PP costs 3, NXT + PS cost 2.
+    Action("PP", "physical", 3.0),
     Action("PS", "physical"),
 )
 # Used only to undo transitions exactly (section 6.4): drive one pallet left or
@@ -153,7 +154,7 @@ class GreenBox(World[GreenBoxConfig]):
     # ----------------------------------------------------------------- actions
     @property
     def actions(self) -> tuple[Action, ...]:
-        """``NXT``, ``U`` (focus, cost 0), ``G``, ``PP`` (cost 2), ``PS`` (5.4.2)."""
+        """``NXT``, ``U`` (focus, cost 0), ``G``, ``PP`` (cost 3), ``PS`` (5.4.2)."""
         return _ACTIONS
 
     @property
