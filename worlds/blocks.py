@@ -31,6 +31,7 @@ from worlds.blocks_layouts import (
     block_names,
     canonical,
     count_layouts,
+    focus_path,
     layouts,
     locate,
     move,
@@ -246,9 +247,9 @@ class Blocks(World[BlocksConfig]):
         if action == "UNPUT":
             sticker = before.sticker
             return (
-                *_navigate(after.stacks, after.focus, sticker),
+                *focus_path(after.stacks, after.focus, sticker),
                 "PUT",
-                *_navigate(after.stacks, sticker, after.focus),
+                *focus_path(after.stacks, sticker, after.focus),
             )
         if action == "MOVT":
             top = locate(before.stacks, before.focus)[0]
@@ -258,9 +259,9 @@ class Blocks(World[BlocksConfig]):
         if action == "MOVS":
             sticker = before.sticker
             return (
-                *_navigate(after.stacks, after.focus, sticker),
+                *focus_path(after.stacks, after.focus, sticker),
                 "PUT",
-                *_navigate(after.stacks, sticker, after.focus),
+                *focus_path(after.stacks, sticker, after.focus),
                 f"MOV.{sticker}.{support(before.stacks, sticker)}",
             )
         block = action.split(".")[1]
@@ -414,13 +415,3 @@ class Blocks(World[BlocksConfig]):
 
 def _label(block: str) -> str:
     return block if block in ("A", "B") else "O"
-
-
-def _navigate(stacks: Layout, source: str, target: str) -> tuple[str, ...]:
-    """Return focus actions taking the pointer from block ``source`` to ``target``."""
-    index, height = locate(stacks, source)
-    target_index, target_height = locate(stacks, target)
-    if index == target_index:
-        step = "UP" if target_height > height else "DOWN"
-        return (step,) * abs(target_height - height)
-    return ("NEXT",) * ((target_index - index) % len(stacks)) + ("UP",) * target_height

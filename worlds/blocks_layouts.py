@@ -98,3 +98,17 @@ def count_layouts(blocks: int) -> int:
     return sum(
         comb(blocks - 1, k - 1) * factorial(blocks) // factorial(k) for k in range(1, blocks + 1)
     )
+
+
+def focus_path(stacks: Layout, source: str, target: str) -> tuple[str, ...]:
+    """Return the focus actions that take the pointer from block ``source`` to ``target``.
+
+    Within a stack ``UP`` or ``DOWN``; to another stack ``NEXT`` round to it, then
+    ``UP`` from its bottom block.
+    """
+    index, height = locate(stacks, source)
+    target_index, target_height = locate(stacks, target)
+    if index == target_index:
+        step = "UP" if target_height > height else "DOWN"
+        return (step,) * abs(target_height - height)
+    return ("NEXT",) * ((target_index - index) % len(stacks)) + ("UP",) * target_height
