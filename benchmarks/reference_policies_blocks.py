@@ -1,7 +1,8 @@
 """Table 5.12 on the seed's test set: 100,000 random blocks worlds (5.3.6).
 
 Worlds of 2 to 25 blocks in 1 to 5 start stacks, plus every start of 3 to 6 blocks.
-Prints, per part, the instances solved, the mean and max physical and focus actions,
+Prints, per part, the instances solved, the mean and max physical and mental (focus
+and policy) actions,
 how many runs used exactly the optimum number of block moves, and the seconds.
 
 Run: ``PYTHONPATH=. python benchmarks/reference_policies_blocks.py [count] [seed]``.
@@ -24,7 +25,7 @@ from worlds.env import SymbolicEnv
 def evaluate(label: str, worlds: Iterable[Blocks]) -> int:
     """Run the published policy on ``worlds``, print one row, return the failures."""
     began = time.perf_counter()
-    physical, focus, solved, optimal, failures = [], [], 0, 0, []
+    physical, mental, solved, optimal, failures = [], [], 0, 0, []
     policy = None
     for world in worlds:
         policy = policy or reference_policy(world)
@@ -32,13 +33,13 @@ def evaluate(label: str, worlds: Iterable[Blocks]) -> int:
         solved += run.solved
         optimal += run.physical_actions == world.optimum()
         physical.append(run.physical_actions)
-        focus.append(run.mental_actions)
+        mental.append(run.mental_actions)
         if not run.solved:
             failures.append((world.to_json(), run.reason))
     seconds = time.perf_counter() - began
     print(
         f"| {label} | {len(physical)} | {solved} | {np.mean(physical):.2f} | {max(physical)} "
-        f"| {np.mean(focus):.2f} | {max(focus)} | {optimal} | {seconds:.1f} |"
+        f"| {np.mean(mental):.2f} | {max(mental)} | {optimal} | {seconds:.1f} |"
     )
     for failure in failures[:10]:
         print("  failed:", failure)
@@ -55,8 +56,8 @@ def random_worlds(count: int, seed: int) -> Iterable[Blocks]:
 def main(count: int = 100_000, seed: int = 0) -> int:
     """Print the table; return 1 if any instance is not solved."""
     print(
-        "| test set | instances | solved | mean physical | max physical | mean focus "
-        "| max focus | optimal moves | seconds |"
+        "| test set | instances | solved | mean physical | max physical | mean mental "
+        "| max mental | optimal moves | seconds |"
     )
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     failures = sum(

@@ -308,10 +308,9 @@ class GreenBox(World[GreenBoxConfig]):
         return cls(_stack_up(heights, boxes), colours, variant)
 
     @classmethod
-    def all_starts(cls, size: int, colours: int, variant: str | None = None) -> Iterator[Self]:
-        """Yield every start of ``size`` boxes in ``colours`` colours (5.4.6's test set)."""
-        for pallets in _arrangements(size, colours):
-            yield cls(pallets, colours, variant)
+    def all_starts(cls, size: int, colours: int, variant: str | None = None) -> list[Self]:
+        """Return every start of ``size`` boxes in ``colours`` colours (5.4.6's test set)."""
+        return [cls(pallets, colours, variant) for pallets in _arrangements(size, colours)]
 
     def to_json(self) -> dict[str, Any]:
         """``{"pallets": [...], "colours": M}``."""
