@@ -2,8 +2,8 @@
 
 Worlds of 2 to 25 blocks in 1 to 5 start stacks, plus every start of 3 to 6 blocks.
 Prints, per part, the instances solved, the mean and max physical and mental (focus
-and policy) actions,
-how many runs used exactly the optimum number of block moves, and the seconds.
+and policy) actions, how many runs used exactly the optimum number of block moves,
+and the seconds.
 
 Run: ``PYTHONPATH=. python benchmarks/reference_policies_blocks.py [count] [seed]``.
 """
