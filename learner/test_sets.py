@@ -17,6 +17,8 @@ import numpy as np
 from learner.evaluate import random_instances
 from worlds.base import World
 from worlds.binary_add import BinaryAdd
+from worlds.blocks import Blocks
+from worlds.green_box import GreenBox
 from worlds.hanoi import Hanoi
 from worlds.name_tags import NameTags
 
@@ -63,6 +65,21 @@ def _name_tags(cls: type[World[Any]], variant: str, full: bool, rng: np.random.G
     ]
 
 
+def _blocks(cls: type[World[Any]], variant: str, full: bool, rng: np.random.Generator):
+    starts = [*Blocks.all_starts(3, variant), *Blocks.all_starts(4, variant)]
+    return [
+        TestSetPart("every start of 3 and 4 blocks", starts),
+        _random_part(cls, variant, rng, 100_000 if full else 500, (2, 25)),
+    ]
+
+
+def _green_box(cls: type[World[Any]], variant: str, full: bool, rng: np.random.Generator):
+    return [
+        TestSetPart("all 10080 five-box three-colour starts", GreenBox.all_starts(5, 3, variant)),
+        _random_part(cls, variant, rng, 10_000 if full else 300, (6, 15), colours=5),
+    ]
+
+
 def _binary_add(cls: type[World[Any]], variant: str, full: bool, rng: np.random.Generator):
     exhaustive = [
         BinaryAdd(format(a, f"0{bits}b"), format(b, f"0{bits}b"), variant)
@@ -86,6 +103,8 @@ def _inspect(cls: type[World[Any]], variant: str, full: bool, rng: np.random.Gen
 
 BUILDERS: dict[str, Builder] = {
     "name_tags": _name_tags,
+    "blocks": _blocks,
+    "green_box": _green_box,
     "binary_add": _binary_add,
     "hanoi": _hanoi,
     "inspect": _inspect,
