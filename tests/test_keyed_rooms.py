@@ -240,7 +240,7 @@ def test_the_focus_action_is_free_and_the_others_cost_one() -> None:
 @settings(max_examples=60, deadline=None)
 @given(
     st.integers(0, 10_000),
-    st.lists(st.sampled_from(["F", "F", "F", "L", "R", "P", "NK"]), max_size=60),
+    st.lists(st.sampled_from(["F", "F", "F", "L", "R", "P", "NK", "B", "D"]), max_size=60),
 )
 def test_the_undo_function_restores_every_configuration(seed: int, walk: list[str]) -> None:
     rng = np.random.default_rng(seed)

@@ -68,6 +68,8 @@ _ACTIONS = (
 # Backing up one tile (also back through a door) and putting down the keys lifted
 # from this tile: needed only to undo F and P exactly (section 6.4).
 _REVERSAL_ACTIONS = (Action("B", "physical"), Action("D", "physical"))
+# The physical action that undoes each physical one; the focus is restored with NK.
+_REVERSES = {"L": ("R",), "R": ("L",), "F": ("B",), "B": ("F",), "P": ("D",), "D": ("P",)}
 
 _TABLE = DescriptorTable(
     features=("RobotOutside", "HoldingMkey", "KeyDir", "KeyMatch", "ExitDir"),
@@ -257,13 +259,12 @@ class KeyedRooms(World[KeyedRoomsConfig]):
     def undo(
         self, before: KeyedRoomsConfig, action: str, after: KeyedRoomsConfig
     ) -> tuple[str, ...]:
-        """``L``/``R`` undo each other, ``F`` is undone by ``B`` and ``P`` by ``D``;
-        then ``NK`` as often as needed to put the focus pointer back (a door passage or
+        """``L``/``R`` undo each other, as do ``F``/``B`` and ``P``/``D``; then ``NK``
+        as often as needed to put the focus pointer back (a door passage or
         a pick-up may have moved it; an ``NK`` is undone by cycling on)."""
         if before == after:
             return ()
-        reverse = {"L": ("R",), "R": ("L",), "F": ("B",), "P": ("D",), "B": ("F",)}
-        actions = list(reverse.get(action, ()))
+        actions = list(_REVERSES.get(action, ()))
         config = after
         for name in actions:
             config = self.step(config, name)
