@@ -15,7 +15,8 @@ from learner.reference import reference_policy
 from worlds.env import SymbolicEnv
 from worlds.errors import InvalidInstanceError, SizeOutOfRangeError, UnknownActionError
 from worlds.keyed_rooms import KeyedRooms, KeyedRoomsConfig
-from worlds.keyed_rooms_layouts import Door, Entry, Key, Room, count_room_layouts
+from worlds.keyed_rooms_layouts import count_room_layouts
+from worlds.keyed_rooms_parts import Door, Entry, Key, Room
 
 N, E, S, W = 0, 2, 4, 6
 

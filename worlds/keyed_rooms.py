@@ -48,14 +48,13 @@ from worlds.errors import InvalidInstanceError, WorldError
 from worlds.grid import HEADINGS, ahead, approach_side, half_plane_side, offset
 from worlds.keyed_rooms_layouts import (
     COLOURS,
-    Room,
     count_room_layouts,
     fewest_actions,
     figure_5_9,
-    parse_rooms,
     place_rooms,
     random_rooms,
 )
+from worlds.keyed_rooms_parts import Room, parse_rooms
 from worlds.registry import register
 
 _ACTIONS = (
@@ -163,7 +162,10 @@ class KeyedRooms(World[KeyedRoomsConfig]):
         x, y, heading = self.start_pose
         return KeyedRoomsConfig(0, (x, y), HEADINGS.index(heading), (), self._room_keys[0][0])
 
-    def _enter(self, config: KeyedRoomsConfig, room: int, tile: tuple[int, int], heading: int):
+    def _enter(
+        self, config: KeyedRoomsConfig, room: int, tile: tuple[int, int], heading: int
+    ) -> KeyedRoomsConfig:
+        """``config`` moved into ``room``, the focus on the room's first floor key."""
         entered = replace(config, room=room, tile=tile, heading=heading)
         return replace(entered, focus=self._next_floor_key(entered, None))
 

@@ -1,18 +1,16 @@
-"""Room layouts of the keyed-rooms world: parts, 2D placement, generation, counts.
+"""Room layouts of the keyed-rooms world: 2D placement, generation, counts, search.
 
-A :class:`Room` is one room's specification (its size, exit and entry doors and
-keys), in the room's own 1-based ``(x, y)`` coordinates (x = column from the west,
-y = row from the north). :func:`place_rooms` lays a sequence of rooms out in 2D and
-checks it is physically realisable; :func:`random_rooms` draws one;
+:func:`place_rooms` lays a sequence of :class:`~worlds.keyed_rooms_parts.Room` out in
+2D and checks it is physically realisable; :func:`random_rooms` draws one;
 :func:`count_room_layouts` counts one room's partial environments (5.6.1);
-:func:`fewest_actions` finds an instance's optimal solution length.
+:func:`fewest_actions` finds an instance's optimal solution length and
+:func:`figure_5_9` rebuilds the seed's training environment.
 """
 
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from collections.abc import Sequence
 from itertools import combinations_with_replacement
 from typing import TYPE_CHECKING, Any
 
@@ -20,6 +18,7 @@ import numpy as np
 
 from worlds.errors import InvalidInstanceError
 from worlds.grid import HEADINGS, Rect, ahead
+from worlds.keyed_rooms_parts import MAX_SIDE, OPPOSITE, WALLS, Door, Entry, Key, Room
 
 if TYPE_CHECKING:
     from worlds.keyed_rooms import KeyedRooms
@@ -28,182 +27,8 @@ if TYPE_CHECKING:
 #: for counting), Table 5.24's yellow and purple, Figure 5.9's teal, gold, violet, navy.
 COLOURS = ("red", "blue", "green", "yellow", "purple", "teal", "gold", "violet", "navy")
 
+
 #: The directions a door can be crossed in (the wall it is on, seen from inside).
-WALLS = ("N", "E", "S", "W")
-
-_OPPOSITE = {"N": "S", "S": "N", "E": "W", "W": "E"}
-_MAX_SIDE = 9
-
-
-@dataclass(frozen=True, slots=True)
-class Door:
-    """An exit door: the tile in front of it, the direction through it, its colour."""
-
-    tile: tuple[int, int]
-    heading: str
-    colour: str
-
-
-@dataclass(frozen=True, slots=True)
-class Entry:
-    """An entry door: the tile the robot arrives on and its heading on arrival."""
-
-    tile: tuple[int, int]
-    heading: str
-
-
-@dataclass(frozen=True, slots=True)
-class Key:
-    """A key on a room's floor: its tile and colour."""
-
-    tile: tuple[int, int]
-    colour: str
-
-
-@dataclass(frozen=True, slots=True)
-class Room:
-    """One room of the sequence.
-
-    Attributes:
-        width: L, the number of columns.
-        height: W, the number of rows.
-        exit: The exit door, on any wall.
-        entry: The entry door (``None`` for the first room), not on the exit's wall.
-        keys: 1 to 3 keys, at least one of the exit door's colour.
-
-    Raises:
-        InvalidInstanceError: If any of these rules is broken.
-    """
-
-    width: int
-    height: int
-    exit: Door
-    entry: Entry | None
-    keys: tuple[Key, ...]
-
-    def __post_init__(self) -> None:
-        if not (1 <= self.width <= _MAX_SIDE and 1 <= self.height <= _MAX_SIDE):
-            raise InvalidInstanceError(
-                f"room size {[self.width, self.height]} must be 1 to {_MAX_SIDE} tiles a side"
-            )
-        if not self.on_wall(self.exit.tile, self.exit.heading):
-            raise InvalidInstanceError(
-                f"exit {self.exit} is not a tile on its {self.exit.heading} wall"
-            )
-        if self.entry is not None:
-            wall = _OPPOSITE.get(self.entry.heading, "")
-            if not self.on_wall(self.entry.tile, wall):
-                raise InvalidInstanceError(
-                    f"entry {self.entry} is not a tile on the {wall or '?'} wall"
-                )
-            if wall == self.exit.heading:
-                raise InvalidInstanceError(f"entry {self.entry} is on the exit door's wall")
-        if not 1 <= len(self.keys) <= 3:
-            raise InvalidInstanceError(f"a room has 1 to 3 keys, got {len(self.keys)}")
-        for key in self.keys:
-            if not self.contains(key.tile):
-                raise InvalidInstanceError(f"key {key} is not on the room's floor")
-        if all(key.colour != self.exit.colour for key in self.keys):
-            raise InvalidInstanceError(
-                f"no key matches the exit door's colour {self.exit.colour!r}"
-            )
-
-    def contains(self, tile: tuple[int, int]) -> bool:
-        """Whether ``(x, y)`` is a floor tile of the room."""
-        return 1 <= tile[0] <= self.width and 1 <= tile[1] <= self.height
-
-    def on_wall(self, tile: tuple[int, int], wall: str) -> bool:
-        """Whether ``tile`` is a floor tile along the room's ``wall`` (N, E, S or W)."""
-        x, y = tile
-        edge = {"N": y == 1, "S": y == self.height, "W": x == 1, "E": x == self.width}
-        return self.contains(tile) and edge.get(wall, False)
-
-    def to_json(self) -> dict[str, Any]:
-        """``{"size", "exit", "entry", "keys"}`` as in :mod:`worlds.keyed_rooms`."""
-        door, entry = self.exit, self.entry
-        return {
-            "size": [self.width, self.height],
-            "exit": [*door.tile, door.heading, door.colour],
-            "entry": None if entry is None else [*entry.tile, entry.heading],
-            "keys": [[*key.tile, key.colour] for key in self.keys],
-        }
-
-    def recoloured(self, rename: Mapping[str, str]) -> Room:
-        """The same room with every colour renamed by ``rename``."""
-        door = Door(self.exit.tile, self.exit.heading, rename[self.exit.colour])
-        keys = tuple(Key(key.tile, rename[key.colour]) for key in self.keys)
-        return Room(self.width, self.height, door, self.entry, keys)
-
-
-def parse_rooms(documents: Sequence[Any]) -> tuple[Room, ...]:
-    """Build rooms from the ``rooms`` list of an instance document.
-
-    Raises:
-        InvalidInstanceError: Naming the first malformed room part.
-    """
-    if not 1 <= len(documents) <= 5:
-        raise InvalidInstanceError(f"rooms must list 1 to 5 rooms, got {len(documents)}")
-    rooms = []
-    for i, document in enumerate(documents):
-        where = f"rooms[{i}]"
-        if not isinstance(document, dict):
-            raise InvalidInstanceError(f"{where} must be an object with size, exit, entry, keys")
-        for part in ("size", "exit", "entry", "keys"):
-            if part not in document:
-                raise InvalidInstanceError(f"{where} is missing the key {part!r}")
-        width, height = _integers(document["size"], 2, f"{where}.size", "[L, W]")
-        door = document["exit"]
-        x, y = _integers(
-            door[:2] if isinstance(door, list) else None,
-            2,
-            f"{where}.exit",
-            "[x, y, direction, colour]",
-        )
-        heading, colour = _heading(door, f"{where}.exit"), door[3] if len(door) == 4 else None
-        if not (isinstance(colour, str) and colour):
-            raise InvalidInstanceError(f"{where}.exit colour must be a non-empty string")
-        entry = document["entry"]
-        arrival = None
-        if entry is not None:
-            ex, ey = _integers(
-                entry[:2] if isinstance(entry, list) else None,
-                2,
-                f"{where}.entry",
-                "[x, y, direction] or null",
-            )
-            arrival = Entry((ex, ey), _heading(entry, f"{where}.entry"))
-        keys = document["keys"]
-        if not isinstance(keys, list):
-            raise InvalidInstanceError(f"{where}.keys must be a list of [x, y, colour]")
-        parsed = []
-        for key in keys:
-            kx, ky = _integers(
-                key[:2] if isinstance(key, list) else None, 2, f"{where}.keys", "[x, y, colour]"
-            )
-            if len(key) != 3 or not (isinstance(key[2], str) and key[2]):
-                raise InvalidInstanceError(f"{where}.keys entry {key!r} must be [x, y, colour]")
-            parsed.append(Key((kx, ky), key[2]))
-        rooms.append(Room(width, height, Door((x, y), heading, colour), arrival, tuple(parsed)))
-    return tuple(rooms)
-
-
-def _integers(value: Any, length: int, where: str, shape: str) -> tuple[int, ...]:
-    if not (
-        isinstance(value, list)
-        and len(value) == length
-        and all(isinstance(v, int) and not isinstance(v, bool) for v in value)
-    ):
-        raise InvalidInstanceError(f"{where} must be {shape} with integer coordinates")
-    return tuple(value)
-
-
-def _heading(value: list[Any], where: str) -> str:
-    heading = value[2] if len(value) >= 3 else None
-    if heading not in WALLS:
-        raise InvalidInstanceError(f"{where} direction {heading!r} is not one of N, E, S, W")
-    return heading
-
-
 def place_rooms(rooms: Sequence[Room]) -> tuple[tuple[int, int], ...]:
     """Lay the rooms out in 2D; return each room's offset.
 
@@ -275,9 +100,9 @@ def count_room_layouts(room: Any, colours: Sequence[str]) -> int:
     if not (
         isinstance(room, list | tuple)
         and len(room) == 2
-        and all(isinstance(v, int) and 1 <= v <= _MAX_SIDE for v in room)
+        and all(isinstance(v, int) and 1 <= v <= MAX_SIDE for v in room)
     ):
-        raise InvalidInstanceError(f"room {room!r} must be (L, W) with sides 1 to {_MAX_SIDE}")
+        raise InvalidInstanceError(f"room {room!r} must be (L, W) with sides 1 to {MAX_SIDE}")
     width, height = room
     positions = door_positions(width, height)
     doors = sum(1 for _, exit_wall in positions for _, wall in positions if wall != exit_wall)
@@ -313,7 +138,7 @@ def _try_rooms(rng: np.random.Generator, number: int) -> tuple[Room, ...] | None
     for i in range(number):
         width, height = sizes[i]
         entry = entries[i]
-        banned = None if entry is None else _OPPOSITE[entry.heading]
+        banned = None if entry is None else OPPOSITE[entry.heading]
         options = [p for p in door_positions(width, height) if p[1] != banned]
         for _ in range(20):
             tile, wall = options[int(rng.integers(len(options)))]
@@ -324,7 +149,7 @@ def _try_rooms(rng: np.random.Generator, number: int) -> tuple[Room, ...] | None
                     break
                 continue
             next_width, next_height = sizes[i + 1]
-            arrival = _wall_tiles(next_width, next_height, _OPPOSITE[wall])
+            arrival = _wall_tiles(next_width, next_height, OPPOSITE[wall])
             landing = arrival[int(rng.integers(len(arrival)))]
             rect = Rect(beyond[0] - landing[0] + 1, beyond[1] - landing[1] + 1, *sizes[i + 1])
             if not any(rect.overlaps(other) for other in rects):
@@ -340,7 +165,9 @@ def _try_rooms(rng: np.random.Generator, number: int) -> tuple[Room, ...] | None
     )
 
 
-def _random_keys(rng: np.random.Generator, size: tuple[int, int], exit_colour: str):
+def _random_keys(
+    rng: np.random.Generator, size: tuple[int, int], exit_colour: str
+) -> tuple[Key, ...]:
     count = int(rng.integers(1, 4))
     colours = [COLOURS[int(rng.integers(len(COLOURS)))] for _ in range(count)]
     if exit_colour not in colours:
