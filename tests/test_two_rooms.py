@@ -216,3 +216,17 @@ def test_random_instances_keep_each_side_in_range_and_never_start_on_the_charger
         assert all(2 <= side <= 4 for size in world.sizes for side in size)
         assert world.start_tile != world.charger
     assert len(list(TwoRooms.default().starts())) == 792
+
+
+def test_each_room_has_its_led_in_the_north_west_corner() -> None:
+    assert TwoRooms.default().leds() == (((0, 0), "red"), ((5, 0), "blue"))
+    stacked = TwoRooms("north-south", ((3, 2), (4, 3)), 1, (0, 4), (1, 1), "S")
+    assert stacked.leds() == (((0, 0), "red"), ((0, 2), "blue"))
+
+
+def test_stacked_rooms_lead_through_the_doorway_to_a_charger_in_the_south_room() -> None:
+    stacked = TwoRooms("north-south", ((3, 2), (4, 3)), 1, (3, 4), (0, 0), "E")
+    assert stacked.doorway_tiles == ((1, 1), (1, 2))
+    assert stacked.features(stacked.start()) == ("None", "Right")
+    run = _run(stacked)
+    assert run.solved and run.physical_actions == stacked.optimum()

@@ -1,8 +1,9 @@
 """Tile-grid geometry shared by the grid worlds (``two_rooms``, ``keyed_rooms``).
 
 Coordinates are tile indices ``(column, row)``: columns grow to the east, rows grow to
-the south (row 0 is the northern-most row, as in the seed's figures, where ``(1, 1)``
-is the upper left, north-west, tile). Each tile is one unit square; a tile's centre is
+the south, as in the seed's figures, where the upper left tile is the north-west one
+(``two_rooms`` counts from 0; ``keyed_rooms`` from 1, as Table 5.24 does; only
+differences of coordinates matter here). Each tile is one unit square; a tile's centre is
 at its integer coordinates. Headings are compass directions numbered clockwise from
 north in steps of 45 degrees (``0`` = N, ``1`` = NE, ... ``7`` = NW); the four-heading
 world uses only the even ones (N, E, S, W).
@@ -15,6 +16,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from typing import Literal
+
+from worlds.errors import InvalidInstanceError
 
 #: Compass names of the eight headings, clockwise from north.
 HEADINGS = ("N", "NE", "E", "SE", "S", "SW", "W", "NW")
@@ -31,17 +34,20 @@ STEPS: tuple[tuple[int, int], ...] = (
     (-1, -1),
 )
 
+#: Where an eight-heading robot sees a target (:func:`cone_side`).
 Side = Literal["Front", "Left", "Right"]
+#: Where a four-heading robot sees a target (:func:`half_plane_side`).
+HalfPlaneSide = Literal["forward", "left", "right"]
 
 
 def heading_index(name: str) -> int:
     """Return the heading number of a compass name (``"N"`` -> 0, ``"SW"`` -> 5).
 
     Raises:
-        ValueError: If ``name`` is not one of :data:`HEADINGS`.
+        InvalidInstanceError: If ``name`` is not one of :data:`HEADINGS`.
     """
     if name not in HEADINGS:
-        raise ValueError(f"heading {name!r} is not one of {', '.join(HEADINGS)}")
+        raise InvalidInstanceError(f"heading {name!r} is not one of {', '.join(HEADINGS)}")
     return HEADINGS.index(name)
 
 
@@ -114,9 +120,6 @@ class Rect:
             and self.row < other.row + other.height
             and other.row < self.row + self.height
         )
-
-
-HalfPlaneSide = Literal["forward", "left", "right"]
 
 
 def half_plane_side(heading: int, vector: tuple[int, int]) -> HalfPlaneSide:

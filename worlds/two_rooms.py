@@ -128,10 +128,7 @@ class TwoRooms(World[TwoRoomsConfig]):
         self.tiles = (*first.tiles(), *second.tiles())
         self.charger = self._tile(charger, "charger")
         self.start_tile = self._tile(start, "start")
-        try:
-            self.heading = heading_index(heading)
-        except ValueError as error:
-            raise InvalidInstanceError(str(error)) from None
+        self.heading = heading_index(heading)
         names = [f"T{i}" for i in range(1, len(self.tiles) + 1)] if tags is None else tags
         self.tags = as_names(list(names), "tags")
         if len(self.tags) != len(self.tiles):
