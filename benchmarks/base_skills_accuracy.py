@@ -22,8 +22,8 @@ from skills.result import SkillStatus
 WALLED_ROOM_TILES: int = 5
 """Edge of the square walled room, in tiles."""
 
-OPEN_FLOOR_TILES: int = 61
-"""Edge of the square open floor, in tiles (walks of up to 30 tiles stay on the tags)."""
+OPEN_FLOOR_TILES: int = 21
+"""Edge of the square open floor, in tiles; its plane collides beyond the tagged tiles too."""
 
 
 @dataclasses.dataclass

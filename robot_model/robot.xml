@@ -49,7 +49,9 @@
         <geom type="sphere" size="0.03" mass="0.3" material="metal" condim="1"/>
       </default>
       <default class="bumper">
-        <geom type="box" size="0.012 0.095 0.035" mass="0.1" material="bumper"/>
+        <!-- Foam bumper: direct stiffness 30 kN/m and damping 3 kN s/m (over-damped). -->
+        <geom type="box" size="0.012 0.095 0.035" mass="0.1" material="bumper"
+              solref="-30000 -3000" solimp="0 0.95 0.03"/>
         <site type="box" size="0.03 0.105 0.045" rgba="1 0 0 0.2"/>
       </default>
       <default class="rangefinder">

@@ -22,7 +22,7 @@ is 13 micrometres less than ``WHEEL_RADIUS`` because the tyres sink into the flo
 WHEEL_TRACK: float = 0.36
 """Distance between the two drive wheel contact points, in metres."""
 
-FOOTPRINT_RADIUS: float = 0.262
+FOOTPRINT_RADIUS: float = 0.28
 """Radius of the circle containing the base and its bumper ring seen from above, in metres."""
 
 RANGEFINDER_RADIUS: float = 0.245

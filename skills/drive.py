@@ -28,9 +28,6 @@ POSITION_TOLERANCE: float = 0.0005
 HEADING_TOLERANCE: float = math.radians(0.1)
 """Heading error under which the drive counts as settled, in radians."""
 
-STILL_TRAVEL: float = 0.00005
-"""Largest travel per control period for the base to count as still, in metres."""
-
 
 class DriveStraight(ProfileTrackingSkill):
     """Drives the base by a signed distance along a straight line, then stops on it.
@@ -95,8 +92,4 @@ class DriveStraight(ProfileTrackingSkill):
 
     def _settled(self, reference: float) -> bool:
         along, _, heading_error = self._errors(reference)
-        return (
-            abs(along) < POSITION_TOLERANCE
-            and abs(heading_error) < HEADING_TOLERANCE
-            and abs(self.odometry.last_travel) < STILL_TRAVEL
-        )
+        return abs(along) < POSITION_TOLERANCE and abs(heading_error) < HEADING_TOLERANCE

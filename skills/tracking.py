@@ -4,11 +4,14 @@ A motion skill moves one coordinate of the base (distance along a line, or headi
 measured value to a target along a ``JerkLimitedProfile`` computed once at the start. Every
 control period it updates the odometry, samples the profile, and lets the subclass turn the
 reference into wheel velocity commands with feedback on the odometry. If a bumper is touched on
-the way, it plans a second profile from the current reference state back to the start value and
-reports a failure once back.
+the way, it commands the wheels to stand still at once, waits until the encoders and the IMU
+report that the base has stopped, plans a second profile from the measured value back to the
+start value, and reports a failure once back.
 """
 
 import abc
+import enum
+import math
 
 from skills.base_io import BaseIO
 from skills.errors import SkillParameterError
@@ -21,6 +24,23 @@ BUMPER_FORCE_THRESHOLD: float = 1.0
 
 SETTLE_TIMEOUT: float = 0.5
 """Longest time allowed after the profile ends for the errors to settle, in seconds."""
+
+STILL_TRAVEL: float = 0.00005
+"""Largest travel per control period for the base to count as still, in metres."""
+
+STILL_ROTATION: float = math.radians(0.005)
+"""Largest heading change per control period for the base to count as still, in radians."""
+
+
+class Phase(enum.Enum):
+    """Phases of a motion skill."""
+
+    GOING = "going"
+    """Tracking the profile to the target."""
+    STOPPING = "stopping"
+    """Standing still after a bumper contact, until the base has stopped."""
+    RETURNING = "returning"
+    """Tracking the profile back to the start value."""
 
 
 class ProfileTrackingSkill(abc.ABC):
@@ -53,7 +73,7 @@ class ProfileTrackingSkill(abc.ABC):
         self._start_value = 0.0
         self._profile: JerkLimitedProfile | None = None
         self._profile_start_time = 0.0
-        self._returning = False
+        self._phase = Phase.GOING
 
     @abc.abstractmethod
     def _prepare(self) -> None:
@@ -73,7 +93,7 @@ class ProfileTrackingSkill(abc.ABC):
 
     @abc.abstractmethod
     def _settled(self, reference: float) -> bool:
-        """Returns whether the odometry has settled on the (final) reference."""
+        """Returns whether the odometry errors to the (final) reference are within tolerance."""
 
     def start(self) -> None:
         """Fixes the skill's geometry and plans the profile from the measured coordinate."""
@@ -82,7 +102,7 @@ class ProfileTrackingSkill(abc.ABC):
         self._start_value = self._measure()
         self._profile = JerkLimitedProfile(self._start_value, self._target(), *self._limits)
         self._profile_start_time = 0.0
-        self._returning = False
+        self._phase = Phase.GOING
 
     def control(self, time: float) -> SkillOutcome | None:
         """Runs one control period.
@@ -94,33 +114,40 @@ class ProfileTrackingSkill(abc.ABC):
             The outcome once the skill has ended, otherwise None.
         """
         self.odometry.update()
+        if self._phase is Phase.STOPPING:
+            if self.still():
+                self._phase = Phase.RETURNING
+                self._profile = JerkLimitedProfile(
+                    self._measure(), self._start_value, *self._limits
+                )
+                self._profile_start_time = time
+            return None
+        if self._phase is Phase.GOING and self.base_io.bumper_force() > BUMPER_FORCE_THRESHOLD:
+            self._phase = Phase.STOPPING
+            self.stop()
+            return None
         profile = self._profile
         elapsed = time - self._profile_start_time
-        reference, reference_velocity, reference_acceleration = profile.sample(elapsed)
-        if not self._returning and self.base_io.bumper_force() > BUMPER_FORCE_THRESHOLD:
-            self._returning = True
-            self._profile_start_time = time
-            profile = self._profile = JerkLimitedProfile(
-                reference,
-                self._start_value,
-                *self._limits,
-                start_velocity=reference_velocity,
-                start_acceleration=reference_acceleration,
-            )
-            elapsed = 0.0
-            reference, reference_velocity, _ = profile.sample(elapsed)
+        reference, reference_velocity, _ = profile.sample(elapsed)
         self._command(reference, reference_velocity)
         if elapsed < profile.duration:
             return None
-        if self._settled(reference):
+        if self._settled(reference) and self.still():
             self.stop()
-            if self._returning:
+            if self._phase is Phase.RETURNING:
                 return SkillOutcome(SkillStatus.FAILED, "bumper contact; returned to the start")
             return SkillOutcome(SkillStatus.DONE)
         if elapsed > profile.duration + SETTLE_TIMEOUT:
             self.stop()
             return SkillOutcome(SkillStatus.FAILED, f"did not settle within {SETTLE_TIMEOUT} s")
         return None
+
+    def still(self) -> bool:
+        """Returns whether the encoders and the IMU saw no motion during the last period."""
+        return (
+            abs(self.odometry.last_travel) < STILL_TRAVEL
+            and abs(self.odometry.last_rotation) < STILL_ROTATION
+        )
 
     def stop(self) -> None:
         """Commands both wheels to stand still."""

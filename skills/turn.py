@@ -22,9 +22,6 @@ HOLD_GAIN: float = 6.0
 HEADING_TOLERANCE: float = math.radians(0.05)
 """Heading error under which the turn counts as settled, in radians."""
 
-STILL_ROTATION: float = math.radians(0.005)
-"""Largest heading change per control period for the base to count as still, in radians."""
-
 
 class TurnInPlace(ProfileTrackingSkill):
     """Turns the base in place by a signed angle (counter-clockwise positive).
@@ -80,7 +77,4 @@ class TurnInPlace(ProfileTrackingSkill):
         )
 
     def _settled(self, reference: float) -> bool:
-        return (
-            abs(reference - self.odometry.heading) < HEADING_TOLERANCE
-            and abs(self.odometry.last_rotation) < STILL_ROTATION
-        )
+        return abs(reference - self.odometry.heading) < HEADING_TOLERANCE

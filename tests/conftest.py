@@ -1,0 +1,45 @@
+"""Shared test setup: headless rendering and a small factory for robots in tile scenes."""
+
+import os
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+import mujoco
+import numpy as np
+
+from scenes.arena import build_arena, compile_arena
+from skills.mobile_base import MobileBase, make_mobile_base
+
+
+def make_base(
+    cols: int = 3,
+    rows: int = 3,
+    tile: tuple[int, int] = (1, 1),
+    heading_deg: float = 0.0,
+    turn_step_deg: float = 45.0,
+    outer_walls: bool = False,
+    obstacles: tuple[tuple[tuple[float, float, float], tuple[float, float, float]], ...] = (),
+    trajectory: list[np.ndarray] | None = None,
+) -> MobileBase:
+    """Builds an arena with the robot on ``tile`` and returns its skill stack.
+
+    Args:
+        cols: Arena columns.
+        rows: Arena rows.
+        tile: Start tile of the robot.
+        heading_deg: Start heading, in degrees.
+        turn_step_deg: Turn step of the actions, in degrees.
+        outer_walls: Whether the arena has walls around it.
+        obstacles: Static boxes as ``(centre, half_sizes)`` in metres, added to the arena.
+        trajectory: If given, receives ``concatenate(qpos, qvel)`` at every control period.
+    """
+    arena = build_arena(cols, rows, tile, heading_deg, outer_walls=outer_walls)
+    for centre, half_sizes in obstacles:
+        arena.worldbody.add("geom", type="box", pos=centre, size=half_sizes)
+    model, data = compile_arena(arena)
+
+    def record(observed: mujoco.MjData) -> None:
+        trajectory.append(np.concatenate([observed.qpos, observed.qvel]))
+
+    observer = record if trajectory is not None else None
+    return make_mobile_base(model, data, tile, heading_deg, turn_step_deg, observer=observer)

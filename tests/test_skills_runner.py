@@ -1,0 +1,48 @@
+"""Tests of the skill runner: budgets, typed results and input validation."""
+
+import math
+
+import pytest
+
+from skills.drive import DriveStraight
+from skills.errors import SkillParameterError
+from skills.result import SkillStatus
+from skills.runner import SkillRunner
+from tests.conftest import make_base
+
+
+def test_a_skill_that_overruns_its_budget_fails_and_stops_the_wheels() -> None:
+    base = make_base()
+    result = base.runner.run(DriveStraight(base.base_io, base.odometry, 1.0), budget_seconds=0.3)
+    assert result.status is SkillStatus.FAILED
+    assert "budget" in result.reason
+    assert result.sim_seconds == pytest.approx(0.3)
+    assert tuple(base.data.ctrl[:2]) == (0.0, 0.0)
+
+
+def test_the_result_counts_simulated_seconds_and_physics_steps() -> None:
+    base = make_base()
+    result = base.runner.run(DriveStraight(base.base_io, base.odometry, 0.3))
+    assert result.done
+    assert result.steps == round(result.sim_seconds / base.model.opt.timestep)
+    assert base.data.time == pytest.approx(result.sim_seconds)
+
+
+def test_a_non_positive_budget_is_rejected() -> None:
+    base = make_base()
+    with pytest.raises(SkillParameterError):
+        base.runner.run(DriveStraight(base.base_io, base.odometry, 0.3), budget_seconds=0.0)
+
+
+def test_a_control_period_below_one_step_is_rejected() -> None:
+    base = make_base()
+    with pytest.raises(SkillParameterError):
+        SkillRunner(base.model, base.data, base.base_io, control_steps=0)
+
+
+def test_the_robot_stays_upright_through_a_full_speed_drive() -> None:
+    base = make_base(cols=5, rows=5, tile=(2, 2), heading_deg=45.0)
+    uprightness = []
+    base.runner.observer = lambda _: uprightness.append(base.base_io.imu_uprightness())
+    base.runner.run(DriveStraight(base.base_io, base.odometry, math.sqrt(2.0)))
+    assert min(uprightness) > math.cos(math.radians(2.0))
