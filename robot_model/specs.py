@@ -40,6 +40,9 @@ RANGEFINDER_NAMES: tuple[str, ...] = (
 )
 """Range finder sensor names, counter-clockwise from the front, 45 degrees apart."""
 
+FRONT_RANGEFINDER: int = 0
+"""Index in ``RANGEFINDER_NAMES`` of the range finder looking straight ahead."""
+
 BUMPER_NAMES: tuple[str, ...] = tuple(name.replace("range", "bumper") for name in RANGEFINDER_NAMES)
 """Bumper touch sensor names, counter-clockwise from the front, 45 degrees apart."""
 

@@ -9,7 +9,7 @@ tracking errors of one action do not add up over the next ones.
 
 import math
 
-from robot_model.specs import FOOTPRINT_RADIUS, RANGEFINDER_RADIUS
+from robot_model.specs import FOOTPRINT_RADIUS, FRONT_RANGEFINDER, RANGEFINDER_RADIUS
 from scenes.arena import tile_centre
 from skills.base_io import BaseIO
 from skills.drive import DriveStraight
@@ -24,9 +24,6 @@ CLEARANCE_MARGIN: float = 0.05
 
 SENSING_PERIODS: int = 3
 """Control periods during which F reads the front range finder before deciding, at rest."""
-
-FRONT_RANGEFINDER: int = 0
-"""Index of the range finder looking straight ahead."""
 
 ACTIONS: tuple[str, ...] = ("F", "L", "R")
 """Names of the base actions."""

@@ -6,14 +6,11 @@ wall: the change of the front range finder reading divided by the mean wheel enc
 the rolling radius. The result is stored as ``robot_model.specs.ROLLING_RADIUS``.
 """
 
-from robot_model.specs import RANGEFINDER_NAMES
+from robot_model.specs import FRONT_RANGEFINDER
 from skills.drive import DriveStraight
 from skills.errors import SkillError
 from skills.odometry import Odometry
 from skills.runner import SkillRunner
-
-FRONT_RANGEFINDER: int = RANGEFINDER_NAMES.index("range_front")
-"""Index of the range finder looking straight ahead."""
 
 
 class CalibrationError(SkillError):
