@@ -59,8 +59,8 @@ def render_robot_views(out_path: pathlib.Path, width: int = 640, height: int = 4
     if width <= 0 or height <= 0:
         raise ValueError(f"view size must be positive, got {width} x {height}")
     arena = build_arena(3, 3, robot_tile=(1, 1), robot_heading_deg=0.0, outer_walls=False)
-    arena.visual.__getattr__("global").offwidth = max(width, 640)
-    arena.visual.__getattr__("global").offheight = max(height, 480)
+    framebuffer = arena.visual.get_children("global")
+    framebuffer.offwidth, framebuffer.offheight = max(width, 640), max(height, 480)
     model = mujoco.MjModel.from_xml_string(arena.to_xml_string(), arena.get_assets())
     data = mujoco.MjData(model)
     _pose_for_views(model, data)
