@@ -1,0 +1,1 @@
+"""Long-running acceptance benchmarks (run as scripts; the tests import reduced versions)."""
