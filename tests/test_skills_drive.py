@@ -2,10 +2,12 @@
 
 import math
 
+import mujoco
 import numpy as np
 import pytest
 
-from scenes.arena import ground_truth_base_pose, tile_centre
+from robot_model.home import home_targets
+from scenes.arena import ROBOT_PREFIX, ground_truth_base_pose, tile_centre
 from skills.drive import DriveStraight
 from skills.errors import SkillParameterError
 from skills.profile import JerkLimitedProfile
@@ -74,3 +76,19 @@ def test_profile_rests_at_the_target_after_its_duration() -> None:
 def test_profile_rejects_a_non_positive_limit() -> None:
     with pytest.raises(SkillParameterError):
         JerkLimitedProfile(0.0, 1.0, 1.5, 0.0, 15.0)
+
+
+def test_arms_lift_and_head_hold_their_home_pose_within_three_degrees_while_driving() -> None:
+    base = make_base(cols=5, rows=5, tile=(2, 2), heading_deg=45.0)
+    targets = home_targets(ROBOT_PREFIX)
+    addresses = {name: base.model.joint(name).qposadr[0] for name in targets}
+    deviation = dict.fromkeys(targets, 0.0)
+
+    def record(data: mujoco.MjData) -> None:
+        for name, address in addresses.items():
+            deviation[name] = max(deviation[name], abs(data.qpos[address] - targets[name]))
+
+    base.runner.observer = record
+    base.runner.run(DriveStraight(base.base_io, base.odometry, math.sqrt(2.0)))
+    assert len(deviation) == 21
+    assert max(deviation.values()) < math.radians(3.0)
