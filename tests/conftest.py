@@ -7,7 +7,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 import mujoco
 import numpy as np
 
-from scenes.arena import build_arena, compile_arena
+from scenes.arena import WallSegment, build_arena, compile_arena
 from skills.mobile_base import MobileBase, make_mobile_base
 
 
@@ -18,6 +18,7 @@ def make_base(
     heading_deg: float = 0.0,
     turn_step_deg: float = 45.0,
     outer_walls: bool = False,
+    interior_walls: tuple[WallSegment, ...] = (),
     obstacles: tuple[tuple[tuple[float, float, float], tuple[float, float, float]], ...] = (),
     trajectory: list[np.ndarray] | None = None,
 ) -> MobileBase:
@@ -30,10 +31,11 @@ def make_base(
         heading_deg: Start heading, in degrees.
         turn_step_deg: Turn step of the actions, in degrees.
         outer_walls: Whether the arena has walls around it.
+        interior_walls: Wall segments on tile edges inside the arena.
         obstacles: Static boxes as ``(centre, half_sizes)`` in metres, added to the arena.
         trajectory: If given, receives ``concatenate(qpos, qvel)`` at every control period.
     """
-    arena = build_arena(cols, rows, tile, heading_deg, outer_walls=outer_walls)
+    arena = build_arena(cols, rows, tile, heading_deg, outer_walls, interior_walls)
     for centre, half_sizes in obstacles:
         arena.worldbody.add("geom", type="box", pos=centre, size=half_sizes)
     model, data = compile_arena(arena)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from benchmarks.base_skills_accuracy import AccuracyReport, run_sequence
-from scenes.arena import ground_truth_base_pose, tile_centre
+from scenes.arena import WallSegment, ground_truth_base_pose, tile_centre
 from skills.base_actions import grid_step, next_grid_pose
 from skills.errors import SkillParameterError
 from skills.result import SkillStatus
@@ -73,6 +73,15 @@ def test_forward_towards_a_near_wall_is_refused_and_leaves_the_robot_in_place(
     assert base.actions.tile == (0, 1)
     assert math.dist(before[:2], after[:2]) < 0.01
     assert abs(math.degrees(after[2] - before[2])) < 1.0
+
+
+def test_forward_through_an_interior_wall_is_refused_but_forward_along_it_is_not() -> None:
+    wall = WallSegment((1, 0), (1, 2))
+    base = make_base(cols=3, rows=2, tile=(0, 0), turn_step_deg=90.0, interior_walls=(wall,))
+    assert base.actions.forward().status is SkillStatus.REFUSED
+    assert base.actions.left().done
+    assert base.actions.forward().status is SkillStatus.DONE
+    assert base.actions.tile == (0, 1)
 
 
 def test_forward_with_a_wall_one_tile_further_is_carried_out() -> None:
