@@ -4,8 +4,6 @@ The MJCF file ``robot.xml`` is the source the simulator reads; the constants her
 the controllers rely on, and ``tests/test_robot_model.py`` checks that both agree.
 """
 
-import math
-
 TILE_SIZE: float = 1.0
 """Edge length of one square floor tile, in metres."""
 
@@ -100,6 +98,3 @@ TURN_MAX_ACCELERATION: float = 6.0
 
 TURN_MAX_JERK: float = 40.0
 """Yaw jerk limit of the turn skill, in rad/s^3."""
-
-DIAGONAL_TILE: float = math.sqrt(2.0) * TILE_SIZE
-"""Distance between the centres of two diagonally adjacent tiles, in metres."""

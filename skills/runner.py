@@ -91,9 +91,8 @@ class SkillRunner:
         min_uprightness = math.cos(MAX_TILT)
         max_periods = math.ceil(budget_seconds / self.control_period - 1e-9)
         skill.start()
-        outcome = None
         periods = 0
-        while outcome is None:
+        while True:
             outcome = skill.control(periods * self.control_period)
             if outcome is not None:
                 break
