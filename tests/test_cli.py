@@ -90,3 +90,26 @@ def test_a_malformed_instances_file_names_the_line(capsys, tmp_path: Path) -> No
         capsys, "evaluate", "name_tags", "--policy", "reference", "--instances", str(path)
     )
     assert status == 2 and f"{path}:2:" in err and "must not repeat" in err
+
+
+def test_render_robot_writes_the_png_and_nothing_else(capsys, tmp_path: Path) -> None:
+    out = tmp_path / "pictures" / "robot.png"
+    status, printed, _ = run(capsys, "render", "robot", "--out", str(out), "--width", "64",
+                             "--height", "48")  # fmt: skip
+    assert status == 0 and printed.strip() == str(out)
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert [p.name for p in out.parent.iterdir()] == ["robot.png"]
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (("render", "robot", "--out", "robot.jpg"), "must end in .png"),
+        (("render", "table", "--out", "t.png"), "unknown render target 'table'"),
+        (("bench", "arms"), "unknown benchmark 'arms'; valid: skills"),
+        (("bench", "skills", "--repeats", "0"), "--repeats 0 must be at least 1"),
+    ],
+)
+def test_render_and_bench_reject_bad_arguments_in_one_line(capsys, argv, message) -> None:
+    status, _, err = run(capsys, *argv)
+    assert status == 2 and message in err and len(err.strip().splitlines()) == 1
