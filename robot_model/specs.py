@@ -4,8 +4,6 @@ The MJCF file ``robot.xml`` is the source the simulator reads; the constants her
 the controllers rely on, and ``tests/test_robot_model.py`` checks that both agree.
 """
 
-import math
-
 TILE_SIZE: float = 1.0
 """Edge length of one square floor tile, in metres."""
 
@@ -22,7 +20,7 @@ is 13 micrometres less than ``WHEEL_RADIUS`` because the tyres sink into the flo
 WHEEL_TRACK: float = 0.36
 """Distance between the two drive wheel contact points, in metres."""
 
-FOOTPRINT_RADIUS: float = 0.262
+FOOTPRINT_RADIUS: float = 0.28
 """Radius of the circle containing the base and its bumper ring seen from above, in metres."""
 
 RANGEFINDER_RADIUS: float = 0.245
@@ -39,6 +37,9 @@ RANGEFINDER_NAMES: tuple[str, ...] = (
     "range_front_right",
 )
 """Range finder sensor names, counter-clockwise from the front, 45 degrees apart."""
+
+FRONT_RANGEFINDER: int = 0
+"""Index in ``RANGEFINDER_NAMES`` of the range finder looking straight ahead."""
 
 BUMPER_NAMES: tuple[str, ...] = tuple(name.replace("range", "bumper") for name in RANGEFINDER_NAMES)
 """Bumper touch sensor names, counter-clockwise from the front, 45 degrees apart."""
@@ -97,6 +98,3 @@ TURN_MAX_ACCELERATION: float = 6.0
 
 TURN_MAX_JERK: float = 40.0
 """Yaw jerk limit of the turn skill, in rad/s^3."""
-
-DIAGONAL_TILE: float = math.sqrt(2.0) * TILE_SIZE
-"""Distance between the centres of two diagonally adjacent tiles, in metres."""

@@ -53,7 +53,7 @@ class MuJoCoDeicticEnv(DeicticEnv):
         """Return an RGB frame (``rgb_array``) or the propositional state (``ansi``)."""
         if self.render_mode != "rgb_array":
             return super().render()
-        from scenes.arena import ROBOT_PREFIX
+        from robot_model.home import ROBOT_PREFIX
         from scenes.video import FollowCamera
 
         scene = self.backend.stage.scene

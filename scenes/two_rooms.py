@@ -34,8 +34,9 @@ from dm_control import mjcf
 from perception.head_views import MarkerSpec
 from perception.two_rooms import TwoRoomsLook
 from robot_model import TILE_SIZE, load_robot
-from robot_model.home import reset_to_home
-from scenes.arena import ROBOT_PREFIX, compile_arena, tile_centre
+from robot_model.home import ROBOT_PREFIX, reset_to_home
+from robot_model.tiles import tile_centre
+from scenes.arena import compile_arena
 from worlds.two_rooms import TwoRooms
 
 WALL_HEIGHT = 2.0

@@ -13,7 +13,7 @@ from typing import Any
 import mujoco
 
 from perception.two_rooms import TwoRoomsPerception
-from scenes.arena import ROBOT_PREFIX
+from robot_model.home import ROBOT_PREFIX
 from scenes.two_rooms import (
     CHARGER_COLOUR,
     HEAD_CAMERAS,

@@ -5,7 +5,8 @@ from collections.abc import Callable
 
 import mujoco
 
-from scenes.arena import ROBOT_PREFIX, tile_centre
+from robot_model.home import ROBOT_PREFIX
+from robot_model.tiles import tile_centre
 from skills.base_actions import BaseActions
 from skills.base_io import BaseIO
 from skills.odometry import Odometry

@@ -15,7 +15,8 @@ from learner.reference import reference_policy
 from worlds.env import SymbolicEnv
 from worlds.errors import InvalidInstanceError, SizeOutOfRangeError, UnknownActionError
 from worlds.keyed_rooms import KeyedRooms, KeyedRoomsConfig
-from worlds.keyed_rooms_layouts import Door, Entry, Key, Room, count_room_layouts
+from worlds.keyed_rooms_layouts import count_room_layouts
+from worlds.keyed_rooms_parts import Door, Entry, Key, Room
 
 N, E, S, W = 0, 2, 4, 6
 
@@ -240,7 +241,7 @@ def test_the_focus_action_is_free_and_the_others_cost_one() -> None:
 @settings(max_examples=60, deadline=None)
 @given(
     st.integers(0, 10_000),
-    st.lists(st.sampled_from(["F", "F", "F", "L", "R", "P", "NK"]), max_size=60),
+    st.lists(st.sampled_from(["F", "F", "F", "L", "R", "P", "NK", "B", "D"]), max_size=60),
 )
 def test_the_undo_function_restores_every_configuration(seed: int, walk: list[str]) -> None:
     rng = np.random.default_rng(seed)

@@ -4,7 +4,7 @@ import mujoco
 import numpy as np
 
 from perception.head_views import HeadViews
-from scenes.arena import ROBOT_PREFIX
+from robot_model.home import ROBOT_PREFIX
 from scenes.two_rooms import HEAD_CAMERAS, compile_scene
 from worlds.two_rooms import TwoRooms
 

@@ -4,7 +4,7 @@ import pytest
 
 from perception.errors import FeatureNotSeenError
 from perception.two_rooms import Doorway, TwoRoomsPerception
-from scenes.arena import ROBOT_PREFIX
+from robot_model.home import ROBOT_PREFIX
 from scenes.two_rooms import HEAD_CAMERAS, LOOK, PERCEPTION_IMAGE_SIZE, compile_scene
 from worlds.two_rooms import TwoRooms, TwoRoomsConfig
 

@@ -2,7 +2,8 @@
 
 import math
 
-from scenes.arena import ROBOT_PREFIX, ground_truth_base_pose
+from robot_model.home import ROBOT_PREFIX
+from scenes.arena import ground_truth_base_pose
 from scenes.two_rooms import compile_scene, heading_degrees, wall_segments
 from worlds.two_rooms import TwoRooms
 

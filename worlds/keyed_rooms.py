@@ -48,14 +48,13 @@ from worlds.errors import InvalidInstanceError, WorldError
 from worlds.grid import HEADINGS, ahead, approach_side, half_plane_side, offset
 from worlds.keyed_rooms_layouts import (
     COLOURS,
-    Room,
     count_room_layouts,
     fewest_actions,
     figure_5_9,
-    parse_rooms,
     place_rooms,
     random_rooms,
 )
+from worlds.keyed_rooms_parts import Room, parse_rooms
 from worlds.registry import register
 
 _ACTIONS = (
@@ -68,6 +67,8 @@ _ACTIONS = (
 # Backing up one tile (also back through a door) and putting down the keys lifted
 # from this tile: needed only to undo F and P exactly (section 6.4).
 _REVERSAL_ACTIONS = (Action("B", "physical"), Action("D", "physical"))
+# The physical action that undoes each physical one; the focus is restored with NK.
+_REVERSES = {"L": ("R",), "R": ("L",), "F": ("B",), "B": ("F",), "P": ("D",), "D": ("P",)}
 
 _TABLE = DescriptorTable(
     features=("RobotOutside", "HoldingMkey", "KeyDir", "KeyMatch", "ExitDir"),
@@ -161,7 +162,10 @@ class KeyedRooms(World[KeyedRoomsConfig]):
         x, y, heading = self.start_pose
         return KeyedRoomsConfig(0, (x, y), HEADINGS.index(heading), (), self._room_keys[0][0])
 
-    def _enter(self, config: KeyedRoomsConfig, room: int, tile: tuple[int, int], heading: int):
+    def _enter(
+        self, config: KeyedRoomsConfig, room: int, tile: tuple[int, int], heading: int
+    ) -> KeyedRoomsConfig:
+        """``config`` moved into ``room``, the focus on the room's first floor key."""
         entered = replace(config, room=room, tile=tile, heading=heading)
         return replace(entered, focus=self._next_floor_key(entered, None))
 
@@ -257,13 +261,12 @@ class KeyedRooms(World[KeyedRoomsConfig]):
     def undo(
         self, before: KeyedRoomsConfig, action: str, after: KeyedRoomsConfig
     ) -> tuple[str, ...]:
-        """``L``/``R`` undo each other, ``F`` is undone by ``B`` and ``P`` by ``D``;
-        then ``NK`` as often as needed to put the focus pointer back (a door passage or
+        """``L``/``R`` undo each other, as do ``F``/``B`` and ``P``/``D``; then ``NK``
+        as often as needed to put the focus pointer back (a door passage or
         a pick-up may have moved it; an ``NK`` is undone by cycling on)."""
         if before == after:
             return ()
-        reverse = {"L": ("R",), "R": ("L",), "F": ("B",), "P": ("D",), "B": ("F",)}
-        actions = list(reverse.get(action, ()))
+        actions = list(_REVERSES.get(action, ()))
         config = after
         for name in actions:
             config = self.step(config, name)

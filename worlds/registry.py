@@ -17,6 +17,8 @@ from worlds.errors import UnknownWorldError
 WORLD_MODULES: tuple[str, ...] = (
     "worlds.two_rooms",
     "worlds.name_tags",
+    "worlds.blocks",
+    "worlds.green_box",
     "worlds.binary_add",
     "worlds.keyed_rooms",
     "worlds.hanoi",

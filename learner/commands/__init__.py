@@ -7,4 +7,5 @@ COMMAND_MODULES: tuple[str, ...] = (
     "learner.commands.evaluate",
     "learner.commands.reproduce",
     "learner.commands.render",
+    "learner.commands.bench",
 )
