@@ -16,11 +16,12 @@ from typing import Any
 
 from tqdm import tqdm
 
-from learner.errors import LearnerError, UsageError
+from learner.backends import make_env
+from learner.errors import LearnerError
 from learner.executor import Execution, execute
 from learner.policy import Policy, policy_column
 from worlds.base import World
-from worlds.env import Counters, Env, StepResult, SymbolicEnv
+from worlds.env import Counters, StepResult, SymbolicEnv
 
 #: The battery the robot starts with, in energy units (seed 1.1.6).
 ENERGY = 100.0
@@ -158,13 +159,9 @@ def film(
         RenderFailedError: If a skill fails or perception disagrees with the model.
     """
     from scenes.errors import SceneError
-    from scenes.registry import make_env
 
     captions = labels(policy, instance)
-    try:
-        env: Env = make_env(instance.name)
-    except SceneError as error:
-        raise UsageError(str(error)) from None
+    env = make_env("mujoco", instance.name)
     with tqdm(total=len(captions), desc=f"render {instance.name}", file=sys.stderr) as bar:
         filming = FilmingEnv(env, captions, out, size, bar)
         try:
