@@ -21,7 +21,7 @@ import numpy as np
 from perception.camera import CameraRenderer, camera_points
 from perception.colour import colour_mask
 from perception.errors import UnknownSensorError
-from perception.kinematics import Transform, camera_in_base, chain_joints
+from perception.kinematics import Transform, camera_in_base, chain_joints, rotation_matrix
 
 CLUSTER_RADIUS = 0.6
 """Largest horizontal distance between a marker's nearest point and its others, metres."""
@@ -96,6 +96,8 @@ class HeadViews:
         self.renderer = CameraRenderer(model, width, height)
         self._base = prefix + "base"
         self._orientation = _sensor(model, prefix + "imu_orientation")
+        imu_site = model.sensor(prefix + "imu_orientation").objid[0]
+        self._imu_in_base = rotation_matrix(model.site_quat[imu_site])
         joints = sorted({j for c in self.cameras for j in chain_joints(model, c, self._base)})
         self._readings = {joint: self._reader(joint) for joint in joints}
         self._intrinsics = {c: self.renderer.intrinsics(c) for c in self.cameras}
@@ -115,11 +117,10 @@ class HeadViews:
         self.renderer.close()
 
     def level(self, data: mujoco.MjData) -> np.ndarray:
-        """Return the ``(3, 3)`` rotation from base axes to (east, north, up), by the IMU."""
+        """Return the ``(3, 3)`` rotation from base axes to (east, north, up), by the IMU
+        (its orientation sensor, turned from the IMU site's axes to the base's)."""
         quaternion = data.sensordata[self._orientation : self._orientation + 4]
-        matrix = np.zeros(9)
-        mujoco.mju_quat2Mat(matrix, np.asarray(quaternion, dtype=float))
-        return matrix.reshape(3, 3)
+        return rotation_matrix(quaternion) @ self._imu_in_base.T
 
     def camera_pose(self, data: mujoco.MjData, camera: str) -> Transform:
         """Return the pose of ``camera`` (full name) in the base frame, from the encoders."""

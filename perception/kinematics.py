@@ -40,14 +40,15 @@ class Transform:
         return points @ self.rotation.T + self.translation
 
 
-def _rotation(quaternion: np.ndarray) -> np.ndarray:
+def rotation_matrix(quaternion: np.ndarray) -> np.ndarray:
+    """Return the ``(3, 3)`` rotation matrix of a unit quaternion ``(w, x, y, z)``."""
     matrix = np.zeros(9)
     mujoco.mju_quat2Mat(matrix, np.asarray(quaternion, dtype=float))
     return matrix.reshape(3, 3)
 
 
 def _offset(position: np.ndarray, quaternion: np.ndarray) -> Transform:
-    return Transform(_rotation(quaternion), np.asarray(position, dtype=float).copy())
+    return Transform(rotation_matrix(quaternion), np.asarray(position, dtype=float).copy())
 
 
 def chain_joints(model: mujoco.MjModel, camera: str, base_body: str) -> list[str]:
@@ -113,7 +114,7 @@ def camera_in_base(
             if model.jnt_type[joint] == mujoco.mjtJoint.mjJNT_HINGE:
                 turn = np.zeros(4)
                 mujoco.mju_axisAngle2Quat(turn, axis, value)
-                rotation = _rotation(turn)
+                rotation = rotation_matrix(turn)
                 motion = Transform(rotation, anchor - rotation @ anchor)
             elif model.jnt_type[joint] == mujoco.mjtJoint.mjJNT_SLIDE:
                 motion = Transform(np.eye(3), axis * value)
