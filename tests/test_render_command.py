@@ -16,7 +16,9 @@ INSTANCE = {
 }
 
 
-def test_render_writes_an_mp4_that_opencv_opens_with_the_expected_frames(tmp_path, capsys):
+def test_render_writes_an_h264_mp4_that_opencv_opens_with_its_frames_size_and_duration(
+    tmp_path, capsys
+):
     instance = tmp_path / "instance.json"
     instance.write_text(json.dumps(INSTANCE))
     out = tmp_path / "run.mp4"
@@ -43,6 +45,8 @@ def test_render_writes_an_mp4_that_opencv_opens_with_the_expected_frames(tmp_pat
     frames = int(video.get(cv2.CAP_PROP_FRAME_COUNT))
     assert (video.get(cv2.CAP_PROP_FRAME_WIDTH), video.get(cv2.CAP_PROP_FRAME_HEIGHT)) == (160, 128)
     assert video.get(cv2.CAP_PROP_FPS) == 20
+    assert int(video.get(cv2.CAP_PROP_FOURCC)).to_bytes(4, "little") == b"h264"
+    assert frames / video.get(cv2.CAP_PROP_FPS) > 2.0  # seconds: holds and the motion
     assert str(frames) in printed and frames > 40  # two holds of 20 frames and the motion
     assert video.read()[0]
 
