@@ -3,6 +3,8 @@
 import numpy as np
 import pytest
 
+from learner.executor import execute
+from learner.reference import reference_policy
 from scenes.errors import PerceptionMismatchError, UnknownSceneError
 from scenes.physical_env import PhysicalEnv
 from scenes.registry import make_stage
@@ -78,4 +80,18 @@ def test_a_feature_the_cameras_cannot_see_stops_the_run_saying_what_is_missing()
     model.mat_emission[model.material("yellow").id] = 0.0
     with pytest.raises(PerceptionMismatchError, match="expected the two door posts, saw 0"):
         env.act("R")
+    env.close()
+
+
+def test_table_1_1_run_on_physics_reaches_the_charger_in_random_instances():
+    rng = np.random.default_rng(7)
+    env = PhysicalEnv("two_rooms")
+    for _ in range(3):
+        world = TwoRooms.random(rng, 4)
+        run = execute(reference_policy(world), env, world)
+        assert run.solved, (world.to_json(), run.reason)
+        assert (
+            run.physical_actions
+            == execute(reference_policy(world), SymbolicEnv(), world).physical_actions
+        )
     env.close()
