@@ -14,12 +14,13 @@ doorway position, charging tile, start tile and heading):
   lamp hanging over it, above the robot's head;
 * the blinking LED in each room's north-west corner, red in the first room, blue in the
   second;
-* the robot (attached with ``dm_control.mjcf``) on the start tile with the start heading.
+* the robot (attached with ``dm_control.mjcf``) on the start tile with the start heading,
+  with three more head cameras (:func:`add_surround_cameras`).
 
 Coordinates: symbolic tile ``(column, row)`` (rows grow to the south, see
 :mod:`worlds.grid`) stands at arena tile ``(column, rows - 1 - row)`` of
-:mod:`scenes.arena` (world +x east, +y north), ``rows`` the height of the rooms' bounding
-box. Headings turn from the symbolic clockwise-from-north numbers to the skills'
+:mod:`robot_model.tiles` (world +x east, +y north), ``rows`` the height of the rooms'
+bounding box. Headings turn from the symbolic clockwise-from-north numbers to the skills'
 degrees counter-clockwise from +x.
 """
 
