@@ -61,16 +61,18 @@ def test_the_training_starts_see_the_doorway_to_the_right_and_to_the_left() -> N
     seen = set()
     for world in (first, second):
         run = _run(world)
-        assert run.solved and run.physical_actions == world.optimum()
+        assert run.solved and run.physical_actions <= world.optimum() + 1
         seen |= {cycle.descriptor for cycle in run.trace}
-    assert {1, 2, 3, 4, 6, 7} <= seen
+    assert seen == set(range(1, 8))  # every entry of Table 1.1 is met, so it can be learned
 
 
-def test_table_1_1_solves_every_start_of_the_default_rooms_optimally() -> None:
+def test_table_1_1_solves_every_start_of_the_default_rooms_near_optimally() -> None:
+    # The 22.5-degree cone is not always optimal (a 45-degree cone would be, but then no
+    # single path meets both Left and Right; see docs/seed-notes.md): within 5 actions.
     for world in TwoRooms.default().starts():
         run = execute(reference_policy(world), SymbolicEnv(), world)
         assert run.solved, world.to_json()
-        assert run.physical_actions == world.optimum(), world.to_json()
+        assert world.optimum() <= run.physical_actions <= world.optimum() + 5, world.to_json()
 
 
 def test_table_1_1_solves_every_start_of_50_random_instances() -> None:
@@ -115,9 +117,9 @@ def test_an_unknown_action_raises() -> None:
 
 def test_the_goal_is_standing_on_the_charging_tile_in_any_heading() -> None:
     world = TwoRooms.default()
-    assert all(world.is_goal(TwoRoomsConfig((7, 6), h)) for h in range(8))
+    assert all(world.is_goal(TwoRoomsConfig((9, 5), h)) for h in range(8))
     assert not world.is_goal(world.start())
-    assert world.descriptor(TwoRoomsConfig((7, 6), 0)) == 7
+    assert world.descriptor(TwoRoomsConfig((9, 5), 0)) == 7
 
 
 def test_the_features_follow_the_charger_and_the_doorway() -> None:
@@ -127,9 +129,10 @@ def test_the_features_follow_the_charger_and_the_doorway() -> None:
     assert world.features(TwoRoomsConfig((4, 4), NE)) == ("None", "Right")
     assert world.features(TwoRoomsConfig((4, 4), SE)) == ("None", "Left")
     assert world.features(TwoRoomsConfig((4, 4), 6))[1] == "Left"  # through is behind
-    assert world.features(TwoRoomsConfig((5, 4), E))[0] == "Right"
-    assert world.features(TwoRoomsConfig((5, 4), SE))[0] == "Front"
-    assert world.features(TwoRoomsConfig((8, 6), 0))[0] == "Left"
+    assert world.features(TwoRoomsConfig((5, 4), E))[0] == "Front"  # 14 degrees off
+    assert world.features(TwoRoomsConfig((5, 4), SE))[0] == "Left"  # 31 degrees off
+    assert world.features(TwoRoomsConfig((5, 4), NE))[0] == "Right"
+    assert world.features(TwoRoomsConfig((8, 6), E))[0] == "Left"
 
 
 def test_a_charger_in_the_start_room_is_approached_directly() -> None:

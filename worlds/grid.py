@@ -71,14 +71,18 @@ def cross_and_dot(heading: int, vector: tuple[int, int]) -> tuple[int, int]:
 def cone_side(heading: int, vector: tuple[int, int]) -> Side:
     """Return where a target at ``vector`` (tiles) lies for a robot facing ``heading``.
 
-    ``"Front"`` when the bearing of the target is strictly less than 45 degrees from
-    the heading (``dot > |cross|``, exact in integers); otherwise ``"Left"`` when it is
-    to the left *or directly behind*, ``"Right"`` when it is to the right (a target
-    exactly 45 degrees off is on its side, not in front). ``vector`` must not be
-    ``(0, 0)``.
+    ``"Front"`` when the bearing of the target lies within 22.5 degrees of the heading
+    (``|cross| < dot * tan(22.5°)``, tested exactly in integers as
+    ``(|cross| + dot)^2 < 2 dot^2``; no integer vector lies exactly on the edge);
+    otherwise ``"Left"`` when it is to the left *or directly behind*, ``"Right"`` when
+    it is to the right. ``vector`` must not be ``(0, 0)``.
+
+    Each F inside the cone shortens the distance (by at least ``2|v|cos(22.5°) - √2 > 0``
+    for ``|v| >= 1``) and each turn brings the bearing 45 degrees closer without
+    crossing to the other side, so following F/L/R reaches the target.
     """
     cross, dot = cross_and_dot(heading, vector)
-    if dot > abs(cross):
+    if dot > 0 and (abs(cross) + dot) ** 2 < 2 * dot * dot:
         return "Front"
     return "Right" if cross > 0 else "Left"
 

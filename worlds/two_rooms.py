@@ -208,9 +208,9 @@ class TwoRooms(World[TwoRoomsConfig]):
         """ChargeTileDir and DoorwayDir, both relative to the robot's heading.
 
         The robot sees the bearing from its tile's centre to a target tile's centre.
-        A target is ``Front`` when that bearing is less than 45 degrees from the
-        heading, otherwise ``Left`` when it is to the left or directly behind (45
-        degrees or more), ``Right`` when to the right (:func:`worlds.grid.cone_side`).
+        A target is ``Front`` when that bearing lies within 22.5 degrees of the
+        heading, otherwise ``Left`` when it is to the left or directly behind,
+        ``Right`` when to the right (:func:`worlds.grid.cone_side`).
 
         * ChargeTileDir: ``"None"`` when the charging tile is not in the room the robot
           stands in (it cannot see it through the walls), ``Under`` when the robot's
@@ -220,15 +220,15 @@ class TwoRooms(World[TwoRoomsConfig]):
           (so ``Front`` only when facing straight through the opening).
 
         Table 1.1's policy always reaches the charger: each ``F`` taken on ``Front``
-        is legal (a target less than 45 degrees off a straight heading is more rows
-        or columns ahead than aside, and off a diagonal one is ahead in both axes, so
-        the next tile lies between the robot and the target in the same rectangle)
-        and shortens the Euclidean distance to the target; a turn toward
-        ``Left``/``Right`` moves the target's relative bearing 45 degrees toward the
-        heading without crossing to the other side, so at most four turns come
-        between moves; and on the doorway tile ``Front`` means the straight move
-        into the other room. A 45-degree cone (not 22.5) also makes every step lie
-        on a shortest path: straight ahead first, then one turn onto the diagonal.
+        is legal (a target within 22.5 degrees of a straight heading is more rows or
+        columns ahead than aside, and of a diagonal one is ahead in both axes, so the
+        next tile lies between the robot and the target in the same rectangle) and
+        shortens the Euclidean distance to the target; a turn toward ``Left``/``Right``
+        moves the target's relative bearing 45 degrees toward the heading without
+        crossing to the other side, so at most four turns come between moves; and on
+        the doorway tile ``Front`` means the straight move into the other room. (The
+        path is not always a shortest one; docs/seed-notes.md says why a 45-degree
+        cone, which would be, is not used.)
         """
         tile, heading = config.tile, config.heading
         room = self.room_of(tile)
@@ -251,10 +251,12 @@ class TwoRooms(World[TwoRoomsConfig]):
     def default(cls, variant: str | None = None) -> Self:
         """The rebuilt Figure 1.1: two 5 x 10 rooms side by side (100 tiles).
 
-        The doorway is on the 5th row from the north (row 4) and the charger in the
-        east room; the robot starts in the north-west corner facing east.
+        The doorway is on the 5th row from the north (row 4) and the charger at
+        ``(9, 5)`` in the east room, where the path from the doorway turns right and
+        then back left, so the two training starts meet all seven descriptors; the
+        robot starts in the north-west corner facing east.
         """
-        return cls("east-west", ((5, 10), (5, 10)), 4, (7, 6), (0, 0), "E", variant=variant)
+        return cls("east-west", ((5, 10), (5, 10)), 4, (9, 5), (0, 0), "E", variant=variant)
 
     def with_start(self, tile: tuple[int, int], heading: str) -> Self:
         """Return the same rooms with another start tile and heading."""
