@@ -92,6 +92,7 @@ def execute(
             return result
         seen.add((state, subpolicy))
         taken: list[str] = []
+        active = subpolicy
         action = policy.action(subpolicy, descriptor)
         if action is not None and (switch_target(action) is not None or action == RETURN):
             target = MAIN if action == RETURN else switch_target(action)
@@ -102,7 +103,7 @@ def execute(
             subpolicy = target
             action = policy.action(subpolicy, descriptor)
         if trace:
-            result.trace.append(Cycle(descriptor, subpolicy, (*taken, action or "?"), state))
+            result.trace.append(Cycle(descriptor, active, (*taken, action or "?"), state))
         if action is None:
             result.reason = f"no entry for D{descriptor} in {policy_column(subpolicy)}"
             return result

@@ -10,6 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from learner.executor import execute
+from learner.policy import switch_target
 from learner.reference import reference_path, reference_policy
 from learner.test_sets import BUILDERS
 from worlds.base import World
@@ -64,6 +65,21 @@ def test_published_policies_solve_their_own_training_examples(cls) -> None:
         for example in cls.training_examples(variant):
             run = execute(reference_policy(example), SymbolicEnv(), example)
             assert run.solved, (example.to_json(), run.reason)
+
+
+@pytest.mark.parametrize("cls", WORLDS, ids=lambda c: c.name)
+def test_the_training_examples_meet_every_entry_of_the_published_policy(cls) -> None:
+    # Otherwise the published policy could not have been learned from them.
+    for variant in cls.variants:
+        met: set[tuple[int, int]] = set()
+        for example in cls.training_examples(variant):
+            policy = reference_policy(example)
+            for cycle in execute(policy, SymbolicEnv(), example, trace=True).trace:
+                met.add((cycle.subpolicy, cycle.descriptor))
+                switch = switch_target(cycle.actions[0])
+                if switch is not None or cycle.actions[0] == "q":
+                    met.add((switch or 0, cycle.descriptor))
+        assert met == set(policy.entries)
 
 
 @pytest.mark.parametrize("cls", WORLDS, ids=lambda c: c.name)

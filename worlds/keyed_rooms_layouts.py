@@ -216,7 +216,10 @@ def figure_5_9() -> tuple[tuple[Room, ...], tuple[int, int, str]]:
     Five rooms: the north room (3 x 3, the robot in its centre facing west), a 4 x 4,
     a 3 x 3, a 5 x 5 and a 3 x 3, linked by teal, gold, yellow, violet and navy doors,
     with 14 keys of distinct colours. An optimal solution takes 48 physical actions,
-    as 5.6.5 says, and Table 5.26's policy takes exactly those 48.
+    as 5.6.5 says, and Table 5.26's policy takes exactly those 48. The key order (the
+    focus pointer starts on a room's first key) is chosen so that following Table 5.26
+    meets all twelve descriptors, so the whole policy can be learned from this one
+    environment.
 
     Returns:
         The rooms and the start ``(x, y, heading)``.
@@ -239,7 +242,7 @@ def figure_5_9() -> tuple[tuple[Room, ...], tuple[int, int, str]]:
             (5, 5),
             (1, 2, "W", "violet"),
             (2, 1, "S"),
-            ((5, 5, "brown"), (2, 5, "violet"), (1, 1, "green")),
+            ((5, 5, "brown"), (1, 1, "green"), (2, 5, "violet")),
         ),
         (
             (3, 3),
