@@ -73,7 +73,7 @@
         <geom type="box" size="0.008 0.006 0.025" mass="0.05" material="rubber"
               friction="1.5 0.01 0.001" condim="4"/>
         <position kp="500" kv="20" ctrlrange="0 0.04" forcerange="-40 40"/>
-        <site type="box" size="0.01 0.003 0.012" rgba="1 0 0 0.3"/>
+        <site type="box" size="0.01 0.004 0.027" rgba="1 0 0 0.3"/>
       </default>
       <default class="head">
         <joint damping="0.5" armature="0.01"/>
@@ -200,7 +200,7 @@
               <geom name="left_elbow" type="sphere" size="0.04" mass="0.3" material="accent"/>
               <geom name="left_forearm" class="forearm"/>
               <body name="left_wrist" pos="0 0 -0.26">
-                <joint name="left_wrist_pitch" type="hinge" axis="0 1 0" range="-1.8 1.8"
+                <joint name="left_wrist_pitch" type="hinge" axis="0 1 0" range="-2.3 2.3"
                        class="wrist"/>
                 <joint name="left_wrist_roll" type="hinge" axis="0 0 1" range="-2.9 2.9"
                        class="wrist"/>
@@ -216,12 +216,12 @@
                 <body name="left_finger_a" pos="0 0.006 -0.095">
                   <joint name="left_finger_a" class="finger" axis="0 1 0"/>
                   <geom name="left_finger_a" class="finger" pos="0 0.006 0"/>
-                  <site name="left_fingertip_a" class="finger" pos="0 0 -0.012"/>
+                  <site name="left_fingertip_a" class="finger" pos="0 0 0"/>
                 </body>
                 <body name="left_finger_b" pos="0 -0.006 -0.095">
                   <joint name="left_finger_b" class="finger" axis="0 -1 0"/>
                   <geom name="left_finger_b" class="finger" pos="0 -0.006 0"/>
-                  <site name="left_fingertip_b" class="finger" pos="0 0 -0.012"/>
+                  <site name="left_fingertip_b" class="finger" pos="0 0 0"/>
                 </body>
               </body>
             </body>
@@ -246,7 +246,7 @@
               <geom name="right_elbow" type="sphere" size="0.04" mass="0.3" material="accent"/>
               <geom name="right_forearm" class="forearm"/>
               <body name="right_wrist" pos="0 0 -0.26">
-                <joint name="right_wrist_pitch" type="hinge" axis="0 1 0" range="-1.8 1.8"
+                <joint name="right_wrist_pitch" type="hinge" axis="0 1 0" range="-2.3 2.3"
                        class="wrist"/>
                 <joint name="right_wrist_roll" type="hinge" axis="0 0 1" range="-2.9 2.9"
                        class="wrist"/>
@@ -262,12 +262,12 @@
                 <body name="right_finger_a" pos="0 0.006 -0.095">
                   <joint name="right_finger_a" class="finger" axis="0 1 0"/>
                   <geom name="right_finger_a" class="finger" pos="0 0.006 0"/>
-                  <site name="right_fingertip_a" class="finger" pos="0 0 -0.012"/>
+                  <site name="right_fingertip_a" class="finger" pos="0 0 0"/>
                 </body>
                 <body name="right_finger_b" pos="0 -0.006 -0.095">
                   <joint name="right_finger_b" class="finger" axis="0 -1 0"/>
                   <geom name="right_finger_b" class="finger" pos="0 -0.006 0"/>
-                  <site name="right_fingertip_b" class="finger" pos="0 0 -0.012"/>
+                  <site name="right_fingertip_b" class="finger" pos="0 0 0"/>
                 </body>
               </body>
             </body>
@@ -301,7 +301,7 @@
     <position name="left_forearm_roll" joint="left_forearm_roll" class="wrist"
               ctrlrange="-2.8 2.8"/>
     <position name="left_wrist_pitch" joint="left_wrist_pitch" class="wrist"
-              ctrlrange="-1.8 1.8"/>
+              ctrlrange="-2.3 2.3"/>
     <position name="left_wrist_roll" joint="left_wrist_roll" class="wrist"
               ctrlrange="-2.9 2.9"/>
     <position name="left_gripper" joint="left_finger_a" class="finger"/>
@@ -315,10 +315,20 @@
     <position name="right_forearm_roll" joint="right_forearm_roll" class="wrist"
               ctrlrange="-2.8 2.8"/>
     <position name="right_wrist_pitch" joint="right_wrist_pitch" class="wrist"
-              ctrlrange="-1.8 1.8"/>
+              ctrlrange="-2.3 2.3"/>
     <position name="right_wrist_roll" joint="right_wrist_roll" class="wrist"
               ctrlrange="-2.9 2.9"/>
     <position name="right_gripper" joint="right_finger_a" class="finger"/>
+    <!-- GraspAssist: finger adhesion, switched on by skills.grasp_assist.GraspAssist only while
+         both fingertip touch sensors of the hand report contact and the gripper is closing. -->
+    <adhesion name="left_grasp_assist_a" body="left_finger_a" ctrlrange="0 1"
+              gain="15"/>
+    <adhesion name="left_grasp_assist_b" body="left_finger_b" ctrlrange="0 1"
+              gain="15"/>
+    <adhesion name="right_grasp_assist_a" body="right_finger_a" ctrlrange="0 1"
+              gain="15"/>
+    <adhesion name="right_grasp_assist_b" body="right_finger_b" ctrlrange="0 1"
+              gain="15"/>
   </actuator>
 
   <sensor>
@@ -350,5 +360,22 @@
     <jointpos name="torso_lift_encoder" joint="torso_lift"/>
     <jointpos name="head_pan_encoder" joint="head_pan"/>
     <jointpos name="head_tilt_encoder" joint="head_tilt"/>
+    <!-- Arm joint encoders and gripper finger encoders (finger a; b mirrors it). -->
+    <jointpos name="left_shoulder_pitch_encoder" joint="left_shoulder_pitch"/>
+    <jointpos name="left_shoulder_roll_encoder" joint="left_shoulder_roll"/>
+    <jointpos name="left_shoulder_yaw_encoder" joint="left_shoulder_yaw"/>
+    <jointpos name="left_elbow_encoder" joint="left_elbow"/>
+    <jointpos name="left_forearm_roll_encoder" joint="left_forearm_roll"/>
+    <jointpos name="left_wrist_pitch_encoder" joint="left_wrist_pitch"/>
+    <jointpos name="left_wrist_roll_encoder" joint="left_wrist_roll"/>
+    <jointpos name="left_gripper_encoder" joint="left_finger_a"/>
+    <jointpos name="right_shoulder_pitch_encoder" joint="right_shoulder_pitch"/>
+    <jointpos name="right_shoulder_roll_encoder" joint="right_shoulder_roll"/>
+    <jointpos name="right_shoulder_yaw_encoder" joint="right_shoulder_yaw"/>
+    <jointpos name="right_elbow_encoder" joint="right_elbow"/>
+    <jointpos name="right_forearm_roll_encoder" joint="right_forearm_roll"/>
+    <jointpos name="right_wrist_pitch_encoder" joint="right_wrist_pitch"/>
+    <jointpos name="right_wrist_roll_encoder" joint="right_wrist_roll"/>
+    <jointpos name="right_gripper_encoder" joint="right_finger_a"/>
   </sensor>
 </mujoco>

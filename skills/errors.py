@@ -11,3 +11,7 @@ class SkillParameterError(SkillError, ValueError):
 
 class SimulationWarningError(SkillError):
     """Raised when MuJoCo reports a warning (instability, contact overflow...) during a skill."""
+
+
+class UnreachableTargetError(SkillError):
+    """Raised when no arm configuration puts a hand at a requested pose (IK did not converge)."""

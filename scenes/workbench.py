@@ -1,0 +1,193 @@
+"""Test fixtures for the arm skills: the robot in front of a table, with objects and fixtures.
+
+The robot stands at ``ROBOT_POSITION`` facing +x. Everything is specified in the robot's *base
+frame* (origin on the floor between the wheels, +x forward, +y left), which at reset coincides
+with the world frame shifted by ``ROBOT_POSITION``. The scene has a table, free objects (blocks,
+tags, boxes, marker, eraser), and optional fixtures (ink whiteboard, button, lidded box,
+pallets) built by ``scenes.fixtures`` and ``scenes.ink_board``.
+"""
+
+import dataclasses
+
+import mujoco
+import numpy as np
+from dm_control import mjcf
+
+from robot_model.home import reset_to_home
+from scenes.arena import ROBOT_PREFIX, build_arena
+from skills.arm_ik import SIDES, ArmKinematics, HandTarget, top_down_rotation
+from skills.arms import Arms, SceneMechanism
+
+ROBOT_POSITION: np.ndarray = np.array([0.5, 0.5, 0.0])
+"""World position of the robot's base frame origin at reset, in metres."""
+
+TORSO_LIFT: float = 0.2
+"""Torso lift of the robot in the workbench, in metres (shoulders 0.75 m above the floor)."""
+
+TABLE_HEIGHT: float = 0.40
+"""Height of the table top above the floor, in metres."""
+
+TABLE_X: tuple[float, float] = (0.28, 0.62)
+"""Near and far edges of the table along the base x axis, in metres."""
+
+TABLE_HALF_WIDTH: float = 0.5
+"""Half the table's extent along the base y axis, in metres."""
+
+READY_HAND: tuple[float, float, float] = (0.34, 0.2, 0.55)
+"""Left hand position of the ready posture (the right one is mirrored), base frame, metres."""
+
+
+@dataclasses.dataclass(frozen=True)
+class FreeObject:
+    """A box-shaped free object.
+
+    Attributes:
+        name: Body name (also the geom's).
+        half_size: Half extents ``(x, y, z)`` in its own frame, in metres.
+        position: Centre in the base frame at reset, in metres.
+        yaw: Rotation about +z at reset, in radians.
+        mass: Mass, in kilograms.
+        rgba: Colour.
+    """
+
+    name: str
+    half_size: tuple[float, float, float]
+    position: tuple[float, float, float]
+    yaw: float = 0.0
+    mass: float = 0.1
+    rgba: tuple[float, float, float, float] = (0.8, 0.3, 0.2, 1.0)
+
+
+def block(name: str, x: float, y: float, yaw: float = 0.0, edge: float = 0.04) -> FreeObject:
+    """A cubic block of ``edge`` metres resting on the table at ``(x, y)`` (base frame)."""
+    half = edge / 2
+    return FreeObject(name, (half, half, half), (x, y, TABLE_HEIGHT + half), yaw, 0.08)
+
+
+def tag(name: str, x: float, y: float, yaw: float = 0.0) -> FreeObject:
+    """A name-tag-sized card (6 x 3 x 2 cm) lying on the table at ``(x, y)`` (base frame)."""
+    return FreeObject(
+        name, (0.015, 0.03, 0.01), (x, y, TABLE_HEIGHT + 0.01), yaw, 0.03, (0.9, 0.9, 0.3, 1)
+    )
+
+
+def _add_free_object(worldbody: mjcf.Element, item: FreeObject) -> None:
+    position = ROBOT_POSITION + np.array(item.position)
+    body = worldbody.add("body", name=item.name, pos=position, euler=(0.0, 0.0, item.yaw))
+    body.add("freejoint", name=item.name)
+    body.add(
+        "geom",
+        name=item.name,
+        type="box",
+        size=item.half_size,
+        mass=item.mass,
+        rgba=item.rgba,
+        friction=(1.0, 0.01, 0.001),
+        condim=4,
+    )
+
+
+def build_workbench_mjcf(objects: tuple[FreeObject, ...], table: bool = True) -> mjcf.RootElement:
+    """Builds the MJCF of the workbench around the robot.
+
+    Args:
+        objects: Free objects of the scene.
+        table: Whether to add the table.
+
+    Returns:
+        The root element; fixtures may still be added to its worldbody.
+    """
+    arena = build_arena(2, 2, robot_tile=(0, 0), outer_walls=False)
+    arena.size.nconmax = 400
+    if table:
+        x0, x1 = TABLE_X
+        arena.worldbody.add(
+            "geom",
+            name="table",
+            type="box",
+            pos=ROBOT_POSITION + np.array([(x0 + x1) / 2, 0.0, TABLE_HEIGHT / 2]),
+            size=((x1 - x0) / 2, TABLE_HALF_WIDTH, TABLE_HEIGHT / 2),
+            rgba=(0.55, 0.42, 0.30, 1),
+        )
+    for item in objects:
+        _add_free_object(arena.worldbody, item)
+    return arena
+
+
+def ready_posture(kinematics: ArmKinematics) -> np.ndarray:
+    """Returns the ready posture: both hands above the table's near edge, pointing down.
+
+    Args:
+        kinematics: The arm model, at the workbench torso lift.
+
+    Returns:
+        Joint positions, shape (14,), in radians.
+    """
+    x, y, z = READY_HAND
+    seed = np.array([-0.5, 0.0, 0.0, -1.2, 0.0, 1.7, 0.0] * 2)
+    targets = {
+        side: HandTarget(np.array([x, sign * y, z]), top_down_rotation(np.pi / 2))
+        for side, sign in zip(SIDES, (1.0, -1.0), strict=True)
+    }
+    return kinematics.solve(targets, seed)
+
+
+class Workbench:
+    """A compiled workbench scene with the robot's arm controller, reset to the ready posture.
+
+    Args:
+        arena: The MJCF from ``build_workbench_mjcf`` with any fixtures added.
+        mechanisms: Builders of the scene mechanisms, called with the compiled model.
+    """
+
+    def __init__(
+        self,
+        arena: mjcf.RootElement,
+        mechanisms: tuple = (),
+    ) -> None:
+        self.model = mujoco.MjModel.from_xml_string(arena.to_xml_string(), arena.get_assets())
+        self.data = mujoco.MjData(self.model)
+        self.mechanisms: tuple[SceneMechanism, ...] = tuple(
+            build(self.model) for build in mechanisms
+        )
+        self._ready: np.ndarray | None = None
+        self.arms: Arms | None = None
+        self.reset()
+
+    def reset(self) -> Arms:
+        """Resets the scene: objects at their initial poses, robot ready; returns new ``Arms``."""
+        model, data = self.model, self.data
+        mujoco.mj_resetData(model, data)
+        reset_to_home(model, data, ROBOT_PREFIX)
+        lift = model.joint(f"{ROBOT_PREFIX}torso_lift")
+        data.qpos[lift.qposadr[0]] = TORSO_LIFT
+        data.ctrl[model.actuator(f"{ROBOT_PREFIX}torso_lift").id] = TORSO_LIFT
+        if self._ready is None:
+            self._ready = ready_posture(ArmKinematics(TORSO_LIFT))
+        for mechanism in self.mechanisms:
+            reset = getattr(mechanism, "reset", None)
+            if reset is not None:
+                reset()
+        mujoco.mj_forward(model, data)
+        self.arms = Arms(model, data, ROBOT_PREFIX, self.mechanisms)
+        self._set_arm_joints(self._ready)
+        return self.arms
+
+    def _set_arm_joints(self, q: np.ndarray) -> None:
+        model, data, arms = self.model, self.data, self.arms
+        names = arms.kinematics.model
+        for index in range(14):
+            joint = model.joint(ROBOT_PREFIX + names.joint(index).name)
+            data.qpos[joint.qposadr[0]] = q[index]
+        mujoco.mj_forward(model, data)
+        arms.reference = arms.io.joint_positions()
+        arms.track(arms.reference, np.zeros(14), np.zeros(14))
+        mujoco.mj_forward(model, data)
+
+    def object_pose(self, name: str) -> tuple[np.ndarray, np.ndarray]:
+        """Ground truth for tests: an object's centre and rotation (3, 3) in the base frame.
+
+        The base is held still during arm skills, so the base frame is its reset pose.
+        """
+        body = self.data.body(name)
+        return np.array(body.xpos) - ROBOT_POSITION, np.array(body.xmat).reshape(3, 3)

@@ -1,0 +1,101 @@
+"""Sensor and actuator access of the two arms and grippers, by addresses resolved once.
+
+Everything an arm controller may know goes through this class: joint encoders, gripper finger
+encoders and fingertip touch sensors. It never reads body poses or contacts.
+"""
+
+import mujoco
+import numpy as np
+
+from robot_model.specs import ARM_JOINT_SUFFIXES
+from skills.arm_ik import SIDES
+from skills.base_io import _actuator_id, _sensor_address
+from skills.errors import SkillParameterError
+
+
+class ArmIO:
+    """Reads the arms' encoders and touch sensors and writes their position commands.
+
+    Joint vectors have shape (14,), left arm then right arm, as in ``skills.arm_ik``.
+
+    Args:
+        model: Compiled model containing the robot.
+        data: Its simulation data.
+        prefix: Name prefix of the robot's elements ("" alone, ``"deictic_robot/"`` attached).
+
+    Raises:
+        SkillParameterError: If a sensor or actuator of the arms is missing.
+    """
+
+    def __init__(self, model: mujoco.MjModel, data: mujoco.MjData, prefix: str) -> None:
+        self.model = model
+        self.data = data
+        names = [f"{prefix}{side}_{suffix}" for side in SIDES for suffix in ARM_JOINT_SUFFIXES]
+        self._encoders = np.array([_sensor_address(model, f"{n}_encoder") for n in names])
+        self._joint_actuators = np.array([_actuator_id(model, n) for n in names])
+        self._grippers = {s: _actuator_id(model, f"{prefix}{s}_gripper") for s in SIDES}
+        self._gripper_encoders = {
+            s: _sensor_address(model, f"{prefix}{s}_gripper_encoder") for s in SIDES
+        }
+        self._touch = {
+            s: (
+                _sensor_address(model, f"{prefix}{s}_fingertip_a"),
+                _sensor_address(model, f"{prefix}{s}_fingertip_b"),
+            )
+            for s in SIDES
+        }
+        self._assist = {
+            s: (
+                _actuator_id(model, f"{prefix}{s}_grasp_assist_a"),
+                _actuator_id(model, f"{prefix}{s}_grasp_assist_b"),
+            )
+            for s in SIDES
+        }
+        self._torso_encoder = _sensor_address(model, f"{prefix}torso_lift_encoder")
+        actuators = self._joint_actuators
+        self.stiffness = np.array(model.actuator_gainprm[actuators, 0])
+        """Position gain of each arm joint actuator, shape (14,), in N m/rad."""
+        self.damping = -np.array(model.actuator_biasprm[actuators, 2])
+        """Velocity gain of each arm joint actuator, shape (14,), in N m s/rad."""
+        self.ctrl_low = np.array(model.actuator_ctrlrange[actuators, 0])
+        self.ctrl_high = np.array(model.actuator_ctrlrange[actuators, 1])
+        self.gripper_limit = float(model.actuator_ctrlrange[self._grippers["left"], 1])
+        """Largest finger travel of a gripper, in metres."""
+        if np.any(self.stiffness <= 0.0):
+            raise SkillParameterError("arm joint actuators must be position servos")
+
+    def joint_positions(self) -> np.ndarray:
+        """Returns the arm joint encoder readings, shape (14,), in radians."""
+        return np.array(self.data.sensordata[self._encoders])
+
+    def torso_lift(self) -> float:
+        """Returns the torso lift encoder reading, in metres."""
+        return float(self.data.sensordata[self._torso_encoder])
+
+    def gripper_opening(self, side: str) -> float:
+        """Returns the travel of one finger of a gripper from closed, in metres."""
+        return float(self.data.sensordata[self._gripper_encoders[side]])
+
+    def fingertip_forces(self, side: str) -> tuple[float, float]:
+        """Returns the normal forces on the two fingertip touch sensors of a hand, in newtons."""
+        a, b = self._touch[side]
+        sensordata = self.data.sensordata
+        return float(sensordata[a]), float(sensordata[b])
+
+    def command_joints(self, ctrl: np.ndarray) -> None:
+        """Sets the arm joint position commands, shape (14,), in radians (clipped to range)."""
+        self.data.ctrl[self._joint_actuators] = np.clip(ctrl, self.ctrl_low, self.ctrl_high)
+
+    def command_gripper(self, side: str, opening: float) -> None:
+        """Sets a gripper's finger position command, in metres from closed."""
+        self.data.ctrl[self._grippers[side]] = opening
+
+    def gripper_command(self, side: str) -> float:
+        """Returns a gripper's current finger position command, in metres from closed."""
+        return float(self.data.ctrl[self._grippers[side]])
+
+    def command_assist(self, side: str, on: bool) -> None:
+        """Switches the finger adhesion of a hand (the GraspAssist actuators) on or off."""
+        value = 1.0 if on else 0.0
+        for actuator in self._assist[side]:
+            self.data.ctrl[actuator] = value

@@ -1,0 +1,167 @@
+"""The arm controller of one robot: its sensors, its own model, and joint reference tracking.
+
+``Arms`` is what every arm skill acts through. It keeps a joint reference for the fourteen arm
+joints and tracks it with the position servos plus a model-based feed-forward: every control
+period, ``ctrl = q_ref + (tau_ff + kv * qd_ref) / kp``, where ``tau_ff`` is the inverse dynamics
+of the robot's own arm model at the *measured* encoder positions and the reference velocity and
+acceleration. The servo's own feedback then acts on the encoder error, so gravity and the
+servo's velocity damping do not make the arm sag or lag.
+"""
+
+import dataclasses
+from collections.abc import Sequence
+from typing import Protocol
+
+import mujoco
+import numpy as np
+
+from skills.arm_ik import SIDES, ArmKinematics, HandTarget, line_targets
+from skills.arm_io import ArmIO
+from skills.base_io import BaseIO
+from skills.grasp_assist import GraspAssist
+from skills.runner import SkillRunner
+
+JOINT_MAX_VELOCITY: float = 2.0
+"""Joint velocity limit of arm trajectories, in rad/s."""
+
+JOINT_MAX_ACCELERATION: float = 8.0
+"""Joint acceleration limit of arm trajectories, in rad/s^2."""
+
+JOINT_MAX_JERK: float = 60.0
+"""Joint jerk limit of arm trajectories, in rad/s^3."""
+
+
+class SceneMechanism(Protocol):
+    """A mechanism of the scene (ink board, button...) updated between simulation steps."""
+
+    def update(self, data: mujoco.MjData) -> None:
+        """Updates the mechanism from the current simulation state."""
+
+
+@dataclasses.dataclass(frozen=True)
+class HeldObject:
+    """What the robot knows about an object in one hand, from the grasp it made.
+
+    Attributes:
+        hand_in_object: Hand pose in the object's frame at the grasp: position (3,) in metres
+            and rotation (3, 3).
+        half_height: Half the object's height along its vertical axis, in metres.
+    """
+
+    hand_in_object: tuple[np.ndarray, np.ndarray]
+    half_height: float
+
+
+class Arms:
+    """Sensors, model, reference and runner of the two arms of one robot.
+
+    Args:
+        model: Compiled model containing the robot.
+        data: Its simulation data.
+        prefix: Name prefix of the robot's elements.
+        mechanisms: Scene mechanisms updated once per control period while arm skills run.
+    """
+
+    def __init__(
+        self,
+        model: mujoco.MjModel,
+        data: mujoco.MjData,
+        prefix: str,
+        mechanisms: tuple[SceneMechanism, ...] = (),
+    ) -> None:
+        self.model = model
+        self.data = data
+        self.io = ArmIO(model, data, prefix)
+        self.base_io = BaseIO(model, data, prefix)
+        self.runner = SkillRunner(model, data, self.base_io)
+        self.kinematics = ArmKinematics(self.io.torso_lift())
+        self.assist = GraspAssist(self.io)
+        self.mechanisms = mechanisms
+        self.held: dict[str, HeldObject | None] = dict.fromkeys(SIDES)
+        self.reference = self.io.joint_positions()
+        """Current joint reference, shape (14,), in radians."""
+        self.max_velocity = np.full(14, JOINT_MAX_VELOCITY)
+        self.max_acceleration = np.full(14, JOINT_MAX_ACCELERATION)
+        self.max_jerk = np.full(14, JOINT_MAX_JERK)
+
+    def solve(
+        self,
+        targets: dict[str, HandTarget],
+        seed: np.ndarray | None = None,
+        avoid_collisions: bool = True,
+    ) -> np.ndarray:
+        """Solves IK, by default from the current reference; see ``ArmKinematics.solve``."""
+        self.kinematics.set_torso_lift(self.io.torso_lift())
+        start = self.reference if seed is None else seed
+        return self.kinematics.solve(targets, start, avoid_collisions)
+
+    def solve_path(
+        self, targets: Sequence[dict[str, HandTarget]], seed: np.ndarray | None = None
+    ) -> np.ndarray:
+        """Solves IK for a sequence of hand targets, each seeded with the previous solution.
+
+        Args:
+            targets: Hand targets by side, one dict per waypoint.
+            seed: First seed, shape (14,); defaults to the current reference.
+
+        Returns:
+            Joint waypoints, shape (K, 14), in radians.
+
+        Raises:
+            UnreachableTargetError: If a waypoint is out of reach.
+        """
+        solutions = []
+        previous = self.reference if seed is None else seed
+        for waypoint in targets:
+            previous = self.solve(waypoint, seed=previous)
+            solutions.append(previous)
+        return np.array(solutions)
+
+    def line_path(self, side: str, offset: np.ndarray, spacing: float = 0.01) -> np.ndarray:
+        """Solves joint waypoints that move a hand by ``offset`` in a straight line.
+
+        The line starts at the hand pose of the current reference and keeps its orientation.
+
+        Args:
+            side: The hand.
+            offset: Displacement of the hand, shape (3,), base frame, in metres.
+            spacing: Largest distance between waypoints, in metres.
+
+        Returns:
+            Joint waypoints, shape (K, 14), in radians.
+
+        Raises:
+            UnreachableTargetError: If the line leaves the arm's reach.
+        """
+        self.kinematics.set_torso_lift(self.io.torso_lift())
+        start = HandTarget(*self.kinematics.hand_pose(side, self.reference))
+        end = start.shifted(offset)
+        return self.solve_path([{side: t} for t in line_targets(start, end, spacing)])
+
+    def track(self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> None:
+        """Sets the joint reference and commands the servos to follow it (see module doc).
+
+        Args:
+            q: Reference positions, shape (14,), in radians.
+            qd: Reference velocities, shape (14,), in rad/s.
+            qdd: Reference accelerations, shape (14,), in rad/s^2.
+        """
+        self.reference = q
+        torque = self.kinematics.feedforward_torques(self.io.joint_positions(), qd, qdd)
+        self.io.command_joints(q + (torque + self.io.damping * qd) / self.io.stiffness)
+
+    def hand_lag(self, side: str) -> np.ndarray:
+        """Returns the hand position of the reference minus that of the encoders, shape (3,).
+
+        Computed through the robot's own forward kinematics, in metres in the base frame; a
+        hand blocked by contact shows a lag that grows along the blocked direction.
+        """
+        reference, _ = self.kinematics.hand_pose(side, self.reference)
+        measured, _ = self.kinematics.hand_pose(side, self.io.joint_positions())
+        return reference - measured
+
+    def update_mechanisms(self) -> None:
+        """Updates the scene mechanisms and the GraspAssist; once per control period."""
+        for mechanism in self.mechanisms:
+            mechanism.update(self.data)
+        self.assist.update()

@@ -1,0 +1,121 @@
+"""Grasp: pick an object up from above with one hand, closing the fingers until they touch.
+
+Phases: open the gripper wider than the object, move above it, descend (stopping early if a
+fingertip touches something), close until both fingertip touch sensors report contact and
+squeeze, lift, then check from the sensors that the object is held (both fingertips touch and
+the gripper stopped before closing fully). Closing on nothing really closes the hand, lifts it
+and ends in the typed failure ``NOTHING_GRASPED``.
+"""
+
+import numpy as np
+
+from skills.arm_ik import HandTarget, line_targets, top_down_rotation
+from skills.arm_motion import CheckPhase, GripperPhase, MovePhase, holds, run_phases, touch_guard
+from skills.arm_result import ArmFailure, ArmResult, refused
+from skills.arms import Arms, HeldObject
+from skills.errors import SkillParameterError, UnreachableTargetError
+
+APPROACH_HEIGHT: float = 0.07
+"""Height of the pre-grasp (and lift) pose above the grasp pose, in metres."""
+
+FINGER_BELOW_HAND: float = 0.010
+"""How far the fingertips reach below the hand site, in metres."""
+
+SURFACE_CLEARANCE: float = 0.004
+"""Gap kept between the fingertips and the surface under the object, in metres."""
+
+FINGER_INNER_OFFSET: float = 0.006
+"""Half the gap between the closed fingers' inner faces, in metres."""
+
+OPEN_MARGIN: float = 0.018
+"""Clearance of each open finger from the object's side, in metres."""
+
+DESCENT_SPEED: float = 0.5
+"""Fraction of the joint velocity limit used to descend onto or lift off an object."""
+
+PATH_SPACING: float = 0.01
+"""Distance between the IK waypoints of straight hand moves, in metres."""
+
+GRASP_BUDGET: float = 3.5
+"""Simulated-time budget of a grasp, in seconds."""
+
+
+def rotation_z(yaw: float) -> np.ndarray:
+    """Returns the rotation matrix (3, 3) of a rotation by ``yaw`` radians about +z."""
+    cos_yaw, sin_yaw = np.cos(yaw), np.sin(yaw)
+    return np.array([[cos_yaw, -sin_yaw, 0.0], [sin_yaw, cos_yaw, 0.0], [0.0, 0.0, 1.0]])
+
+
+def closing_yaw(yaw: float) -> float:
+    """Returns the equivalent closing direction in ``(0, pi]`` radians.
+
+    The fingers are symmetric, so a half turn is the same grasp; this range keeps the wrist
+    within a quarter turn of its natural closing direction (+y, ``pi / 2``).
+    """
+    return float(yaw - np.pi * np.ceil(yaw / np.pi - 1.0))
+
+
+def grasp(
+    arms: Arms,
+    side: str,
+    position: np.ndarray,
+    yaw: float,
+    half_width: float,
+    half_height: float,
+    budget_seconds: float = GRASP_BUDGET,
+) -> ArmResult:
+    """Grasps an upright object from above with one hand.
+
+    Args:
+        arms: The arm controller.
+        side: ``"left"`` or ``"right"``.
+        position: Object centre in the base frame, shape (3,), in metres (from perception).
+        yaw: Direction the fingers close along, in radians about +z in the base frame (the
+            object's narrow horizontal axis).
+        half_width: Half the object's width along that direction, in metres.
+        half_height: Half the object's height, in metres.
+        budget_seconds: Simulated-time budget, in seconds.
+
+    Returns:
+        Done with the object held; refused ``UNREACHABLE`` before moving if a pose is out of
+        reach; failed ``NOTHING_GRASPED`` if the hand closed on nothing.
+
+    Raises:
+        SkillParameterError: If the sizes are not positive or the object is too wide.
+    """
+    if half_width <= 0.0 or half_height <= 0.0:
+        raise SkillParameterError("object sizes must be positive")
+    opening = half_width - FINGER_INNER_OFFSET + OPEN_MARGIN
+    if opening > arms.io.gripper_limit:
+        raise SkillParameterError(f"an object {2 * half_width} m wide does not fit in the hand")
+    position = np.asarray(position, dtype=float)
+    yaw = closing_yaw(yaw)
+    bottom = position[2] - half_height
+    hand = np.array(
+        [position[0], position[1], max(position[2], bottom + FINGER_BELOW_HAND + SURFACE_CLEARANCE)]
+    )
+    target = HandTarget(hand, top_down_rotation(yaw))
+    above = target.shifted([0.0, 0.0, APPROACH_HEIGHT])
+    try:
+        q_above = arms.solve({side: above})
+        descent = arms.solve_path(
+            [{side: t} for t in line_targets(above, target, PATH_SPACING)], seed=q_above
+        )
+    except UnreachableTargetError as error:
+        return refused(ArmFailure.UNREACHABLE, str(error))
+    phases = [
+        GripperPhase(side, opening),
+        MovePhase(q_above),
+        MovePhase(descent, guard=touch_guard(side), speed_scale=DESCENT_SPEED),
+        GripperPhase(side, 0.0, until_contact=True),
+        MovePhase(np.vstack([descent[-2::-1], q_above]), speed_scale=DESCENT_SPEED),
+        CheckPhase(lambda arms: holds(arms, side), ArmFailure.NOTHING_GRASPED),
+    ]
+    result = run_phases(arms, phases, budget_seconds)
+    if result.done:
+        object_rotation = rotation_z(yaw)
+        arms.held[side] = HeldObject(
+            (object_rotation.T @ (hand - position), object_rotation.T @ target.rotation),
+            half_height,
+        )
+    return result
