@@ -188,7 +188,7 @@
                  class="shoulder"/>
           <geom name="left_shoulder" type="sphere" size="0.05" mass="0.8" material="accent"/>
           <body name="left_upper_arm" pos="0 0.02 0">
-            <joint name="left_shoulder_roll" type="hinge" axis="1 0 0" range="-0.2 2.6"
+            <joint name="left_shoulder_roll" type="hinge" axis="1 0 0" range="-0.6 2.6"
                    class="shoulder"/>
             <joint name="left_shoulder_yaw" type="hinge" axis="0 0 1" range="-2.6 2.6"
                    class="shoulder"/>
@@ -233,7 +233,7 @@
                  class="shoulder"/>
           <geom name="right_shoulder" type="sphere" size="0.05" mass="0.8" material="accent"/>
           <body name="right_upper_arm" pos="0 -0.02 0">
-            <joint name="right_shoulder_roll" type="hinge" axis="1 0 0" range="-2.6 0.2"
+            <joint name="right_shoulder_roll" type="hinge" axis="1 0 0" range="-2.6 0.6"
                    class="shoulder"/>
             <joint name="right_shoulder_yaw" type="hinge" axis="0 0 1" range="-2.6 2.6"
                    class="shoulder"/>
@@ -294,7 +294,7 @@
     <position name="left_shoulder_pitch" joint="left_shoulder_pitch" class="shoulder"
               ctrlrange="-3.0 1.2"/>
     <position name="left_shoulder_roll" joint="left_shoulder_roll" class="shoulder"
-              ctrlrange="-0.2 2.6"/>
+              ctrlrange="-0.6 2.6"/>
     <position name="left_shoulder_yaw" joint="left_shoulder_yaw" class="shoulder"
               ctrlrange="-2.6 2.6"/>
     <position name="left_elbow" joint="left_elbow" class="elbow" ctrlrange="-2.5 0"/>
@@ -308,7 +308,7 @@
     <position name="right_shoulder_pitch" joint="right_shoulder_pitch" class="shoulder"
               ctrlrange="-3.0 1.2"/>
     <position name="right_shoulder_roll" joint="right_shoulder_roll" class="shoulder"
-              ctrlrange="-2.6 0.2"/>
+              ctrlrange="-2.6 0.6"/>
     <position name="right_shoulder_yaw" joint="right_shoulder_yaw" class="shoulder"
               ctrlrange="-2.6 2.6"/>
     <position name="right_elbow" joint="right_elbow" class="elbow" ctrlrange="-2.5 0"/>

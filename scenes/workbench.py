@@ -170,6 +170,7 @@ class Workbench:
                 reset()
         mujoco.mj_forward(model, data)
         self.arms = Arms(model, data, ROBOT_PREFIX, self.mechanisms)
+        self.arms.nominal_posture = self._ready
         self._set_arm_joints(self._ready)
         return self.arms
 

@@ -1,10 +1,11 @@
 """Arm skills as sequences of phases: joint moves, guarded moves, gripper moves and checks.
 
 An ``ArmSequence`` is a skill for ``skills.runner.SkillRunner``. Each control period it updates
-the scene mechanisms and the GraspAssist, then lets its current phase set the joint reference
-(tracked by ``Arms.track``) or the gripper command. A phase ends done (the next one starts),
-or with an ``ArmFailure`` (the skill ends failed, holding the arm where it is). The base wheels
-are commanded to zero velocity throughout.
+the scene mechanisms and the GraspAssist, holds the wheels at their encoder angles from the
+start (velocity commands proportional to the drift, zero when still), then lets its current
+phase set the joint reference (tracked by ``Arms.track``) or the gripper command. A phase
+ends done (the next one starts), or with an ``ArmFailure`` (the skill ends failed, holding
+the arm where it is).
 """
 
 from collections.abc import Callable, Sequence
@@ -38,6 +39,9 @@ SQUEEZE: float = 0.008
 
 GRIP_SETTLE_TIME: float = 0.12
 """Time the gripper squeezes or opens before its phase ends, in seconds."""
+
+WHEEL_HOLD_GAIN: float = 10.0
+"""Wheel velocity command per radian of wheel encoder drift while the arms work, in 1/s."""
 
 Guard = Callable[[Arms], bool]
 """A condition on the sensors that stops a guarded move when it becomes true."""
@@ -219,10 +223,19 @@ class ArmSequence:
         self.failure: ArmFailure | None = None
         self._index = 0
         self._phase_start = 0.0
+        self._wheel_hold = (0.0, 0.0)
+
+    def _hold_wheels(self) -> None:
+        base_io = self.arms.base_io
+        (left, right), (left_hold, right_hold) = base_io.wheel_angles(), self._wheel_hold
+        base_io.command_wheels(
+            WHEEL_HOLD_GAIN * (left_hold - left), WHEEL_HOLD_GAIN * (right_hold - right)
+        )
 
     def start(self) -> None:
         """Holds the base still and begins the first phase."""
-        self.arms.base_io.command_wheels(0.0, 0.0)
+        self._wheel_hold = self.arms.base_io.wheel_angles()
+        self._hold_wheels()
         self.failure = None
         self._index = 0
         self._phase_start = 0.0
@@ -232,6 +245,7 @@ class ArmSequence:
         """Runs one control period of the current phase."""
         arms = self.arms
         arms.update_mechanisms()
+        self._hold_wheels()
         while True:
             status = self.phases[self._index].step(arms, time - self._phase_start)
             if isinstance(status, ArmFailure):

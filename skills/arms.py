@@ -18,6 +18,7 @@ import numpy as np
 from skills.arm_ik import SIDES, ArmKinematics, HandTarget, line_targets
 from skills.arm_io import ArmIO
 from skills.base_io import BaseIO
+from skills.errors import UnreachableTargetError
 from skills.grasp_assist import GraspAssist
 from skills.runner import SkillRunner
 
@@ -80,6 +81,8 @@ class Arms:
         self.held: dict[str, HeldObject | None] = dict.fromkeys(SIDES)
         self.reference = self.io.joint_positions()
         """Current joint reference, shape (14,), in radians."""
+        self.nominal_posture: np.ndarray | None = None
+        """Joint positions (14,) that IK retries from when a solve from the seed fails."""
         self.max_velocity = np.full(14, JOINT_MAX_VELOCITY)
         self.max_acceleration = np.full(14, JOINT_MAX_ACCELERATION)
         self.max_jerk = np.full(14, JOINT_MAX_JERK)
@@ -90,10 +93,23 @@ class Arms:
         seed: np.ndarray | None = None,
         avoid_collisions: bool = True,
     ) -> np.ndarray:
-        """Solves IK, by default from the current reference; see ``ArmKinematics.solve``."""
+        """Solves IK, by default from the current reference; see ``ArmKinematics.solve``.
+
+        If the solve from the seed fails and ``nominal_posture`` is set, it is retried once from
+        the nominal posture (for the target arms), which escapes the seed's local minimum.
+        """
         self.kinematics.set_torso_lift(self.io.torso_lift())
         start = self.reference if seed is None else seed
-        return self.kinematics.solve(targets, start, avoid_collisions)
+        try:
+            return self.kinematics.solve(targets, start, avoid_collisions)
+        except UnreachableTargetError:
+            if self.nominal_posture is None:
+                raise
+        retry = np.array(start)
+        for side in targets:
+            arm = slice(0, 7) if side == SIDES[0] else slice(7, 14)
+            retry[arm] = self.nominal_posture[arm]
+        return self.kinematics.solve(targets, retry, avoid_collisions)
 
     def solve_path(
         self, targets: Sequence[dict[str, HandTarget]], seed: np.ndarray | None = None
