@@ -71,7 +71,7 @@
         <joint type="slide" range="0 0.04" damping="5" armature="0.01"
               />
         <geom type="box" size="0.008 0.006 0.025" mass="0.05" material="rubber"
-              friction="1.5 0.01 0.001" condim="4"/>
+              friction="1.5 0.05 0.001" condim="4"/>
         <position kp="500" kv="20" ctrlrange="0 0.04" forcerange="-40 40"/>
         <site type="box" size="0.01 0.004 0.027" rgba="1 0 0 0.3"/>
       </default>

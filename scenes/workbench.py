@@ -15,8 +15,10 @@ from dm_control import mjcf
 
 from robot_model.home import reset_to_home
 from scenes.arena import ROBOT_PREFIX, build_arena
+from scenes.ink_board import BoardSpec, add_eraser, add_ink_board, add_marker
 from skills.arm_ik import SIDES, ArmKinematics, HandTarget, top_down_rotation
 from skills.arms import Arms, SceneMechanism
+from skills.grasp import FINGER_INNER_OFFSET, grip
 
 ROBOT_POSITION: np.ndarray = np.array([0.5, 0.5, 0.0])
 """World position of the robot's base frame origin at reset, in metres."""
@@ -87,12 +89,18 @@ def _add_free_object(worldbody: mjcf.Element, item: FreeObject) -> None:
     )
 
 
-def build_workbench_mjcf(objects: tuple[FreeObject, ...], table: bool = True) -> mjcf.RootElement:
+def build_workbench_mjcf(
+    objects: tuple[FreeObject, ...] = (),
+    table: bool = True,
+    board: BoardSpec | None = None,
+) -> mjcf.RootElement:
     """Builds the MJCF of the workbench around the robot.
 
     Args:
         objects: Free objects of the scene.
         table: Whether to add the table.
+        board: The whiteboard's grid, or None for no board; with a board come a marker and
+            an eraser (parked on the floor behind the robot until ``Workbench.hold_tool``).
 
     Returns:
         The root element; fixtures may still be added to its worldbody.
@@ -111,6 +119,10 @@ def build_workbench_mjcf(objects: tuple[FreeObject, ...], table: bool = True) ->
         )
     for item in objects:
         _add_free_object(arena.worldbody, item)
+    if board is not None:
+        add_ink_board(arena.worldbody, board, ROBOT_POSITION)
+        add_marker(arena.worldbody, ROBOT_POSITION + np.array([-0.5, 0.3, 0.01]))
+        add_eraser(arena.worldbody, ROBOT_POSITION + np.array([-0.5, -0.3, 0.02]))
     return arena
 
 
@@ -184,6 +196,40 @@ class Workbench:
         arms.reference = arms.io.joint_positions()
         arms.track(arms.reference, np.zeros(14), np.zeros(14))
         mujoco.mj_forward(model, data)
+
+    def hold_tool(self, body: str, side: str, depth: float, half_width: float) -> None:
+        """Reset-time helper: puts a tool between a hand's open fingers and grips it.
+
+        The tool's z axis is aligned with the hand's z axis (so its -z end points out along
+        the fingers) with its origin ``depth`` metres beyond the hand site; then the gripper
+        closes until both fingertips touch (``grasp.grip``).
+
+        Args:
+            body: Name of the tool's free body.
+            side: The hand.
+            depth: Distance of the tool origin beyond the hand site along the fingers, metres.
+            half_width: Half the tool's width across the fingers, in metres.
+
+        Raises:
+            RuntimeError: If the hand does not end up holding the tool.
+        """
+        model, data = self.model, self.data
+        site = data.site(f"{ROBOT_PREFIX}{side}_hand")
+        rotation = np.array(site.xmat).reshape(3, 3)
+        quaternion = np.zeros(4)
+        mujoco.mju_mat2Quat(quaternion, rotation.ravel())
+        joint = model.joint(body)
+        data.qpos[joint.qposadr[0] : joint.qposadr[0] + 3] = site.xpos - depth * rotation[:, 2]
+        data.qpos[joint.qposadr[0] + 3 : joint.qposadr[0] + 7] = quaternion
+        opening = half_width - FINGER_INNER_OFFSET - 0.0003
+        for finger in ("a", "b"):
+            finger_joint = model.joint(f"{ROBOT_PREFIX}{side}_finger_{finger}")
+            data.qpos[finger_joint.qposadr[0]] = opening
+        self.arms.io.command_gripper(side, opening)
+        mujoco.mj_forward(model, data)
+        result = grip(self.arms, side)
+        if not result.done:
+            raise RuntimeError(f"the {side} hand did not grip the {body}: {result.result.reason}")
 
     def object_pose(self, name: str) -> tuple[np.ndarray, np.ndarray]:
         """Ground truth for tests: an object's centre and rotation (3, 3) in the base frame.

@@ -19,7 +19,7 @@ from skills.arms import Arms
 from skills.grasp_assist import TOUCH_THRESHOLD, fingertips_touch
 from skills.result import SkillOutcome, SkillStatus
 
-SETTLE_TIME: float = 0.1
+SETTLE_TIME: float = 0.05
 """Time a move waits after its trajectory for the encoders to settle, at most, in seconds."""
 
 SETTLE_TOLERANCE: float = 0.002

@@ -28,7 +28,7 @@ JOINT_MAX_VELOCITY: float = 2.0
 JOINT_MAX_ACCELERATION: float = 8.0
 """Joint acceleration limit of arm trajectories, in rad/s^2."""
 
-JOINT_MAX_JERK: float = 60.0
+JOINT_MAX_JERK: float = 150.0
 """Joint jerk limit of arm trajectories, in rad/s^3."""
 
 

@@ -119,3 +119,21 @@ def grasp(
             half_height,
         )
     return result
+
+
+def grip(arms: Arms, side: str, budget_seconds: float = 1.0) -> ArmResult:
+    """Closes a hand until both fingertips touch what is between them, and checks the hold.
+
+    Args:
+        arms: The arm controller.
+        side: The hand.
+        budget_seconds: Simulated-time budget, in seconds.
+
+    Returns:
+        Done if the hand holds something; failed ``NOTHING_GRASPED`` otherwise.
+    """
+    phases = [
+        GripperPhase(side, 0.0, until_contact=True),
+        CheckPhase(lambda arms: holds(arms, side), ArmFailure.NOTHING_GRASPED),
+    ]
+    return run_phases(arms, phases, budget_seconds)
