@@ -72,7 +72,7 @@
               />
         <geom type="box" size="0.008 0.006 0.025" mass="0.05" material="rubber"
               friction="1.5 0.05 0.001" condim="4"/>
-        <position kp="500" kv="20" ctrlrange="0 0.04" forcerange="-40 40"/>
+        <position kp="500" kv="20" ctrlrange="-0.01 0.04" forcerange="-40 40"/>
         <site type="box" size="0.01 0.004 0.027" rgba="1 0 0 0.3"/>
       </default>
       <default class="head">
@@ -279,9 +279,9 @@
 
   <equality>
     <joint name="left_fingers" joint1="left_finger_b" joint2="left_finger_a"
-           polycoef="0 1 0 0 0"/>
+           polycoef="0 1 0 0 0" solref="0.004 1"/>
     <joint name="right_fingers" joint1="right_finger_b" joint2="right_finger_a"
-           polycoef="0 1 0 0 0"/>
+           polycoef="0 1 0 0 0" solref="0.004 1"/>
   </equality>
 
   <actuator>
@@ -319,16 +319,6 @@
     <position name="right_wrist_roll" joint="right_wrist_roll" class="wrist"
               ctrlrange="-2.9 2.9"/>
     <position name="right_gripper" joint="right_finger_a" class="finger"/>
-    <!-- GraspAssist: finger adhesion, switched on by skills.grasp_assist.GraspAssist only while
-         both fingertip touch sensors of the hand report contact and the gripper is closing. -->
-    <adhesion name="left_grasp_assist_a" body="left_finger_a" ctrlrange="0 1"
-              gain="15"/>
-    <adhesion name="left_grasp_assist_b" body="left_finger_b" ctrlrange="0 1"
-              gain="15"/>
-    <adhesion name="right_grasp_assist_a" body="right_finger_a" ctrlrange="0 1"
-              gain="15"/>
-    <adhesion name="right_grasp_assist_b" body="right_finger_b" ctrlrange="0 1"
-              gain="15"/>
   </actuator>
 
   <sensor>

@@ -47,6 +47,10 @@ TOOL_END_PRELOAD: float = 1.0
 TOOL_END_TRAVEL: float = 0.01
 """How far a tool's end can be pushed in, in metres."""
 
+TOOL_END_PROTRUSION: float = 0.01
+"""How far a tool's sprung end sticks out of its body at rest, in metres (more than the press
+depth, so only the end touches the board)."""
+
 ERASER_PAD_HALF_THICKNESS: float = 0.004
 """Half the thickness of the eraser's felt pad, in metres."""
 
@@ -187,14 +191,14 @@ def add_marker(worldbody: mjcf.Element, position: np.ndarray) -> None:
     body.add(
         "geom",
         name="marker_shaft",
-        type="box",
-        size=(MARKER_HALF_WIDTH, MARKER_HALF_WIDTH, MARKER_HALF_LENGTH),
-        mass=0.02,
+        type="cylinder",
+        size=(MARKER_HALF_WIDTH, MARKER_HALF_LENGTH),
+        mass=0.1,
         rgba=(0.1, 0.1, 0.5, 1),
         friction=(1.0, 0.01, 0.001),
         condim=4,
     )
-    tip = _add_sprung_end(body, "marker_tip", -MARKER_HALF_LENGTH)
+    tip = _add_sprung_end(body, "marker_tip", -MARKER_HALF_LENGTH - TOOL_END_PROTRUSION)
     tip.add(
         "geom",
         name=MARKER_TIP_GEOM,
@@ -217,12 +221,14 @@ def add_eraser(worldbody: mjcf.Element, position: np.ndarray) -> None:
         type="box",
         size=(half_x, half_y, half_z - ERASER_PAD_HALF_THICKNESS),
         pos=(0.0, 0.0, ERASER_PAD_HALF_THICKNESS),
-        mass=0.03,
+        mass=0.1,
         rgba=(0.3, 0.3, 0.3, 1),
         friction=(1.0, 0.01, 0.001),
         condim=4,
     )
-    pad = _add_sprung_end(body, "eraser_pad", -half_z + ERASER_PAD_HALF_THICKNESS)
+    pad = _add_sprung_end(
+        body, "eraser_pad", -half_z - TOOL_END_PROTRUSION + ERASER_PAD_HALF_THICKNESS
+    )
     pad.add(
         "geom",
         name=ERASER_PAD_GEOM,
@@ -238,14 +244,16 @@ MARKER_GRIP_DEPTH: float = 0.021
 """Depth of the marker's origin beyond the hand site when held, in metres: its back end then
 sits 1 mm below the palm, which backs it up if it slides while the tip presses on the board."""
 
-MARKER_TOOL_LENGTH: float = MARKER_GRIP_DEPTH + MARKER_HALF_LENGTH + TIP_RADIUS
+MARKER_TOOL_LENGTH: float = (
+    MARKER_GRIP_DEPTH + MARKER_HALF_LENGTH + TOOL_END_PROTRUSION + TIP_RADIUS
+)
 """Distance from the hand site to the held marker's tip, in metres."""
 
 ERASER_GRIP_DEPTH: float = 0.001
 """Depth of the eraser's origin beyond the hand site when held, in metres (back end 1 mm below
 the palm)."""
 
-ERASER_TOOL_LENGTH: float = ERASER_GRIP_DEPTH + ERASER_HALF_SIZE[2]
+ERASER_TOOL_LENGTH: float = ERASER_GRIP_DEPTH + ERASER_HALF_SIZE[2] + TOOL_END_PROTRUSION
 """Distance from the hand site to the held eraser's pad, in metres."""
 
 

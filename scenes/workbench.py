@@ -19,6 +19,7 @@ from scenes.ink_board import BoardSpec, add_eraser, add_ink_board, add_marker
 from skills.arm_ik import SIDES, ArmKinematics, HandTarget, top_down_rotation
 from skills.arms import Arms, SceneMechanism
 from skills.grasp import FINGER_INNER_OFFSET, grip
+from skills.grasp_assist import add_assist_welds
 
 ROBOT_POSITION: np.ndarray = np.array([0.5, 0.5, 0.0])
 """World position of the robot's base frame origin at reset, in metres."""
@@ -119,10 +120,14 @@ def build_workbench_mjcf(
         )
     for item in objects:
         _add_free_object(arena.worldbody, item)
+    graspable = [item.name for item in objects]
     if board is not None:
         add_ink_board(arena.worldbody, board, ROBOT_POSITION)
         add_marker(arena.worldbody, ROBOT_POSITION + np.array([-0.5, 0.3, 0.01]))
         add_eraser(arena.worldbody, ROBOT_POSITION + np.array([-0.5, -0.3, 0.02]))
+        graspable += ["marker", "eraser"]
+    robot = arena.find("attachment_frame", ROBOT_PREFIX.rstrip("/")).find_all("body")[0].root
+    add_assist_welds(arena, robot, graspable)
     return arena
 
 

@@ -44,13 +44,6 @@ class ArmIO:
             )
             for s in SIDES
         }
-        self._assist = {
-            s: (
-                _actuator_id(model, f"{prefix}{s}_grasp_assist_a"),
-                _actuator_id(model, f"{prefix}{s}_grasp_assist_b"),
-            )
-            for s in SIDES
-        }
         self._torso_encoder = _sensor_address(model, f"{prefix}torso_lift_encoder")
         actuators = self._joint_actuators
         self.stiffness = np.array(model.actuator_gainprm[actuators, 0])
@@ -93,9 +86,3 @@ class ArmIO:
     def gripper_command(self, side: str) -> float:
         """Returns a gripper's current finger position command, in metres from closed."""
         return float(self.data.ctrl[self._grippers[side]])
-
-    def command_assist(self, side: str, on: bool) -> None:
-        """Switches the finger adhesion of a hand (the GraspAssist actuators) on or off."""
-        value = 1.0 if on else 0.0
-        for actuator in self._assist[side]:
-            self.data.ctrl[actuator] = value

@@ -25,7 +25,7 @@ SETTLE_TIME: float = 0.05
 SETTLE_TOLERANCE: float = 0.002
 """Largest joint error for a move to count as settled, in radians."""
 
-LOSS_PERIODS: int = 3
+LOSS_PERIODS: int = 5
 """Consecutive control periods without both fingertip contacts that mean the object is lost."""
 
 GRIPPER_SPEED: float = 0.15
@@ -34,8 +34,8 @@ GRIPPER_SPEED: float = 0.15
 GRIPPER_CLOSED: float = 0.002
 """Finger travel below which a gripper counts as fully closed, in metres."""
 
-SQUEEZE: float = 0.008
-"""How far past the first contact the finger command goes to grip, in metres (4 N)."""
+SQUEEZE: float = 0.01
+"""How far past the first contact the finger command goes to grip, in metres (5 N)."""
 
 GRIP_SETTLE_TIME: float = 0.12
 """Time the gripper squeezes or opens before its phase ends, in seconds."""
@@ -178,7 +178,7 @@ class GripperPhase:
         if self._contact_time is not None:
             return elapsed - self._contact_time >= GRIP_SETTLE_TIME
         if self.until_contact and fingertips_touch(io, side):
-            io.command_gripper(side, max(io.gripper_opening(side) - SQUEEZE, 0.0))
+            io.command_gripper(side, io.gripper_opening(side) - SQUEEZE)
             self._contact_time = elapsed
             return False
         travel = GRIPPER_SPEED * elapsed

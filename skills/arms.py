@@ -76,7 +76,7 @@ class Arms:
         self.base_io = BaseIO(model, data, prefix)
         self.runner = SkillRunner(model, data, self.base_io)
         self.kinematics = ArmKinematics(self.io.torso_lift())
-        self.assist = GraspAssist(self.io)
+        self.assist = GraspAssist(model, data, prefix, self.io)
         self.mechanisms = mechanisms
         self.held: dict[str, HeldObject | None] = dict.fromkeys(SIDES)
         self.reference = self.io.joint_positions()

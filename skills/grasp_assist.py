@@ -1,17 +1,29 @@
-"""GraspAssist: finger adhesion that only helps a grasp the fingers already make.
+"""GraspAssist: a weld that only helps a grasp the fingers already make.
 
-Each finger of each hand carries a MuJoCo ``adhesion`` actuator (``<side>_grasp_assist_a`` and
-``_b`` in ``robot.xml``), which pulls the finger onto what it touches. The assist is the only
-help the robot gets in holding things, and its rule is:
+Soft-contact friction lets a held object creep and pivot between two flat fingers, which ruins
+millimetre placement and writing. The GraspAssist is the one aid the robot gets in holding
+things: a MuJoCo weld equality between a hand (its wrist body) and an object, declared by the
+scene for every (hand, graspable body) pair (``add_assist_welds``) and inactive by default. Its
+rule, applied every control period:
 
-    the adhesion of a hand is on exactly while its gripper is commanded to close (the finger
-    command is below the measured finger travel) AND both of its fingertip touch sensors read
-    at least ``TOUCH_THRESHOLD``; it is off otherwise, in particular as soon as the gripper is
-    commanded open.
+    the weld of a hand is switched ON (fixing the object at its current pose in the hand) when
+    the gripper is commanded to close (finger command below the measured finger travel), both
+    fingertip touch sensors of that hand read at least ``TOUCH_THRESHOLD``, and both fingers
+    are in contact with the same body that has a weld with this hand; it stays on only while
+    that rule keeps holding, and is switched OFF as soon as the gripper is commanded open, a
+    fingertip loses contact, or the weld carries more than ``BREAK_FORCE`` (the assist is as
+    strong as a firm pinch, no stronger: a hard knock tears the object out of the hand).
 
-So it never grabs an object that the two fingers do not both touch, never works through one
-finger, and lets go on release. It is updated every control period from sensor readings only.
+Deciding *which* body to weld reads the contact list, like any scene mechanism; the decision
+to assist is made from the touch sensors and the gripper command alone, and the skills never
+see the weld.
 """
+
+from collections.abc import Iterable
+
+import mujoco
+import numpy as np
+from dm_control import mjcf
 
 from skills.arm_ik import SIDES
 from skills.arm_io import ArmIO
@@ -19,28 +31,119 @@ from skills.arm_io import ArmIO
 TOUCH_THRESHOLD: float = 0.5
 """Normal force on a fingertip touch sensor above which it reports contact, in newtons."""
 
+BREAK_FORCE: float = 40.0
+"""Force carried by the weld above which the assist lets go, in newtons."""
+
+WELD_PREFIX: str = "grasp_assist"
+"""Name prefix of the assist welds: ``grasp_assist:<side>:<body>``."""
+
 
 def fingertips_touch(arm_io: ArmIO, side: str) -> bool:
     """Returns whether both fingertip touch sensors of a hand report contact."""
     return min(arm_io.fingertip_forces(side)) >= TOUCH_THRESHOLD
 
 
-class GraspAssist:
-    """Applies the GraspAssist rule to both hands.
+def add_assist_welds(
+    root: mjcf.RootElement, robot: mjcf.RootElement, bodies: Iterable[str]
+) -> None:
+    """Declares the (inactive) assist welds between both hands and the given bodies.
 
     Args:
+        root: The scene's MJCF root, with the robot attached.
+        robot: The attached robot's MJCF root.
+        bodies: Names of the graspable free bodies in ``root``.
+    """
+    for side in SIDES:
+        wrist = robot.find("body", f"{side}_wrist")
+        for name in bodies:
+            root.equality.add(
+                "weld",
+                name=f"{WELD_PREFIX}:{side}:{name}",
+                body1=wrist,
+                body2=root.find("body", name),
+                active=False,
+                solref=(0.004, 1.0),
+            )
+
+
+class GraspAssist:
+    """Applies the GraspAssist rule (see module doc) to both hands.
+
+    Args:
+        model: Compiled model with the welds of ``add_assist_welds`` (none is fine).
+        data: Its simulation data.
+        prefix: Name prefix of the robot's elements.
         arm_io: Sensor and actuator access of the arms.
     """
 
-    def __init__(self, arm_io: ArmIO) -> None:
+    def __init__(
+        self, model: mujoco.MjModel, data: mujoco.MjData, prefix: str, arm_io: ArmIO
+    ) -> None:
+        self.model = model
+        self.data = data
         self.arm_io = arm_io
+        self._welds: dict[str, dict[int, int]] = {side: {} for side in SIDES}
+        for index in range(model.neq):
+            parts = model.equality(index).name.split(":")
+            if len(parts) == 3 and parts[0] == WELD_PREFIX and parts[1] in SIDES:
+                self._welds[parts[1]][int(model.eq_obj2id[index])] = index
+        self._fingers = {
+            side: (
+                model.geom(f"{prefix}{side}_finger_a").id,
+                model.geom(f"{prefix}{side}_finger_b").id,
+            )
+            for side in SIDES
+        }
+        self.active: dict[str, int | None] = dict.fromkeys(SIDES)
+        """Index of the active weld of each hand, or None."""
 
-    def active(self, side: str) -> bool:
-        """Returns whether the rule switches the assist of a hand on, from its sensors now."""
+    def rule_holds(self, side: str) -> bool:
+        """Whether the gripper is closing and both fingertips report contact (sensors only)."""
         closing = self.arm_io.gripper_command(side) < self.arm_io.gripper_opening(side)
         return closing and fingertips_touch(self.arm_io, side)
 
     def update(self) -> None:
-        """Switches each hand's adhesion on or off by the rule; call once per control period."""
+        """Switches each hand's weld on or off by the rule; call once per control period."""
         for side in SIDES:
-            self.arm_io.command_assist(side, self.active(side))
+            weld = self.active[side]
+            if weld is not None and (not self.rule_holds(side) or self._overloaded(weld)):
+                self.data.eq_active[weld] = 0
+                self.active[side] = None
+            elif weld is None and self.rule_holds(side):
+                self._engage(side)
+
+    def _engage(self, side: str) -> None:
+        body = self._pinched_body(side)
+        weld = self._welds[side].get(body) if body is not None else None
+        if weld is None:
+            return
+        model, data = self.model, self.data
+        hand, held = int(model.eq_obj1id[weld]), int(model.eq_obj2id[weld])
+        hand_rotation = data.xmat[hand].reshape(3, 3)
+        model.eq_data[weld, 3:6] = hand_rotation.T @ (data.xpos[held] - data.xpos[hand])
+        inverse = np.zeros(4)
+        mujoco.mju_negQuat(inverse, data.xquat[hand])
+        relative = np.zeros(4)
+        mujoco.mju_mulQuat(relative, inverse, data.xquat[held])
+        model.eq_data[weld, 6:10] = relative
+        model.eq_data[weld, 0:3] = 0.0
+        data.eq_active[weld] = 1
+        self.active[side] = weld
+
+    def _pinched_body(self, side: str) -> int | None:
+        finger_a, finger_b = self._fingers[side]
+        touched: dict[int, set[int]] = {}
+        geom_body = self.model.geom_bodyid
+        for contact in self.data.contact[: self.data.ncon]:
+            for finger, other in ((contact.geom1, contact.geom2), (contact.geom2, contact.geom1)):
+                if finger in (finger_a, finger_b):
+                    touched.setdefault(int(geom_body[other]), set()).add(int(finger))
+        pinched = [body for body, fingers in touched.items() if len(fingers) == 2]
+        return min(pinched) if pinched else None
+
+    def _overloaded(self, weld: int) -> bool:
+        data = self.data
+        rows = np.flatnonzero(
+            (data.efc_type == mujoco.mjtConstraint.mjCNSTR_EQUALITY) & (data.efc_id == weld)
+        )
+        return bool(rows.size) and float(np.linalg.norm(data.efc_force[rows[:3]])) > BREAK_FORCE

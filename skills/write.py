@@ -28,7 +28,7 @@ STANDOFF: float = 0.08
 PRESS_DEPTH: float = 0.006
 """How far behind the board surface the tool's reference goes while tracing, in metres."""
 
-CONTACT_LAG: float = 0.0005
+CONTACT_LAG: float = 0.0003
 """Lag along the board normal that shows the tool touches the board, in metres."""
 
 STROKE_SPACING: float = 0.005
@@ -46,7 +46,7 @@ ERASE_BUDGET: float = 6.0
 SYMBOL_STROKES: dict[str, tuple[tuple[tuple[float, float], ...], ...]] = {
     "0": (
         tuple(
-            (round(0.65 * np.sin(angle), 6), round(0.7 * np.cos(angle), 6))
+            (round(0.55 * np.sin(angle), 6), round(0.6 * np.cos(angle), 6))
             for angle in np.linspace(0.0, 2.0 * np.pi, 21)
         ),
     ),
