@@ -27,6 +27,10 @@ ROBOT_POSITION: np.ndarray = np.array([0.5, 0.5, 0.0])
 TORSO_LIFT: float = 0.2
 """Torso lift of the robot in the workbench, in metres (shoulders 0.75 m above the floor)."""
 
+HEAD_TILT: float = 0.4
+"""Head tilt of the robot in the workbench, in radians (down: the head camera sees the board
+and the table's near half)."""
+
 TABLE_HEIGHT: float = 0.40
 """Height of the table top above the floor, in metres."""
 
@@ -179,6 +183,9 @@ class Workbench:
         lift = model.joint(f"{ROBOT_PREFIX}torso_lift")
         data.qpos[lift.qposadr[0]] = TORSO_LIFT
         data.ctrl[model.actuator(f"{ROBOT_PREFIX}torso_lift").id] = TORSO_LIFT
+        tilt = model.joint(f"{ROBOT_PREFIX}head_tilt")
+        data.qpos[tilt.qposadr[0]] = HEAD_TILT
+        data.ctrl[model.actuator(f"{ROBOT_PREFIX}head_tilt").id] = HEAD_TILT
         if self._ready is None:
             self._ready = ready_posture(ArmKinematics(TORSO_LIFT))
         for mechanism in self.mechanisms:
