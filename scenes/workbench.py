@@ -8,6 +8,7 @@ pallets) built by ``scenes.fixtures`` and ``scenes.ink_board``.
 """
 
 import dataclasses
+from collections.abc import Callable
 
 import mujoco
 import numpy as np
@@ -15,7 +16,8 @@ from dm_control import mjcf
 
 from robot_model.home import reset_to_home
 from scenes.arena import ROBOT_PREFIX, build_arena
-from scenes.ink_board import BoardSpec, add_eraser, add_ink_board, add_marker
+from scenes.fixtures import ButtonMechanism, LidBoxSpec, add_button, add_lid_box, add_pallet
+from scenes.ink_board import BoardSpec, InkBoard, add_eraser, add_ink_board, add_marker
 from skills.arm_ik import SIDES, ArmKinematics, HandTarget, top_down_rotation
 from skills.arms import Arms, SceneMechanism
 from skills.grasp import FINGER_INNER_OFFSET, grip
@@ -98,6 +100,9 @@ def build_workbench_mjcf(
     objects: tuple[FreeObject, ...] = (),
     table: bool = True,
     board: BoardSpec | None = None,
+    button: tuple[float, float, float] | None = None,
+    lid_box: LidBoxSpec | None = None,
+    pallets: tuple[tuple[str, tuple[float, float, float], tuple[float, float, float]], ...] = (),
 ) -> mjcf.RootElement:
     """Builds the MJCF of the workbench around the robot.
 
@@ -106,9 +111,12 @@ def build_workbench_mjcf(
         table: Whether to add the table.
         board: The whiteboard's grid, or None for no board; with a board come a marker and
             an eraser (parked on the floor behind the robot until ``Workbench.hold_tool``).
+        button: Top centre of a push button's cap, base frame, or None.
+        lid_box: A box with a hinged lid, or None.
+        pallets: ``(name, top centre, half size)`` of fixed pallets, base frame.
 
     Returns:
-        The root element; fixtures may still be added to its worldbody.
+        The root element, with the GraspAssist welds of every graspable body.
     """
     arena = build_arena(2, 2, robot_tile=(0, 0), outer_walls=False)
     arena.size.nconmax = 400
@@ -125,6 +133,13 @@ def build_workbench_mjcf(
     for item in objects:
         _add_free_object(arena.worldbody, item)
     graspable = [item.name for item in objects]
+    for name, centre, half_size in pallets:
+        add_pallet(arena.worldbody, name, centre, half_size, ROBOT_POSITION)
+    if button is not None:
+        add_button(arena.worldbody, np.array(button), ROBOT_POSITION)
+    if lid_box is not None:
+        add_lid_box(arena.worldbody, lid_box, ROBOT_POSITION)
+        graspable.append("lid")
     if board is not None:
         add_ink_board(arena.worldbody, board, ROBOT_POSITION)
         add_marker(arena.worldbody, ROBOT_POSITION + np.array([-0.5, 0.3, 0.01]))
@@ -153,6 +168,30 @@ def ready_posture(kinematics: ArmKinematics) -> np.ndarray:
     return kinematics.solve(targets, seed)
 
 
+def make_workbench(
+    objects: tuple[FreeObject, ...] = (),
+    table: bool = True,
+    board: BoardSpec | None = None,
+    button: tuple[float, float, float] | None = None,
+    lid_box: LidBoxSpec | None = None,
+    pallets: tuple[tuple[str, tuple[float, float, float], tuple[float, float, float]], ...] = (),
+) -> "Workbench":
+    """Builds and compiles a workbench with its mechanisms (ink board, button counter).
+
+    Args: as ``build_workbench_mjcf``.
+
+    Returns:
+        The workbench, reset (robot ready, tools not yet in hand).
+    """
+    mechanisms = []
+    if board is not None:
+        mechanisms.append(lambda model: InkBoard(model, board, ROBOT_POSITION))
+    if button is not None:
+        mechanisms.append(ButtonMechanism)
+    arena = build_workbench_mjcf(objects, table, board, button, lid_box, pallets)
+    return Workbench(arena, tuple(mechanisms))
+
+
 class Workbench:
     """A compiled workbench scene with the robot's arm controller, reset to the ready posture.
 
@@ -164,7 +203,7 @@ class Workbench:
     def __init__(
         self,
         arena: mjcf.RootElement,
-        mechanisms: tuple = (),
+        mechanisms: tuple[Callable[[mujoco.MjModel], SceneMechanism], ...] = (),
     ) -> None:
         self.model = mujoco.MjModel.from_xml_string(arena.to_xml_string(), arena.get_assets())
         self.data = mujoco.MjData(self.model)
@@ -242,6 +281,17 @@ class Workbench:
         result = grip(self.arms, side)
         if not result.done:
             raise RuntimeError(f"the {side} hand did not grip the {body}: {result.result.reason}")
+
+    def mechanism(self, kind: type) -> SceneMechanism:
+        """Returns the scene's mechanism of a type (``InkBoard``, ``ButtonMechanism``).
+
+        Raises:
+            KeyError: If the scene has none.
+        """
+        for mechanism in self.mechanisms:
+            if isinstance(mechanism, kind):
+                return mechanism
+        raise KeyError(f"the workbench has no {kind.__name__}")
 
     def object_pose(self, name: str) -> tuple[np.ndarray, np.ndarray]:
         """Ground truth for tests: an object's centre and rotation (3, 3) in the base frame.

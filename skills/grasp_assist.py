@@ -113,10 +113,11 @@ class GraspAssist:
                 self._engage(side)
 
     def _engage(self, side: str) -> None:
-        body = self._pinched_body(side)
-        weld = self._welds[side].get(body) if body is not None else None
-        if weld is None:
+        welds = self._welds[side]
+        pinched = sorted(body for body in self._pinched_bodies(side) if body in welds)
+        if not pinched:
             return
+        weld = welds[pinched[0]]
         model, data = self.model, self.data
         hand, held = int(model.eq_obj1id[weld]), int(model.eq_obj2id[weld])
         hand_rotation = data.xmat[hand].reshape(3, 3)
@@ -130,7 +131,7 @@ class GraspAssist:
         data.eq_active[weld] = 1
         self.active[side] = weld
 
-    def _pinched_body(self, side: str) -> int | None:
+    def _pinched_bodies(self, side: str) -> list[int]:
         finger_a, finger_b = self._fingers[side]
         touched: dict[int, set[int]] = {}
         geom_body = self.model.geom_bodyid
@@ -138,8 +139,7 @@ class GraspAssist:
             for finger, other in ((contact.geom1, contact.geom2), (contact.geom2, contact.geom1)):
                 if finger in (finger_a, finger_b):
                     touched.setdefault(int(geom_body[other]), set()).add(int(finger))
-        pinched = [body for body, fingers in touched.items() if len(fingers) == 2]
-        return min(pinched) if pinched else None
+        return [body for body, fingers in touched.items() if len(fingers) == 2]
 
     def _overloaded(self, weld: int) -> bool:
         data = self.data
