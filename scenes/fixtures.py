@@ -17,8 +17,8 @@ BUTTON_TRAVEL: float = 0.008
 BUTTON_PRESSED_DEPTH: float = 0.005
 """Depth past which the button counts as pressed, in metres."""
 
-TAB_HALF_THICKNESS: float = 0.012
-"""Half the grip tab's thickness (across the fingers), in metres."""
+LID_HALF_THICKNESS: float = 0.004
+"""Half the lid's thickness, in metres."""
 
 LID_HINGE_FRICTION: float = 0.08
 """Dry friction of the lid hinge, in N m: a stiff hinge holds the lid at any angle."""
@@ -31,15 +31,17 @@ BUTTON_RADIUS: float = 0.018
 class LidBoxSpec:
     """A box fixed on the table with a lid hinged along its far top edge.
 
+    The lid overhangs the box's near wall by ``lip`` so that a finger can get under it.
+
     Attributes:
         centre: Centre of the box's footprint on the table, base frame, metres.
         half_size: Half extents ``(x, y, z)`` of the box body, in metres.
-        tab_height: Height of the lid's grip tab above the lid, in metres.
+        lip: Overhang of the lid beyond the near wall, in metres.
     """
 
     centre: tuple[float, float, float]
     half_size: tuple[float, float, float] = (0.06, 0.07, 0.04)
-    tab_height: float = 0.025
+    lip: float = 0.025
 
     @property
     def hinge(self) -> np.ndarray:
@@ -48,16 +50,9 @@ class LidBoxSpec:
         return np.array([x + self.half_size[0], y, z + 2 * self.half_size[2]])
 
     @property
-    def tab(self) -> np.ndarray:
-        """Centre of the grip tab with the lid closed, base frame, shape (3,)."""
-        x, y, z = self.centre
-        return np.array(
-            [
-                x - self.half_size[0] + 0.015,
-                y,
-                z + 2 * self.half_size[2] + 0.005 + self.tab_height / 2,
-            ]
-        )
+    def lip_edge(self) -> np.ndarray:
+        """Midpoint of the lid's near edge, on its underside, lid closed, base frame (3,)."""
+        return self.hinge - np.array([2 * self.half_size[0] + self.lip, 0.0, 0.0])
 
 
 def add_button(worldbody: mjcf.Element, position: np.ndarray, origin: np.ndarray) -> None:
@@ -166,22 +161,10 @@ def add_lid_box(worldbody: mjcf.Element, spec: LidBoxSpec, origin: np.ndarray) -
         "geom",
         name="lid",
         type="box",
-        pos=(-half_x, 0.0, 0.0025),
-        size=(half_x, half_y, 0.0025),
+        pos=(-half_x - spec.lip / 2, 0.0, LID_HALF_THICKNESS),
+        size=(half_x + spec.lip / 2, half_y, LID_HALF_THICKNESS),
         mass=0.05,
         rgba=(0.3, 0.45, 0.8, 1),
-    )
-    tab = origin + spec.tab - hinge
-    lid.add(
-        "geom",
-        name="lid_tab",
-        type="box",
-        pos=tab,
-        size=(TAB_HALF_THICKNESS, 0.02, spec.tab_height / 2),
-        mass=0.01,
-        rgba=(0.9, 0.8, 0.2, 1),
-        friction=(1.0, 0.01, 0.001),
-        condim=4,
     )
 
 

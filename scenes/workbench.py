@@ -139,7 +139,6 @@ def build_workbench_mjcf(
         add_button(arena.worldbody, np.array(button), ROBOT_POSITION)
     if lid_box is not None:
         add_lid_box(arena.worldbody, lid_box, ROBOT_POSITION)
-        graspable.append("lid")
     if board is not None:
         add_ink_board(arena.worldbody, board, ROBOT_POSITION)
         add_marker(arena.worldbody, ROBOT_POSITION + np.array([-0.5, 0.3, 0.01]))

@@ -1,38 +1,52 @@
-"""Open and close a hinged lid by its grip tab, moving the hand along the lid's arc.
+"""Open and close a hinged lid by pushing on its overhanging lip, along the lid's arc.
 
-The caller gives the hinge (a point on its axis, horizontal, along base y), the grip tab's
-centre and the lid angle (both as perceived). The hand grasps the tab from above as in
-``skills.grasp`` (closing across the tab), then its target rotates about the hinge axis with
-the lid, through IK waypoints every ``ARC_STEP``, releases and retreats along the hand's own
-axis. Opening swings the lid up and away from the robot by ``angle``; closing swings it back.
+The caller gives the hinge (a point on its axis, horizontal, along base y), the midpoint of
+the lid's near edge on its underside with the lid closed, and the lid angle (as perceived).
+The hand points forward and ``HAND_PITCH`` down, fingers closed, so the edges of its
+fingertips face up and down. Opening: slide the fingertips under the lip, then move the hand
+along the arc about the hinge axis, the fingertips' top edge pressing ``PUSH_DEPTH`` into the
+lid's underside (the lid is lifted by contact alone, no grasp), back off and withdraw.
+Closing: come down on the lid's top near its edge and push it along the arc back to zero. The
+stiff hinge holds the lid wherever it is left. All IK waypoints are solved before the arm moves.
 """
 
 import numpy as np
 
-from skills.arm_ik import HandTarget, line_targets, top_down_rotation
-from skills.arm_motion import CheckPhase, GripperPhase, MovePhase, holds, run_phases, touch_guard
+from skills.arm_ik import HandTarget, hand_rotation, line_targets
+from skills.arm_motion import GripperPhase, MovePhase, run_phases
 from skills.arm_result import ArmFailure, ArmResult, refused
 from skills.arms import Arms
-from skills.errors import UnreachableTargetError
-from skills.grasp import (
-    APPROACH_HEIGHT,
-    DESCENT_SPEED,
-    FINGER_INNER_OFFSET,
-    OPEN_MARGIN,
-    PATH_SPACING,
-)
+from skills.errors import SkillParameterError, UnreachableTargetError
+from skills.grasp import DESCENT_SPEED, PATH_SPACING
 
-ARC_STEP: float = np.radians(5.0)
+ARC_STEP: float = np.radians(4.0)
 """Angle between the IK waypoints along the lid's arc, in radians."""
 
-TAB_HALF_WIDTH: float = 0.012
-"""Half the grip tab's thickness across the fingers, in metres."""
+HAND_PITCH: float = 0.5
+"""How far the hand points down from horizontal while working the lid, in radians."""
+
+FINGER_HALF_THICKNESS: float = 0.008
+"""Distance from the hand site to a finger's flat outer face, in metres."""
+
+INSET: float = 0.012
+"""How far behind the lid's near edge the fingertips work, in metres."""
+
+GAP: float = 0.004
+"""Clearance of the finger face from the lid while getting into position, in metres."""
+
+PUSH_DEPTH: float = 0.003
+"""How far into the lid the finger face's reference goes while pushing, in metres."""
+
+LID_THICKNESS: float = 0.008
+"""Thickness of the lid, in metres."""
+
+STANDOFF: float = 0.06
+"""Distance the hand withdraws along its own axis before and after, in metres."""
 
 LID_BUDGET: float = 6.0
 """Simulated-time budget of opening or closing, in seconds."""
 
-RETREAT: float = 0.06
-"""How far the hand backs off along its own axis after letting go, in metres."""
+_FORWARD = np.array([1.0, 0.0, 0.0])
 
 
 def _rotation_y(angle: float) -> np.ndarray:
@@ -40,55 +54,61 @@ def _rotation_y(angle: float) -> np.ndarray:
     return np.array([[cos_angle, 0.0, sin_angle], [0.0, 1.0, 0.0], [-sin_angle, 0.0, cos_angle]])
 
 
+def _line(arms: Arms, side: str, start: HandTarget, end: HandTarget, seed: np.ndarray):
+    return arms.solve_path([{side: t} for t in line_targets(start, end, PATH_SPACING)], seed=seed)
+
+
 def _swing(
     arms: Arms,
     side: str,
     hinge: np.ndarray,
-    tab: np.ndarray,
+    lip: np.ndarray,
     start_angle: float,
     end_angle: float,
     budget_seconds: float,
 ) -> ArmResult:
     hinge = np.asarray(hinge, dtype=float)
-    closed_tab = _rotation_y(-start_angle) @ (np.asarray(tab, dtype=float) - hinge)
+    opening = end_angle > start_angle
+    approach = np.array([np.cos(HAND_PITCH), 0.0, -np.sin(HAND_PITCH)])
+    rest = hand_rotation(approach, np.array([0.0, 1.0, 0.0]))
+    # The fingertip edge that touches the lid, in the hand frame: the top edge lifts the
+    # underside, the bottom edge pushes the top.
+    edge = np.array([FINGER_HALF_THICKNESS if opening else -FINGER_HALF_THICKNESS, 0.0, -0.01])
+    surface = 0.0 if opening else LID_THICKNESS
+    toward_lid = 1.0 if opening else -1.0
+    contact = np.asarray(lip, dtype=float) + INSET * _FORWARD - hinge
 
-    def hand_at(angle: float) -> HandTarget:
+    def hand_at(angle: float, clearance: float) -> HandTarget:
         rotation = _rotation_y(angle)
-        return HandTarget(hinge + rotation @ closed_tab, rotation @ top_down_rotation(0.0))
+        local = contact + np.array([0.0, 0.0, surface - toward_lid * clearance])
+        hand_rotation_now = rotation @ rest
+        return HandTarget(hinge + rotation @ local - hand_rotation_now @ edge, hand_rotation_now)
 
-    grip = hand_at(start_angle)
-    approach = grip.shifted(APPROACH_HEIGHT * grip.rotation[:, 2])
+    ready = hand_at(start_angle, GAP)
+    standoff = ready.shifted(STANDOFF * ready.rotation[:, 2])
     steps = max(1, int(np.ceil(abs(end_angle - start_angle) / ARC_STEP)))
-    arc = [
-        hand_at(start_angle + (end_angle - start_angle) * k / steps) for k in range(1, steps + 1)
-    ]
-    last = arc[-1]
-    backed_off = last.shifted(RETREAT * last.rotation[:, 2])
-    lifted = backed_off.shifted([0.0, 0.0, APPROACH_HEIGHT])
+    angles = [start_angle + (end_angle - start_angle) * k / steps for k in range(steps + 1)]
+    arc = [hand_at(angle, -PUSH_DEPTH) for angle in angles]
+    backed_off = hand_at(end_angle, 2 * GAP)
+    withdrawn = backed_off.shifted(STANDOFF * backed_off.rotation[:, 2])
     try:
-        q_approach = arms.solve({side: approach})
-        descent = arms.solve_path(
-            [{side: t} for t in line_targets(approach, grip, PATH_SPACING)], seed=q_approach
-        )
-        q_arc = arms.solve_path([{side: t} for t in arc], seed=descent[-1])
-        q_retreat = arms.solve_path(
-            [{side: t} for t in line_targets(last, backed_off, PATH_SPACING)]
-            + [{side: t} for t in line_targets(backed_off, lifted, PATH_SPACING)],
-            seed=q_arc[-1],
+        q_standoff = arms.solve({side: standoff})
+        q_in = _line(arms, side, standoff, ready, q_standoff)
+        q_arc = arms.solve_path([{side: t} for t in arc], seed=q_in[-1])
+        q_out = np.vstack(
+            [
+                _line(arms, side, arc[-1], backed_off, q_arc[-1]),
+                _line(arms, side, backed_off, withdrawn, q_arc[-1]),
+            ]
         )
     except UnreachableTargetError as error:
         return refused(ArmFailure.UNREACHABLE, str(error))
-    opening = TAB_HALF_WIDTH - FINGER_INNER_OFFSET + OPEN_MARGIN
-    holding = (side,)
     phases = [
-        GripperPhase(side, opening),
-        MovePhase(q_approach),
-        MovePhase(descent, guard=touch_guard(side), speed_scale=DESCENT_SPEED),
-        GripperPhase(side, 0.0, until_contact=True),
-        CheckPhase(lambda arms: holds(arms, side), ArmFailure.NOTHING_GRASPED),
-        MovePhase(q_arc, holding=holding, speed_scale=DESCENT_SPEED),
-        GripperPhase(side, opening),
-        MovePhase(q_retreat, speed_scale=DESCENT_SPEED),
+        GripperPhase(side, 0.0),
+        MovePhase(q_standoff),
+        MovePhase(q_in, speed_scale=DESCENT_SPEED),
+        MovePhase(q_arc, speed_scale=DESCENT_SPEED),
+        MovePhase(q_out, speed_scale=DESCENT_SPEED),
     ]
     return run_phases(arms, phases, budget_seconds)
 
@@ -97,48 +117,55 @@ def open_lid(
     arms: Arms,
     side: str,
     hinge: np.ndarray,
-    tab: np.ndarray,
+    lip: np.ndarray,
     angle: float,
     budget_seconds: float = LID_BUDGET,
 ) -> ArmResult:
-    """Opens a closed lid by ``angle`` radians.
+    """Opens a closed lid by ``angle`` radians, lifting its lip.
 
     Args:
         arms: The arm controller.
         side: The hand.
         hinge: A point on the hinge axis (along base y), base frame, shape (3,), metres.
-        tab: Centre of the grip tab with the lid closed, base frame, shape (3,), metres.
-        angle: Opening angle, in radians, positive.
+        lip: Midpoint of the lid's near edge on its underside, lid closed, base frame (3,).
+        angle: Opening angle, in radians, in (0, pi/2].
         budget_seconds: Simulated-time budget, in seconds.
 
     Returns:
-        Done with the lid open; refused ``UNREACHABLE``; failed ``NOTHING_GRASPED`` (no tab
-        between the fingers) or ``OBJECT_LOST`` (the tab slipped out on the way).
+        Done once the lid has been swung open; refused ``UNREACHABLE`` before moving.
+
+    Raises:
+        SkillParameterError: If the angle is out of range.
     """
-    return _swing(arms, side, hinge, tab, 0.0, angle, budget_seconds)
+    if not 0.0 < angle <= np.pi / 2:
+        raise SkillParameterError(f"angle must be in (0, pi/2], got {angle}")
+    return _swing(arms, side, hinge, lip, 0.0, angle, budget_seconds)
 
 
 def close_lid(
     arms: Arms,
     side: str,
     hinge: np.ndarray,
-    tab: np.ndarray,
+    lip: np.ndarray,
     angle: float,
     budget_seconds: float = LID_BUDGET,
 ) -> ArmResult:
-    """Closes a lid that stands open at ``angle`` radians.
+    """Closes a lid that stands open at ``angle`` radians, pushing it down by its edge.
 
     Args:
         arms: The arm controller.
         side: The hand.
         hinge: A point on the hinge axis (along base y), base frame, shape (3,), metres.
-        tab: Centre of the grip tab *with the lid closed*, base frame, shape (3,), metres.
-        angle: Current opening angle, in radians, positive.
+        lip: Midpoint of the lid's near edge on its underside *with the lid closed*, (3,).
+        angle: Current opening angle, in radians, in (0, pi/2].
         budget_seconds: Simulated-time budget, in seconds.
 
     Returns:
-        As ``open_lid``, with the lid closed when done.
+        As ``open_lid``, with the lid pushed closed when done.
+
+    Raises:
+        SkillParameterError: If the angle is out of range.
     """
-    hinge = np.asarray(hinge, dtype=float)
-    open_tab = hinge + _rotation_y(angle) @ (np.asarray(tab, dtype=float) - hinge)
-    return _swing(arms, side, hinge, open_tab, angle, 0.0, budget_seconds)
+    if not 0.0 < angle <= np.pi / 2:
+        raise SkillParameterError(f"angle must be in (0, pi/2], got {angle}")
+    return _swing(arms, side, hinge, lip, angle, 0.0, budget_seconds)
