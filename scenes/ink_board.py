@@ -291,8 +291,22 @@ class InkBoard:
 
     def reset(self) -> None:
         """Wipes the board clean."""
-        self.ink[:] = False
-        self.model.geom_rgba[self._pixel_geoms.ravel()] = BLANK_RGBA
+        self.set_ink(np.zeros_like(self.ink))
+
+    def set_ink(self, ink: np.ndarray) -> None:
+        """Sets the whole ink state at once (scene resets and recogniser tests only).
+
+        Args:
+            ink: Inked pixels, shape ``spec.pixel_shape``, boolean.
+
+        Raises:
+            ValueError: If the shape is wrong.
+        """
+        ink = np.asarray(ink, dtype=bool)
+        if ink.shape != self.ink.shape:
+            raise ValueError(f"ink must have shape {self.ink.shape}, got {ink.shape}")
+        self.ink[:] = ink
+        self.model.geom_rgba[self._pixel_geoms] = np.where(ink[..., None], INK_RGBA, BLANK_RGBA)
 
     def update(self, data: mujoco.MjData) -> None:
         """Adds ink under tip contacts and clears it under the pad in contact."""

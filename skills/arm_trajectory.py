@@ -8,10 +8,10 @@ from skills.profile import JerkLimitedProfile
 
 
 class JointTrajectory:
-    """A time-synchronized, jerk-limited motion of ``n`` joints from rest to rest.
+    """A synchronized, jerk-limited motion of ``n`` joints from rest to rest.
 
-    All joints start and arrive together (ruckig's time synchronization), so the motion is a
-    straight line in joint space traversed with a jerk-limited speed profile.
+    All joints start and arrive together, in phase (ruckig's phase synchronization), so the
+    motion is a straight line in joint space traversed with a jerk-limited speed profile.
 
     Args:
         start: Start joint positions, shape (n,), in radians (or metres for slide joints).
@@ -56,6 +56,7 @@ class JointTrajectory:
         parameters.max_velocity = limits[0].tolist()
         parameters.max_acceleration = limits[1].tolist()
         parameters.max_jerk = limits[2].tolist()
+        parameters.synchronization = ruckig.Synchronization.Phase
         self._trajectory = ruckig.Trajectory(dofs)
         result = ruckig.Ruckig(dofs).calculate(parameters, self._trajectory)
         if result not in (ruckig.Result.Working, ruckig.Result.Finished):

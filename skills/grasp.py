@@ -21,7 +21,7 @@ APPROACH_HEIGHT: float = 0.07
 FINGER_BELOW_HAND: float = 0.010
 """How far the fingertips reach below the hand site, in metres."""
 
-SURFACE_CLEARANCE: float = 0.004
+SURFACE_CLEARANCE: float = 0.006
 """Gap kept between the fingertips and the surface under the object, in metres."""
 
 FINGER_INNER_OFFSET: float = 0.006

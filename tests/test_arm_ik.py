@@ -1,0 +1,70 @@
+import numpy as np
+import pytest
+
+from scenes.workbench import TORSO_LIFT, ready_posture
+from skills.arm_ik import (
+    ArmKinematics,
+    HandTarget,
+    hand_rotation,
+    line_targets,
+    top_down_rotation,
+)
+from skills.errors import SkillParameterError, UnreachableTargetError
+
+
+@pytest.fixture(scope="module")
+def kinematics() -> ArmKinematics:
+    return ArmKinematics(TORSO_LIFT)
+
+
+def test_the_ik_model_has_only_the_fourteen_arm_joints(kinematics):
+    assert kinematics.model.nq == 14
+    assert kinematics.model.nv == 14
+
+
+def test_a_reachable_hand_target_is_solved_within_a_millimetre(kinematics):
+    seed = ready_posture(kinematics)
+    target = HandTarget(np.array([0.36, -0.2, 0.45]), top_down_rotation(np.pi / 2))
+    q = kinematics.solve({"right": target}, seed)
+    position, rotation = kinematics.hand_pose("right", q)
+    assert np.linalg.norm(position - target.position) < 1e-3
+    assert np.allclose(rotation, target.rotation, atol=0.02)
+    assert np.all(q >= kinematics.lower) and np.all(q <= kinematics.upper)
+
+
+def test_the_arm_without_a_target_keeps_its_seed(kinematics):
+    seed = ready_posture(kinematics)
+    target = HandTarget(np.array([0.36, -0.2, 0.45]), top_down_rotation(np.pi / 2))
+    q = kinematics.solve({"right": target}, seed)
+    assert np.allclose(q[:7], seed[:7], atol=1e-3)
+
+
+def test_an_out_of_reach_target_raises_unreachable(kinematics):
+    target = HandTarget(np.array([1.5, 0.0, 0.5]), top_down_rotation(0.0))
+    with pytest.raises(UnreachableTargetError):
+        kinematics.solve({"right": target}, ready_posture(kinematics))
+
+
+def test_a_hand_target_needs_an_orthonormal_rotation():
+    with pytest.raises(SkillParameterError):
+        HandTarget(np.zeros(3), 2.0 * np.eye(3))
+
+
+def test_hand_rotation_points_the_fingers_along_the_approach():
+    rotation = hand_rotation(np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0]))
+    assert np.allclose(-rotation[:, 2], [1.0, 0.0, 0.0])
+    assert np.allclose(rotation[:, 1], [0.0, 1.0, 0.0])
+
+
+def test_line_targets_end_at_the_end_and_are_evenly_spaced():
+    start = HandTarget(np.zeros(3), np.eye(3))
+    end = HandTarget(np.array([0.0, 0.0, 0.05]), np.eye(3))
+    targets = line_targets(start, end, 0.01)
+    assert len(targets) == 5
+    assert np.allclose(targets[-1].position, end.position)
+
+
+def test_feedforward_torques_hold_the_arms_against_gravity(kinematics):
+    q = ready_posture(kinematics)
+    torque = kinematics.feedforward_torques(q, np.zeros(14), np.zeros(14))
+    assert np.abs(torque).max() > 0.1

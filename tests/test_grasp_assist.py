@@ -1,0 +1,32 @@
+import pytest
+
+from skills.arm_motion import GripperPhase, run_phases
+from skills.grasp_assist import TOUCH_THRESHOLD, WELD_PREFIX
+from tests.arm_helpers import grasp_block, table_scene
+
+
+@pytest.fixture(scope="module")
+def workbench():
+    return table_scene()
+
+
+def test_the_assist_is_off_while_the_fingers_touch_nothing(workbench):
+    arms = workbench.reset()
+    run_phases(arms, [GripperPhase("right", 0.0)], 1.0)
+    assert arms.assist.active["right"] is None
+    model = workbench.model
+    welds = [i for i in range(model.neq) if model.equality(i).name.startswith(WELD_PREFIX)]
+    assert len(welds) == 4
+    assert not workbench.data.eq_active[welds].any()
+
+
+def test_the_assist_welds_only_while_both_fingertips_touch_and_lets_go_on_open(workbench):
+    arms = workbench.reset()
+    assert grasp_block(arms).done
+    weld = arms.assist.active["right"]
+    assert weld is not None and workbench.data.eq_active[weld]
+    assert min(arms.io.fingertip_forces("right")) >= TOUCH_THRESHOLD
+    assert workbench.model.equality(weld).name.endswith(":right:block")
+    run_phases(arms, [GripperPhase("right", 0.04)], 1.0)
+    assert arms.assist.active["right"] is None
+    assert not workbench.data.eq_active[weld]
