@@ -43,9 +43,6 @@ GRIP_SETTLE_TIME: float = 0.12
 WHEEL_HOLD_GAIN: float = 10.0
 """Wheel velocity command per radian of wheel encoder drift while the arms work, in 1/s."""
 
-Guard = Callable[[Arms], bool]
-"""A condition on the sensors that stops a guarded move when it becomes true."""
-
 
 class Phase(Protocol):
     """One step of an arm skill."""
@@ -57,26 +54,68 @@ class Phase(Protocol):
         """Runs one control period ``elapsed`` s after the phase began; True when done."""
 
 
+class Guard(Protocol):
+    """A condition on the sensors that ends a guarded move when it becomes true."""
+
+    def begin(self, arms: Arms) -> None:
+        """Takes its baseline when the move begins."""
+
+    def __call__(self, arms: Arms) -> bool:
+        """Whether the condition holds now."""
+
+
 def holds(arms: Arms, side: str) -> bool:
     """Whether a hand holds something: both fingertips touch and the gripper is not closed."""
     return fingertips_touch(arms.io, side) and arms.io.gripper_opening(side) > GRIPPER_CLOSED
 
 
-def touch_guard(side: str) -> Guard:
-    """A guard that fires when either fingertip of a hand touches something."""
-    return lambda arms: max(arms.io.fingertip_forces(side)) >= TOUCH_THRESHOLD
-
-
-def lag_guard(side: str, direction: np.ndarray, threshold: float) -> Guard:
-    """A guard that fires when a hand lags its reference along ``direction`` by ``threshold`` m.
+class TouchGuard:
+    """Fires when either fingertip of a hand touches something.
 
     Args:
         side: The hand.
-        direction: Unit direction of the motion, shape (3,), base frame.
-        threshold: Lag that means contact, in metres.
     """
-    unit = np.asarray(direction, dtype=float) / np.linalg.norm(direction)
-    return lambda arms: float(arms.hand_lag(side) @ unit) >= threshold
+
+    def __init__(self, side: str) -> None:
+        self.side = side
+
+    def begin(self, arms: Arms) -> None:
+        """Needs no baseline."""
+
+    def __call__(self, arms: Arms) -> bool:
+        """Whether a fingertip reads at least ``TOUCH_THRESHOLD``."""
+        return max(arms.io.fingertip_forces(self.side)) >= TOUCH_THRESHOLD
+
+
+class LagGuard:
+    """Fires when some hand's lag along ``direction`` has grown by ``threshold`` since the move
+    began (the hand is held back by contact; the lag it had already, under a load, is the
+    baseline).
+
+    Args:
+        sides: The hands watched.
+        direction: Direction of the motion, shape (3,), base frame.
+        threshold: Growth of the lag that means contact, in metres.
+    """
+
+    def __init__(self, sides: Sequence[str], direction: np.ndarray, threshold: float) -> None:
+        self.sides = tuple(sides)
+        self.direction = np.asarray(direction, dtype=float) / np.linalg.norm(direction)
+        self.threshold = threshold
+        self._baseline: dict[str, float] = {}
+
+    def _lag(self, arms: Arms, side: str) -> float:
+        return float(arms.hand_lag(side) @ self.direction)
+
+    def begin(self, arms: Arms) -> None:
+        """Records each hand's lag along the direction."""
+        self._baseline = {side: self._lag(arms, side) for side in self.sides}
+
+    def __call__(self, arms: Arms) -> bool:
+        """Whether any hand's lag grew by the threshold."""
+        return any(
+            self._lag(arms, side) - self._baseline[side] >= self.threshold for side in self.sides
+        )
 
 
 class MovePhase:
@@ -124,6 +163,8 @@ class MovePhase:
         else:
             self._trajectory = JointPath(np.vstack([arms.reference, target]), *limits)
         self._lost = 0
+        if self.guard is not None:
+            self.guard.begin(arms)
 
     def step(self, arms: Arms, elapsed: float) -> bool | ArmFailure:
         """Tracks the trajectory, watching the held objects and the guard."""

@@ -32,6 +32,10 @@ JOINT_MAX_JERK: float = 150.0
 """Joint jerk limit of arm trajectories, in rad/s^3."""
 
 
+LINE_SPACING: float = 0.01
+"""Distance between the IK waypoints of straight hand moves, in metres."""
+
+
 class SceneMechanism(Protocol):
     """A mechanism of the scene (ink board, button...) updated between simulation steps."""
 
@@ -133,7 +137,7 @@ class Arms:
             solutions.append(previous)
         return np.array(solutions)
 
-    def line_path(self, side: str, offset: np.ndarray, spacing: float = 0.01) -> np.ndarray:
+    def line_path(self, side: str, offset: np.ndarray, spacing: float = LINE_SPACING) -> np.ndarray:
         """Solves joint waypoints that move a hand by ``offset`` in a straight line.
 
         The line starts at the hand pose of the current reference and keeps its orientation.
@@ -153,6 +157,44 @@ class Arms:
         start = HandTarget(*self.kinematics.hand_pose(side, self.reference))
         end = start.shifted(offset)
         return self.solve_path([{side: t} for t in line_targets(start, end, spacing)])
+
+    def transfer(self, side: str, target: HandTarget) -> list[np.ndarray]:
+        """Solves a transfer of one hand to ``target`` that never moves down while moving across.
+
+        The hand first rises straight up to the higher of its height and the target's, moves
+        across at that height (a joint move between two poses at one height), then comes
+        straight down to the target if it started higher; so a hand or a carried object passing
+        over a stack or a fixture clears it as long as the start or the target is above it.
+
+        Args:
+            side: The hand.
+            target: Where the hand goes.
+
+        Returns:
+            The joint targets (14,) or waypoints (K, 14) of the successive moves, one to three.
+
+        Raises:
+            UnreachableTargetError: If a pose of the transfer is out of reach.
+        """
+        self.kinematics.set_torso_lift(self.io.torso_lift())
+        start = self.kinematics.hand_pose(side, self.reference)[0]
+        height = max(start[2], target.position[2])
+        up = np.array([0.0, 0.0, 1.0])
+        moves = []
+        seed = self.reference
+        if height - start[2] > LINE_SPACING:
+            moves.append(self.line_path(side, (height - start[2]) * up))
+            seed = moves[-1][-1]
+        across = target.shifted((height - target.position[2]) * up)
+        seed = self.solve({side: across}, seed=seed)
+        moves.append(seed)
+        if height - target.position[2] > LINE_SPACING:
+            moves.append(
+                self.solve_path(
+                    [{side: t} for t in line_targets(across, target, LINE_SPACING)], seed
+                )
+            )
+        return moves
 
     def track(self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> None:
         """Sets the joint reference and commands the servos to follow it (see module doc).

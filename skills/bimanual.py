@@ -12,12 +12,12 @@ open the hands outward, retreat upward.
 import numpy as np
 
 from skills.arm_ik import SIDES, HandTarget, hand_rotation
-from skills.arm_motion import CheckPhase, MovePhase, lag_guard, run_phases
+from skills.arm_motion import CheckPhase, LagGuard, MovePhase, run_phases
 from skills.arm_result import ArmFailure, ArmResult, refused
 from skills.arms import Arms, HeldObject
 from skills.errors import SkillParameterError, UnreachableTargetError
 from skills.grasp import DESCENT_SPEED, FINGER_BELOW_HAND, SURFACE_CLEARANCE, rotation_z
-from skills.put import CONTACT_LAG, DESCENT_OVERSHOOT
+from skills.put import DESCENT_OVERSHOOT
 
 PALM_HALF_THICKNESS: float = 0.025
 """Distance from the hand site to the palm face that presses the box, in metres."""
@@ -34,17 +34,27 @@ TOP_MARGIN: float = 0.005
 SIDE_CLEARANCE: float = 0.03
 """Gap between a palm and the box side before the squeeze, in metres."""
 
-SQUEEZE_DEPTH: float = 0.02
+SQUEEZE_DEPTH: float = 0.03
 """How far past the box side each palm's reference goes, in metres."""
 
 HOLD_LAG: float = 0.006
 """Inward lag of a palm behind its reference that means it presses the box, in metres."""
 
 APPROACH_HEIGHT: float = 0.05
-"""Height above the squeeze pose from which the hands come down beside the box, in metres."""
+"""Least height above the squeeze pose from which the hands come down beside the box, m."""
+
+APPROACH_CLEARANCE: float = 0.03
+"""Height of the hand sites above the box top when they arrive beside it, in metres."""
 
 LIFT_HEIGHT: float = 0.06
 """Height a box is lifted off its support, in metres."""
+
+BOX_CONTACT_LAG: float = 0.008
+"""Growth of the hands' upward lag that means the box touched down, in metres (larger than a
+single hand's: the squeezed box makes the hands fight a little while they move)."""
+
+CARRY_SPEED: float = 0.5
+"""Fraction of the joint velocity limit used to carry a box to above its target."""
 
 BIMANUAL_BUDGET: float = 5.0
 """Simulated-time budget of a two-handed lift or put, in seconds."""
@@ -111,8 +121,9 @@ def lift_box(
         beside[side] = HandTarget(point, hand_rotation(-_UP, closing))
     squeeze = {side: (SIDE_CLEARANCE + SQUEEZE_DEPTH) * inward[side] for side in SIDES}
     lift = dict.fromkeys(SIDES, LIFT_HEIGHT * _UP)
+    clear = max(position[2] + half_size[2] - height + APPROACH_CLEARANCE, APPROACH_HEIGHT)
     try:
-        q_above = arms.solve({s: t.shifted(APPROACH_HEIGHT * _UP) for s, t in beside.items()})
+        q_above = arms.solve({s: t.shifted(clear * _UP) for s, t in beside.items()})
         q_beside = arms.solve(beside, seed=q_above)
         q_squeeze = arms.solve_path(_line(beside, squeeze, 5), seed=q_beside)
         squeezed = {s: t.shifted(squeeze[s]) for s, t in beside.items()}
@@ -172,7 +183,7 @@ def put_box(
         offset, rotation = arms.held[side].hand_in_object
         targets[side] = HandTarget(position + box_rotation @ offset, box_rotation @ rotation)
         inward[side] = _inward(side, yaw)
-    down = dict.fromkeys(SIDES, -(LIFT_HEIGHT + DESCENT_OVERSHOOT) * _UP)
+    down = dict.fromkeys(SIDES, -(LIFT_HEIGHT + DESCENT_OVERSHOOT + BOX_CONTACT_LAG) * _UP)
     above = {s: t.shifted(LIFT_HEIGHT * _UP) for s, t in targets.items()}
     release = {s: -(SIDE_CLEARANCE + SQUEEZE_DEPTH) * inward[s] for s in SIDES}
     try:
@@ -192,12 +203,12 @@ def put_box(
         return _presses(arms, side, inward[side])
 
     phases = [
-        MovePhase(q_above, holding=SIDES, hold_check=pressing),
+        MovePhase(q_above, holding=SIDES, hold_check=pressing, speed_scale=CARRY_SPEED),
         MovePhase(
             q_down,
             holding=SIDES,
             hold_check=pressing,
-            guard=lambda arms: any(lag_guard(s, -_UP, CONTACT_LAG)(arms) for s in SIDES),
+            guard=LagGuard(SIDES, -_UP, BOX_CONTACT_LAG),
             guard_required=True,
             speed_scale=0.3 * DESCENT_SPEED,
         ),

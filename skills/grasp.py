@@ -1,16 +1,17 @@
 """Grasp: pick an object up from above with one hand, closing the fingers until they touch.
 
-Phases: open the gripper wider than the object, move above it, descend (stopping early if a
-fingertip touches something), close until both fingertip touch sensors report contact and
-squeeze, lift, then check from the sensors that the object is held (both fingertips touch and
-the gripper stopped before closing fully). Closing on nothing really closes the hand, lifts it
+Phases: move above the object (``Arms.transfer``: up first, across, then down), open the
+gripper wider than the object, descend (stopping early if a fingertip touches something), close
+until both fingertip touch sensors report contact and squeeze, lift, then check from the
+sensors that the object is held (both fingertips touch and the gripper stopped before closing
+fully). Closing on nothing really closes the hand, lifts it
 and ends in the typed failure ``NOTHING_GRASPED``.
 """
 
 import numpy as np
 
 from skills.arm_ik import HandTarget, line_targets, top_down_rotation
-from skills.arm_motion import CheckPhase, GripperPhase, MovePhase, holds, run_phases, touch_guard
+from skills.arm_motion import CheckPhase, GripperPhase, MovePhase, TouchGuard, holds, run_phases
 from skills.arm_result import ArmFailure, ArmResult, refused
 from skills.arms import Arms, HeldObject
 from skills.errors import SkillParameterError, UnreachableTargetError
@@ -97,16 +98,17 @@ def grasp(
     target = HandTarget(hand, top_down_rotation(yaw))
     above = target.shifted([0.0, 0.0, APPROACH_HEIGHT])
     try:
-        q_above = arms.solve({side: above})
+        transfer = arms.transfer(side, above)
+        q_above = transfer[-1] if transfer[-1].ndim == 1 else transfer[-1][-1]
         descent = arms.solve_path(
             [{side: t} for t in line_targets(above, target, PATH_SPACING)], seed=q_above
         )
     except UnreachableTargetError as error:
         return refused(ArmFailure.UNREACHABLE, str(error))
     phases = [
+        *(MovePhase(move) for move in transfer),
         GripperPhase(side, opening),
-        MovePhase(q_above),
-        MovePhase(descent, guard=touch_guard(side), speed_scale=DESCENT_SPEED),
+        MovePhase(descent, guard=TouchGuard(side), speed_scale=DESCENT_SPEED),
         GripperPhase(side, 0.0, until_contact=True),
         MovePhase(np.vstack([descent[-2::-1], q_above]), speed_scale=DESCENT_SPEED),
         CheckPhase(lambda arms: holds(arms, side), ArmFailure.NOTHING_GRASPED),

@@ -8,7 +8,7 @@ reports contact (``NO_CONTACT`` if the descent ends without it), push ``travel``
 import numpy as np
 
 from skills.arm_ik import HandTarget, line_targets, top_down_rotation
-from skills.arm_motion import GripperPhase, MovePhase, run_phases, touch_guard
+from skills.arm_motion import GripperPhase, MovePhase, TouchGuard, run_phases
 from skills.arm_result import ArmFailure, ArmResult, refused
 from skills.arms import Arms
 from skills.errors import SkillParameterError, UnreachableTargetError
@@ -69,7 +69,7 @@ def press(
         GripperPhase(side, 0.0),
         MovePhase(q_above),
         MovePhase(
-            descent, guard=touch_guard(side), guard_required=True, speed_scale=0.5 * DESCENT_SPEED
+            descent, guard=TouchGuard(side), guard_required=True, speed_scale=0.5 * DESCENT_SPEED
         ),
         MovePhase(
             lambda arms: arms.line_path(side, -(travel + OVERTRAVEL) * _UP, 0.002),

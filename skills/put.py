@@ -1,15 +1,17 @@
 """Put: set a held object down on a surface or a stack top, release it and retreat.
 
-Phases: move the object above its target, descend slowly until contact (the hand lags its
-reference upward, seen through the encoders), open the gripper (which also releases the
-GraspAssist), retreat straight up and check that both fingertips are free (the object stayed).
+Phases: transfer the object above its target (``Arms.transfer``: up first, across, then down,
+so it clears a stack it is brought to), descend slowly until
+contact (the hand lags its reference upward, seen through the encoders), open the gripper
+(which also releases the GraspAssist), retreat straight up and check that both fingertips are
+free (the object stayed).
 While carrying, losing fingertip contact ends the skill with ``OBJECT_LOST``.
 """
 
 import numpy as np
 
 from skills.arm_ik import HandTarget, line_targets
-from skills.arm_motion import CheckPhase, GripperPhase, MovePhase, lag_guard, run_phases
+from skills.arm_motion import CheckPhase, GripperPhase, LagGuard, MovePhase, run_phases
 from skills.arm_result import ArmFailure, ArmResult, refused
 from skills.arms import Arms
 from skills.errors import UnreachableTargetError
@@ -67,7 +69,8 @@ def put(
     target = object_to_hand(arms, side, position, yaw)
     try:
         above = target.shifted(APPROACH_HEIGHT * UP)
-        q_above = arms.solve({side: above})
+        transfer = arms.transfer(side, above)
+        q_above = transfer[-1] if transfer[-1].ndim == 1 else transfer[-1][-1]
         bottom = target.shifted(-DESCENT_OVERSHOOT * UP)
         descent = arms.solve_path(
             [{side: t} for t in line_targets(above, bottom, PATH_SPACING)], seed=q_above
@@ -77,11 +80,11 @@ def put(
     release = arms.io.gripper_opening(side) + RELEASE_OPENING
     holding = (side,)
     phases = [
-        MovePhase(q_above, holding=holding),
+        *(MovePhase(move, holding=holding) for move in transfer),
         MovePhase(
             descent,
             holding=holding,
-            guard=lag_guard(side, -UP, CONTACT_LAG),
+            guard=LagGuard((side,), -UP, CONTACT_LAG),
             guard_required=True,
             speed_scale=0.3 * DESCENT_SPEED,
         ),

@@ -14,7 +14,7 @@ import dataclasses
 import numpy as np
 
 from skills.arm_ik import HandTarget, hand_rotation, line_targets
-from skills.arm_motion import CheckPhase, MovePhase, holds, lag_guard, run_phases
+from skills.arm_motion import CheckPhase, MovePhase, holds, run_phases
 from skills.arm_result import ArmFailure, ArmResult, refused
 from skills.arms import Arms
 from skills.errors import SkillParameterError, UnreachableTargetError
@@ -135,6 +135,9 @@ def trace_strokes(
     def hand(u: float, v: float, depth: float) -> HandTarget:
         return HandTarget(cell.point(u, v, depth) - tool_length * cell.normal, rotation)
 
+    def pressed_on_board(arms: Arms) -> bool:
+        return float(arms.hand_lag(side) @ cell.normal) >= CONTACT_LAG
+
     holding = (side,)
     try:
         current = hand(*strokes[0][0], -STANDOFF)
@@ -155,7 +158,7 @@ def trace_strokes(
                 MovePhase(
                     line_to(hand(*stroke[0], PRESS_DEPTH)), holding=holding, speed_scale=TRACE_SPEED
                 ),
-                CheckPhase(lag_guard(side, cell.normal, CONTACT_LAG), ArmFailure.NO_CONTACT),
+                CheckPhase(pressed_on_board, ArmFailure.NO_CONTACT),
             ]
             trace = np.vstack([line_to(hand(*point, PRESS_DEPTH)) for point in stroke[1:]])
             phases.append(MovePhase(trace, holding=holding, speed_scale=TRACE_SPEED))

@@ -45,8 +45,8 @@ def test_an_object_knocked_out_of_the_hand_during_a_carry_is_a_typed_failure(wor
 
     def knock(data):
         periods.append(None)
-        if 20 <= len(periods) < 30:
-            data.xfrc_applied[block, :3] = (0.0, 0.0, 120.0)
+        if 20 <= len(periods) < 35:
+            data.xfrc_applied[block, :3] = (0.0, 0.0, 200.0)
         else:
             data.xfrc_applied[block, :3] = 0.0
 
