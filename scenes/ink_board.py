@@ -38,7 +38,7 @@ INK_RGBA: tuple[float, float, float, float] = (0.05, 0.05, 0.3, 1.0)
 BLANK_RGBA: tuple[float, float, float, float] = (1.0, 1.0, 1.0, 0.0)
 """Colour of a blank pixel (fully transparent)."""
 
-TOOL_END_STIFFNESS: float = 400.0
+TOOL_END_STIFFNESS: float = 800.0
 """Spring rate of the sprung marker tip and eraser pad, in N/m (felt tips give under load)."""
 
 TOOL_END_PRELOAD: float = 1.0

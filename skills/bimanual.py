@@ -34,7 +34,7 @@ TOP_MARGIN: float = 0.005
 SIDE_CLEARANCE: float = 0.03
 """Gap between a palm and the box side before the squeeze, in metres."""
 
-SQUEEZE_DEPTH: float = 0.03
+SQUEEZE_DEPTH: float = 0.02
 """How far past the box side each palm's reference goes, in metres."""
 
 HOLD_LAG: float = 0.006

@@ -7,16 +7,19 @@ scene for every (hand, graspable body) pair (``add_assist_welds``) and inactive 
 rule, applied every control period:
 
     the weld of a hand is switched ON (fixing the object at its current pose in the hand) when
-    the gripper is commanded to close (finger command below the measured finger travel), both
-    fingertip touch sensors of that hand read at least ``TOUCH_THRESHOLD``, and both fingers
-    are in contact with the same body that has a weld with this hand; it stays on only while
-    that rule keeps holding, and is switched OFF as soon as the gripper is commanded open, a
-    fingertip loses contact, or the weld carries more than ``BREAK_FORCE`` (the assist is as
-    strong as a firm pinch, no stronger: a hard knock tears the object out of the hand).
+    the gripper is commanded to close (finger command below the measured finger travel) and
+    has settled (its finger encoder moved less than ``SETTLED_TRAVEL`` in the last control
+    period, so the object is centred between the fingers), both fingertip touch sensors of
+    that hand read at least ``TOUCH_THRESHOLD``, and both fingers are in contact with the same
+    body that has a weld with this hand; it is switched OFF as
+    soon as the gripper is commanded open, when a fingertip has reported no contact for
+    ``RELEASE_PERIODS`` control periods in a row (50 ms: the touch reading is debounced), or
+    when the weld carries more than ``BREAK_FORCE`` (the assist is as strong as a firm pinch,
+    no stronger: a hard knock tears the object out of the hand).
 
 Deciding *which* body to weld reads the contact list, like any scene mechanism; the decision
-to assist is made from the touch sensors and the gripper command alone, and the skills never
-see the weld.
+to assist is made from the touch sensors, the gripper encoder and its command alone, and the
+skills never see the weld.
 """
 
 from collections.abc import Iterable
@@ -30,6 +33,13 @@ from skills.arm_io import ArmIO
 
 TOUCH_THRESHOLD: float = 0.5
 """Normal force on a fingertip touch sensor above which it reports contact, in newtons."""
+
+SETTLED_TRAVEL: float = 0.0001
+"""Largest finger travel in one control period for the gripper to count as settled, in m."""
+
+RELEASE_PERIODS: int = 5
+"""Consecutive control periods (50 ms) a fingertip must read no contact before the weld lets go
+(the touch reading is debounced; opening the gripper releases at once)."""
 
 BREAK_FORCE: float = 40.0
 """Force carried by the weld above which the assist lets go, in newtons."""
@@ -94,6 +104,8 @@ class GraspAssist:
             )
             for side in SIDES
         }
+        self._untouched = dict.fromkeys(SIDES, 0)
+        self._last_opening = {side: arm_io.gripper_opening(side) for side in SIDES}
         self.active: dict[str, int | None] = dict.fromkeys(SIDES)
         """Index of the active weld of each hand, or None."""
 
@@ -106,11 +118,19 @@ class GraspAssist:
         """Switches each hand's weld on or off by the rule; call once per control period."""
         for side in SIDES:
             weld = self.active[side]
-            if weld is not None and (not self.rule_holds(side) or self._overloaded(weld)):
+            opening = self.arm_io.gripper_opening(side)
+            settled = abs(opening - self._last_opening[side]) < SETTLED_TRAVEL
+            self._last_opening[side] = opening
+            if weld is None:
+                if settled and self.rule_holds(side):
+                    self._engage(side)
+                continue
+            touching = fingertips_touch(self.arm_io, side)
+            self._untouched[side] = 0 if touching else self._untouched[side] + 1
+            opened = self.arm_io.gripper_command(side) >= self.arm_io.gripper_opening(side)
+            if opened or self._untouched[side] >= RELEASE_PERIODS or self._overloaded(weld):
                 self.data.eq_active[weld] = 0
                 self.active[side] = None
-            elif weld is None and self.rule_holds(side):
-                self._engage(side)
 
     def _engage(self, side: str) -> None:
         welds = self._welds[side]
@@ -130,6 +150,7 @@ class GraspAssist:
         model.eq_data[weld, 0:3] = 0.0
         data.eq_active[weld] = 1
         self.active[side] = weld
+        self._untouched[side] = 0
 
     def _pinched_bodies(self, side: str) -> list[int]:
         finger_a, finger_b = self._fingers[side]
