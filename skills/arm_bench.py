@@ -10,7 +10,7 @@ the same number of steps). One warm-up run per skill is not counted.
 
 import statistics
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 
 import mujoco
 import numpy as np
@@ -131,11 +131,12 @@ def _time_once(
     return result.result.sim_seconds, skill_wall, skill_wall / raw_wall
 
 
-def bench_arm_skills(repeats: int = 3) -> list[dict]:
+def bench_arm_skills(repeats: int = 3, skills: Sequence[str] | None = None) -> list[dict]:
     """Times each arm skill and the raw physics of the same number of steps.
 
     Args:
         repeats: Number of timed runs per skill, at least 1.
+        skills: Names of the skills to time (default: every one of ``BENCHMARKS``).
 
     Returns:
         One dict per skill with keys ``skill`` (name), ``sim_seconds`` (simulated duration),
@@ -143,12 +144,19 @@ def bench_arm_skills(repeats: int = 3) -> list[dict]:
         (skill wall time over raw ``mj_step`` wall time), each a median over the repeats.
 
     Raises:
-        SkillParameterError: If ``repeats`` is smaller than 1 or a skill does not finish.
+        SkillParameterError: If ``repeats`` is smaller than 1, a skill is unknown, or a skill
+            does not finish.
     """
     if repeats < 1:
         raise SkillParameterError(f"repeats must be at least 1, got {repeats}")
+    names = [name for name, *_ in BENCHMARKS]
+    unknown = sorted(set(skills or ()) - set(names))
+    if unknown:
+        raise SkillParameterError(f"unknown skills {unknown}, expected some of {names}")
     rows = []
     for name, build, before, skill in BENCHMARKS:
+        if skills is not None and name not in skills:
+            continue
         _time_once(build, before, skill)
         runs = [_time_once(build, before, skill) for _ in range(repeats)]
         sim_seconds, wall_seconds, overhead = (
