@@ -50,11 +50,9 @@ class HeldObject:
     Attributes:
         hand_in_object: Hand pose in the object's frame at the grasp: position (3,) in metres
             and rotation (3, 3).
-        half_height: Half the object's height along its vertical axis, in metres.
     """
 
     hand_in_object: tuple[np.ndarray, np.ndarray]
-    half_height: float
 
 
 class Arms:

@@ -151,7 +151,7 @@ def lift_box(
         for side in SIDES:
             hand = squeezed[side].position - position
             arms.held[side] = HeldObject(
-                (box_rotation.T @ hand, box_rotation.T @ squeezed[side].rotation), half_size[2]
+                (box_rotation.T @ hand, box_rotation.T @ squeezed[side].rotation)
             )
     return result
 

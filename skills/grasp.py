@@ -13,7 +13,7 @@ import numpy as np
 from skills.arm_ik import HandTarget, line_targets, top_down_rotation
 from skills.arm_motion import CheckPhase, GripperPhase, MovePhase, TouchGuard, holds, run_phases
 from skills.arm_result import ArmFailure, ArmResult, refused
-from skills.arms import Arms, HeldObject
+from skills.arms import LINE_SPACING, Arms, HeldObject
 from skills.errors import SkillParameterError, UnreachableTargetError
 
 APPROACH_HEIGHT: float = 0.07
@@ -33,9 +33,6 @@ OPEN_MARGIN: float = 0.018
 
 DESCENT_SPEED: float = 0.5
 """Fraction of the joint velocity limit used to descend onto or lift off an object."""
-
-PATH_SPACING: float = 0.01
-"""Distance between the IK waypoints of straight hand moves, in metres."""
 
 GRASP_BUDGET: float = 3.5
 """Simulated-time budget of a grasp, in seconds."""
@@ -101,7 +98,7 @@ def grasp(
         transfer = arms.transfer(side, above)
         q_above = transfer[-1] if transfer[-1].ndim == 1 else transfer[-1][-1]
         descent = arms.solve_path(
-            [{side: t} for t in line_targets(above, target, PATH_SPACING)], seed=q_above
+            [{side: t} for t in line_targets(above, target, LINE_SPACING)], seed=q_above
         )
     except UnreachableTargetError as error:
         return refused(ArmFailure.UNREACHABLE, str(error))
@@ -117,8 +114,7 @@ def grasp(
     if result.done:
         object_rotation = rotation_z(yaw)
         arms.held[side] = HeldObject(
-            (object_rotation.T @ (hand - position), object_rotation.T @ target.rotation),
-            half_height,
+            (object_rotation.T @ (hand - position), object_rotation.T @ target.rotation)
         )
     return result
 

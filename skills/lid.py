@@ -15,9 +15,9 @@ import numpy as np
 from skills.arm_ik import HandTarget, hand_rotation, line_targets
 from skills.arm_motion import GripperPhase, MovePhase, run_phases
 from skills.arm_result import ArmFailure, ArmResult, refused
-from skills.arms import Arms
+from skills.arms import LINE_SPACING, Arms
 from skills.errors import SkillParameterError, UnreachableTargetError
-from skills.grasp import DESCENT_SPEED, PATH_SPACING
+from skills.grasp import DESCENT_SPEED
 
 ARC_STEP: float = np.radians(4.0)
 """Angle between the IK waypoints along the lid's arc, in radians."""
@@ -55,7 +55,7 @@ def _rotation_y(angle: float) -> np.ndarray:
 
 
 def _line(arms: Arms, side: str, start: HandTarget, end: HandTarget, seed: np.ndarray):
-    return arms.solve_path([{side: t} for t in line_targets(start, end, PATH_SPACING)], seed=seed)
+    return arms.solve_path([{side: t} for t in line_targets(start, end, LINE_SPACING)], seed=seed)
 
 
 def _swing(

@@ -10,9 +10,9 @@ import numpy as np
 from skills.arm_ik import HandTarget, line_targets, top_down_rotation
 from skills.arm_motion import GripperPhase, MovePhase, TouchGuard, run_phases
 from skills.arm_result import ArmFailure, ArmResult, refused
-from skills.arms import Arms
+from skills.arms import LINE_SPACING, Arms
 from skills.errors import SkillParameterError, UnreachableTargetError
-from skills.grasp import APPROACH_HEIGHT, DESCENT_SPEED, FINGER_BELOW_HAND, PATH_SPACING
+from skills.grasp import APPROACH_HEIGHT, DESCENT_SPEED, FINGER_BELOW_HAND
 
 OVERTRAVEL: float = 0.006
 """Extra push beyond ``travel``, in metres, taken up by the compliance of arm and button."""
@@ -59,7 +59,7 @@ def press(
         descent = arms.solve_path(
             [
                 {side: t}
-                for t in line_targets(above, touch.shifted(-SEARCH_DEPTH * _UP), PATH_SPACING)
+                for t in line_targets(above, touch.shifted(-SEARCH_DEPTH * _UP), LINE_SPACING)
             ],
             seed=q_above,
         )

@@ -13,9 +13,9 @@ import numpy as np
 from skills.arm_ik import HandTarget, line_targets
 from skills.arm_motion import CheckPhase, GripperPhase, LagGuard, MovePhase, run_phases
 from skills.arm_result import ArmFailure, ArmResult, refused
-from skills.arms import Arms
+from skills.arms import LINE_SPACING, Arms
 from skills.errors import UnreachableTargetError
-from skills.grasp import APPROACH_HEIGHT, DESCENT_SPEED, PATH_SPACING, closing_yaw, rotation_z
+from skills.grasp import APPROACH_HEIGHT, DESCENT_SPEED, closing_yaw, rotation_z
 from skills.grasp_assist import TOUCH_THRESHOLD
 
 DESCENT_OVERSHOOT: float = 0.015
@@ -73,7 +73,7 @@ def put(
         q_above = transfer[-1] if transfer[-1].ndim == 1 else transfer[-1][-1]
         bottom = target.shifted(-DESCENT_OVERSHOOT * UP)
         descent = arms.solve_path(
-            [{side: t} for t in line_targets(above, bottom, PATH_SPACING)], seed=q_above
+            [{side: t} for t in line_targets(above, bottom, LINE_SPACING)], seed=q_above
         )
     except UnreachableTargetError as error:
         return refused(ArmFailure.UNREACHABLE, str(error))
