@@ -5,8 +5,9 @@ their references ``SQUEEZE_DEPTH`` past its sides: the position servos then pres
 the box and friction carries it. Contact and holding are sensed through the encoders: a palm
 pressing the box lags its reference inward (``Arms.hand_lag``), a palm that lost the box does
 not. Lift: approach from above beside the box, descend, squeeze, check both palms press, lift.
-Put: carry the box above its target, descend until it touches down (the hands lag upward),
-open the hands outward, retreat upward.
+Put: rise with the box to the height above its target (if higher), carry it across, come down
+above the target, descend until it touches down (the hands lag upward), open the hands
+outward, retreat upward.
 """
 
 import numpy as np
@@ -14,7 +15,7 @@ import numpy as np
 from skills.arm_ik import SIDES, HandTarget, hand_rotation
 from skills.arm_motion import CheckPhase, LagGuard, MovePhase, run_phases
 from skills.arm_result import ArmFailure, ArmResult, refused
-from skills.arms import Arms, HeldObject
+from skills.arms import LINE_SPACING, Arms, HeldObject
 from skills.errors import SkillParameterError, UnreachableTargetError
 from skills.grasp import DESCENT_SPEED, FINGER_BELOW_HAND, SURFACE_CLEARANCE, rotation_z
 from skills.put import DESCENT_OVERSHOOT
@@ -186,8 +187,23 @@ def put_box(
     down = dict.fromkeys(SIDES, -(LIFT_HEIGHT + DESCENT_OVERSHOOT + BOX_CONTACT_LAG) * _UP)
     above = {s: t.shifted(LIFT_HEIGHT * _UP) for s, t in targets.items()}
     release = {s: -(SIDE_CLEARANCE + SQUEEZE_DEPTH) * inward[s] for s in SIDES}
+    now = {s: HandTarget(*arms.kinematics.hand_pose(s, arms.reference)) for s in SIDES}
+    rise = max(
+        0.0, max(t.position[2] for t in above.values()) - min(t.position[2] for t in now.values())
+    )
+    carried = {s: t.shifted(rise * _UP) for s, t in now.items()}
     try:
-        q_above = arms.solve(above)
+        q_rise = (
+            arms.solve_path(_line(now, dict.fromkeys(SIDES, rise * _UP), 6))
+            if rise > LINE_SPACING
+            else arms.reference[None]
+        )
+        high = {
+            s: t.shifted((carried[s].position[2] - t.position[2]) * _UP) for s, t in above.items()
+        }
+        q_high = arms.solve(high, seed=q_rise[-1])
+        drop = {s: above[s].position - high[s].position for s in SIDES}
+        q_above = arms.solve_path(_line(high, drop, 6), seed=q_high)[-1]
         q_down = arms.solve_path(_line(above, down, 8), seed=q_above)
     except UnreachableTargetError as error:
         return refused(ArmFailure.UNREACHABLE, str(error))
@@ -203,6 +219,8 @@ def put_box(
         return _presses(arms, side, inward[side])
 
     phases = [
+        MovePhase(q_rise, holding=SIDES, hold_check=pressing, speed_scale=CARRY_SPEED),
+        MovePhase(q_high, holding=SIDES, hold_check=pressing, speed_scale=CARRY_SPEED),
         MovePhase(q_above, holding=SIDES, hold_check=pressing, speed_scale=CARRY_SPEED),
         MovePhase(
             q_down,
