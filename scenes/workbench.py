@@ -244,7 +244,7 @@ class Workbench:
             data.qpos[joint.qposadr[0]] = q[index]
         mujoco.mj_forward(model, data)
         arms.reference = arms.io.joint_positions()
-        arms.track(arms.reference, np.zeros(14), np.zeros(14))
+        arms.hold()
         mujoco.mj_forward(model, data)
 
     def hold_tool(self, body: str, side: str, depth: float, half_width: float) -> None:

@@ -16,6 +16,7 @@ import numpy as np
 from skills.arm_result import ArmFailure, ArmResult
 from skills.arm_trajectory import JointPath, JointTrajectory
 from skills.arms import Arms
+from skills.errors import SkillParameterError
 from skills.grasp_assist import TOUCH_THRESHOLD, fingertips_touch
 from skills.result import SkillOutcome, SkillStatus
 
@@ -133,6 +134,9 @@ class MovePhase:
         guard_required: Whether ending without the guard firing is a ``NO_CONTACT`` failure.
         speed_scale: Fraction of the arms' velocity limit to use, in (0, 1].
         hold_check: Test of "still holding" per side; defaults to ``holds``.
+
+    Raises:
+        SkillParameterError: If ``speed_scale`` is not in (0, 1].
     """
 
     def __init__(
@@ -144,6 +148,8 @@ class MovePhase:
         speed_scale: float = 1.0,
         hold_check: Callable[[Arms, str], bool] = holds,
     ) -> None:
+        if not 0.0 < speed_scale <= 1.0:
+            raise SkillParameterError(f"speed_scale must be in (0, 1], got {speed_scale}")
         self.target = target
         self.holding = tuple(holding)
         self.guard = guard
@@ -173,10 +179,10 @@ class MovePhase:
             held = all(self.hold_check(arms, side) for side in self.holding)
             self._lost = 0 if held else self._lost + 1
             if self._lost >= LOSS_PERIODS:
-                arms.track(arms.reference, np.zeros(14), np.zeros(14))
+                arms.hold()
                 return ArmFailure.OBJECT_LOST
         if self.guard is not None and self.guard(arms):
-            arms.track(arms.reference, np.zeros(14), np.zeros(14))
+            arms.hold()
             return True
         arms.track(*trajectory.sample(elapsed))
         if elapsed < trajectory.duration:
@@ -214,7 +220,7 @@ class GripperPhase:
 
     def step(self, arms: Arms, elapsed: float) -> bool | ArmFailure:
         """Ramps the finger command; ends after the squeeze or the opening has settled."""
-        arms.track(arms.reference, np.zeros(14), np.zeros(14))
+        arms.hold()
         io, side = arms.io, self.side
         if self._contact_time is not None:
             return elapsed - self._contact_time >= GRIP_SETTLE_TIME
@@ -246,7 +252,7 @@ class CheckPhase:
 
     def step(self, arms: Arms, elapsed: float) -> bool | ArmFailure:
         """Evaluates the check once."""
-        arms.track(arms.reference, np.zeros(14), np.zeros(14))
+        arms.hold()
         return True if self.check(arms) else self.failure
 
 
@@ -303,7 +309,7 @@ class ArmSequence:
     def stop(self) -> None:
         """Holds the arms at their reference and the base still."""
         self.arms.base_io.command_wheels(0.0, 0.0)
-        self.arms.track(self.arms.reference, np.zeros(14), np.zeros(14))
+        self.arms.hold()
 
 
 def run_phases(arms: Arms, phases: Sequence[Phase], budget_seconds: float) -> ArmResult:

@@ -206,6 +206,10 @@ class Arms:
         torque = self.kinematics.feedforward_torques(self.io.joint_positions(), qd, qdd)
         self.io.command_joints(q + (torque + self.io.damping * qd) / self.io.stiffness)
 
+    def hold(self) -> None:
+        """Keeps the arms at their current reference, at rest (see ``track``)."""
+        self.track(self.reference, np.zeros_like(self.reference), np.zeros_like(self.reference))
+
     def hand_lag(self, side: str) -> np.ndarray:
         """Returns the hand position of the reference minus that of the encoders, shape (3,).
 
