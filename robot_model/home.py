@@ -7,6 +7,9 @@ from robot_model.specs import ARM_JOINT_SUFFIXES, ARM_TUCKED_POSE
 ROBOT_MODEL_NAME: str = "deictic_robot"
 """Model name of ``robot.xml``; dm_control prefixes attached elements with it and a slash."""
 
+ROBOT_PREFIX: str = f"{ROBOT_MODEL_NAME}/"
+"""Name prefix dm_control gives to the attached robot's elements."""
+
 
 def home_targets(prefix: str) -> dict[str, float]:
     """Returns the home value of every posed joint, keyed by its full name.

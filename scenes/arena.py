@@ -14,16 +14,14 @@ import mujoco
 from dm_control import mjcf
 
 from robot_model import TILE_SIZE, load_robot
-from robot_model.home import ROBOT_MODEL_NAME, reset_to_home
+from robot_model.home import ROBOT_PREFIX, reset_to_home
+from robot_model.tiles import tile_centre
 
 WALL_THICKNESS: float = 0.1
 """Thickness of every wall, in metres; a wall face is half of it away from its tile edge."""
 
 WALL_HEIGHT: float = 0.5
 """Height of every wall, in metres."""
-
-ROBOT_PREFIX: str = f"{ROBOT_MODEL_NAME}/"
-"""Name prefix dm_control gives to the attached robot's elements."""
 
 
 class ArenaError(ValueError):
@@ -46,19 +44,6 @@ class WallSegment:
         (x0, y0), (x1, y1) = self.start, self.end
         if (x0 != x1) == (y0 != y1):
             raise ArenaError(f"wall {self} must be axis-aligned and of non-zero length")
-
-
-def tile_centre(col: int, row: int) -> tuple[float, float]:
-    """Returns the world position of a tile centre.
-
-    Args:
-        col: Tile column (along world x).
-        row: Tile row (along world y).
-
-    Returns:
-        ``(x, y)`` of the tile centre, in metres.
-    """
-    return ((col + 0.5) * TILE_SIZE, (row + 0.5) * TILE_SIZE)
 
 
 def _add_wall(worldbody: mjcf.Element, name: str, wall: WallSegment) -> None:

@@ -10,7 +10,7 @@ tracking errors of one action do not add up over the next ones.
 import math
 
 from robot_model.specs import FOOTPRINT_RADIUS, FRONT_RANGEFINDER, RANGEFINDER_RADIUS
-from scenes.arena import tile_centre
+from robot_model.tiles import tile_centre
 from skills.base_io import BaseIO
 from skills.drive import DriveStraight
 from skills.errors import SkillParameterError

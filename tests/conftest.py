@@ -1,4 +1,4 @@
-"""Shared test setup: headless rendering and a small factory for robots in tile scenes."""
+"""Shared test set-up: headless rendering through EGL, and a factory for robots in tile scenes."""
 
 import os
 

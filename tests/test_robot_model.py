@@ -8,8 +8,8 @@ import numpy as np
 from dm_control import mjcf
 
 from robot_model import ROBOT_XML, TILE_SIZE, load_robot, specs
-from robot_model.render import render_robot_views
 from scenes.arena import ROBOT_PREFIX, ground_truth_base_pose
+from scenes.robot_views import render_robot_views
 from tests.conftest import make_base
 
 

@@ -6,4 +6,6 @@ COMMAND_MODULES: tuple[str, ...] = (
     "learner.commands.count",
     "learner.commands.evaluate",
     "learner.commands.reproduce",
+    "learner.commands.render",
+    "learner.commands.bench",
 )

@@ -1,6 +1,6 @@
 """Tests of the skill benchmark's output (its timings are reported, never asserted)."""
 
-from skills.bench import bench_skills
+from scenes.skill_bench import bench_skills
 
 
 def test_bench_reports_every_base_skill_within_two_simulated_seconds() -> None:
