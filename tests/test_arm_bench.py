@@ -1,6 +1,6 @@
 import pytest
 
-from skills.arm_bench import BENCHMARKS, bench_arm_skills
+from scenes.arm_bench import BENCHMARKS, bench_arm_skills
 from skills.errors import SkillParameterError
 
 

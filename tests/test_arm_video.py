@@ -3,7 +3,7 @@ import subprocess
 import imageio_ffmpeg
 import pytest
 
-from skills.arm_video import render_skill_video
+from scenes.arm_video import render_skill_video
 from skills.errors import SkillParameterError
 
 

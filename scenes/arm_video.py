@@ -1,6 +1,6 @@
 """Offscreen H.264 videos of the arm skills in motion, for people who want to see them.
 
-The scene and prerequisites of each skill are those of ``skills.arm_bench.BENCHMARKS``; the
+The scene and prerequisites of each skill are those of ``scenes.arm_bench.BENCHMARKS``; the
 skill runs through the normal runner, and its observer renders a frame every
 ``PERIODS_PER_FRAME`` control periods from a free camera over the robot's shoulder. Frames go
 to ``imageio-ffmpeg`` as H.264 (``libx264``, ``yuv420p``), which browsers and notebooks play.
@@ -14,8 +14,8 @@ import imageio_ffmpeg
 import mujoco
 import numpy as np
 
+from scenes.arm_bench import BENCHMARKS
 from scenes.workbench import ROBOT_POSITION
-from skills.arm_bench import BENCHMARKS
 from skills.errors import SkillParameterError
 
 PERIODS_PER_FRAME: int = 4
@@ -36,7 +36,7 @@ def render_skill_video(
     """Runs one arm skill in its benchmark scene and writes a video of it.
 
     Args:
-        skill: Name of a skill in ``skills.arm_bench.BENCHMARKS`` (grasp, put, lift, put_box,
+        skill: Name of a skill in ``scenes.arm_bench.BENCHMARKS`` (grasp, put, lift, put_box,
             write, erase, press, open, close).
         out_path: Where to write the MP4; parent folders are created.
         width: Frame width, in pixels, a positive multiple of 16.
