@@ -106,6 +106,12 @@ def test_render_robot_writes_the_png_and_nothing_else(capsys, tmp_path: Path) ->
     [
         (("render", "robot", "--out", "robot.jpg"), "must end in .png"),
         (("render", "table", "--out", "t.png"), "unknown render target 'table'"),
+        (("render", "robot", "--skill", "dance", "--out", "d.mp4"), "unknown skill 'dance'"),
+        (("render", "robot", "--skill", "write", "--out", "w.png"), "must end in .mp4"),
+        (
+            ("render", "robot", "--skill", "write", "--out", "w.mp4", "--width", "100"),
+            "multiples of 16",
+        ),
         (("bench", "arms"), "unknown benchmark 'arms'; valid: skills"),
         (("bench", "skills", "--repeats", "0"), "--repeats 0 must be at least 1"),
     ],

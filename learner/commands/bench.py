@@ -9,7 +9,7 @@ from learner.commands.common import print_json
 from learner.errors import UsageError
 
 NAME = "bench"
-HELP = "benchmark the robot's skills: simulated and wall seconds, overhead over raw mj_step"
+HELP = "benchmark the base and arm skills: simulated and wall seconds, overhead over raw mj_step"
 
 SUITES = ("skills",)
 
@@ -28,9 +28,10 @@ def run(args: argparse.Namespace) -> int:
     if args.repeats < 1:
         raise UsageError(f"--repeats {args.repeats} must be at least 1")
     os.environ.setdefault("MUJOCO_GL", "egl")
+    from scenes.arm_bench import bench_arm_skills
     from scenes.skill_bench import bench_skills
 
-    rows = bench_skills(args.repeats)
+    rows = bench_skills(args.repeats) + bench_arm_skills(args.repeats)
     if args.json:
         print_json(rows)
         return 0
