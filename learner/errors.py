@@ -13,3 +13,11 @@ class PolicyFormatError(LearnerError, ValueError):
 
 class UsageError(LearnerError, ValueError):
     """A bad command-line argument; the message names the value and the valid choices."""
+
+
+class LearningFailedError(LearnerError):
+    """No policy solved every training example within the search's limits."""
+
+
+class NondeterminismError(LearnerError):
+    """The environment did not repeat a transition the learner had experienced."""

@@ -1,0 +1,271 @@
+"""LearnPolicy (Figure 4.3): learn a policy from the training examples in order.
+
+The success list starts with the empty policy at cost 0. For each training example
+in turn, every policy on the list is extended by :class:`~learner.extend.PolicySearch`
+(ExtendPolicy) and the successful extensions, with their accumulated cost, form the
+next list. After the last example the minimum-cost policies are returned, all of
+them, and one is chosen by the documented tie rule (:func:`simplicity_key`).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+from learner.errors import LearningFailedError
+from learner.extend import Entries, PolicySearch, SearchCounts, used_subpolicies
+from learner.memory import Explorer
+from learner.metric import metric_minutes
+from learner.options import LearnOptions
+from learner.policy import RETURN, Policy, switch_target
+from worlds.base import World
+from worlds.env import Env, SymbolicEnv
+
+#: Called after each (training example, seed policy) search with
+#: ``(example index, seeds done, seeds in the list)``.
+Progress = Callable[[int, int, int], None]
+
+
+@dataclass
+class LearningResult:
+    """The outcome of one learning run.
+
+    Attributes:
+        world: The world's registry name.
+        variant: Its action-set variant.
+        algo: The algorithm.
+        policy: The chosen policy (by the tie rule).
+        tied: Every minimum-cost policy, in search order.
+        cost: Their total cost on the training examples.
+        physical_actions: Physical actions the robot performed while learning.
+        mental_actions: Focus actions performed plus policy actions taken in trials.
+        episodes: Environment set-ups.
+        trials: Trial runs (policies tried).
+        loop_closing_actions: Online physical actions that closed a loop.
+        wall_seconds: Wall-clock time of the run.
+        options: The options used.
+        successes_per_example: Size of the success list after each example.
+        max_size: The ``maxSize`` of the pass that succeeded.
+    """
+
+    world: str
+    variant: str
+    algo: str
+    policy: Policy
+    tied: list[Policy]
+    cost: float
+    physical_actions: int
+    mental_actions: int
+    episodes: int
+    trials: int
+    loop_closing_actions: int
+    wall_seconds: float
+    options: LearnOptions
+    successes_per_example: list[int] = field(default_factory=list)
+    max_size: int = 0
+
+    @property
+    def billed_physical_actions(self) -> int:
+        """Physical actions in the metric (see :attr:`LearnOptions.bill_loop_closing`)."""
+        if self.options.bill_loop_closing:
+            return self.physical_actions
+        return self.physical_actions - self.loop_closing_actions
+
+    @property
+    def metric_minutes(self) -> float:
+        """The seed's learning-time metric in minutes."""
+        return metric_minutes(
+            self.billed_physical_actions,
+            self.episodes,
+            self.options.action_seconds,
+            self.options.episode_seconds,
+        )
+
+    def stats(self, backend: str = "symbolic") -> dict[str, Any]:
+        """Return the ``stats.json`` document of ``deictic learn``."""
+        return {
+            "world": self.world,
+            "variant": self.variant,
+            "algo": self.algo,
+            "backend": backend,
+            "physical_actions": self.physical_actions,
+            "mental_actions": self.mental_actions,
+            "episodes": self.episodes,
+            "metric_minutes": round(self.metric_minutes, 4),
+            "wall_seconds": round(self.wall_seconds, 3),
+            "policy_entries": len(self.policy),
+            "tied_policies": len(self.tied),
+            "training_cost": self.cost,
+            "trials": self.trials,
+            "loop_closing_actions": self.loop_closing_actions,
+            "max_size": self.max_size,
+        }
+
+
+def simplicity_key(entries: Entries) -> tuple[int, int, int, int]:
+    """The ``"simplest"`` tie rule's sort key (smaller is preferred).
+
+    Among policies of equal training cost, prefer (in this order) fewer sub-policies,
+    fewer mental-switch entries (``xk``, ``q``), fewer entries in sub-policies, and
+    fewer entries in all. Whatever is left tied is settled by search order (the sort
+    is stable). The rule looks only at the policies themselves, never at test
+    instances: it is Occam's razor, since each extra entry or switch is a distinction
+    the training examples did not force.
+    """
+    switches = sum(1 for a in entries.values() if a == RETURN or switch_target(a) is not None)
+    in_subpolicies = sum(1 for m, _ in entries if m != 0)
+    return (used_subpolicies(entries), switches, in_subpolicies, len(entries))
+
+
+def learn_policy(
+    env: Env,
+    examples: Sequence[World[Any]],
+    options: LearnOptions,
+    progress: Progress | None = None,
+) -> tuple[list[tuple[float, Entries]], SearchCounts, list[int], int]:
+    """Figure 4.3's LearnPolicy: every minimum-cost policy, in search order.
+
+    With a fixed ``options.max_size`` this is one pass over the examples. With
+    ``max_size=None`` the pass is repeated with ``maxSize`` = 1, 2, 3, ... until one
+    succeeds (iterative deepening: the smallest policies that solve every example);
+    the experience memory, when there is one, carries over from pass to pass.
+
+    Returns:
+        The minimum-cost ``(cost, policy)`` pairs, the search counts, the size of
+        the success list after each example, and the ``maxSize`` that succeeded.
+
+    Raises:
+        LearningFailedError: If no policy solves some example (naming it).
+    """
+    if not examples:
+        raise LearningFailedError("there are no training examples to learn from")
+    explorer = Explorer(env, options)
+    counts = SearchCounts()
+    cells = (1 + options.max_subpolicies) * len(examples[0].descriptor_table)
+    size = options.max_size if options.max_size is not None else 1
+    while True:
+        sized = replace(options, max_size=size)
+        try:
+            successes, sizes = _one_pass(explorer, examples, sized, counts, progress)
+        except LearningFailedError:
+            if options.max_size is not None or size >= cells:
+                raise
+            size += 1
+            continue
+        least = min(cost for cost, _ in successes)
+        return [(c, p) for c, p in successes if c == least], counts, sizes, size
+
+
+def _one_pass(
+    explorer: Explorer,
+    examples: Sequence[World[Any]],
+    options: LearnOptions,
+    counts: SearchCounts,
+    progress: Progress | None,
+) -> tuple[list[tuple[float, Entries]], list[int]]:
+    successes: list[tuple[float, Entries]] = [(0.0, {})]
+    sizes: list[int] = []
+    for index, example in enumerate(examples):
+        start = explorer.begin_example(index, example)
+        search = PolicySearch(explorer, start, options, counts)
+        extended: list[tuple[float, Entries]] = []
+        for done, (cost, seed) in enumerate(successes, start=1):
+            extended.extend(search.extend(seed, cost))
+            if progress is not None:
+                progress(index, done, len(successes))
+        if not extended:
+            raise LearningFailedError(
+                f"no policy solves training example {index + 1} ({example.describe()}) "
+                f"with max_size={options.max_size}, max_subpolicies={options.max_subpolicies}"
+            )
+        successes = extended
+        sizes.append(len(successes))
+    return successes, sizes
+
+
+def learn(
+    world: type[World[Any]],
+    variant: str | None = None,
+    options: LearnOptions | None = None,
+    env: Env | None = None,
+    examples: Iterable[World[Any]] | None = None,
+    progress: Progress | None = None,
+) -> LearningResult:
+    """Learn a policy for ``world`` from its training examples (or ``examples``).
+
+    Args:
+        world: The world class.
+        variant: Its action-set variant (default: the first).
+        options: The learner's options (default :class:`LearnOptions`).
+        env: The environment (default a fresh :class:`~worlds.env.SymbolicEnv`).
+        examples: Training examples, default ``world.training_examples(variant)``.
+        progress: Optional progress callback.
+
+    Returns:
+        The :class:`LearningResult`.
+
+    Raises:
+        LearningFailedError: If the search finds no policy.
+    """
+    options = options or LearnOptions()
+    variant = world.check_variant(variant)
+    env = env if env is not None else SymbolicEnv()
+    training = list(examples) if examples is not None else world.training_examples(variant)
+    before_physical, before_mental = env.counters.physical_actions, env.counters.mental_actions
+    before_episodes = env.counters.episodes
+    began = time.perf_counter()
+    tied, counts, sizes, max_size = learn_policy(env, training, options, progress)
+    wall = time.perf_counter() - began
+    source = f"learned ({options.algo})"
+    policies = [Policy(world.name, variant, entries, source) for _, entries in tied]
+    chosen = policies[choose(tied, options)]
+    return LearningResult(
+        world=world.name,
+        variant=variant,
+        algo=options.algo,
+        policy=chosen,
+        tied=policies,
+        cost=tied[0][0],
+        physical_actions=env.counters.physical_actions - before_physical,
+        mental_actions=env.counters.mental_actions - before_mental + counts.mental_actions,
+        episodes=env.counters.episodes - before_episodes,
+        trials=counts.trials,
+        loop_closing_actions=counts.loop_closing_online,
+        wall_seconds=wall,
+        options=options,
+        successes_per_example=sizes,
+        max_size=max_size,
+    )
+
+
+def choose(tied: Sequence[tuple[float, Entries]], options: LearnOptions) -> int:
+    """Return the index of the policy the tie rule picks among ``tied``."""
+    if options.tie_rule == "first-found":
+        return 0
+    return min(range(len(tied)), key=lambda i: (simplicity_key(tied[i][1]), i))
+
+
+def learn_all(
+    algos: Sequence[str] = ("basic", "memory", "reversing"),
+    options: LearnOptions | None = None,
+) -> list[LearningResult]:
+    """Learn every registered world (every variant) with every algorithm in ``algos``.
+
+    Args:
+        algos: Algorithm names.
+        options: Base options; ``algo`` is replaced per run.
+
+    Returns:
+        One result per (world, variant, algorithm), in registry order.
+    """
+    from worlds.registry import all_worlds
+
+    base = options or LearnOptions()
+    results = []
+    for world in all_worlds():
+        for variant in world.variants:
+            for algo in algos:
+                results.append(learn(world, variant, replace(base, algo=algo)))
+    return results

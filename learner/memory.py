@@ -1,0 +1,294 @@
+"""Experience memory (section 6.2): transitions, online and offline modes, catching up.
+
+The :class:`Explorer` is the only part of the learner that talks to the
+environment. The search asks it for the outcome of an action in a state; it answers
+
+* *offline*, from its :class:`TransitionMemory`, when the transition was experienced
+  before (no physical action, no episode), or
+* *online*, by really performing the action. The robot may physically be somewhere
+  else (it stayed put while the search ran offline, or a new trial policy starts from
+  an untried branch), so first it *catches up*: it travels to the state over known
+  transitions (the cheapest route by the metric, which may be a reset followed by the
+  known route from the start), or, with undo actions (:mod:`learner.reversing`),
+  backs up without a reset.
+
+Without memory (the basic algorithm) every outcome is online and a trial policy
+starts with a reset, unless the robot already stands where the trial starts.
+"""
+
+from __future__ import annotations
+
+import heapq
+from collections.abc import Hashable
+from dataclasses import dataclass, field
+from itertools import count
+from typing import Any
+
+from learner.errors import NondeterminismError
+from learner.options import LearnOptions
+from learner.reversing import undo_route
+from worlds.base import World
+from worlds.env import Env
+
+
+@dataclass(frozen=True, slots=True)
+class Outcome:
+    """What an action led to.
+
+    Attributes:
+        state: The full Markov state after the action.
+        descriptor: The descriptor perceived after it.
+        cost: The energy the world debited.
+        complete: Whether the task is complete after it.
+    """
+
+    state: Hashable
+    descriptor: int
+    cost: float
+    complete: bool
+
+
+@dataclass(frozen=True, slots=True)
+class Route:
+    """A known way from one state to another.
+
+    Attributes:
+        actions: The actions to perform, in order.
+        target: The state they lead to.
+        seconds: Their metric time (physical actions times the action time).
+    """
+
+    actions: tuple[str, ...]
+    target: Hashable
+    seconds: float
+
+
+@dataclass
+class TransitionMemory:
+    """The transitions experienced in one training instance.
+
+    Attributes:
+        start: The instance's start state.
+        outcomes: ``(state, action) -> Outcome`` for every action tried.
+        routes: Known one-hop routes out of each state (changed transitions and,
+            with undo actions, their reversals).
+        from_start: For each known state, the cheapest route found so far from the
+            start, as ``(seconds, previous state, actions)``.
+    """
+
+    start: Hashable
+    outcomes: dict[tuple[Hashable, str], Outcome] = field(default_factory=dict)
+    routes: dict[Hashable, list[Route]] = field(default_factory=dict)
+    from_start: dict[Hashable, tuple[float, Hashable, tuple[str, ...]]] = field(
+        default_factory=dict
+    )
+
+    def __post_init__(self) -> None:
+        self.from_start[self.start] = (0.0, None, ())
+
+    def __len__(self) -> int:
+        return len(self.outcomes)
+
+    def recall(self, state: Hashable, action: str) -> Outcome | None:
+        """Return the remembered outcome of ``action`` in ``state``, or ``None``."""
+        return self.outcomes.get((state, action))
+
+    def record(self, state: Hashable, action: str, outcome: Outcome, seconds: float) -> None:
+        """Remember a transition and, when it changed the state, the route it gives."""
+        self.outcomes[(state, action)] = outcome
+        if outcome.state != state:
+            self.add_route(state, Route((action,), outcome.state, seconds))
+
+    def add_route(self, source: Hashable, route: Route) -> None:
+        """Add a known route out of ``source`` and update the routes from the start."""
+        self.routes.setdefault(source, []).append(route)
+        known = self.from_start.get(source)
+        if known is None:
+            return
+        seconds = known[0] + route.seconds
+        best = self.from_start.get(route.target)
+        if best is None or seconds < best[0]:
+            self.from_start[route.target] = (seconds, source, route.actions)
+
+    def route_from_start(self, target: Hashable) -> tuple[float, list[str]]:
+        """Return the metric time and actions of the known route from the start."""
+        seconds, actions = self.from_start[target][0], []
+        state = target
+        while state != self.start:
+            _, previous, step = self.from_start[state]
+            actions[:0] = step
+            state = previous
+        return seconds, actions
+
+    def cheapest_route(
+        self, source: Hashable, target: Hashable, limit: float | None = None
+    ) -> tuple[float, list[str]] | None:
+        """Return the cheapest known route (Dijkstra), or ``None`` if none within ``limit``."""
+        tie = count()
+        frontier: list[tuple[float, int, Hashable]] = [(0.0, next(tie), source)]
+        back: dict[Hashable, tuple[Hashable, tuple[str, ...]] | None] = {source: None}
+        best = {source: 0.0}
+        while frontier:
+            seconds, _, state = heapq.heappop(frontier)
+            if seconds > best[state]:
+                continue
+            if limit is not None and seconds > limit:
+                return None
+            if state == target:
+                actions: list[str] = []
+                while back[state] is not None:
+                    state, step = back[state]
+                    actions[:0] = step
+                return seconds, actions
+            for route in self.routes.get(state, ()):
+                reached = seconds + route.seconds
+                if route.target not in best or reached < best[route.target]:
+                    best[route.target] = reached
+                    back[route.target] = (state, route.actions)
+                    heapq.heappush(frontier, (reached, next(tie), route.target))
+        return None
+
+
+class Explorer:
+    """The robot during learning: answers outcome queries online or from memory.
+
+    The explorer keeps one memory per training example (by index), so a later pass
+    over the same example (when ``max_size`` deepens) replays offline, and the robot
+    is set up in an example again only when it must act there physically.
+
+    Args:
+        env: Any Env-protocol environment.
+        options: The learner's options (algorithm and metric times).
+    """
+
+    def __init__(self, env: Env, options: LearnOptions) -> None:
+        self.env = env
+        self.options = options
+        self._memories: dict[int, TransitionMemory] = {}
+        self._starts: dict[int, Outcome] = {}
+        self._instances: dict[int, World[Any]] = {}
+        self._current = -1
+        self._physical = -1  # the example the robot is set up in
+        self._fresh = False
+
+    # ------------------------------------------------------------ examples
+    def begin_example(self, index: int, instance: World[Any]) -> Outcome:
+        """Make example ``index`` the current one and return its start.
+
+        The first time (or always, without memory) the robot is set up in it (one
+        episode) and perceives the start; later, with memory, the start is recalled.
+        """
+        self._current = index
+        self._instances[index] = instance
+        if self.options.uses_memory and index in self._starts:
+            return self._starts[index]
+        self._reset()
+        state = self.env.state()
+        start = Outcome(state, self.env.descriptor(), 0.0, instance.is_goal(state))
+        self._starts[index] = start
+        if self.options.uses_memory:
+            self._memories[index] = TransitionMemory(state)
+        return start
+
+    def restart(self) -> None:
+        """Begin a trial run from the start state.
+
+        Without memory the robot must be set up again (a new episode) unless it has
+        not moved since the last set-up; with memory the run starts offline.
+        """
+        if not self.options.uses_memory and not (self._fresh and self._on_current):
+            self._reset()
+
+    def is_at(self, state: Hashable) -> bool:
+        """Whether the robot physically stands in ``state`` of the current example."""
+        return self._on_current and self.env.state() == state
+
+    @property
+    def memory(self) -> TransitionMemory | None:
+        """The current example's memory (``None`` without memory)."""
+        return self._memories.get(self._current)
+
+    @property
+    def world(self) -> World[Any]:
+        """The current training instance."""
+        return self._instances[self._current]
+
+    # ------------------------------------------------------------ actions
+    def act(self, state: Hashable, action: str) -> tuple[Outcome, bool]:
+        """Return the outcome of ``action`` in ``state`` and whether it was online.
+
+        Raises:
+            NondeterminismError: If the robot is not where a memory-less trial
+                assumes, or catching up finds the world behaving differently from
+                the memory.
+        """
+        memory = self.memory
+        if memory is not None:
+            known = memory.recall(state, action)
+            if known is not None:
+                return known, False
+            self._travel(memory, state)
+        elif not self.is_at(state):
+            raise NondeterminismError(f"the robot is not in the state where {action} was asked")
+        return self._perform(memory, state, action), True
+
+    def seconds_of(self, actions: tuple[str, ...]) -> float:
+        """The metric time of performing ``actions`` (physical ones only)."""
+        return self.options.action_seconds * sum(
+            self.world.action(name).kind == "physical" for name in actions
+        )
+
+    # ------------------------------------------------------------ internals
+    @property
+    def _on_current(self) -> bool:
+        return self._physical == self._current
+
+    def _reset(self) -> None:
+        self.env.reset(self.world)
+        self._physical = self._current
+        self._fresh = True
+
+    def _perform(self, memory: TransitionMemory | None, state: Hashable, action: str) -> Outcome:
+        result = self.env.act(action)
+        self._fresh = False
+        after = self.env.state()
+        outcome = Outcome(after, self.env.descriptor(), result.cost, result.complete)
+        if memory is not None:
+            memory.record(state, action, outcome, self.seconds_of((action,)))
+            if self.options.uses_undo and after != state:
+                undo = undo_route(self.world, state, action, after)
+                memory.add_route(after, Route(undo, state, self.seconds_of(undo)))
+        return outcome
+
+    def _travel(self, memory: TransitionMemory, target: Hashable) -> None:
+        """Catch up: move physically to ``target`` over known routes.
+
+        The cheapest known route by the metric is taken: from where the robot
+        stands, or (without undo actions) a reset and the known route from the
+        start when that is cheaper. A robot set up in another example is reset.
+        """
+        via_start, from_start = memory.route_from_start(target)
+        if self._on_current:
+            here = self.env.state()
+            if here == target:
+                return
+            limit = None
+            if not self.options.uses_undo:
+                limit = self.options.episode_seconds + via_start
+            direct = memory.cheapest_route(here, target, limit=limit)
+            if direct is not None:
+                self._follow(direct[1], target)
+                return
+            if self.options.uses_undo:
+                raise NondeterminismError("no known route back; the undo actions did not return")
+        self._reset()
+        self._follow(from_start, target)
+
+    def _follow(self, actions: list[str], target: Hashable) -> None:
+        for action in actions:
+            self.env.act(action)
+            self._fresh = False
+        if self.env.state() != target:
+            raise NondeterminismError(
+                f"known route {' '.join(actions)} did not reach the remembered state"
+            )

@@ -1,0 +1,107 @@
+"""Every choice the seed's pseudocode leaves open, with its documented default.
+
+Figures 4.3 and 4.4 do not say which candidate entries ``CreatePolicyExtensions``
+offers, in which order they are tried, what ``maxSize`` is, how many sub-policies
+there may be, or how the learning metric weighs actions and episodes. Each of those
+is a field of :class:`LearnOptions`; ``docs/learner.md`` explains them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+from learner.errors import UsageError
+
+Algorithm = Literal["basic", "memory", "reversing"]
+ALGORITHMS: tuple[Algorithm, ...] = ("basic", "memory", "reversing")
+
+CandidateOrder = Literal["actions-first", "switches-first"]
+CANDIDATE_ORDERS: tuple[CandidateOrder, ...] = ("actions-first", "switches-first")
+
+TieRule = Literal["simplest", "first-found"]
+TIE_RULES: tuple[TieRule, ...] = ("simplest", "first-found")
+
+
+@dataclass(frozen=True)
+class LearnOptions:
+    """The learner's open choices.
+
+    Attributes:
+        algo: ``"basic"`` (chapter 4: a new episode for every trial policy),
+            ``"memory"`` (6.2: transition memory, offline replay, catching up) or
+            ``"reversing"`` (6.4: memory, and backing up by undo actions instead of
+            resetting, so one episode per training example).
+        max_size: ``maxSize`` of Figure 4.4: the most entries a policy may have
+            before a learning situation stops extending it. ``None`` (the default)
+            deepens: LearnPolicy runs with ``maxSize`` = 1, 2, 3, ... and stops at the
+            first that solves every example, so the smallest solving policies are
+            searched (and the memory carries over between passes).
+        max_subpolicies: How many sub-policies ``x1..xk`` the learner may create.
+            Default 2 (the most any published policy uses, Table 5.34).
+        candidate_order: The order in which the extensions of one learning
+            situation are tried: world actions in the seed's order, then the
+            switches (``"actions-first"``, the default), or switches first.
+            The search is exhaustive, so the order changes only which tied policy is
+            found first and how far the robot walks between trials.
+        new_subpolicy_canonical: Offer a switch only to a sub-policy already in use
+            or to the next unused one (default ``True``). Sub-policies are
+            interchangeable, so this loses no policy up to renaming; ``False`` offers
+            ``x1..x<max_subpolicies>`` literally.
+        resume_at_gap: For ``basic``: when the first extension of a learning
+            situation is tried, the robot is still standing in that situation, so it
+            carries on in the same episode instead of resetting (default ``True``;
+            ``False`` is the literal Figure 4.4: every trial policy is a new
+            episode). ``memory`` and ``reversing`` always resume from the branch.
+        bill_loop_closing: Count the physical action whose outcome closes a loop
+            (or that is illegal and changes nothing) in the learning cost (default
+            ``True``: the robot really performed it).
+        mental_cost: Cost the policy actions ``x1..xk``, ``q`` and ``Q`` add to a
+            policy's total cost in the success list (default 0: thinking is free,
+            as in the seed's cost figures).
+        tie_rule: How one policy is chosen among the minimum-cost ones:
+            ``"simplest"`` (default; see :func:`learner.learn.simplicity_key`) or
+            ``"first-found"`` (the first in search order).
+        action_seconds: Seconds per physical action in the seed's metric (1).
+        episode_seconds: Seconds per episode set-up in the seed's metric (10).
+    """
+
+    algo: Algorithm = "memory"
+    max_size: int | None = None
+    max_subpolicies: int = 2
+    candidate_order: CandidateOrder = "actions-first"
+    new_subpolicy_canonical: bool = True
+    resume_at_gap: bool = True
+    bill_loop_closing: bool = True
+    mental_cost: float = 0.0
+    tie_rule: TieRule = "simplest"
+    action_seconds: float = 1.0
+    episode_seconds: float = 10.0
+
+    def __post_init__(self) -> None:
+        if self.algo not in ALGORITHMS:
+            raise UsageError(f"unknown algorithm {self.algo!r}; valid: {', '.join(ALGORITHMS)}")
+        if self.max_size is not None and self.max_size < 1:
+            raise UsageError(f"max_size {self.max_size} must be a positive number of entries")
+        if self.max_subpolicies < 0:
+            raise UsageError(f"max_subpolicies {self.max_subpolicies} must be 0 or more")
+        if self.candidate_order not in CANDIDATE_ORDERS:
+            raise UsageError(
+                f"unknown candidate order {self.candidate_order!r}; "
+                f"valid: {', '.join(CANDIDATE_ORDERS)}"
+            )
+        if self.tie_rule not in TIE_RULES:
+            raise UsageError(f"unknown tie rule {self.tie_rule!r}; valid: {', '.join(TIE_RULES)}")
+        for name in ("mental_cost", "action_seconds", "episode_seconds"):
+            if getattr(self, name) < 0:
+                raise UsageError(f"{name} {getattr(self, name)} must not be negative")
+
+    @property
+    def uses_memory(self) -> bool:
+        """Whether the learner keeps a transition memory (``memory``, ``reversing``)."""
+        return self.algo != "basic"
+
+    @property
+    def uses_undo(self) -> bool:
+        """Whether the learner backs up by undo actions (``reversing``)."""
+        return self.algo == "reversing"
