@@ -21,7 +21,7 @@ same: only the new entry differs). Whether that costs an episode is the
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Hashable, Iterator, Sequence
 from dataclasses import dataclass
 
 from learner.memory import Explorer, Outcome
@@ -61,17 +61,49 @@ class SearchCounts:
     Attributes:
         trials: Trial runs (policies tried).
         mental_actions: Policy actions ``x1..xk``, ``q``, ``Q`` taken in trial runs.
-        loop_closing_online: Physical actions performed online whose outcome closed a
-            loop (or changed nothing).
+        failed_actions: Physical actions performed that changed nothing.
     """
 
     trials: int = 0
     mental_actions: int = 0
-    loop_closing_online: int = 0
+    failed_actions: int = 0
+
+
+@dataclass(frozen=True)
+class Blocked:
+    """A trial run paused before an action whose outcome the memory does not know.
+
+    Attributes:
+        snapshot: The run just before the action.
+        need: The ``(state, action)`` transition the robot must perform online.
+    """
+
+    snapshot: Snapshot
+    need: tuple[Hashable, str]
+
+
+#: A trial in the search: its place in depth-first order, the policy, and where its
+#: run resumes (``None``: from the start).
+Trial = tuple[tuple[int, ...], Entries, Snapshot | None]
+
+#: How a trial run ends: a learning situation, a pause for an unknown transition, a
+#: success ``(cost, policy with Q)``, or ``None`` (the policy is discarded).
+Ending = Snapshot | Blocked | tuple[float, Entries] | None
 
 
 class PolicySearch:
-    """ExtendPolicy for one training example.
+    """ExtendPolicy for one training example, for every seed policy of the list.
+
+    Without memory (``basic``) each seed's extensions are searched depth-first with a
+    policy stack, exactly as Figure 4.4, the robot acting online all the time.
+
+    With memory the same trials are run, but a trial that needs an unknown
+    transition is parked on it while the stack is worked off offline; when only
+    parked trials remain, the robot performs the parked transition nearest to where
+    it stands (the cheapest by the metric) and the trials waiting on it go back on
+    the stack. The set of trials, and so of policies found, is that of the
+    depth-first search; the successes are returned in depth-first order. Only the
+    order in which the robot visits the branches changes, to shorten its travel.
 
     Args:
         explorer: The robot, already set up in the example (``begin_example``).
@@ -87,55 +119,104 @@ class PolicySearch:
         self.start = start
         self.options = options
         self.counts = counts
-        world = explorer.world
-        self.actions: dict[str, Action] = {a.name: a for a in world.actions}
+        self.actions: dict[str, Action] = {a.name: a for a in explorer.world.actions}
 
-    def extend(self, seed: Entries, total_cost: float) -> list[tuple[float, Entries]]:
-        """Return every extension of ``seed`` that solves the example, with its cost.
+    def extend_all(self, seeds: Sequence[tuple[float, Entries]]) -> list[tuple[float, Entries]]:
+        """Return every extension of every seed that solves the example, with its cost.
 
         Args:
-            seed: The seed policy (not modified).
-            total_cost: The seed's cost on the earlier examples.
+            seeds: ``(total cost on the earlier examples, seed policy)`` pairs.
 
         Returns:
-            ``(total cost, policy)`` pairs in the order found.
+            ``(total cost, policy)`` pairs in depth-first order (seed by seed).
         """
-        successes: list[tuple[float, Entries]] = []
-        stack: list[tuple[Entries, Snapshot | None]] = [(seed, None)]
+        found: list[tuple[tuple[int, ...], float, Entries]] = []
+        if self.options.uses_memory:
+            self._scheduled(seeds, found)
+        else:
+            for index, (_, seed) in enumerate(seeds):
+                self._depth_first([((index,), seed, None)], seeds, found)
+        found.sort(key=lambda item: item[0])
+        return [(cost, entries) for _, cost, entries in found]
+
+    # ------------------------------------------------------------ drivers
+    def _depth_first(
+        self,
+        stack: list[Trial],
+        seeds: Sequence[tuple[float, Entries]],
+        found: list[tuple[tuple[int, ...], float, Entries]],
+    ) -> None:
         while stack:
-            entries, snapshot = stack.pop()
+            key, entries, snapshot = stack.pop()
             self.counts.trials += 1
             if snapshot is None or not (
-                self.options.uses_memory
-                or (self.options.resume_at_gap and self.explorer.is_at(snapshot.z.state))
+                self.options.resume_at_gap and self.explorer.is_at(snapshot.z.state)
             ):
                 self.explorer.restart()
                 snapshot = self._start_snapshot()
+            self._settle(key, entries, self._run(entries, snapshot), stack, seeds, found)
+
+    def _scheduled(
+        self,
+        seeds: Sequence[tuple[float, Entries]],
+        found: list[tuple[tuple[int, ...], float, Entries]],
+    ) -> None:
+        stack: list[Trial] = [
+            ((i,), seed, None) for i, (_, seed) in reversed(list(enumerate(seeds)))
+        ]
+        parked: dict[tuple[Hashable, str], list[Trial]] = {}
+        while stack or parked:
+            if not stack:
+                need = self.explorer.nearest(list(parked))
+                self.explorer.act(*need)
+                stack.extend(sorted(parked.pop(need), key=lambda t: t[0], reverse=True))
+                continue
+            key, entries, snapshot = stack.pop()
+            if snapshot is None:
+                snapshot = self._start_snapshot()
+            if not isinstance(snapshot, Blocked):
+                self.counts.trials += 1
+            else:
+                snapshot = snapshot.snapshot
             ending = self._run(entries, snapshot)
-            if isinstance(ending, Snapshot):
-                if self.options.max_size is None or len(entries) < self.options.max_size:
-                    children = [
-                        ({**entries, (ending.z.subpolicy, ending.descriptor): action}, ending)
-                        for action in self._candidates(entries, ending)
-                    ]
-                    stack.extend(reversed(children))
-            elif ending is not None:
-                successes.append((total_cost + ending[0], ending[1]))
-        return successes
+            if isinstance(ending, Blocked):
+                parked.setdefault(ending.need, []).append((key, entries, ending))
+            else:
+                self._settle(key, entries, ending, stack, seeds, found)
+
+    def _settle(
+        self,
+        key: tuple[int, ...],
+        entries: Entries,
+        ending: Ending,
+        stack: list[Trial],
+        seeds: Sequence[tuple[float, Entries]],
+        found: list[tuple[tuple[int, ...], float, Entries]],
+    ) -> None:
+        """Record a success, or push the extensions of a learning situation."""
+        if isinstance(ending, Snapshot):
+            if self.options.max_size is None or len(entries) < self.options.max_size:
+                cell = (ending.z.subpolicy, ending.descriptor)
+                children = [
+                    ((*key, i), {**entries, cell: action}, ending)
+                    for i, action in enumerate(self._candidates(entries, ending))
+                ]
+                stack.extend(reversed(children))
+        elif ending is not None:
+            cost, policy = ending
+            found.append((key, seeds[key[0]][0] + cost, policy))
 
     # ------------------------------------------------------------ the run
     def _start_snapshot(self) -> Snapshot:
         z = ZState(self.start.state)
         return Snapshot(z, self.start.descriptor, frozenset((z,)), 0.0, False)
 
-    def _run(self, entries: Entries, snapshot: Snapshot) -> Snapshot | tuple[float, Entries] | None:
-        """Follow ``entries`` from ``snapshot``; return a learning situation, a
-        success ``(cost, policy with Q)``, or ``None`` for a discarded policy."""
+    def _run(self, entries: Entries, snapshot: Snapshot) -> Ending:
+        """Follow ``entries`` from ``snapshot`` until the run ends (see :data:`Ending`)."""
         z, descriptor, cost = snapshot.z, snapshot.descriptor, snapshot.cost
         history = set(snapshot.history)
         after_switch = snapshot.after_switch
-        complete = z.state == self.start.state and self.start.complete
-        if complete:
+        if z.state == self.start.state and self.start.complete:
             return self._complete(entries, z, descriptor, cost)
         while True:
             action = entries.get((z.subpolicy, descriptor))
@@ -156,15 +237,19 @@ class PolicySearch:
                 history.add(z)
                 after_switch = True
                 continue
+            if self.options.uses_memory:
+                outcome = self.explorer.recall(z.state, action)
+                if outcome is None:
+                    paused = Snapshot(z, descriptor, frozenset(history), cost, after_switch)
+                    return Blocked(paused, (z.state, action))
+            else:
+                outcome = self.explorer.act(z.state, action)
             spec = self.actions[action]
-            outcome, online = self.explorer.act(z.state, action)
             subpolicy = z.subpolicy
             if spec.switch is not None:
                 subpolicy = 1 if spec.switch == "sub" else MAIN
             z = ZState(outcome.state, subpolicy)
             if z in history:
-                if online and spec.kind == "physical":
-                    self.counts.loop_closing_online += 1
                 return None
             history.add(z)
             cost += outcome.cost

@@ -23,8 +23,8 @@ from learner.policy import RETURN, Policy, switch_target
 from worlds.base import World
 from worlds.env import Env, SymbolicEnv
 
-#: Called after each (training example, seed policy) search with
-#: ``(example index, seeds done, seeds in the list)``.
+#: Called after each training example of each pass with
+#: ``(example index, number of examples, maxSize of the pass)``.
 Progress = Callable[[int, int, int], None]
 
 
@@ -43,7 +43,7 @@ class LearningResult:
         mental_actions: Focus actions performed plus policy actions taken in trials.
         episodes: Environment set-ups.
         trials: Trial runs (policies tried).
-        loop_closing_actions: Online physical actions that closed a loop.
+        failed_actions: Online physical actions that changed nothing (illegal ones).
         wall_seconds: Wall-clock time of the run.
         options: The options used.
         successes_per_example: Size of the success list after each example.
@@ -60,7 +60,7 @@ class LearningResult:
     mental_actions: int
     episodes: int
     trials: int
-    loop_closing_actions: int
+    failed_actions: int
     wall_seconds: float
     options: LearnOptions
     successes_per_example: list[int] = field(default_factory=list)
@@ -68,10 +68,10 @@ class LearningResult:
 
     @property
     def billed_physical_actions(self) -> int:
-        """Physical actions in the metric (see :attr:`LearnOptions.bill_loop_closing`)."""
-        if self.options.bill_loop_closing:
+        """Physical actions in the metric (see :attr:`LearnOptions.bill_failed_actions`)."""
+        if self.options.bill_failed_actions:
             return self.physical_actions
-        return self.physical_actions - self.loop_closing_actions
+        return self.physical_actions - self.failed_actions
 
     @property
     def metric_minutes(self) -> float:
@@ -99,7 +99,7 @@ class LearningResult:
             "tied_policies": len(self.tied),
             "training_cost": self.cost,
             "trials": self.trials,
-            "loop_closing_actions": self.loop_closing_actions,
+            "failed_actions": self.failed_actions,
             "max_size": self.max_size,
         }
 
@@ -127,14 +127,14 @@ def learn_policy(
 ) -> tuple[list[tuple[float, Entries]], SearchCounts, list[int], int]:
     """Figure 4.3's LearnPolicy: every minimum-cost policy, in search order.
 
-    With a fixed ``options.max_size`` this is one pass over the examples. With
-    ``max_size=None`` the pass is repeated with ``maxSize`` = 1, 2, 3, ... until one
-    succeeds (iterative deepening: the smallest policies that solve every example);
-    the experience memory, when there is one, carries over from pass to pass.
+    With a fixed ``options.max_size`` this is the literal procedure. With
+    ``max_size=None`` ``maxSize`` starts at 1 and grows by one whenever an example
+    has no solving extension (see :attr:`LearnOptions.deepening`); the experience
+    memory, when there is one, carries over, so searching again is mostly offline.
 
     Returns:
         The minimum-cost ``(cost, policy)`` pairs, the search counts, the size of
-        the success list after each example, and the ``maxSize`` that succeeded.
+        the success list after each example, and the final ``maxSize``.
 
     Raises:
         LearningFailedError: If no policy solves some example (naming it).
@@ -145,44 +145,32 @@ def learn_policy(
     counts = SearchCounts()
     cells = (1 + options.max_subpolicies) * len(examples[0].descriptor_table)
     size = options.max_size if options.max_size is not None else 1
-    while True:
-        sized = replace(options, max_size=size)
-        try:
-            successes, sizes = _one_pass(explorer, examples, sized, counts, progress)
-        except LearningFailedError:
-            if options.max_size is not None or size >= cells:
-                raise
-            size += 1
-            continue
-        least = min(cost for cost, _ in successes)
-        return [(c, p) for c, p in successes if c == least], counts, sizes, size
-
-
-def _one_pass(
-    explorer: Explorer,
-    examples: Sequence[World[Any]],
-    options: LearnOptions,
-    counts: SearchCounts,
-    progress: Progress | None,
-) -> tuple[list[tuple[float, Entries]], list[int]]:
     successes: list[tuple[float, Entries]] = [(0.0, {})]
     sizes: list[int] = []
-    for index, example in enumerate(examples):
+    index = 0
+    while index < len(examples):
+        example = examples[index]
         start = explorer.begin_example(index, example)
-        search = PolicySearch(explorer, start, options, counts)
-        extended: list[tuple[float, Entries]] = []
-        for done, (cost, seed) in enumerate(successes, start=1):
-            extended.extend(search.extend(seed, cost))
-            if progress is not None:
-                progress(index, done, len(successes))
-        if not extended:
+        search = PolicySearch(explorer, start, replace(options, max_size=size), counts)
+        extended = search.extend_all(successes)
+        if progress is not None:
+            progress(index, len(examples), size)
+        if extended:
+            successes = extended
+            sizes.append(len(successes))
+            index += 1
+            continue
+        if options.max_size is not None or size >= cells:
             raise LearningFailedError(
                 f"no policy solves training example {index + 1} ({example.describe()}) "
-                f"with max_size={options.max_size}, max_subpolicies={options.max_subpolicies}"
+                f"with max_size={size}, max_subpolicies={options.max_subpolicies}"
             )
-        successes = extended
-        sizes.append(len(successes))
-    return successes, sizes
+        size += 1
+        if options.deepening == "restart":
+            successes, sizes, index = [(0.0, {})], [], 0
+    counts.failed_actions = explorer.failed_actions
+    least = min(cost for cost, _ in successes)
+    return [(c, p) for c, p in successes if c == least], counts, sizes, size
 
 
 def learn(
@@ -232,7 +220,7 @@ def learn(
         mental_actions=env.counters.mental_actions - before_mental + counts.mental_actions,
         episodes=env.counters.episodes - before_episodes,
         trials=counts.trials,
-        loop_closing_actions=counts.loop_closing_online,
+        failed_actions=counts.failed_actions,
         wall_seconds=wall,
         options=options,
         successes_per_example=sizes,

@@ -120,6 +120,35 @@ class TransitionMemory:
             state = previous
         return seconds, actions
 
+    def distances(
+        self, source: Hashable, targets: set[Hashable], limit: float | None = None
+    ) -> list[tuple[Hashable, float]]:
+        """Return ``(target, seconds)`` for the targets reachable from ``source``.
+
+        Dijkstra over the known routes, stopping once every target is settled or the
+        distance passes ``limit``; targets are listed in the order they settle.
+        """
+        tie = count()
+        frontier: list[tuple[float, int, Hashable]] = [(0.0, next(tie), source)]
+        best = {source: 0.0}
+        settled: list[tuple[Hashable, float]] = []
+        remaining = set(targets)
+        while frontier and remaining:
+            seconds, _, state = heapq.heappop(frontier)
+            if seconds > best[state]:
+                continue
+            if limit is not None and seconds > limit:
+                break
+            if state in remaining:
+                remaining.discard(state)
+                settled.append((state, seconds))
+            for route in self.routes.get(state, ()):
+                reached = seconds + route.seconds
+                if route.target not in best or reached < best[route.target]:
+                    best[route.target] = reached
+                    heapq.heappush(frontier, (reached, next(tie), route.target))
+        return settled
+
     def cheapest_route(
         self, source: Hashable, target: Hashable, limit: float | None = None
     ) -> tuple[float, list[str]] | None:
@@ -170,6 +199,7 @@ class Explorer:
         self._current = -1
         self._physical = -1  # the example the robot is set up in
         self._fresh = False
+        self.failed_actions = 0
 
     # ------------------------------------------------------------ examples
     def begin_example(self, index: int, instance: World[Any]) -> Outcome:
@@ -214,8 +244,39 @@ class Explorer:
         return self._instances[self._current]
 
     # ------------------------------------------------------------ actions
-    def act(self, state: Hashable, action: str) -> tuple[Outcome, bool]:
-        """Return the outcome of ``action`` in ``state`` and whether it was online.
+    def recall(self, state: Hashable, action: str) -> Outcome | None:
+        """Return the remembered outcome of ``action`` in ``state`` (offline), if any."""
+        memory = self.memory
+        return None if memory is None else memory.recall(state, action)
+
+    def nearest(self, needs: list[tuple[Hashable, str]]) -> tuple[Hashable, str]:
+        """Return the transition in ``needs`` that the robot can reach most cheaply.
+
+        Cost is the metric time of the known route from where the robot stands, or
+        (without undo actions, or in another example) a reset plus the known route
+        from the start. Ties go to the earliest in ``needs``.
+        """
+        memory = self.memory
+        assert memory is not None, "nearest needs a memory"
+        order = {}
+        for position, (state, _) in enumerate(needs):
+            order.setdefault(state, position)
+        best: tuple[float, int] | None = None
+        if not self.options.uses_undo or not self._on_current:
+            reset = self.options.episode_seconds
+            for state, position in order.items():
+                option = (reset + memory.from_start[state][0], position)
+                best = option if best is None or option < best else best
+        if self._on_current:
+            limit = None if best is None else best[0]
+            for state, seconds in memory.distances(self.env.state(), set(order), limit):
+                option = (seconds, order[state])
+                best = option if best is None or option < best else best
+        assert best is not None
+        return needs[best[1]]
+
+    def act(self, state: Hashable, action: str) -> Outcome:
+        """Return the outcome of ``action`` in ``state``, acting online if need be.
 
         Raises:
             NondeterminismError: If the robot is not where a memory-less trial
@@ -226,11 +287,11 @@ class Explorer:
         if memory is not None:
             known = memory.recall(state, action)
             if known is not None:
-                return known, False
+                return known
             self._travel(memory, state)
         elif not self.is_at(state):
             raise NondeterminismError(f"the robot is not in the state where {action} was asked")
-        return self._perform(memory, state, action), True
+        return self._perform(memory, state, action)
 
     def seconds_of(self, actions: tuple[str, ...]) -> float:
         """The metric time of performing ``actions`` (physical ones only)."""
@@ -253,6 +314,8 @@ class Explorer:
         self._fresh = False
         after = self.env.state()
         outcome = Outcome(after, self.env.descriptor(), result.cost, result.complete)
+        if after == state and self.world.action(action).kind == "physical":
+            self.failed_actions += 1
         if memory is not None:
             memory.record(state, action, outcome, self.seconds_of((action,)))
             if self.options.uses_undo and after != state:

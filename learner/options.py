@@ -19,6 +19,9 @@ ALGORITHMS: tuple[Algorithm, ...] = ("basic", "memory", "reversing")
 CandidateOrder = Literal["actions-first", "switches-first"]
 CANDIDATE_ORDERS: tuple[CandidateOrder, ...] = ("actions-first", "switches-first")
 
+Deepening = Literal["grow", "restart"]
+DEEPENINGS: tuple[Deepening, ...] = ("grow", "restart")
+
 TieRule = Literal["simplest", "first-found"]
 TIE_RULES: tuple[TieRule, ...] = ("simplest", "first-found")
 
@@ -34,9 +37,16 @@ class LearnOptions:
             resetting, so one episode per training example).
         max_size: ``maxSize`` of Figure 4.4: the most entries a policy may have
             before a learning situation stops extending it. ``None`` (the default)
-            deepens: LearnPolicy runs with ``maxSize`` = 1, 2, 3, ... and stops at the
-            first that solves every example, so the smallest solving policies are
-            searched (and the memory carries over between passes).
+            deepens: ``maxSize`` starts at 1 and grows by one each time an example
+            has no solving extension, so the smallest solving policies are found.
+        deepening: What growing ``maxSize`` redoes. ``"restart"`` (default):
+            LearnPolicy starts again from the first example with the larger
+            ``maxSize`` (exact iterative deepening: all minimum-cost policies of the
+            smallest size that solves every example). ``"grow"``: only the failed
+            example is searched again, from the same success list, so the robot
+            never returns to an earlier example (one episode per example with
+            reversing actions), but policies whose part for an earlier example
+            needed more entries than that example was allowed are never tried.
         max_subpolicies: How many sub-policies ``x1..xk`` the learner may create.
             Default 2 (the most any published policy uses, Table 5.34).
         candidate_order: The order in which the extensions of one learning
@@ -53,9 +63,10 @@ class LearnOptions:
             carries on in the same episode instead of resetting (default ``True``;
             ``False`` is the literal Figure 4.4: every trial policy is a new
             episode). ``memory`` and ``reversing`` always resume from the branch.
-        bill_loop_closing: Count the physical action whose outcome closes a loop
-            (or that is illegal and changes nothing) in the learning cost (default
-            ``True``: the robot really performed it).
+        bill_failed_actions: Count the physical actions that failed (illegal in
+            their configuration, so nothing changed) in the metric (default
+            ``True``: the robot really attempted them). Actions that closed a loop by
+            moving the robot are always billed.
         mental_cost: Cost the policy actions ``x1..xk``, ``q`` and ``Q`` add to a
             policy's total cost in the success list (default 0: thinking is free,
             as in the seed's cost figures).
@@ -68,11 +79,12 @@ class LearnOptions:
 
     algo: Algorithm = "memory"
     max_size: int | None = None
+    deepening: Deepening = "restart"
     max_subpolicies: int = 2
     candidate_order: CandidateOrder = "actions-first"
     new_subpolicy_canonical: bool = True
     resume_at_gap: bool = True
-    bill_loop_closing: bool = True
+    bill_failed_actions: bool = True
     mental_cost: float = 0.0
     tie_rule: TieRule = "simplest"
     action_seconds: float = 1.0
@@ -83,6 +95,10 @@ class LearnOptions:
             raise UsageError(f"unknown algorithm {self.algo!r}; valid: {', '.join(ALGORITHMS)}")
         if self.max_size is not None and self.max_size < 1:
             raise UsageError(f"max_size {self.max_size} must be a positive number of entries")
+        if self.deepening not in DEEPENINGS:
+            raise UsageError(
+                f"unknown deepening {self.deepening!r}; valid: {', '.join(DEEPENINGS)}"
+            )
         if self.max_subpolicies < 0:
             raise UsageError(f"max_subpolicies {self.max_subpolicies} must be 0 or more")
         if self.candidate_order not in CANDIDATE_ORDERS:
