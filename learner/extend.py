@@ -22,6 +22,7 @@ same: only the new entry differs). Whether that costs an episode is the
 from __future__ import annotations
 
 from collections.abc import Hashable, Iterator, Sequence
+import math
 from dataclasses import dataclass
 
 from learner.memory import Explorer, Outcome
@@ -110,15 +111,25 @@ class PolicySearch:
         start: The start state's outcome returned by ``begin_example``.
         options: The learner's options.
         counts: Accumulates statistics across calls.
+        last: Whether this is the last training example: there a trial whose total
+            cost already exceeds the cheapest success found is abandoned (branch and
+            bound; see :attr:`LearnOptions.bound_last_example`).
     """
 
     def __init__(
-        self, explorer: Explorer, start: Outcome, options: LearnOptions, counts: SearchCounts
+        self,
+        explorer: Explorer,
+        start: Outcome,
+        options: LearnOptions,
+        counts: SearchCounts,
+        last: bool = False,
     ) -> None:
         self.explorer = explorer
         self.start = start
         self.options = options
         self.counts = counts
+        self.bounded = last and options.bound_last_example
+        self.bound = math.inf
         self.actions: dict[str, Action] = {a.name: a for a in explorer.world.actions}
 
     def extend_all(self, seeds: Sequence[tuple[float, Entries]]) -> list[tuple[float, Entries]]:
@@ -154,7 +165,8 @@ class PolicySearch:
             ):
                 self.explorer.restart()
                 snapshot = self._start_snapshot()
-            self._settle(key, entries, self._run(entries, snapshot), stack, seeds, found)
+            ending = self._run(entries, snapshot, seeds[key[0]][0])
+            self._settle(key, entries, ending, stack, seeds, found)
 
     def _scheduled(
         self,
@@ -178,7 +190,7 @@ class PolicySearch:
                 self.counts.trials += 1
             else:
                 snapshot = snapshot.snapshot
-            ending = self._run(entries, snapshot)
+            ending = self._run(entries, snapshot, seeds[key[0]][0])
             if isinstance(ending, Blocked):
                 parked.setdefault(ending.need, []).append((key, entries, ending))
             else:
@@ -204,16 +216,24 @@ class PolicySearch:
                 stack.extend(reversed(children))
         elif ending is not None:
             cost, policy = ending
-            found.append((key, seeds[key[0]][0] + cost, policy))
+            total = seeds[key[0]][0] + cost
+            found.append((key, total, policy))
+            if self.bounded:
+                self.bound = min(self.bound, total)
 
     # ------------------------------------------------------------ the run
     def _start_snapshot(self) -> Snapshot:
         z = ZState(self.start.state)
         return Snapshot(z, self.start.descriptor, frozenset((z,)), 0.0, False)
 
-    def _run(self, entries: Entries, snapshot: Snapshot) -> Ending:
-        """Follow ``entries`` from ``snapshot`` until the run ends (see :data:`Ending`)."""
+    def _run(self, entries: Entries, snapshot: Snapshot, base: float) -> Ending:
+        """Follow ``entries`` from ``snapshot`` until the run ends (see :data:`Ending`).
+
+        ``base`` is the seed's cost on the earlier examples.
+        """
         z, descriptor, cost = snapshot.z, snapshot.descriptor, snapshot.cost
+        if base + cost > self.bound:
+            return None
         history = set(snapshot.history)
         after_switch = snapshot.after_switch
         if z.state == self.start.state and self.start.complete:
@@ -253,6 +273,8 @@ class PolicySearch:
                 return None
             history.add(z)
             cost += outcome.cost
+            if base + cost > self.bound:
+                return None
             descriptor = outcome.descriptor
             after_switch = False
             if outcome.complete:
@@ -282,7 +304,9 @@ class PolicySearch:
         world_actions = [
             name
             for name, spec in self.actions.items()
-            if spec.switch is None or (spec.switch == "sub") == (subpolicy == MAIN)
+            if spec.switch is None
+            or (spec.switch == "sub" and subpolicy == MAIN and self.options.max_subpolicies > 0)
+            or (spec.switch == "main" and subpolicy != MAIN)
         ]
         switches = [] if situation.after_switch else list(self._switches(entries, situation))
         if self.options.candidate_order == "switches-first":

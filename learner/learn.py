@@ -108,15 +108,15 @@ def simplicity_key(entries: Entries) -> tuple[int, int, int, int]:
     """The ``"simplest"`` tie rule's sort key (smaller is preferred).
 
     Among policies of equal training cost, prefer (in this order) fewer sub-policies,
-    fewer mental-switch entries (``xk``, ``q``), fewer entries in sub-policies, and
-    fewer entries in all. Whatever is left tied is settled by search order (the sort
-    is stable). The rule looks only at the policies themselves, never at test
+    fewer entries in all, fewer entries in sub-policies, and fewer mental-switch
+    entries (``xk``, ``q``). Whatever is left tied is settled by search order (the
+    sort is stable). The rule looks only at the policies themselves, never at test
     instances: it is Occam's razor, since each extra entry or switch is a distinction
     the training examples did not force.
     """
     switches = sum(1 for a in entries.values() if a == RETURN or switch_target(a) is not None)
     in_subpolicies = sum(1 for m, _ in entries if m != 0)
-    return (used_subpolicies(entries), switches, in_subpolicies, len(entries))
+    return (used_subpolicies(entries), len(entries), in_subpolicies, switches)
 
 
 def learn_policy(
@@ -143,6 +143,29 @@ def learn_policy(
         raise LearningFailedError("there are no training examples to learn from")
     explorer = Explorer(env, options)
     counts = SearchCounts()
+    fewest = 0 if options.subpolicy_deepening else options.max_subpolicies
+    for subpolicies in range(fewest, options.max_subpolicies + 1):
+        limited = replace(options, max_subpolicies=subpolicies)
+        try:
+            successes, sizes, size = _deepen(explorer, examples, limited, counts, progress)
+        except LearningFailedError:
+            if subpolicies == options.max_subpolicies:
+                raise
+            continue
+        counts.failed_actions = explorer.failed_actions
+        least = min(cost for cost, _ in successes)
+        return [(c, p) for c, p in successes if c == least], counts, sizes, size
+    raise AssertionError("unreachable: the last sub-policy count raises or returns")
+
+
+def _deepen(
+    explorer: Explorer,
+    examples: Sequence[World[Any]],
+    options: LearnOptions,
+    counts: SearchCounts,
+    progress: Progress | None,
+) -> tuple[list[tuple[float, Entries]], list[int], int]:
+    """LearnPolicy with ``options.max_subpolicies`` sub-policies, deepening ``maxSize``."""
     cells = (1 + options.max_subpolicies) * len(examples[0].descriptor_table)
     size = options.max_size if options.max_size is not None else 1
     successes: list[tuple[float, Entries]] = [(0.0, {})]
@@ -151,7 +174,8 @@ def learn_policy(
     while index < len(examples):
         example = examples[index]
         start = explorer.begin_example(index, example)
-        search = PolicySearch(explorer, start, replace(options, max_size=size), counts)
+        last = index == len(examples) - 1
+        search = PolicySearch(explorer, start, replace(options, max_size=size), counts, last)
         extended = search.extend_all(successes)
         if progress is not None:
             progress(index, len(examples), size)
@@ -168,9 +192,7 @@ def learn_policy(
         size += 1
         if options.deepening == "restart":
             successes, sizes, index = [(0.0, {})], [], 0
-    counts.failed_actions = explorer.failed_actions
-    least = min(cost for cost, _ in successes)
-    return [(c, p) for c, p in successes if c == least], counts, sizes, size
+    return successes, sizes, size
 
 
 def learn(

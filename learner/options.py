@@ -49,6 +49,11 @@ class LearnOptions:
             needed more entries than that example was allowed are never tried.
         max_subpolicies: How many sub-policies ``x1..xk`` the learner may create.
             Default 2 (the most any published policy uses, Table 5.34).
+        subpolicy_deepening: Search with 0 sub-policies first, then 1, ... up to
+            ``max_subpolicies``, stopping at the first count with which some policy
+            solves every example (default ``True``: the fewest sub-policies the
+            examples force; the memory carries over). ``False`` searches with
+            ``max_subpolicies`` from the start.
         candidate_order: The order in which the extensions of one learning
             situation are tried: world actions in the seed's order, then the
             switches (``"actions-first"``, the default), or switches first.
@@ -58,6 +63,11 @@ class LearnOptions:
             or to the next unused one (default ``True``). Sub-policies are
             interchangeable, so this loses no policy up to renaming; ``False`` offers
             ``x1..x<max_subpolicies>`` literally.
+        bound_last_example: In the last training example, abandon a trial as soon
+            as its total cost exceeds that of the cheapest success found so far
+            (default ``True``). Costs are never negative and nothing follows the
+            last example, so no minimum-cost policy is lost; earlier examples are
+            searched exhaustively, since a policy dear there may still win overall.
         resume_at_gap: For ``basic``: when the first extension of a learning
             situation is tried, the robot is still standing in that situation, so it
             carries on in the same episode instead of resetting (default ``True``;
@@ -81,8 +91,10 @@ class LearnOptions:
     max_size: int | None = None
     deepening: Deepening = "restart"
     max_subpolicies: int = 2
+    subpolicy_deepening: bool = True
     candidate_order: CandidateOrder = "actions-first"
     new_subpolicy_canonical: bool = True
+    bound_last_example: bool = True
     resume_at_gap: bool = True
     bill_failed_actions: bool = True
     mental_cost: float = 0.0

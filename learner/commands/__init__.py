@@ -5,5 +5,6 @@ COMMAND_MODULES: tuple[str, ...] = (
     "learner.commands.show",
     "learner.commands.count",
     "learner.commands.evaluate",
+    "learner.commands.learn",
     "learner.commands.reproduce",
 )

@@ -1,0 +1,105 @@
+"""``deictic learn``: learn a policy from a world's training examples.
+
+Writes ``DIR/policy.json``, ``DIR/policy.md`` (the seed's table layout) and
+``DIR/stats.json``; progress goes to stderr.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from tqdm import tqdm
+
+from learner.commands.common import add_world_argument, world_class
+from learner.errors import UsageError
+from learner.learn import learn
+from learner.options import ALGORITHMS, CANDIDATE_ORDERS, DEEPENINGS, TIE_RULES, LearnOptions
+from learner.policy import write_atomically
+
+NAME = "learn"
+HELP = "learn a deictic policy from the world's training examples (basic, memory, reversing)"
+
+BACKENDS = ("symbolic",)
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """``WORLD --algo A [--variant V] [--max-size N] [--seed S] --out DIR`` and options."""
+    add_world_argument(parser)
+    parser.add_argument("--algo", default="memory", help=f"one of {', '.join(ALGORITHMS)}")
+    parser.add_argument("--out", required=True, metavar="DIR", help="directory for the outputs")
+    parser.add_argument(
+        "--max-size", type=int, help="maxSize: fixed entry limit (default: deepen from 1)"
+    )
+    parser.add_argument(
+        "--seed",
+        type=int,
+        default=0,
+        help="random seed (accepted for uniformity; the learner draws no random numbers)",
+    )
+    parser.add_argument("--backend", default="symbolic", help=f"one of {', '.join(BACKENDS)}")
+    parser.add_argument("--max-subpolicies", type=int, default=LearnOptions.max_subpolicies)
+    parser.add_argument(
+        "--candidate-order",
+        default=LearnOptions.candidate_order,
+        help=f"one of {', '.join(CANDIDATE_ORDERS)}",
+    )
+    parser.add_argument(
+        "--deepening", default=LearnOptions.deepening, help=f"one of {', '.join(DEEPENINGS)}"
+    )
+    parser.add_argument(
+        "--tie-rule", default=LearnOptions.tie_rule, help=f"one of {', '.join(TIE_RULES)}"
+    )
+    parser.add_argument(
+        "--literal",
+        action="store_true",
+        help="basic: a new episode for every trial policy (no resuming at the gap)",
+    )
+    parser.add_argument("--action-seconds", type=float, default=LearnOptions.action_seconds)
+    parser.add_argument("--episode-seconds", type=float, default=LearnOptions.episode_seconds)
+
+
+def options_from(args: argparse.Namespace) -> LearnOptions:
+    """Build :class:`LearnOptions` from the parsed arguments (validated there)."""
+    return LearnOptions(
+        algo=args.algo,
+        max_size=args.max_size,
+        max_subpolicies=args.max_subpolicies,
+        candidate_order=args.candidate_order,
+        deepening=args.deepening,
+        tie_rule=args.tie_rule,
+        resume_at_gap=not args.literal,
+        action_seconds=args.action_seconds,
+        episode_seconds=args.episode_seconds,
+    )
+
+
+def run(args: argparse.Namespace) -> int:
+    """Learn, write the three files, print a one-line summary."""
+    cls = world_class(args)
+    if args.backend not in BACKENDS:
+        raise UsageError(f"unknown backend {args.backend!r}; valid: {', '.join(BACKENDS)}")
+    options = options_from(args)
+    out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        raise UsageError(f"--out {str(out)!r} exists and is not a directory")
+    with tqdm(desc=f"learn {cls.name} ({options.algo})", file=sys.stderr, leave=False) as bar:
+
+        def progress(index: int, total: int, size: int) -> None:
+            bar.set_postfix_str(f"example {index + 1}/{total}, maxSize {size}")
+            bar.update(1)
+
+        result = learn(cls, args.variant, options, progress=progress)
+    example = cls.training_examples(result.variant)[0]
+    stats = result.stats(args.backend)
+    write_atomically(out / "policy.json", json.dumps(result.policy.to_json(), indent=2) + "\n")
+    write_atomically(out / "policy.md", result.policy.format_table(example))
+    write_atomically(out / "stats.json", json.dumps(stats, indent=2) + "\n")
+    print(
+        f"{cls.name}/{result.variant} {options.algo}: {stats['physical_actions']} physical "
+        f"actions, {stats['episodes']} episodes, {stats['metric_minutes']:.1f} min, "
+        f"{stats['policy_entries']} entries, {stats['tied_policies']} tied; wrote {out}/"
+    )
+    return 0
