@@ -21,8 +21,8 @@ same: only the new entry differs). Whether that costs an episode is the
 
 from __future__ import annotations
 
-from collections.abc import Hashable, Iterator, Sequence
 import math
+from collections.abc import Hashable, Iterator, Sequence
 from dataclasses import dataclass
 
 from learner.memory import Explorer, Outcome
@@ -211,7 +211,7 @@ class PolicySearch:
                 cell = (ending.z.subpolicy, ending.descriptor)
                 children = [
                     ((*key, i), {**entries, cell: action}, ending)
-                    for i, action in enumerate(self._candidates(entries, ending))
+                    for i, action in enumerate(self.candidates(entries, ending))
                 ]
                 stack.extend(reversed(children))
         elif ending is not None:
@@ -291,7 +291,7 @@ class PolicySearch:
         return cost + self.options.mental_cost, {**entries, key: QUIT}
 
     # ------------------------------------------------------------ candidates
-    def _candidates(self, entries: Entries, situation: Snapshot) -> list[str]:
+    def candidates(self, entries: Entries, situation: Snapshot) -> list[str]:
         """``CreatePolicyExtensions``: the entries offered for a learning situation.
 
         World actions usable in the active policy (a compound action only where its

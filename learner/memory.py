@@ -74,17 +74,23 @@ class TransitionMemory:
             with undo actions, their reversals).
         from_start: For each known state, the cheapest route found so far from the
             start, as ``(seconds, previous state, actions)``.
+        perceived: ``state -> (descriptor, task complete)`` for every state seen.
     """
 
     start: Hashable
+    start_descriptor: int
+    start_complete: bool
     outcomes: dict[tuple[Hashable, str], Outcome] = field(default_factory=dict)
     routes: dict[Hashable, list[Route]] = field(default_factory=dict)
     from_start: dict[Hashable, tuple[float, Hashable, tuple[str, ...]]] = field(
         default_factory=dict
     )
 
+    perceived: dict[Hashable, tuple[int, bool]] = field(default_factory=dict)
+
     def __post_init__(self) -> None:
         self.from_start[self.start] = (0.0, None, ())
+        self.perceived[self.start] = (self.start_descriptor, self.start_complete)
 
     def __len__(self) -> int:
         return len(self.outcomes)
@@ -96,6 +102,7 @@ class TransitionMemory:
     def record(self, state: Hashable, action: str, outcome: Outcome, seconds: float) -> None:
         """Remember a transition and, when it changed the state, the route it gives."""
         self.outcomes[(state, action)] = outcome
+        self.perceived[outcome.state] = (outcome.descriptor, outcome.complete)
         if outcome.state != state:
             self.add_route(state, Route((action,), outcome.state, seconds))
 
@@ -217,7 +224,7 @@ class Explorer:
         start = Outcome(state, self.env.descriptor(), 0.0, instance.is_goal(state))
         self._starts[index] = start
         if self.options.uses_memory:
-            self._memories[index] = TransitionMemory(state)
+            self._memories[index] = TransitionMemory(state, start.descriptor, start.complete)
         return start
 
     def restart(self) -> None:
@@ -319,9 +326,25 @@ class Explorer:
         if memory is not None:
             memory.record(state, action, outcome, self.seconds_of((action,)))
             if self.options.uses_undo and after != state:
-                undo = undo_route(self.world, state, action, after)
-                memory.add_route(after, Route(undo, state, self.seconds_of(undo)))
+                self._learn_undo(memory, state, action, after)
         return outcome
+
+    def _learn_undo(
+        self, memory: TransitionMemory, before: Hashable, action: str, after: Hashable
+    ) -> None:
+        """Add the undo route of a transition; a one-action undo that is a task action
+        also tells the outcome of that action in ``after`` without performing it."""
+        undo = undo_route(self.world, before, action, after)
+        memory.add_route(after, Route(undo, before, self.seconds_of(undo)))
+        known = memory.perceived.get(before)
+        implied = len(undo) == 1 and undo[0] in self._task_actions and known is not None
+        if implied and memory.recall(after, undo[0]) is None:
+            cost = self.world.action(undo[0]).cost
+            memory.outcomes[(after, undo[0])] = Outcome(before, known[0], cost, known[1])
+
+    @property
+    def _task_actions(self) -> set[str]:
+        return {a.name for a in self.world.actions}
 
     def _travel(self, memory: TransitionMemory, target: Hashable) -> None:
         """Catch up: move physically to ``target`` over known routes.
@@ -348,9 +371,17 @@ class Explorer:
         self._follow(from_start, target)
 
     def _follow(self, actions: list[str], target: Hashable) -> None:
+        """Perform a known route; what the robot sees on the way is remembered too."""
+        memory = self.memory
         for action in actions:
-            self.env.act(action)
+            before = self.env.state()
+            result = self.env.act(action)
             self._fresh = False
+            if memory is not None and action in self._task_actions:
+                after = self.env.state()
+                if memory.recall(before, action) is None:
+                    outcome = Outcome(after, self.env.descriptor(), result.cost, result.complete)
+                    memory.record(before, action, outcome, self.seconds_of((action,)))
         if self.env.state() != target:
             raise NondeterminismError(
                 f"known route {' '.join(actions)} did not reach the remembered state"
