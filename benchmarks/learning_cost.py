@@ -109,8 +109,8 @@ def matches_published(result: LearningResult, world: type) -> str:
     ours, theirs = evaluate(result.policy, instances), evaluate(reference, instances)
     if ours.solved < ours.instances:
         return f"fails {ours.instances - ours.solved}/{ours.instances}"
-    better = ours.mean_actions <= theirs.mean_actions
-    return f"{'better' if better else 'worse'} ({ours.mean_actions:.1f} vs {theirs.mean_actions:.1f})"
+    verdict = "better" if ours.mean_actions <= theirs.mean_actions else "worse"
+    return f"{verdict} ({ours.mean_actions:.1f} vs {theirs.mean_actions:.1f} actions)"
 
 
 def main() -> int:

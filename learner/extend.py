@@ -130,6 +130,8 @@ class PolicySearch:
         self.counts = counts
         self.bounded = last and options.bound_last_example
         self.bound = math.inf
+        #: Whether some learning situation went unextended because of ``max_size``.
+        self.cut = False
         self.actions: dict[str, Action] = {a.name: a for a in explorer.world.actions}
 
     def extend_all(self, seeds: Sequence[tuple[float, Entries]]) -> list[tuple[float, Entries]]:
@@ -214,6 +216,8 @@ class PolicySearch:
                     for i, action in enumerate(self.candidates(entries, ending))
                 ]
                 stack.extend(reversed(children))
+            else:
+                self.cut = True
         elif ending is not None:
             cost, policy = ending
             total = seeds[key[0]][0] + cost
@@ -308,7 +312,11 @@ class PolicySearch:
             or (spec.switch == "sub" and subpolicy == MAIN and self.options.max_subpolicies > 0)
             or (spec.switch == "main" and subpolicy != MAIN)
         ]
-        switches = [] if situation.after_switch else list(self._switches(entries, situation))
+        compound = any(spec.switch is not None for spec in self.actions.values())
+        plain = not compound or self.options.plain_switches_with_compound
+        switches = list(self._switches(entries, situation)) if plain else []
+        if situation.after_switch:
+            switches = []
         if self.options.candidate_order == "switches-first":
             return switches + world_actions
         return world_actions + switches

@@ -168,15 +168,25 @@ def _deepen(
     """LearnPolicy with ``options.max_subpolicies`` sub-policies, deepening ``maxSize``."""
     cells = (1 + options.max_subpolicies) * len(examples[0].descriptor_table)
     size = options.max_size if options.max_size is not None else 1
-    successes: list[tuple[float, Entries]] = [(0.0, {})]
+    first_seeds: list[tuple[float, Entries]] = [(0.0, {})]
+    successes = first_seeds
     sizes: list[int] = []
+    # example index -> (seed list, its extensions), kept when no learning situation
+    # was cut by maxSize: a larger maxSize would search exactly the same trials.
+    uncut: dict[int, tuple[list[tuple[float, Entries]], list[tuple[float, Entries]]]] = {}
     index = 0
     while index < len(examples):
         example = examples[index]
-        start = explorer.begin_example(index, example)
-        last = index == len(examples) - 1
-        search = PolicySearch(explorer, start, replace(options, max_size=size), counts, last)
-        extended = search.extend_all(successes)
+        known = uncut.get(index)
+        if known is not None and known[0] is successes:
+            extended = known[1]
+        else:
+            start = explorer.begin_example(index, example)
+            last = index == len(examples) - 1
+            search = PolicySearch(explorer, start, replace(options, max_size=size), counts, last)
+            extended = search.extend_all(successes)
+            if not search.cut:
+                uncut[index] = (successes, extended)
         if progress is not None:
             progress(index, len(examples), size)
         if extended:
@@ -191,7 +201,7 @@ def _deepen(
             )
         size += 1
         if options.deepening == "restart":
-            successes, sizes, index = [(0.0, {})], [], 0
+            successes, sizes, index = first_seeds, [], 0
     return successes, sizes, size
 
 

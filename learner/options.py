@@ -54,6 +54,11 @@ class LearnOptions:
             solves every example (default ``True``: the fewest sub-policies the
             examples force; the memory carries over). ``False`` searches with
             ``max_subpolicies`` from the start.
+        plain_switches_with_compound: Whether to offer the plain switches ``xk``
+            and ``q`` in a variant whose actions include compound actions that
+            switch (binary addition's ``W0.s``..., 5.5.3). Default ``False``: there
+            the compound actions are the variant's way of switching, and the plain
+            ones would only duplicate them.
         candidate_order: The order in which the extensions of one learning
             situation are tried: world actions in the seed's order, then the
             switches (``"actions-first"``, the default), or switches first.
@@ -92,6 +97,7 @@ class LearnOptions:
     deepening: Deepening = "restart"
     max_subpolicies: int = 2
     subpolicy_deepening: bool = True
+    plain_switches_with_compound: bool = False
     candidate_order: CandidateOrder = "actions-first"
     new_subpolicy_canonical: bool = True
     bound_last_example: bool = True
