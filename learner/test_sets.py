@@ -17,8 +17,11 @@ import numpy as np
 from learner.evaluate import random_instances
 from worlds.base import World
 from worlds.binary_add import BinaryAdd
+from worlds.blocks import Blocks
+from worlds.green_box import GreenBox
 from worlds.hanoi import Hanoi
 from worlds.name_tags import NameTags
+from worlds.two_rooms import TwoRooms
 
 
 @dataclass(frozen=True)
@@ -54,12 +57,38 @@ def _random_part(
     )
 
 
+def _two_rooms(cls: type[World[Any]], variant: str, full: bool, rng: np.random.Generator):
+    rooms = list(random_instances(cls, 300 if full else 20, (2, 10), rng, variant))
+    return [
+        TestSetPart("all 792 starts of the default instance", list(TwoRooms.default().starts())),
+        TestSetPart(
+            f"all starts of {len(rooms)} random instances, sides 2-10",
+            [start for room in rooms for start in room.starts()],
+        ),
+    ]
+
+
 def _name_tags(cls: type[World[Any]], variant: str, full: bool, rng: np.random.Generator):
     names = NameTags.figure_5_1().names
     orders = [NameTags(list(order), variant) for order in itertools.permutations(names)]
     return [
         TestSetPart("all 720 orders of Figure 5.1's six tags", orders),
         _random_part(cls, variant, rng, 2000 if full else 200, (2, 15)),
+    ]
+
+
+def _blocks(cls: type[World[Any]], variant: str, full: bool, rng: np.random.Generator):
+    starts = [*Blocks.all_starts(3, variant), *Blocks.all_starts(4, variant)]
+    return [
+        TestSetPart("every start of 3 and 4 blocks", starts),
+        _random_part(cls, variant, rng, 100_000 if full else 500, (2, 25)),
+    ]
+
+
+def _green_box(cls: type[World[Any]], variant: str, full: bool, rng: np.random.Generator):
+    return [
+        TestSetPart("all 10080 five-box three-colour starts", GreenBox.all_starts(5, 3, variant)),
+        _random_part(cls, variant, rng, 10_000 if full else 300, (6, 15), colours=5),
     ]
 
 
@@ -76,6 +105,10 @@ def _binary_add(cls: type[World[Any]], variant: str, full: bool, rng: np.random.
     ]
 
 
+def _keyed_rooms(cls: type[World[Any]], variant: str, full: bool, rng: np.random.Generator):
+    return [_random_part(cls, variant, rng, 5000 if full else 300, (1, 5))]
+
+
 def _hanoi(cls: type[World[Any]], variant: str, full: bool, rng: np.random.Generator):
     return [TestSetPart("1 to 12 boxes", [Hanoi(n, variant=variant) for n in range(1, 13)])]
 
@@ -85,8 +118,12 @@ def _inspect(cls: type[World[Any]], variant: str, full: bool, rng: np.random.Gen
 
 
 BUILDERS: dict[str, Builder] = {
+    "two_rooms": _two_rooms,
     "name_tags": _name_tags,
+    "blocks": _blocks,
+    "green_box": _green_box,
     "binary_add": _binary_add,
+    "keyed_rooms": _keyed_rooms,
     "hanoi": _hanoi,
     "inspect": _inspect,
 }

@@ -15,8 +15,12 @@ from worlds.errors import UnknownWorldError
 
 #: The world modules, in the seed's order (chapter 1, then chapter 5).
 WORLD_MODULES: tuple[str, ...] = (
+    "worlds.two_rooms",
     "worlds.name_tags",
+    "worlds.blocks",
+    "worlds.green_box",
     "worlds.binary_add",
+    "worlds.keyed_rooms",
     "worlds.hanoi",
     "worlds.box_inspection",
 )
