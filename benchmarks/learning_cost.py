@@ -47,6 +47,8 @@ class SeedFigures:
 #: basic episodes are Table 5.23's 364, since Table 6.2 repeats the action count there
 #: (its memory entry, 535, repeats it too: Table 6.3's 25.4 minutes imply about 99).
 #: The seed gives only minutes for reversing.
+EXTRA: dict = {}
+
 SEED: dict[tuple[str, str], dict[str, SeedFigures]] = {
     ("name_tags", "default"): {
         "basic": SeedFigures(12474, 2094, 557),
@@ -109,7 +111,9 @@ def matches_published(result: LearningResult, world: type) -> str:
     ours, theirs = evaluate(result.policy, instances), evaluate(reference, instances)
     if ours.solved < ours.instances:
         return f"fails {ours.instances - ours.solved}/{ours.instances}"
-    verdict = "better" if ours.mean_actions <= theirs.mean_actions else "worse"
+    verdict = "cheaper" if ours.mean_actions < theirs.mean_actions else "worse"
+    if ours.mean_actions == theirs.mean_actions:
+        verdict = "other actions, equal cost"
     return f"{verdict} ({ours.mean_actions:.1f} vs {theirs.mean_actions:.1f} actions)"
 
 
@@ -135,7 +139,7 @@ def main() -> int:
             continue
         for variant in world.variants:
             for algo in algos:
-                result = learn(world, variant, LearnOptions(algo=algo))
+                result = learn(world, variant, LearnOptions(algo=algo, **EXTRA))
                 seed = SEED.get((world.name, variant), {}).get(algo)
                 cells = [
                     f"{world.name}/{variant}",

@@ -240,15 +240,15 @@ class PolicySearch:
             return None
         history = set(snapshot.history)
         after_switch = snapshot.after_switch
-        if z.state == self.start.state and self.start.complete:
-            return self._complete(entries, z, descriptor, cost)
         while True:
             action = entries.get((z.subpolicy, descriptor))
             if action is None:
                 return Snapshot(z, descriptor, frozenset(history), cost, after_switch)
-            if action == QUIT:  # Q before the task is complete
+            if action == QUIT:
                 self.counts.mental_actions += 1
-                return None
+                if self._complete_at_start(z.state):
+                    return cost + self.options.mental_cost, entries
+                return None  # Q before the task is complete
             target = MAIN if action == RETURN else switch_target(action)
             if target is not None:
                 self.counts.mental_actions += 1
@@ -298,8 +298,10 @@ class PolicySearch:
     def candidates(self, entries: Entries, situation: Snapshot) -> list[str]:
         """``CreatePolicyExtensions``: the entries offered for a learning situation.
 
-        World actions usable in the active policy (a compound action only where its
-        switch is legal), then the mental switches: ``x1..xk`` in the main policy
+        ``Q`` when the task is already complete at the start (a learning situation
+        in a complete configuration can arise nowhere else), world actions usable in
+        the active policy (a compound action only where its switch is legal), then
+        the mental switches: ``x1..xk`` in the main policy
         (see :attr:`LearnOptions.new_subpolicy_canonical`), ``q`` in a sub-policy.
         A switch is not offered right after another switch, nor where it would
         return to a z-state of the run (a loop known without acting).
@@ -317,9 +319,15 @@ class PolicySearch:
         switches = list(self._switches(entries, situation)) if plain else []
         if situation.after_switch:
             switches = []
+        quit_here = [QUIT] if self._complete_at_start(situation.z.state) else []
         if self.options.candidate_order == "switches-first":
-            return switches + world_actions
-        return world_actions + switches
+            return quit_here + switches + world_actions
+        return quit_here + world_actions + switches
+
+    def _complete_at_start(self, state: Hashable) -> bool:
+        """Whether ``state`` is the start and the task is complete there (the only
+        complete state a trial can stand in without having just written ``Q``)."""
+        return state == self.start.state and self.start.complete
 
     def _switches(self, entries: Entries, situation: Snapshot) -> Iterator[str]:
         subpolicy = situation.z.subpolicy

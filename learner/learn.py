@@ -4,7 +4,7 @@ The success list starts with the empty policy at cost 0. For each training examp
 in turn, every policy on the list is extended by :class:`~learner.extend.PolicySearch`
 (ExtendPolicy) and the successful extensions, with their accumulated cost, form the
 next list. After the last example the minimum-cost policies are returned, all of
-them, and one is chosen by the documented tie rule (:func:`simplicity_key`).
+them, and one is chosen by the documented tie rule (:func:`coverage_key`).
 """
 
 from __future__ import annotations
@@ -104,19 +104,36 @@ class LearningResult:
         }
 
 
-def simplicity_key(entries: Entries) -> tuple[int, int, int, int]:
-    """The ``"simplest"`` tie rule's sort key (smaller is preferred).
+def coverage_key(entries: Entries) -> tuple[int, int, int, int]:
+    """The ``"coverage"`` tie rule's sort key (smaller is preferred).
 
     Among policies of equal training cost, prefer (in this order) fewer sub-policies,
-    fewer entries in all, fewer entries in sub-policies, and fewer mental-switch
-    entries (``xk``, ``q``). Whatever is left tied is settled by search order (the
-    sort is stable). The rule looks only at the policies themselves, never at test
-    instances: it is Occam's razor, since each extra entry or switch is a distinction
-    the training examples did not force.
+    fewer entries in sub-policies, *more* entries in the main policy, and fewer
+    mental-switch entries (``xk``, ``q``); what is left tied is settled by search
+    order (the sort is stable). Sub-policies are the device for perceptual aliasing,
+    so the rule uses them as little as the examples allow; every entry of a tied
+    policy was visited on the examples, so more main entries mean more situations
+    the policy has an answer for, and fewer holes where an unseen instance would
+    stop it. The rule looks only at the policies, never at test instances.
     """
-    switches = sum(1 for a in entries.values() if a == RETURN or switch_target(a) is not None)
-    in_subpolicies = sum(1 for m, _ in entries if m != 0)
+    switches, in_subpolicies = _switches_and_sub_entries(entries)
+    main = len(entries) - in_subpolicies
+    return (used_subpolicies(entries), in_subpolicies, -main, switches)
+
+
+def smallest_key(entries: Entries) -> tuple[int, int, int, int]:
+    """The ``"smallest"`` tie rule's key: fewer sub-policies, entries, sub-policy
+    entries, switches (Occam's razor, blind to coverage)."""
+    switches, in_subpolicies = _switches_and_sub_entries(entries)
     return (used_subpolicies(entries), len(entries), in_subpolicies, switches)
+
+
+def _switches_and_sub_entries(entries: Entries) -> tuple[int, int]:
+    switches = sum(1 for a in entries.values() if a == RETURN or switch_target(a) is not None)
+    return switches, sum(1 for m, _ in entries if m != 0)
+
+
+TIE_KEYS = {"coverage": coverage_key, "smallest": smallest_key}
 
 
 def learn_policy(
@@ -127,10 +144,13 @@ def learn_policy(
 ) -> tuple[list[tuple[float, Entries]], SearchCounts, list[int], int]:
     """Figure 4.3's LearnPolicy: every minimum-cost policy, in search order.
 
-    With a fixed ``options.max_size`` this is the literal procedure. With
-    ``max_size=None`` ``maxSize`` starts at 1 and grows by one whenever an example
-    has no solving extension (see :attr:`LearnOptions.deepening`); the experience
-    memory, when there is one, carries over, so searching again is mostly offline.
+    By default this is the literal procedure, with ``maxSize`` = ``options.max_size``
+    or, if that is ``None``, the number of cells (no limit). With
+    ``options.deepen_max_size`` ``maxSize`` starts at 1 and grows by one whenever an
+    example has no solving extension (see :attr:`LearnOptions.deepening`); the
+    experience memory, when there is one, carries over, so searching again is
+    mostly offline. Sub-policies are added one at a time the same way (see
+    :attr:`LearnOptions.subpolicy_deepening`).
 
     Returns:
         The minimum-cost ``(cost, policy)`` pairs, the search counts, the size of
@@ -167,7 +187,8 @@ def _deepen(
 ) -> tuple[list[tuple[float, Entries]], list[int], int]:
     """LearnPolicy with ``options.max_subpolicies`` sub-policies, deepening ``maxSize``."""
     cells = (1 + options.max_subpolicies) * len(examples[0].descriptor_table)
-    size = options.max_size if options.max_size is not None else 1
+    limit = options.max_size if options.max_size is not None else cells
+    size = 1 if options.deepen_max_size else limit
     first_seeds: list[tuple[float, Entries]] = [(0.0, {})]
     successes = first_seeds
     sizes: list[int] = []
@@ -194,7 +215,7 @@ def _deepen(
             sizes.append(len(successes))
             index += 1
             continue
-        if options.max_size is not None or size >= cells:
+        if size >= limit:
             raise LearningFailedError(
                 f"no policy solves training example {index + 1} ({example.describe()}) "
                 f"with max_size={size}, max_subpolicies={options.max_subpolicies}"
@@ -264,7 +285,8 @@ def choose(tied: Sequence[tuple[float, Entries]], options: LearnOptions) -> int:
     """Return the index of the policy the tie rule picks among ``tied``."""
     if options.tie_rule == "first-found":
         return 0
-    return min(range(len(tied)), key=lambda i: (simplicity_key(tied[i][1]), i))
+    key = TIE_KEYS[options.tie_rule]
+    return min(range(len(tied)), key=lambda i: (key(tied[i][1]), i))
 
 
 def learn_all(

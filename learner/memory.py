@@ -28,7 +28,7 @@ from learner.errors import NondeterminismError
 from learner.options import LearnOptions
 from learner.reversing import undo_route
 from worlds.base import World
-from worlds.env import Env
+from worlds.env import Env, StepResult
 
 
 @dataclass(frozen=True, slots=True)
@@ -118,7 +118,16 @@ class TransitionMemory:
             self.from_start[route.target] = (seconds, source, route.actions)
 
     def route_from_start(self, target: Hashable) -> tuple[float, list[str]]:
-        """Return the metric time and actions of the known route from the start."""
+        """Return the metric time and actions of the known route from the start.
+
+        Raises:
+            NondeterminismError: If no known route leads there.
+        """
+        if target not in self.from_start:
+            found = self.cheapest_route(self.start, target)
+            if found is None:
+                raise NondeterminismError("a remembered state has no known route from the start")
+            return found
         seconds, actions = self.from_start[target][0], []
         state = target
         while state != self.start:
@@ -272,7 +281,7 @@ class Explorer:
         if not self.options.uses_undo or not self._on_current:
             reset = self.options.episode_seconds
             for state, position in order.items():
-                option = (reset + memory.from_start[state][0], position)
+                option = (reset + memory.route_from_start(state)[0], position)
                 best = option if best is None or option < best else best
         if self._on_current:
             limit = None if best is None else best[0]
@@ -319,15 +328,22 @@ class Explorer:
     def _perform(self, memory: TransitionMemory | None, state: Hashable, action: str) -> Outcome:
         result = self.env.act(action)
         self._fresh = False
-        after = self.env.state()
-        outcome = Outcome(after, self.env.descriptor(), result.cost, result.complete)
-        if after == state and self.world.action(action).kind == "physical":
+        outcome = self._perceive(result)
+        if outcome.state == state and self.world.action(action).kind == "physical":
             self.failed_actions += 1
         if memory is not None:
-            memory.record(state, action, outcome, self.seconds_of((action,)))
-            if self.options.uses_undo and after != state:
-                self._learn_undo(memory, state, action, after)
+            self._remember(memory, state, action, outcome)
         return outcome
+
+    def _perceive(self, result: StepResult) -> Outcome:
+        return Outcome(self.env.state(), self.env.descriptor(), result.cost, result.complete)
+
+    def _remember(
+        self, memory: TransitionMemory, state: Hashable, action: str, outcome: Outcome
+    ) -> None:
+        memory.record(state, action, outcome, self.seconds_of((action,)))
+        if self.options.uses_undo and outcome.state != state:
+            self._learn_undo(memory, state, action, outcome.state)
 
     def _learn_undo(
         self, memory: TransitionMemory, before: Hashable, action: str, after: Hashable
@@ -377,11 +393,9 @@ class Explorer:
             before = self.env.state()
             result = self.env.act(action)
             self._fresh = False
-            if memory is not None and action in self._task_actions:
-                after = self.env.state()
-                if memory.recall(before, action) is None:
-                    outcome = Outcome(after, self.env.descriptor(), result.cost, result.complete)
-                    memory.record(before, action, outcome, self.seconds_of((action,)))
+            task_action = action in self._task_actions
+            if memory is not None and task_action and memory.recall(before, action) is None:
+                self._remember(memory, before, action, self._perceive(result))
         if self.env.state() != target:
             raise NondeterminismError(
                 f"known route {' '.join(actions)} did not reach the remembered state"

@@ -22,8 +22,8 @@ CANDIDATE_ORDERS: tuple[CandidateOrder, ...] = ("actions-first", "switches-first
 Deepening = Literal["grow", "restart"]
 DEEPENINGS: tuple[Deepening, ...] = ("grow", "restart")
 
-TieRule = Literal["simplest", "first-found"]
-TIE_RULES: tuple[TieRule, ...] = ("simplest", "first-found")
+TieRule = Literal["coverage", "smallest", "first-found"]
+TIE_RULES: tuple[TieRule, ...] = ("coverage", "smallest", "first-found")
 
 
 @dataclass(frozen=True)
@@ -37,10 +37,15 @@ class LearnOptions:
             resetting, so one episode per training example).
         max_size: ``maxSize`` of Figure 4.4: the most entries a policy may have
             before a learning situation stops extending it. ``None`` (the default)
-            deepens: ``maxSize`` starts at 1 and grows by one each time an example
-            has no solving extension, so the smallest solving policies are found.
-        deepening: What growing ``maxSize`` redoes. ``"restart"`` (default):
-            LearnPolicy starts again from the first example with the larger
+            is no limit: the number of ``(sub-policy, descriptor)`` cells, so every
+            minimum-cost policy is found.
+        deepen_max_size: Iterative deepening of ``maxSize`` (default ``False``):
+            start at 1 and grow by one each time an example has no solving
+            extension, up to ``max_size``; only the smallest solving policies are
+            then searched (cheaper where small policies suffice, as in name tags,
+            but the cheapest policy may be larger than the smallest).
+        deepening: With ``deepen_max_size``, what growing ``maxSize`` redoes.
+            ``"restart"`` (default): LearnPolicy starts again from the first example with the larger
             ``maxSize`` (exact iterative deepening: all minimum-cost policies of the
             smallest size that solves every example). ``"grow"``: only the failed
             example is searched again, from the same success list, so the robot
@@ -86,14 +91,16 @@ class LearnOptions:
             policy's total cost in the success list (default 0: thinking is free,
             as in the seed's cost figures).
         tie_rule: How one policy is chosen among the minimum-cost ones:
-            ``"simplest"`` (default; see :func:`learner.learn.simplicity_key`) or
-            ``"first-found"`` (the first in search order).
+            ``"coverage"`` (default; see :func:`learner.learn.coverage_key`),
+            ``"smallest"`` (:func:`learner.learn.smallest_key`) or ``"first-found"``
+            (the first in search order).
         action_seconds: Seconds per physical action in the seed's metric (1).
         episode_seconds: Seconds per episode set-up in the seed's metric (10).
     """
 
     algo: Algorithm = "memory"
     max_size: int | None = None
+    deepen_max_size: bool = False
     deepening: Deepening = "restart"
     max_subpolicies: int = 2
     subpolicy_deepening: bool = True
@@ -104,7 +111,7 @@ class LearnOptions:
     resume_at_gap: bool = True
     bill_failed_actions: bool = True
     mental_cost: float = 0.0
-    tie_rule: TieRule = "simplest"
+    tie_rule: TieRule = "coverage"
     action_seconds: float = 1.0
     episode_seconds: float = 10.0
 

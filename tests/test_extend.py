@@ -91,8 +91,12 @@ def test_switches_can_come_first_or_be_offered_literally() -> None:
 
 def test_compound_actions_are_offered_only_where_their_switch_is_legal() -> None:
     search = search_at(BinaryAdd("0", "0", "compound"), LearnOptions())
-    assert search.candidates({}, situation(0)) == ["W0", "W1", "W0.s", "W1.s", "L", "R", "x1"]
-    assert search.candidates({}, situation(1)) == ["W0", "W1", "W0.q", "W1.q", "L", "R", "q"]
+    assert search.candidates({}, situation(0)) == ["W0", "W1", "W0.s", "W1.s", "L", "R"]
+    assert search.candidates({}, situation(1)) == ["W0", "W1", "W0.q", "W1.q", "L", "R"]
+    plain = LearnOptions(plain_switches_with_compound=True)
+    both = search_at(BinaryAdd("0", "0", "compound"), plain)
+    assert both.candidates({}, situation(0))[-1] == "x1"
+    assert both.candidates({}, situation(1))[-1] == "q"
     without = search_at(BinaryAdd("0", "0", "compound"), LearnOptions(max_subpolicies=0))
     assert without.candidates({}, situation(0)) == ["W0", "W1", "L", "R"]
 

@@ -8,7 +8,7 @@ import pytest
 
 from learner.behaviour import same_behaviour
 from learner.executor import execute
-from learner.learn import learn, learn_all, simplicity_key
+from learner.learn import coverage_key, learn, learn_all, smallest_key
 from learner.options import LearnOptions
 from learner.policy import Policy
 from learner.reference import reference_policy
@@ -66,14 +66,24 @@ def test_the_minimum_cost_policies_are_those_of_a_brute_force(algo: str) -> None
 
 
 def test_the_return_corridor_needs_and_gets_one_sub_policy() -> None:
-    result = learn(Corridor, "return", LearnOptions())
+    result = learn(Corridor, "return", LearnOptions(deepen_max_size=True))
     assert result.policy.subpolicies == 1 and result.max_size == 6
     assert all(execute(result.policy, SymbolicEnv(), Corridor(n, "return")).solved for n in (2, 9))
 
 
-def test_the_tie_rule_prefers_fewer_sub_policies_then_fewer_entries() -> None:
-    assert simplicity_key({(0, 1): "R"}) < simplicity_key({(0, 1): "x1", (1, 1): "R"})
-    assert simplicity_key({(0, 1): "R"}) < simplicity_key({(0, 1): "R", (0, 2): "L"})
+def test_the_coverage_rule_prefers_fewer_sub_policies_then_more_main_entries() -> None:
+    assert coverage_key({(0, 1): "R"}) < coverage_key({(0, 1): "x1", (1, 1): "R"})
+    assert coverage_key({(0, 1): "R", (0, 2): "L"}) < coverage_key({(0, 1): "R"})
+    assert smallest_key({(0, 1): "R"}) < smallest_key({(0, 1): "R", (0, 2): "L"})
+
+
+def execute_cost(policy: Policy) -> float:
+    return sum(execute(policy, SymbolicEnv(), e).cost for e in NameTags.training_examples())
+
+
+def test_deepening_max_size_finds_only_the_smallest_name_tags_policies() -> None:
+    result = learn(NameTags, options=LearnOptions(deepen_max_size=True))
+    assert (len(result.tied), result.max_size, len(result.policy), result.cost) == (3, 11, 11, 68)
 
 
 @pytest.mark.parametrize("algo", ["basic", "memory", "reversing"])
@@ -82,7 +92,7 @@ def test_name_tags_is_learned_as_table_5_4_behaves(algo: str) -> None:
     reference = reference_policy(NameTags.figure_5_1())
     instances = [i for part in held_out(NameTags, "default") for i in part.instances]
     assert same_behaviour(result.policy, reference, instances)
-    assert len(result.tied) == 3 and result.cost == 68 and len(result.policy) == 11
+    assert len(result.tied) == 44 and result.cost == 68 == execute_cost(reference)
 
 
 def test_two_runs_give_identical_policies_and_counts() -> None:

@@ -33,7 +33,7 @@ def test_learn_writes_the_policy_its_table_and_the_stats(tmp_path: Path) -> None
         "reversing",
         "symbolic",
     )
-    assert stats["policy_entries"] == 11 and stats["tied_policies"] == 3
+    assert stats["policy_entries"] == 11 and stats["tied_policies"] == 44
     assert json.loads((out / "policy.json").read_text())["world"] == "name_tags"
     assert (out / "policy.md").read_text().startswith("| Deictic descriptor | Holding |")
     policy = str(out / "policy.json")

@@ -12,8 +12,8 @@ def test_the_defaults_are_the_documented_ones() -> None:
     options = LearnOptions()
     assert (options.algo, options.max_size, options.max_subpolicies) == ("memory", None, 2)
     assert (options.action_seconds, options.episode_seconds, options.mental_cost) == (1, 10, 0)
-    assert options.subpolicy_deepening and options.deepening == "restart"
-    assert options.tie_rule == "simplest" and options.candidate_order == "actions-first"
+    assert options.subpolicy_deepening and not options.deepen_max_size
+    assert options.tie_rule == "coverage" and options.candidate_order == "actions-first"
 
 
 def test_memory_and_undo_follow_from_the_algorithm() -> None:

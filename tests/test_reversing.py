@@ -37,8 +37,13 @@ def test_with_a_fixed_max_size_each_training_example_takes_one_episode(world: ty
     assert result.episodes == len(world.training_examples(variant))
 
 
-def test_reversing_needs_fewer_episodes_than_memory_alone() -> None:
+def test_reversing_needs_one_episode_per_example_and_learns_the_same_policy() -> None:
     memory = learn(NameTags, options=LearnOptions(algo="memory"))
     reversing = learn(NameTags, options=LearnOptions(algo="reversing"))
-    assert reversing.episodes < memory.episodes
+    assert reversing.episodes == 3 < memory.episodes
     assert reversing.policy.entries == memory.policy.entries
+
+
+def test_deepening_max_size_costs_reversing_an_episode_per_return_to_an_example() -> None:
+    result = learn(NameTags, options=LearnOptions(algo="reversing", deepen_max_size=True))
+    assert result.episodes > len(NameTags.training_examples())

@@ -31,7 +31,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--algo", default="memory", help=f"one of {', '.join(ALGORITHMS)}")
     parser.add_argument("--out", required=True, metavar="DIR", help="directory for the outputs")
     parser.add_argument(
-        "--max-size", type=int, help="maxSize: fixed entry limit (default: deepen from 1)"
+        "--max-size", type=int, help="maxSize: the entry limit (default: none, every cell)"
+    )
+    parser.add_argument(
+        "--deepen", action="store_true", help="grow maxSize from 1 (iterative deepening)"
     )
     parser.add_argument(
         "--seed",
@@ -66,6 +69,7 @@ def options_from(args: argparse.Namespace) -> LearnOptions:
     return LearnOptions(
         algo=args.algo,
         max_size=args.max_size,
+        deepen_max_size=args.deepen,
         max_subpolicies=args.max_subpolicies,
         candidate_order=args.candidate_order,
         deepening=args.deepening,
