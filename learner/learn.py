@@ -311,3 +311,18 @@ def learn_all(
             for algo in algos:
                 results.append(learn(world, variant, replace(base, algo=algo)))
     return results
+
+
+def cost_table(results: Sequence[LearningResult]) -> str:
+    """Return a markdown table of learning costs, one row per result."""
+    lines = [
+        "| world | variant | algo | physical actions | episodes | metric min | wall s | "
+        "entries | tied |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+    ]
+    for r in results:
+        lines.append(
+            f"| {r.world} | {r.variant} | {r.algo} | {r.physical_actions} | {r.episodes} | "
+            f"{r.metric_minutes:.1f} | {r.wall_seconds:.2f} | {len(r.policy)} | {len(r.tied)} |"
+        )
+    return "\n".join(lines) + "\n"

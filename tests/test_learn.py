@@ -8,7 +8,7 @@ import pytest
 
 from learner.behaviour import same_behaviour
 from learner.executor import execute
-from learner.learn import coverage_key, learn, learn_all, smallest_key
+from learner.learn import cost_table, coverage_key, learn, learn_all, smallest_key
 from learner.options import LearnOptions
 from learner.policy import Policy
 from learner.reference import reference_policy
@@ -124,3 +124,5 @@ def test_learn_all_learns_every_registered_world_and_variant() -> None:
     results = learn_all(algos=("memory",))
     expected = [(w.name, v) for w in all_worlds() for v in w.variants]
     assert [(r.world, r.variant) for r in results] == expected
+    table = cost_table(results).splitlines()
+    assert len(table) == 2 + len(expected) and table[2].startswith(f"| {expected[0][0]} |")
