@@ -144,9 +144,9 @@ def learn_policy(
 ) -> tuple[list[tuple[float, Entries]], SearchCounts, list[int], int]:
     """Figure 4.3's LearnPolicy: every minimum-cost policy, in search order.
 
-    By default this is the literal procedure, with ``maxSize`` = ``options.max_size``
-    or, if that is ``None``, the number of cells (no limit). With
-    ``options.deepen_max_size`` ``maxSize`` starts at 1 and grows by one whenever an
+    ``maxSize`` is ``options.max_size`` or, if that is ``None``, the number of cells
+    (no limit). With ``options.deepen_max_size`` (the default) ``maxSize`` starts at
+    ``options.deepen_from`` (the number of descriptors) and grows by one whenever an
     example has no solving extension (see :attr:`LearnOptions.deepening`); the
     experience memory, when there is one, carries over, so searching again is
     mostly offline. Sub-policies are added one at a time the same way (see
@@ -186,9 +186,11 @@ def _deepen(
     progress: Progress | None,
 ) -> tuple[list[tuple[float, Entries]], list[int], int]:
     """LearnPolicy with ``options.max_subpolicies`` sub-policies, deepening ``maxSize``."""
-    cells = (1 + options.max_subpolicies) * len(examples[0].descriptor_table)
+    descriptors = len(examples[0].descriptor_table)
+    cells = (1 + options.max_subpolicies) * descriptors
     limit = options.max_size if options.max_size is not None else cells
-    size = 1 if options.deepen_max_size else limit
+    first = options.deepen_from if options.deepen_from is not None else descriptors
+    size = min(first, limit) if options.deepen_max_size else limit
     first_seeds: list[tuple[float, Entries]] = [(0.0, {})]
     successes = first_seeds
     sizes: list[int] = []

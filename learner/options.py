@@ -39,11 +39,16 @@ class LearnOptions:
             before a learning situation stops extending it. ``None`` (the default)
             is no limit: the number of ``(sub-policy, descriptor)`` cells, so every
             minimum-cost policy is found.
-        deepen_max_size: Iterative deepening of ``maxSize`` (default ``False``):
-            start at 1 and grow by one each time an example has no solving
-            extension, up to ``max_size``; only the smallest solving policies are
-            then searched (cheaper where small policies suffice, as in name tags,
-            but the cheapest policy may be larger than the smallest).
+        deepen_max_size: Iterative deepening of ``maxSize`` (default ``True``):
+            start at ``deepen_from`` and grow by one each time an example has no
+            solving extension, up to ``max_size``.
+        deepen_from: The first ``maxSize`` of the deepening. ``None`` (default) is
+            the number of descriptors: the main policy's cell count, so a search
+            without sub-policies is not limited at all, and with sub-policies the
+            entries beyond one per descriptor are added only as the examples force
+            them (the fewest sub-policy entries). ``1`` searches the smallest
+            solving policies only (cheap on name tags, but on blocks the smallest
+            policies are dearer than the cheapest and do not generalise).
         deepening: With ``deepen_max_size``, what growing ``maxSize`` redoes.
             ``"restart"`` (default): LearnPolicy starts again from the first example with the larger
             ``maxSize`` (exact iterative deepening: all minimum-cost policies of the
@@ -100,7 +105,8 @@ class LearnOptions:
 
     algo: Algorithm = "memory"
     max_size: int | None = None
-    deepen_max_size: bool = False
+    deepen_max_size: bool = True
+    deepen_from: int | None = None
     deepening: Deepening = "restart"
     max_subpolicies: int = 2
     subpolicy_deepening: bool = True
@@ -124,6 +130,8 @@ class LearnOptions:
             raise UsageError(
                 f"unknown deepening {self.deepening!r}; valid: {', '.join(DEEPENINGS)}"
             )
+        if self.deepen_from is not None and self.deepen_from < 1:
+            raise UsageError(f"deepen_from {self.deepen_from} must be a positive size")
         if self.max_subpolicies < 0:
             raise UsageError(f"max_subpolicies {self.max_subpolicies} must be 0 or more")
         if self.candidate_order not in CANDIDATE_ORDERS:

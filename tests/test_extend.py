@@ -47,7 +47,9 @@ from worlds.env import SymbolicEnv
 def test_the_corridor_search_costs_what_the_hand_derivation_says(
     algo: str, resume: bool, actions: int, episodes: int
 ) -> None:
-    options = LearnOptions(algo=algo, max_size=4, max_subpolicies=0, resume_at_gap=resume)
+    options = LearnOptions(
+        algo=algo, max_size=4, deepen_max_size=False, max_subpolicies=0, resume_at_gap=resume
+    )
     result = learn(Corridor, "reach", options, examples=[Corridor(3, "reach")])
     assert (result.physical_actions, result.episodes, result.trials) == (actions, episodes, 5)
     assert dict(result.policy.entries) == {(0, 1): "R", (0, 2): "R", (0, 3): "Q"}

@@ -59,14 +59,20 @@ def brute_force_minimum(world: type, variant: str) -> tuple[float, set[frozenset
 @pytest.mark.parametrize("algo", ["basic", "memory", "reversing"])
 def test_the_minimum_cost_policies_are_those_of_a_brute_force(algo: str) -> None:
     least, expected = brute_force_minimum(Corridor, "return")
-    options = LearnOptions(algo=algo, max_size=6, max_subpolicies=1, subpolicy_deepening=False)
+    options = LearnOptions(
+        algo=algo,
+        max_size=6,
+        max_subpolicies=1,
+        subpolicy_deepening=False,
+        deepen_max_size=False,
+    )
     result = learn(Corridor, "return", options)
     assert result.cost == least == 6
     assert {frozenset(p.entries.items()) for p in result.tied} == expected
 
 
 def test_the_return_corridor_needs_and_gets_one_sub_policy() -> None:
-    result = learn(Corridor, "return", LearnOptions(deepen_max_size=True))
+    result = learn(Corridor, "return", LearnOptions())
     assert result.policy.subpolicies == 1 and result.max_size == 6
     assert all(execute(result.policy, SymbolicEnv(), Corridor(n, "return")).solved for n in (2, 9))
 
@@ -81,9 +87,17 @@ def execute_cost(policy: Policy) -> float:
     return sum(execute(policy, SymbolicEnv(), e).cost for e in NameTags.training_examples())
 
 
-def test_deepening_max_size_finds_only_the_smallest_name_tags_policies() -> None:
-    result = learn(NameTags, options=LearnOptions(deepen_max_size=True))
+def test_deepening_from_one_finds_only_the_smallest_name_tags_policies() -> None:
+    result = learn(NameTags, options=LearnOptions(deepen_from=1))
     assert (len(result.tied), result.max_size, len(result.policy), result.cost) == (3, 11, 11, 68)
+
+
+def test_without_deepening_every_minimum_cost_name_tags_policy_is_found() -> None:
+    result = learn(NameTags, options=LearnOptions(deepen_max_size=False))
+    assert (len(result.tied), result.max_size, result.cost) == (44, 20, 68)
+    reference = reference_policy(NameTags.figure_5_1())
+    instances = list(held_out(NameTags, "default")[1].instances)
+    assert same_behaviour(result.policy, reference, instances)
 
 
 @pytest.mark.parametrize("algo", ["basic", "memory", "reversing"])
@@ -92,7 +106,7 @@ def test_name_tags_is_learned_as_table_5_4_behaves(algo: str) -> None:
     reference = reference_policy(NameTags.figure_5_1())
     instances = [i for part in held_out(NameTags, "default") for i in part.instances]
     assert same_behaviour(result.policy, reference, instances)
-    assert len(result.tied) == 44 and result.cost == 68 == execute_cost(reference)
+    assert len(result.tied) == 3 and result.cost == 68 == execute_cost(reference)
 
 
 def test_two_runs_give_identical_policies_and_counts() -> None:

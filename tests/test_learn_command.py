@@ -33,7 +33,7 @@ def test_learn_writes_the_policy_its_table_and_the_stats(tmp_path: Path) -> None
         "reversing",
         "symbolic",
     )
-    assert stats["policy_entries"] == 11 and stats["tied_policies"] == 44
+    assert stats["policy_entries"] == 11 and stats["tied_policies"] == 3
     assert json.loads((out / "policy.json").read_text())["world"] == "name_tags"
     assert (out / "policy.md").read_text().startswith("| Deictic descriptor | Holding |")
     policy = str(out / "policy.json")
@@ -43,7 +43,7 @@ def test_learn_writes_the_policy_its_table_and_the_stats(tmp_path: Path) -> None
 
 
 def test_a_variant_and_a_fixed_max_size_are_passed_on(tmp_path: Path) -> None:
-    args = ["learn", "binary_add", "--variant", "carry", "--algo", "memory", "--max-size", "11"]
+    args = ["learn", "binary_add", "--variant", "carry", "--max-size", "11", "--no-deepen"]
     assert main([*args, "--out", str(tmp_path)]) == 0
     stats = json.loads((tmp_path / "stats.json").read_text())
     assert (stats["variant"], stats["max_size"]) == ("carry", 11)

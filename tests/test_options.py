@@ -12,7 +12,8 @@ def test_the_defaults_are_the_documented_ones() -> None:
     options = LearnOptions()
     assert (options.algo, options.max_size, options.max_subpolicies) == ("memory", None, 2)
     assert (options.action_seconds, options.episode_seconds, options.mental_cost) == (1, 10, 0)
-    assert options.subpolicy_deepening and not options.deepen_max_size
+    assert options.subpolicy_deepening and options.deepen_max_size
+    assert options.deepen_from is None and options.deepening == "restart"
     assert options.tie_rule == "coverage" and options.candidate_order == "actions-first"
 
 
@@ -30,6 +31,7 @@ def test_memory_and_undo_follow_from_the_algorithm() -> None:
         ("max_subpolicies", -1, "max_subpolicies -1 must be 0 or more"),
         ("candidate_order", "random", "unknown candidate order 'random'"),
         ("deepening", "sideways", "unknown deepening 'sideways'"),
+        ("deepen_from", 0, "deepen_from 0 must be a positive size"),
         ("tie_rule", "coin", "unknown tie rule 'coin'"),
         ("episode_seconds", -1.0, "episode_seconds -1.0 must not be negative"),
     ],

@@ -32,18 +32,20 @@ def test_a_changing_transition_without_undo_is_an_error() -> None:
 @pytest.mark.parametrize("world", [Corridor, NameTags])
 def test_with_a_fixed_max_size_each_training_example_takes_one_episode(world: type) -> None:
     variant = "return" if world is Corridor else None
-    options = LearnOptions(algo="reversing", max_size=11)
+    options = LearnOptions(algo="reversing", max_size=11, deepen_max_size=False)
     result = learn(world, variant, options)
     assert result.episodes == len(world.training_examples(variant))
 
 
-def test_reversing_needs_one_episode_per_example_and_learns_the_same_policy() -> None:
-    memory = learn(NameTags, options=LearnOptions(algo="memory"))
-    reversing = learn(NameTags, options=LearnOptions(algo="reversing"))
+def test_without_deepening_reversing_needs_one_episode_per_example() -> None:
+    memory = learn(NameTags, options=LearnOptions(algo="memory", deepen_max_size=False))
+    reversing = learn(NameTags, options=LearnOptions(algo="reversing", deepen_max_size=False))
     assert reversing.episodes == 3 < memory.episodes
     assert reversing.policy.entries == memory.policy.entries
 
 
-def test_deepening_max_size_costs_reversing_an_episode_per_return_to_an_example() -> None:
-    result = learn(NameTags, options=LearnOptions(algo="reversing", deepen_max_size=True))
-    assert result.episodes > len(NameTags.training_examples())
+def test_deepening_costs_reversing_an_episode_per_return_to_an_earlier_example() -> None:
+    memory = learn(NameTags, options=LearnOptions(algo="memory"))
+    reversing = learn(NameTags, options=LearnOptions(algo="reversing"))
+    assert len(NameTags.training_examples()) < reversing.episodes < memory.episodes
+    assert reversing.policy.entries == memory.policy.entries

@@ -26,7 +26,10 @@ BACKENDS = ("symbolic",)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    """``WORLD --algo A [--variant V] [--max-size N] [--seed S] --out DIR`` and options."""
+    """``WORLD --algo A [--variant V] [--max-size N] [--seed S] --out DIR`` and options.
+
+    Every :class:`LearnOptions` choice has a flag; the defaults are the options'.
+    """
     add_world_argument(parser)
     parser.add_argument("--algo", default="memory", help=f"one of {', '.join(ALGORITHMS)}")
     parser.add_argument("--out", required=True, metavar="DIR", help="directory for the outputs")
@@ -34,7 +37,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--max-size", type=int, help="maxSize: the entry limit (default: none, every cell)"
     )
     parser.add_argument(
-        "--deepen", action="store_true", help="grow maxSize from 1 (iterative deepening)"
+        "--no-deepen", action="store_true", help="no iterative deepening of maxSize"
+    )
+    parser.add_argument(
+        "--deepen-from", type=int, help="first maxSize of the deepening (default: #descriptors)"
     )
     parser.add_argument(
         "--seed",
@@ -69,7 +75,8 @@ def options_from(args: argparse.Namespace) -> LearnOptions:
     return LearnOptions(
         algo=args.algo,
         max_size=args.max_size,
-        deepen_max_size=args.deepen,
+        deepen_max_size=not args.no_deepen,
+        deepen_from=args.deepen_from,
         max_subpolicies=args.max_subpolicies,
         candidate_order=args.candidate_order,
         deepening=args.deepening,
