@@ -7,4 +7,6 @@ COMMAND_MODULES: tuple[str, ...] = (
     "learner.commands.evaluate",
     "learner.commands.learn",
     "learner.commands.reproduce",
+    "learner.commands.render",
+    "learner.commands.bench",
 )
