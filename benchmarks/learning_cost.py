@@ -42,7 +42,8 @@ class SeedFigures:
     minutes: float
 
 
-#: The seed's learning costs: Table 6.1 (actions), 6.2 (episodes), 6.5 (minutes).
+#: The seed's learning costs: Table 6.1 (actions), 6.2 (episodes), 6.5 (minutes),
+#: and section 1.1.6 for two_rooms.
 #: Keyed rooms' basic row is Table 5.27 (its minutes are Table 6.5's); binary carry's
 #: basic episodes are Table 5.23's 364, since Table 6.2 repeats the action count there
 #: (its memory entry, 535, repeats it too: Table 6.3's 25.4 minutes imply about 99).
@@ -50,6 +51,9 @@ class SeedFigures:
 EXTRA: dict = {}
 
 SEED: dict[tuple[str, str], dict[str, SeedFigures]] = {
+    # Section 1.1.6: "a total of 1015 actions, taking about 17 minutes at 1 second
+    # per action" (episodes not given, so its minutes count actions only).
+    ("two_rooms", "default"): {"basic": SeedFigures(1015, None, 17)},
     ("name_tags", "default"): {
         "basic": SeedFigures(12474, 2094, 557),
         "memory": SeedFigures(341, 37, 11.9),

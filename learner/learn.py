@@ -109,8 +109,8 @@ def coverage_key(entries: Entries) -> tuple[int, int, int, int]:
 
     Among policies of equal training cost, prefer (in this order) fewer sub-policies,
     fewer entries in sub-policies, *more* entries in the main policy, and fewer
-    mental-switch entries (``xk``, ``q``); what is left tied is settled by search
-    order (the sort is stable). Sub-policies are the device for perceptual aliasing,
+    mental-switch entries (``xk``, ``q``); then (in :func:`choose`) fewer entries
+    with a physical action, then search order. Sub-policies are the device for perceptual aliasing,
     so the rule uses them as little as the examples allow; every entry of a tied
     policy was visited on the examples, so more main entries mean more situations
     the policy has an answer for, and fewer holes where an unseen instance would
@@ -263,7 +263,8 @@ def learn(
     wall = time.perf_counter() - began
     source = f"learned ({options.algo})"
     policies = [Policy(world.name, variant, entries, source) for _, entries in tied]
-    chosen = policies[choose(tied, options)]
+    physical = frozenset(a.name for a in training[0].actions if a.kind == "physical")
+    chosen = policies[choose(tied, options, physical)]
     return LearningResult(
         world=world.name,
         variant=variant,
@@ -283,12 +284,24 @@ def learn(
     )
 
 
-def choose(tied: Sequence[tuple[float, Entries]], options: LearnOptions) -> int:
-    """Return the index of the policy the tie rule picks among ``tied``."""
+def choose(
+    tied: Sequence[tuple[float, Entries]], options: LearnOptions, physical: frozenset[str]
+) -> int:
+    """Return the index of the policy the tie rule picks among ``tied``.
+
+    After the rule's key, fewer entries with a physical action (``physical`` names
+    them) are preferred: where a focus action (free) did as well on the examples as
+    moving, the policy thinks rather than moves. Then search order.
+    """
     if options.tie_rule == "first-found":
         return 0
     key = TIE_KEYS[options.tie_rule]
-    return min(range(len(tied)), key=lambda i: (key(tied[i][1]), i))
+
+    def rank(i: int) -> tuple[tuple[int, int, int, int], int, int]:
+        moves = sum(1 for action in tied[i][1].values() if action in physical)
+        return key(tied[i][1]), moves, i
+
+    return min(range(len(tied)), key=rank)
 
 
 def learn_all(

@@ -15,22 +15,8 @@ from worlds.registry import all_worlds
 #: Instances taken from each part of a held-out set (the benchmark runs them all).
 SAMPLE = 40
 
-#: Worlds whose training examples never show a descriptor the test set needs.
-UNCOVERED = {
-    "two_rooms": "the 1.1.6 starts never meet D5 (charging tile to the left)",
-    "keyed_rooms": "the training environment never shows D3",
-}
-
 CASES = [
-    pytest.param(
-        world,
-        variant,
-        algo,
-        id=f"{world.name}-{variant}-{algo}",
-        marks=[pytest.mark.xfail(reason=UNCOVERED[world.name], strict=True)]
-        if world.name in UNCOVERED
-        else [],
-    )
+    pytest.param(world, variant, algo, id=f"{world.name}-{variant}-{algo}")
     for world in all_worlds()
     for variant in world.variants
     for algo in ALGORITHMS
