@@ -1,6 +1,7 @@
-"""ExtendPolicy (Figure 4.4): depth-first search over extensions of a seed policy.
+"""ExtendPolicy (Figure 4.4): depth-first search over extensions of seed policies.
 
-One call searches one training example from one seed policy. A *trial run* follows
+One call searches one training example from every seed policy of the success list.
+A *trial run* follows
 the current policy from the start z-state until one of Figure 4.4's four endings:
 
 * the task completes and the policy says ``Q`` or nothing: ``Q`` is written and the
@@ -12,6 +13,9 @@ the current policy from the start z-state until one of Figure 4.4's four endings
 * the policy has no entry for the active sub-policy and descriptor (a *learning
   situation*): one extension per candidate entry is pushed on the policy stack,
   unless the policy already has ``max_size`` entries.
+
+A task already complete at the start is declared by ``Q`` (offered as a candidate
+there) or left by an action, after which the completion rule above applies.
 
 Each pushed extension carries the run's snapshot at the learning situation, so the
 next trial resumes there instead of replaying the same prefix (the prefix is the

@@ -22,6 +22,7 @@ from learner.options import LearnOptions
 from learner.policy import RETURN, Policy, switch_target
 from worlds.base import World
 from worlds.env import Env, SymbolicEnv
+from worlds.registry import all_worlds
 
 #: Called after each training example of each pass with
 #: ``(example index, number of examples, maxSize of the pass)``.
@@ -317,8 +318,6 @@ def learn_all(
     Returns:
         One result per (world, variant, algorithm), in registry order.
     """
-    from worlds.registry import all_worlds
-
     base = options or LearnOptions()
     results = []
     for world in all_worlds():
