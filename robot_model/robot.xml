@@ -73,9 +73,9 @@
         <joint type="slide" range="0 0.04" damping="5" armature="0.01"
               />
         <geom type="box" size="0.008 0.006 0.025" mass="0.05" material="rubber"
-              friction="1.5 0.01 0.001" condim="4"/>
-        <position kp="500" kv="20" ctrlrange="0 0.04" forcerange="-40 40"/>
-        <site type="box" size="0.01 0.003 0.012" rgba="1 0 0 0.3"/>
+              friction="1.5 0.05 0.001" condim="4"/>
+        <position kp="500" kv="20" ctrlrange="-0.01 0.04" forcerange="-40 40"/>
+        <site type="box" size="0.01 0.004 0.027" rgba="1 0 0 0.3"/>
       </default>
       <default class="head">
         <joint damping="0.5" armature="0.01"/>
@@ -190,7 +190,7 @@
                  class="shoulder"/>
           <geom name="left_shoulder" type="sphere" size="0.05" mass="0.8" material="accent"/>
           <body name="left_upper_arm" pos="0 0.02 0">
-            <joint name="left_shoulder_roll" type="hinge" axis="1 0 0" range="-0.2 2.6"
+            <joint name="left_shoulder_roll" type="hinge" axis="1 0 0" range="-0.6 2.6"
                    class="shoulder"/>
             <joint name="left_shoulder_yaw" type="hinge" axis="0 0 1" range="-2.6 2.6"
                    class="shoulder"/>
@@ -202,7 +202,7 @@
               <geom name="left_elbow" type="sphere" size="0.04" mass="0.3" material="accent"/>
               <geom name="left_forearm" class="forearm"/>
               <body name="left_wrist" pos="0 0 -0.26">
-                <joint name="left_wrist_pitch" type="hinge" axis="0 1 0" range="-1.8 1.8"
+                <joint name="left_wrist_pitch" type="hinge" axis="0 1 0" range="-2.3 2.3"
                        class="wrist"/>
                 <joint name="left_wrist_roll" type="hinge" axis="0 0 1" range="-2.9 2.9"
                        class="wrist"/>
@@ -218,12 +218,12 @@
                 <body name="left_finger_a" pos="0 0.006 -0.095">
                   <joint name="left_finger_a" class="finger" axis="0 1 0"/>
                   <geom name="left_finger_a" class="finger" pos="0 0.006 0"/>
-                  <site name="left_fingertip_a" class="finger" pos="0 0 -0.012"/>
+                  <site name="left_fingertip_a" class="finger" pos="0 0 0"/>
                 </body>
                 <body name="left_finger_b" pos="0 -0.006 -0.095">
                   <joint name="left_finger_b" class="finger" axis="0 -1 0"/>
                   <geom name="left_finger_b" class="finger" pos="0 -0.006 0"/>
-                  <site name="left_fingertip_b" class="finger" pos="0 0 -0.012"/>
+                  <site name="left_fingertip_b" class="finger" pos="0 0 0"/>
                 </body>
               </body>
             </body>
@@ -235,7 +235,7 @@
                  class="shoulder"/>
           <geom name="right_shoulder" type="sphere" size="0.05" mass="0.8" material="accent"/>
           <body name="right_upper_arm" pos="0 -0.02 0">
-            <joint name="right_shoulder_roll" type="hinge" axis="1 0 0" range="-2.6 0.2"
+            <joint name="right_shoulder_roll" type="hinge" axis="1 0 0" range="-2.6 0.6"
                    class="shoulder"/>
             <joint name="right_shoulder_yaw" type="hinge" axis="0 0 1" range="-2.6 2.6"
                    class="shoulder"/>
@@ -248,7 +248,7 @@
               <geom name="right_elbow" type="sphere" size="0.04" mass="0.3" material="accent"/>
               <geom name="right_forearm" class="forearm"/>
               <body name="right_wrist" pos="0 0 -0.26">
-                <joint name="right_wrist_pitch" type="hinge" axis="0 1 0" range="-1.8 1.8"
+                <joint name="right_wrist_pitch" type="hinge" axis="0 1 0" range="-2.3 2.3"
                        class="wrist"/>
                 <joint name="right_wrist_roll" type="hinge" axis="0 0 1" range="-2.9 2.9"
                        class="wrist"/>
@@ -264,12 +264,12 @@
                 <body name="right_finger_a" pos="0 0.006 -0.095">
                   <joint name="right_finger_a" class="finger" axis="0 1 0"/>
                   <geom name="right_finger_a" class="finger" pos="0 0.006 0"/>
-                  <site name="right_fingertip_a" class="finger" pos="0 0 -0.012"/>
+                  <site name="right_fingertip_a" class="finger" pos="0 0 0"/>
                 </body>
                 <body name="right_finger_b" pos="0 -0.006 -0.095">
                   <joint name="right_finger_b" class="finger" axis="0 -1 0"/>
                   <geom name="right_finger_b" class="finger" pos="0 -0.006 0"/>
-                  <site name="right_fingertip_b" class="finger" pos="0 0 -0.012"/>
+                  <site name="right_fingertip_b" class="finger" pos="0 0 0"/>
                 </body>
               </body>
             </body>
@@ -281,9 +281,9 @@
 
   <equality>
     <joint name="left_fingers" joint1="left_finger_b" joint2="left_finger_a"
-           polycoef="0 1 0 0 0"/>
+           polycoef="0 1 0 0 0" solref="0.004 1"/>
     <joint name="right_fingers" joint1="right_finger_b" joint2="right_finger_a"
-           polycoef="0 1 0 0 0"/>
+           polycoef="0 1 0 0 0" solref="0.004 1"/>
   </equality>
 
   <actuator>
@@ -296,28 +296,28 @@
     <position name="left_shoulder_pitch" joint="left_shoulder_pitch" class="shoulder"
               ctrlrange="-3.0 1.2"/>
     <position name="left_shoulder_roll" joint="left_shoulder_roll" class="shoulder"
-              ctrlrange="-0.2 2.6"/>
+              ctrlrange="-0.6 2.6"/>
     <position name="left_shoulder_yaw" joint="left_shoulder_yaw" class="shoulder"
               ctrlrange="-2.6 2.6"/>
     <position name="left_elbow" joint="left_elbow" class="elbow" ctrlrange="-2.5 0"/>
     <position name="left_forearm_roll" joint="left_forearm_roll" class="wrist"
               ctrlrange="-2.8 2.8"/>
     <position name="left_wrist_pitch" joint="left_wrist_pitch" class="wrist"
-              ctrlrange="-1.8 1.8"/>
+              ctrlrange="-2.3 2.3"/>
     <position name="left_wrist_roll" joint="left_wrist_roll" class="wrist"
               ctrlrange="-2.9 2.9"/>
     <position name="left_gripper" joint="left_finger_a" class="finger"/>
     <position name="right_shoulder_pitch" joint="right_shoulder_pitch" class="shoulder"
               ctrlrange="-3.0 1.2"/>
     <position name="right_shoulder_roll" joint="right_shoulder_roll" class="shoulder"
-              ctrlrange="-2.6 0.2"/>
+              ctrlrange="-2.6 0.6"/>
     <position name="right_shoulder_yaw" joint="right_shoulder_yaw" class="shoulder"
               ctrlrange="-2.6 2.6"/>
     <position name="right_elbow" joint="right_elbow" class="elbow" ctrlrange="-2.5 0"/>
     <position name="right_forearm_roll" joint="right_forearm_roll" class="wrist"
               ctrlrange="-2.8 2.8"/>
     <position name="right_wrist_pitch" joint="right_wrist_pitch" class="wrist"
-              ctrlrange="-1.8 1.8"/>
+              ctrlrange="-2.3 2.3"/>
     <position name="right_wrist_roll" joint="right_wrist_roll" class="wrist"
               ctrlrange="-2.9 2.9"/>
     <position name="right_gripper" joint="right_finger_a" class="finger"/>
@@ -352,5 +352,22 @@
     <jointpos name="torso_lift_encoder" joint="torso_lift"/>
     <jointpos name="head_pan_encoder" joint="head_pan"/>
     <jointpos name="head_tilt_encoder" joint="head_tilt"/>
+    <!-- Arm joint encoders and gripper finger encoders (finger a; b mirrors it). -->
+    <jointpos name="left_shoulder_pitch_encoder" joint="left_shoulder_pitch"/>
+    <jointpos name="left_shoulder_roll_encoder" joint="left_shoulder_roll"/>
+    <jointpos name="left_shoulder_yaw_encoder" joint="left_shoulder_yaw"/>
+    <jointpos name="left_elbow_encoder" joint="left_elbow"/>
+    <jointpos name="left_forearm_roll_encoder" joint="left_forearm_roll"/>
+    <jointpos name="left_wrist_pitch_encoder" joint="left_wrist_pitch"/>
+    <jointpos name="left_wrist_roll_encoder" joint="left_wrist_roll"/>
+    <jointpos name="left_gripper_encoder" joint="left_finger_a"/>
+    <jointpos name="right_shoulder_pitch_encoder" joint="right_shoulder_pitch"/>
+    <jointpos name="right_shoulder_roll_encoder" joint="right_shoulder_roll"/>
+    <jointpos name="right_shoulder_yaw_encoder" joint="right_shoulder_yaw"/>
+    <jointpos name="right_elbow_encoder" joint="right_elbow"/>
+    <jointpos name="right_forearm_roll_encoder" joint="right_forearm_roll"/>
+    <jointpos name="right_wrist_pitch_encoder" joint="right_wrist_pitch"/>
+    <jointpos name="right_wrist_roll_encoder" joint="right_wrist_roll"/>
+    <jointpos name="right_gripper_encoder" joint="right_finger_a"/>
   </sensor>
 </mujoco>
