@@ -8,7 +8,6 @@ restores the snapshot and replays those commands with one ``mj_step`` call per c
 the same number of steps). One warm-up run per skill is not counted.
 """
 
-import statistics
 import time
 from collections.abc import Callable, Sequence
 
@@ -25,6 +24,7 @@ from scenes.ink_board import (
     MARKER_TOOL_LENGTH,
     BoardSpec,
 )
+from scenes.skill_bench import median_row
 from scenes.workbench import TABLE_HEIGHT, FreeObject, Workbench, block, make_workbench
 from skills.arm_result import ArmResult
 from skills.arms import Arms
@@ -159,15 +159,5 @@ def bench_arm_skills(repeats: int = 3, skills: Sequence[str] | None = None) -> l
             continue
         _time_once(build, before, skill)
         runs = [_time_once(build, before, skill) for _ in range(repeats)]
-        sim_seconds, wall_seconds, overhead = (
-            statistics.median(column) for column in zip(*runs, strict=True)
-        )
-        rows.append(
-            {
-                "skill": name,
-                "sim_seconds": sim_seconds,
-                "wall_seconds": wall_seconds,
-                "overhead": overhead,
-            }
-        )
+        rows.append(median_row(name, runs))
     return rows

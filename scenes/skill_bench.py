@@ -90,15 +90,26 @@ def bench_skills(repeats: int = 5) -> list[dict]:
         )
         _time_once(arena, heading_deg, turn_step_deg, action)
         runs = [_time_once(arena, heading_deg, turn_step_deg, action) for _ in range(repeats)]
-        sim_seconds, wall_seconds, overhead = (
-            statistics.median(column) for column in zip(*runs, strict=True)
-        )
-        rows.append(
-            {
-                "skill": name,
-                "sim_seconds": sim_seconds,
-                "wall_seconds": wall_seconds,
-                "overhead": overhead,
-            }
-        )
+        rows.append(median_row(name, runs))
     return rows
+
+
+def median_row(skill: str, runs: list[tuple[float, float, float]]) -> dict:
+    """Returns one benchmark row: the medians of ``(sim s, wall s, overhead)`` over runs.
+
+    Args:
+        skill: The skill's name.
+        runs: One ``(sim_seconds, wall_seconds, overhead)`` triple per repeated run.
+
+    Returns:
+        ``{"skill", "sim_seconds", "wall_seconds", "overhead"}``.
+    """
+    sim_seconds, wall_seconds, overhead = (
+        statistics.median(column) for column in zip(*runs, strict=True)
+    )
+    return {
+        "skill": skill,
+        "sim_seconds": sim_seconds,
+        "wall_seconds": wall_seconds,
+        "overhead": overhead,
+    }
