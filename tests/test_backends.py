@@ -3,9 +3,13 @@
 import pytest
 
 from learner.backends import make_env
+from learner.cli import main
 from learner.errors import UsageError
+from learner.learn import learn
+from learner.options import LearnOptions
 from scenes.physical_env import PhysicalEnv
 from worlds.env import SymbolicEnv
+from worlds.two_rooms import TwoRooms
 
 
 def test_each_backend_name_gives_its_env():
@@ -20,3 +24,25 @@ def test_unknown_backends_and_worlds_without_scenes_are_usage_errors():
         make_env("unity", "two_rooms")
     with pytest.raises(UsageError, match="world 'hanoi' has no MuJoCo scene"):
         make_env("mujoco", "hanoi")
+
+
+def test_learning_two_rooms_on_physics_gives_the_symbolic_policy_and_counts():
+    options = LearnOptions(algo="memory")
+    symbolic = learn(TwoRooms, None, options)
+    env = make_env("mujoco", "two_rooms")
+    physics = learn(TwoRooms, None, options, env=env)
+    env.close()
+    assert physics.policy.to_json() == symbolic.policy.to_json()
+    assert (physics.physical_actions, physics.episodes) == (
+        symbolic.physical_actions,
+        symbolic.episodes,
+    )
+    assert env.counters.sim_seconds > 0
+
+
+def test_the_learn_command_refuses_an_unknown_backend_in_one_line(capsys, tmp_path):
+    status = main(["learn", "two_rooms", "--backend", "unity", "--out", str(tmp_path)])
+    assert status == 2
+    assert capsys.readouterr().err == (
+        "deictic: error: unknown backend 'unity'; valid: symbolic, mujoco\n"
+    )

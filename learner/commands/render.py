@@ -1,9 +1,10 @@
 """``deictic render``: offscreen pictures and videos.
 
-``deictic render robot --out robot.png`` draws the robot from a few views.
-``deictic render WORLD --policy P --out run.mp4 [--seed S] [--size N] [--instance FILE]``
-films the robot performing a policy on the MuJoCo backend in a random (or given)
-instance (:mod:`learner.filming`).
+* ``deictic render robot --out robot.png`` draws the robot from four views;
+* ``deictic render robot --skill write --out write.mp4`` films one arm skill (H.264);
+* ``deictic render WORLD --policy P --out run.mp4 [--seed S] [--size N] [--instance F]``
+  films the robot performing a policy on the MuJoCo backend in a random (or given)
+  instance (:mod:`learner.filming`).
 """
 
 from __future__ import annotations
@@ -11,6 +12,7 @@ from __future__ import annotations
 import argparse
 import os
 import tempfile
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -24,20 +26,26 @@ from worlds.base import World
 from worlds.registry import get_world, world_names
 
 NAME = "render"
-HELP = "render offscreen: `robot` draws the robot into a PNG; WORLD films a policy into an MP4"
+HELP = (
+    "render offscreen: `robot` (four views as PNG, or one arm skill with --skill as MP4), "
+    "or WORLD --policy P (the robot performing the policy, MP4)"
+)
 
 TARGETS = ("robot",)
+#: Arm skills that ``--skill`` can film (``scenes.arm_bench.BENCHMARKS``).
+SKILLS = ("grasp", "put", "lift", "put_box", "write", "erase", "press", "open", "close")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    """``TARGET --out PATH [--width W] [--height H]`` and the video options."""
+    """``TARGET --out PATH [--skill NAME] [--width W] [--height H]`` and the world options."""
     parser.add_argument(
         "target", metavar="TARGET", help=f"what to render: {', '.join(TARGETS)} or a world"
     )
-    parser.add_argument("--out", required=True, help="output file (.png or .mp4)")
-    parser.add_argument("--width", type=int, default=640, help="width of a view, pixels")
-    parser.add_argument("--height", type=int, default=480, help="height of a view, pixels")
-    parser.add_argument("--variant", help="the world's action-set variant (default: its first)")
+    parser.add_argument("--out", required=True, help="output file: .png, or .mp4 for videos")
+    parser.add_argument("--skill", help=f"robot: film one arm skill: {', '.join(SKILLS)}")
+    parser.add_argument("--width", type=int, default=640, help="width (of one view), pixels")
+    parser.add_argument("--height", type=int, default=480, help="height (of one view), pixels")
+    parser.add_argument("--variant", help="WORLD: its action-set variant (default: its first)")
     parser.add_argument("--policy", help="WORLD: 'reference' or a policy.json file")
     parser.add_argument("--seed", type=int, default=0, help="WORLD: seed of the random instance")
     parser.add_argument("--size", type=int, default=5, help="WORLD: size of the random instance")
@@ -55,25 +63,48 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _robot(args: argparse.Namespace) -> int:
-    """Draw the robot into ``--out`` atomically (a temporary file, then a rename)."""
+    """Draw the robot or film one arm skill into ``--out`` atomically."""
     out = Path(args.out)
-    if out.suffix.lower() != ".png":
-        raise UsageError(f"--out {args.out!r} must end in .png for the robot views")
+    suffix = ".mp4" if args.skill else ".png"
+    if out.suffix.lower() != suffix:
+        what = "a skill video" if args.skill else "the robot views"
+        raise UsageError(f"--out {args.out!r} must end in {suffix} for {what}")
+    if args.skill is not None and args.skill not in SKILLS:
+        raise UsageError(f"unknown skill {args.skill!r}; valid skills: {', '.join(SKILLS)}")
     if not (16 <= args.width <= 4096 and 16 <= args.height <= 4096):
-        raise UsageError(f"view size {args.width}x{args.height} is out of range; 16 to 4096")
+        raise UsageError(f"size {args.width}x{args.height} is out of range; 16 to 4096")
+    if args.skill and (args.width % 16 or args.height % 16):
+        raise UsageError(f"video size {args.width}x{args.height} must be multiples of 16")
     os.environ.setdefault("MUJOCO_GL", "egl")
-    from scenes.robot_views import render_robot_views
+    if args.skill:
+        from scenes.arm_video import render_skill_video
 
+        def draw(path: Path) -> None:
+            render_skill_video(args.skill, path, width=args.width, height=args.height)
+    else:
+        from scenes.robot_views import render_robot_views
+
+        def draw(path: Path) -> None:
+            render_robot_views(path, width=args.width, height=args.height)
+
+    write_through_temporary(out, draw)
+    print(out)
+    return 0
+
+
+def write_through_temporary(out: Path, draw: Callable[[Path], None]) -> None:
+    """Call ``draw`` on a temporary file beside ``out``, then rename it to ``out``.
+
+    Whatever was at ``out`` stays intact if drawing fails.
+    """
     out.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(dir=out.parent, prefix=f".{out.stem}.", suffix=".png")
+    handle, temporary = tempfile.mkstemp(dir=out.parent, prefix=f".{out.stem}.", suffix=out.suffix)
     os.close(handle)
     try:
-        render_robot_views(Path(temporary), width=args.width, height=args.height)
+        draw(Path(temporary))
         os.replace(temporary, out)
     finally:
         Path(temporary).unlink(missing_ok=True)
-    print(out)
-    return 0
 
 
 def _instance(args: argparse.Namespace, cls: type[World[Any]]) -> World[Any]:
@@ -99,7 +130,13 @@ def _world(args: argparse.Namespace) -> int:
     instance = _instance(args, cls)
     policy = load_policy(args.policy, instance)
     os.environ.setdefault("MUJOCO_GL", "egl")
-    execution, frames = film(policy, instance, out, (args.width, args.height))
+    result: list[Any] = []
+
+    def draw(path: Path) -> None:
+        result.extend(film(policy, instance, path, (args.width, args.height)))
+
+    write_through_temporary(out, draw)
+    execution, frames = result
     print(
         f"{cls.name}: {'solved' if execution.solved else 'not solved'} in "
         f"{execution.physical_actions} physical actions; wrote {frames} frames to {out}"
