@@ -53,7 +53,8 @@ def test_a_variant_and_a_fixed_max_size_are_passed_on(tmp_path: Path) -> None:
     ("args", "message"),
     [
         (["--algo", "greedy"], "unknown algorithm 'greedy'; valid: basic, memory, reversing"),
-        (["--backend", "mujoco"], "unknown backend 'mujoco'; valid: symbolic"),
+        (["--backend", "unity"], "unknown backend 'unity'; valid: symbolic, mujoco"),
+        (["--backend", "mujoco"], "world 'name_tags' has no MuJoCo scene"),
         (["--max-size", "0"], "max_size 0 must be a positive number of entries"),
         (["--variant", "fast"], "unknown variant 'fast' for name_tags"),
     ],
