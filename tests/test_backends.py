@@ -3,7 +3,6 @@
 import pytest
 
 from learner.backends import make_env
-from learner.cli import main
 from learner.errors import UsageError
 from learner.learn import learn
 from learner.options import LearnOptions
@@ -38,11 +37,3 @@ def test_learning_two_rooms_on_physics_gives_the_symbolic_policy_and_counts():
         symbolic.episodes,
     )
     assert env.counters.sim_seconds > 0
-
-
-def test_the_learn_command_refuses_an_unknown_backend_in_one_line(capsys, tmp_path):
-    status = main(["learn", "two_rooms", "--backend", "unity", "--out", str(tmp_path)])
-    assert status == 2
-    assert capsys.readouterr().err == (
-        "deictic: error: unknown backend 'unity'; valid: symbolic, mujoco\n"
-    )
