@@ -9,7 +9,7 @@ import numpy as np
 
 from robot_model.specs import ARM_JOINT_SUFFIXES
 from skills.arm_ik import SIDES
-from skills.base_io import _actuator_id, _sensor_address
+from skills.base_io import actuator_id, sensor_address
 from skills.errors import SkillParameterError
 
 
@@ -31,20 +31,20 @@ class ArmIO:
         self.model = model
         self.data = data
         names = [f"{prefix}{side}_{suffix}" for side in SIDES for suffix in ARM_JOINT_SUFFIXES]
-        self._encoders = np.array([_sensor_address(model, f"{n}_encoder") for n in names])
-        self._joint_actuators = np.array([_actuator_id(model, n) for n in names])
-        self._grippers = {s: _actuator_id(model, f"{prefix}{s}_gripper") for s in SIDES}
+        self._encoders = np.array([sensor_address(model, f"{n}_encoder") for n in names])
+        self._joint_actuators = np.array([actuator_id(model, n) for n in names])
+        self._grippers = {s: actuator_id(model, f"{prefix}{s}_gripper") for s in SIDES}
         self._gripper_encoders = {
-            s: _sensor_address(model, f"{prefix}{s}_gripper_encoder") for s in SIDES
+            s: sensor_address(model, f"{prefix}{s}_gripper_encoder") for s in SIDES
         }
         self._touch = {
             s: (
-                _sensor_address(model, f"{prefix}{s}_fingertip_a"),
-                _sensor_address(model, f"{prefix}{s}_fingertip_b"),
+                sensor_address(model, f"{prefix}{s}_fingertip_a"),
+                sensor_address(model, f"{prefix}{s}_fingertip_b"),
             )
             for s in SIDES
         }
-        self._torso_encoder = _sensor_address(model, f"{prefix}torso_lift_encoder")
+        self._torso_encoder = sensor_address(model, f"{prefix}torso_lift_encoder")
         actuators = self._joint_actuators
         self.stiffness = np.array(model.actuator_gainprm[actuators, 0])
         """Position gain of each arm joint actuator, shape (14,), in N m/rad."""

@@ -12,14 +12,14 @@ from robot_model.specs import BUMPER_NAMES, RANGEFINDER_NAMES
 from skills.errors import SkillParameterError
 
 
-def _sensor_address(model: mujoco.MjModel, name: str) -> int:
+def sensor_address(model: mujoco.MjModel, name: str) -> int:
     sensor_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, name)
     if sensor_id < 0:
         raise SkillParameterError(f"the model has no sensor named {name!r}")
     return int(model.sensor_adr[sensor_id])
 
 
-def _actuator_id(model: mujoco.MjModel, name: str) -> int:
+def actuator_id(model: mujoco.MjModel, name: str) -> int:
     actuator_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, name)
     if actuator_id < 0:
         raise SkillParameterError(f"the model has no actuator named {name!r}")
@@ -42,16 +42,16 @@ class BaseIO:
     def __init__(self, model: mujoco.MjModel, data: mujoco.MjData, prefix: str) -> None:
         self.model = model
         self.data = data
-        self._left_encoder = _sensor_address(model, f"{prefix}left_wheel_encoder")
-        self._right_encoder = _sensor_address(model, f"{prefix}right_wheel_encoder")
-        self._orientation = _sensor_address(model, f"{prefix}imu_orientation")
-        self._ranges = tuple(_sensor_address(model, prefix + name) for name in RANGEFINDER_NAMES)
-        bumpers = [_sensor_address(model, prefix + name) for name in BUMPER_NAMES]
+        self._left_encoder = sensor_address(model, f"{prefix}left_wheel_encoder")
+        self._right_encoder = sensor_address(model, f"{prefix}right_wheel_encoder")
+        self._orientation = sensor_address(model, f"{prefix}imu_orientation")
+        self._ranges = tuple(sensor_address(model, prefix + name) for name in RANGEFINDER_NAMES)
+        bumpers = [sensor_address(model, prefix + name) for name in BUMPER_NAMES]
         if bumpers != list(range(bumpers[0], bumpers[0] + len(bumpers))):
             raise SkillParameterError("bumper touch sensors must be declared consecutively")
         self._bumper_slice = slice(bumpers[0], bumpers[0] + len(bumpers))
-        self._left_wheel = _actuator_id(model, f"{prefix}left_wheel")
-        self._right_wheel = _actuator_id(model, f"{prefix}right_wheel")
+        self._left_wheel = actuator_id(model, f"{prefix}left_wheel")
+        self._right_wheel = actuator_id(model, f"{prefix}right_wheel")
 
     def wheel_angles(self) -> tuple[float, float]:
         """Returns the left and right wheel encoder angles, in radians."""
