@@ -13,6 +13,11 @@ from skills.errors import SkillParameterError
 
 
 def sensor_address(model: mujoco.MjModel, name: str) -> int:
+    """Returns the index of sensor ``name``'s first value in ``data.sensordata``.
+
+    Raises:
+        SkillParameterError: If the model has no such sensor.
+    """
     sensor_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, name)
     if sensor_id < 0:
         raise SkillParameterError(f"the model has no sensor named {name!r}")
@@ -20,10 +25,15 @@ def sensor_address(model: mujoco.MjModel, name: str) -> int:
 
 
 def actuator_id(model: mujoco.MjModel, name: str) -> int:
-    actuator_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, name)
-    if actuator_id < 0:
+    """Returns the index of actuator ``name`` in ``data.ctrl``.
+
+    Raises:
+        SkillParameterError: If the model has no such actuator.
+    """
+    index = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, name)
+    if index < 0:
         raise SkillParameterError(f"the model has no actuator named {name!r}")
-    return actuator_id
+    return index
 
 
 class BaseIO:
