@@ -1,0 +1,238 @@
+"""R-max (Brafman and Tennenholtz 2002; seed 2.1) for deterministic episodic tasks.
+
+The model starts optimistic: a (state, action) pair attempted fewer than
+``known_threshold`` times is *unknown* and is taken to lead to a fictitious absorbing
+state worth ``V_max``, more than any real return. Known pairs use their observed
+transition and reward. The robot always follows the optimal policy of this model,
+planned on the known transitions. Episodes are undiscounted here (the tasks end at the
+goal), so with ``V_max`` above every real return that optimal policy is exactly:
+take the cheapest known path (least total action cost) to the nearest state with an
+unknown action and try that action (the first unknown one in the world's order); once
+no unknown pair is reachable, take the cheapest known path to the goal. The planner is
+Dijkstra's algorithm over the known transitions from the current state, and the plan
+is followed to its end, since the model cannot change on known transitions. The
+learned policy solves a start once no unknown pair is reachable from it (the policy
+then only exploits), which makes it optimal on the instance.
+"""
+
+from __future__ import annotations
+
+import heapq
+from collections import deque
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from learner.baselines.tabular import TabularTask
+from learner.errors import LearnerError, UsageError
+
+
+@dataclass(frozen=True)
+class RMaxOptions:
+    """R-max's tuning.
+
+    Attributes:
+        known_threshold: Attempts after which a pair is known (``m`` of the paper).
+            The worlds are deterministic, so 1 (the default) already gives the true
+            model; larger values only repeat attempts.
+    """
+
+    known_threshold: int = 1
+
+    def __post_init__(self) -> None:
+        if self.known_threshold < 1:
+            raise UsageError(f"known-count threshold {self.known_threshold} is not 1 or more")
+
+
+class RMaxLearner:
+    """R-max on a :class:`TabularTask`.
+
+    Attributes:
+        task: The compiled world.
+        options: The tuning.
+        attempts: Flat per pair like ``task.next_state``: times attempted.
+        unknown_left: Per state id: actions still unknown (0 in goal states).
+        action_counts: Actions attempted so far, per action index.
+    """
+
+    name = "rmax"
+
+    def __init__(self, task: TabularTask, options: RMaxOptions, rng: np.random.Generator):
+        del rng  # R-max is deterministic given the schedule of starts
+        self.task = task
+        self.options = options
+        self.attempts: list[int] = []
+        self.unknown_left: list[int] = []
+        self.action_counts = [0] * task.action_count
+        self._uniform_cost = len(set(task.action_costs)) == 1
+        self._stamp: list[int] = []
+        self._parent_node: list[int] = []
+        self._parent_action: list[int] = []
+        self._mark = 0
+        self._grow()
+
+    def _grow(self) -> None:
+        task = self.task
+        for state in range(len(self.unknown_left), task.state_count):
+            self.attempts.extend([0] * task.action_count)
+            self.unknown_left.append(0 if task.is_goal[state] else task.action_count)
+            self._stamp.append(0)
+            self._parent_node.append(-1)
+            self._parent_action.append(-1)
+
+    def _known(self, state: int, action: int) -> bool:
+        return (
+            self.attempts[state * self.task.action_count + action] >= self.options.known_threshold
+        )
+
+    def run_episode(self, start: int, max_steps: int) -> int:
+        """Run one learning episode from state id ``start``.
+
+        Returns:
+            The number of actions attempted (at most ``max_steps``).
+        """
+        task, attempts, counts = self.task, self.attempts, self.action_counts
+        threshold, width = self.options.known_threshold, task.action_count
+        state, steps, plan = start, 0, []
+        while steps < max_steps:
+            if not plan:
+                plan = self.plan(state)
+            action = plan.pop()
+            index = state * width + action
+            reached = task.step(state, action)
+            if reached >= len(self.unknown_left):
+                self._grow()
+            counts[action] += 1
+            steps += 1
+            if attempts[index] < threshold:
+                attempts[index] += 1
+                if attempts[index] == threshold:
+                    self.unknown_left[state] -= 1
+            if task.is_goal[reached]:
+                break
+            state = reached
+        return steps
+
+    def plan(self, state: int) -> list[int]:
+        """Return the optimistic model's plan from ``state``, last action first.
+
+        Raises:
+            LearnerError: If no unknown pair and no goal is reachable on known
+                transitions (the start cannot be solved).
+        """
+        self._mark += 1
+        self._stamp[state] = self._mark
+        self._parent_node[state] = -1
+        search = self._nearest_by_breadth if self._uniform_cost else self._nearest_by_cost
+        target = search(state)
+        if target < 0:
+            raise LearnerError(f"R-max: no known path to the goal from {self.task.config(state)!r}")
+        path = []
+        # Only the first unknown action of a state is ever tried until it is known, so
+        # a state's known actions are always a prefix of the action order.
+        if not self.task.is_goal[target]:
+            path.append(self.task.action_count - self.unknown_left[target])
+        while self._parent_node[target] != -1:
+            path.append(self._parent_action[target])
+            target = self._parent_node[target]
+        return path
+
+    def _nearest_by_breadth(self, state: int) -> int:
+        """Breadth-first search for equal action costs: the nearest open state, else goal."""
+        width, unknown_left, next_state = (
+            self.task.action_count,
+            self.unknown_left,
+            self.task.next_state,
+        )
+        is_goal, stamp, mark = self.task.is_goal, self._stamp, self._mark
+        parent_node, parent_action = self._parent_node, self._parent_action
+        queue, head, goal = [state], 0, -1
+        while head < len(queue):
+            node = queue[head]
+            head += 1
+            if is_goal[node]:
+                goal = node if goal < 0 else goal
+                continue
+            if unknown_left[node]:
+                return node
+            base = node * width
+            for action, reached in enumerate(next_state[base : base + width]):
+                if stamp[reached] != mark:
+                    stamp[reached] = mark
+                    parent_node[reached] = node
+                    parent_action[reached] = action
+                    queue.append(reached)
+        return goal
+
+    def _nearest_by_cost(self, state: int) -> int:
+        """Dijkstra's search for unequal action costs: the cheapest open state, else goal."""
+        task, width, unknown_left = self.task, self.task.action_count, self.unknown_left
+        costs, next_state = task.action_costs, task.next_state
+        best = {state: 0.0}
+        heap, goal = [(0.0, state)], -1
+        while heap:
+            cost, node = heapq.heappop(heap)
+            if cost > best[node]:
+                continue
+            if task.is_goal[node]:
+                goal = node if goal < 0 else goal
+                continue
+            if unknown_left[node]:
+                return node
+            for action in range(width):
+                reached = next_state[node * width + action]
+                total = cost + costs[action]
+                if total < best.get(reached, float("inf")):
+                    best[reached] = total
+                    self._parent_node[reached] = node
+                    self._parent_action[reached] = action
+                    heapq.heappush(heap, (total, reached))
+        return goal
+
+    def greedy_action(self, state: int) -> int:
+        """Return the learned policy's action in ``state`` (the plan's first action)."""
+        return self.plan(state)[-1]
+
+    def unsolved(self, starts: Sequence[int], step_limit: int) -> list[int]:
+        """Return the starts from which an unknown pair is still reachable.
+
+        ``step_limit`` is not needed: the exploiting policy follows cheapest paths,
+        which never loop.
+
+        From the others the optimistic policy only exploits known transitions, so it
+        reaches the goal along a cheapest path. Checked on the model, offline: no
+        robot action is taken.
+        """
+        del step_limit
+        task, width, next_state = self.task, self.task.action_count, self.task.next_state
+        region, frontier = set(starts), deque(dict.fromkeys(starts))
+        predecessors: dict[int, list[int]] = {}
+        open_states = []
+        while frontier:
+            node = frontier.popleft()
+            if task.is_goal[node]:
+                continue
+            if self.unknown_left[node]:
+                open_states.append(node)
+            for action in range(width):
+                if not self._known(node, action):
+                    continue
+                reached = next_state[node * width + action]
+                predecessors.setdefault(reached, []).append(node)
+                if reached not in region:
+                    region.add(reached)
+                    frontier.append(reached)
+        exploring = set(open_states)
+        frontier = deque(open_states)
+        while frontier:
+            for before in predecessors.get(frontier.popleft(), ()):
+                if before not in exploring:
+                    exploring.add(before)
+                    frontier.append(before)
+        return [start for start in starts if start in exploring]
+
+    def values_learned(self) -> int:
+        """Return the number of known (state, action) pairs of the model."""
+        threshold = self.options.known_threshold
+        return sum(1 for attempts in self.attempts if attempts >= threshold)
