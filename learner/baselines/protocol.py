@@ -28,7 +28,7 @@ from typing import Protocol
 
 import numpy as np
 
-from learner.baselines.tabular import TabularTask
+from learner.baselines.tabular import UNVISITED, TabularTask
 from learner.errors import LearnerError, UsageError
 
 #: Default cap on the actions of one episode.
@@ -48,6 +48,10 @@ class Learner(Protocol):
 
     def run_episode(self, start: int, max_steps: int) -> int:
         """Run one episode; return the actions attempted."""
+        ...
+
+    def greedy_action(self, state: int) -> int:
+        """Return the learned policy's action index in ``state``."""
         ...
 
     def unsolved(self, starts: list[int], step_limit: int) -> list[int]:
@@ -120,6 +124,25 @@ class TrainingResult:
     def actions_per_second(self) -> float:
         """Actions attempted per second of the learning loop."""
         return self.actions / self.learning_seconds if self.learning_seconds > 0 else 0.0
+
+
+def greedy_path(learner: Learner, start: int, step_limit: int) -> list[int] | None:
+    """Return the learned policy's actions from ``start`` to the goal, or ``None``.
+
+    The policy is followed on the transitions the robot has experienced, offline (no
+    robot action): it fails on a pair never attempted, on revisiting a state, or after
+    ``step_limit`` actions.
+    """
+    task, width = learner.task, learner.task.action_count
+    state, seen, path = start, {start}, []
+    while not task.is_goal[state]:
+        action = learner.greedy_action(state)
+        state = task.next_state[state * width + action]
+        path.append(action)
+        if state == UNVISITED or state in seen or len(path) > step_limit:
+            return None
+        seen.add(state)
+    return path
 
 
 def train(learner: Learner, budget: Budget, rng: np.random.Generator) -> TrainingResult:

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from learner.baselines.protocol import greedy_path
 from learner.baselines.tabular import UNVISITED, TabularTask
 from learner.errors import UsageError
 
@@ -129,22 +130,9 @@ class QLearner:
     def unsolved(self, starts: Sequence[int], step_limit: int) -> list[int]:
         """Return the starts from which the greedy policy does not reach the goal.
 
-        The greedy policy is followed on the transitions the robot has experienced,
-        offline (no robot action is taken): a start fails if the path meets a pair
-        never attempted, revisits a state, or takes more than ``step_limit`` actions.
+        Checked offline with :func:`learner.baselines.protocol.greedy_path`.
         """
-        task, width = self.task, self.task.action_count
-        failing = []
-        for start in starts:
-            state, seen = start, {start}
-            while not task.is_goal[state]:
-                row = self.q[state]
-                state = task.next_state[state * width + row.index(max(row))]
-                if state == UNVISITED or state in seen or len(seen) > step_limit:
-                    failing.append(start)
-                    break
-                seen.add(state)
-        return failing
+        return [start for start in starts if greedy_path(self, start, step_limit) is None]
 
     def values_learned(self) -> int:
         """Return the number of (state, action) Q-values updated at least once."""

@@ -6,4 +6,5 @@ COMMAND_MODULES: tuple[str, ...] = (
     "learner.commands.count",
     "learner.commands.evaluate",
     "learner.commands.reproduce",
+    "learner.commands.baseline",
 )
