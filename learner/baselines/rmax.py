@@ -18,7 +18,6 @@ then only exploits), which makes it optimal on the instance.
 from __future__ import annotations
 
 import heapq
-from collections import deque
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -81,11 +80,6 @@ class RMaxLearner:
             self._parent_node.append(-1)
             self._parent_action.append(-1)
 
-    def _known(self, state: int, action: int) -> bool:
-        return (
-            self.attempts[state * self.task.action_count + action] >= self.options.known_threshold
-        )
-
     def run_episode(self, start: int, max_steps: int) -> int:
         """Run one learning episode from state id ``start``.
 
@@ -121,11 +115,7 @@ class RMaxLearner:
             LearnerError: If no unknown pair and no goal is reachable on known
                 transitions (the start cannot be solved).
         """
-        self._mark += 1
-        self._stamp[state] = self._mark
-        self._parent_node[state] = -1
-        search = self._nearest_by_breadth if self._uniform_cost else self._nearest_by_cost
-        target = search(state)
+        target, _ = self._nearest(state)
         if target < 0:
             raise LearnerError(f"R-max: no known path to the goal from {self.task.config(state)!r}")
         path = []
@@ -138,8 +128,24 @@ class RMaxLearner:
             target = self._parent_node[target]
         return path
 
-    def _nearest_by_breadth(self, state: int) -> int:
-        """Breadth-first search for equal action costs: the nearest open state, else goal."""
+    def _nearest(self, state: int) -> tuple[int, int]:
+        """Search the known model from ``state`` for the nearest open state, else a goal.
+
+        An *open* state has an unknown action. The search tree is left in the parent
+        lists.
+
+        Returns:
+            The state found (``-1`` if neither is reachable) and the states searched.
+        """
+        self._mark += 1
+        self._stamp[state] = self._mark
+        self._parent_node[state] = -1
+        if self._uniform_cost:
+            return self._nearest_by_breadth(state)
+        return self._nearest_by_cost(state)
+
+    def _nearest_by_breadth(self, state: int) -> tuple[int, int]:
+        """Breadth-first search for equal action costs."""
         width, unknown_left, next_state = (
             self.task.action_count,
             self.unknown_left,
@@ -155,7 +161,7 @@ class RMaxLearner:
                 goal = node if goal < 0 else goal
                 continue
             if unknown_left[node]:
-                return node
+                return node, len(queue)
             base = node * width
             for action, reached in enumerate(next_state[base : base + width]):
                 if stamp[reached] != mark:
@@ -163,10 +169,10 @@ class RMaxLearner:
                     parent_node[reached] = node
                     parent_action[reached] = action
                     queue.append(reached)
-        return goal
+        return goal, len(queue)
 
-    def _nearest_by_cost(self, state: int) -> int:
-        """Dijkstra's search for unequal action costs: the cheapest open state, else goal."""
+    def _nearest_by_cost(self, state: int) -> tuple[int, int]:
+        """Dijkstra's search for unequal action costs (nearest = cheapest)."""
         task, width, unknown_left = self.task, self.task.action_count, self.unknown_left
         costs, next_state = task.action_costs, task.next_state
         best = {state: 0.0}
@@ -179,7 +185,7 @@ class RMaxLearner:
                 goal = node if goal < 0 else goal
                 continue
             if unknown_left[node]:
-                return node
+                return node, len(best)
             for action in range(width):
                 reached = next_state[node * width + action]
                 total = cost + costs[action]
@@ -188,7 +194,7 @@ class RMaxLearner:
                     self._parent_node[reached] = node
                     self._parent_action[reached] = action
                     heapq.heappush(heap, (total, reached))
-        return goal
+        return goal, len(best)
 
     def greedy_action(self, state: int) -> int:
         """Return the learned policy's action in ``state`` (the plan's first action)."""
@@ -197,39 +203,58 @@ class RMaxLearner:
     def unsolved(self, starts: Sequence[int], step_limit: int) -> list[int]:
         """Return the starts from which an unknown pair is still reachable.
 
-        ``step_limit`` is not needed: the exploiting policy follows cheapest paths,
-        which never loop.
-
         From the others the optimistic policy only exploits known transitions, so it
-        reaches the goal along a cheapest path. Checked on the model, offline: no
-        robot action is taken.
+        reaches the goal along a cheapest path (``step_limit`` is not needed: such
+        paths never loop). Checked on the model, offline: no robot action is taken.
+        Each start is searched alone (a failing one stops at its nearest open
+        state) until the searches have covered as many states as the model has; the
+        rest are then settled by one search from all of them together.
         """
         del step_limit
-        task, width, next_state = self.task, self.task.action_count, self.task.next_state
-        region, frontier = set(starts), deque(dict.fromkeys(starts))
+        failing, searched = [], 0
+        for index, start in enumerate(starts):
+            if searched > self.task.state_count:
+                return failing + self._unsolved_together(starts[index:])
+            target, size = self._nearest(start)
+            searched += size
+            if target < 0 or not self.task.is_goal[target]:
+                failing.append(start)
+        return failing
+
+    def _unsolved_together(self, starts: Sequence[int]) -> list[int]:
+        """:meth:`unsolved` by one forward search and one backward one over its region."""
+        width, next_state = self.task.action_count, self.task.next_state
+        is_goal, unknown_left = self.task.is_goal, self.unknown_left
+        order = list(dict.fromkeys(starts))
+        seen = set(order)
         predecessors: dict[int, list[int]] = {}
         open_states = []
-        while frontier:
-            node = frontier.popleft()
-            if task.is_goal[node]:
+        head = 0
+        while head < len(order):
+            node = order[head]
+            head += 1
+            if is_goal[node]:
                 continue
-            if self.unknown_left[node]:
+            left = unknown_left[node]
+            if left:
                 open_states.append(node)
-            for action in range(width):
-                if not self._known(node, action):
-                    continue
-                reached = next_state[node * width + action]
-                predecessors.setdefault(reached, []).append(node)
-                if reached not in region:
-                    region.add(reached)
-                    frontier.append(reached)
+            base = node * width
+            for reached in next_state[base : base + width - left]:  # the known prefix
+                if reached in predecessors:
+                    predecessors[reached].append(node)
+                else:
+                    predecessors[reached] = [node]
+                if reached not in seen:
+                    seen.add(reached)
+                    order.append(reached)
         exploring = set(open_states)
-        frontier = deque(open_states)
-        while frontier:
-            for before in predecessors.get(frontier.popleft(), ()):
+        head = 0
+        while head < len(open_states):
+            for before in predecessors.get(open_states[head], ()):
                 if before not in exploring:
                     exploring.add(before)
-                    frontier.append(before)
+                    open_states.append(before)
+            head += 1
         return [start for start in starts if start in exploring]
 
     def values_learned(self) -> int:
