@@ -21,6 +21,7 @@ from worlds.blocks import Blocks
 from worlds.green_box import GreenBox
 from worlds.hanoi import Hanoi
 from worlds.name_tags import NameTags
+from worlds.two_rooms import TwoRooms
 
 
 @dataclass(frozen=True)
@@ -54,6 +55,17 @@ def _random_part(
         f"{count} random, {low}-{high} {cls.size_name}",
         list(random_instances(cls, count, sizes, rng, variant, **options)),
     )
+
+
+def _two_rooms(cls: type[World[Any]], variant: str, full: bool, rng: np.random.Generator):
+    rooms = list(random_instances(cls, 300 if full else 20, (2, 10), rng, variant))
+    return [
+        TestSetPart("all 792 starts of the default instance", list(TwoRooms.default().starts())),
+        TestSetPart(
+            f"all starts of {len(rooms)} random instances, sides 2-10",
+            [start for room in rooms for start in room.starts()],
+        ),
+    ]
 
 
 def _name_tags(cls: type[World[Any]], variant: str, full: bool, rng: np.random.Generator):
@@ -93,6 +105,10 @@ def _binary_add(cls: type[World[Any]], variant: str, full: bool, rng: np.random.
     ]
 
 
+def _keyed_rooms(cls: type[World[Any]], variant: str, full: bool, rng: np.random.Generator):
+    return [_random_part(cls, variant, rng, 5000 if full else 300, (1, 5))]
+
+
 def _hanoi(cls: type[World[Any]], variant: str, full: bool, rng: np.random.Generator):
     return [TestSetPart("1 to 12 boxes", [Hanoi(n, variant=variant) for n in range(1, 13)])]
 
@@ -102,10 +118,12 @@ def _inspect(cls: type[World[Any]], variant: str, full: bool, rng: np.random.Gen
 
 
 BUILDERS: dict[str, Builder] = {
+    "two_rooms": _two_rooms,
     "name_tags": _name_tags,
     "blocks": _blocks,
     "green_box": _green_box,
     "binary_add": _binary_add,
+    "keyed_rooms": _keyed_rooms,
     "hanoi": _hanoi,
     "inspect": _inspect,
 }
