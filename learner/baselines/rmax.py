@@ -17,7 +17,6 @@ then only exploits), which makes it optimal on the instance.
 
 from __future__ import annotations
 
-import heapq
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -65,9 +64,16 @@ class RMaxLearner:
         self.unknown_left: list[int] = []
         self.action_counts = [0] * task.action_count
         self._uniform_cost = len(set(task.action_costs)) == 1
+        self._costs = tuple(int(cost) for cost in task.action_costs)
+        if self._costs != task.action_costs:
+            raise LearnerError(
+                f"R-max plans with whole action costs; got {', '.join(map(str, task.action_costs))}"
+            )
         self._stamp: list[int] = []
         self._parent_node: list[int] = []
         self._parent_action: list[int] = []
+        self._best: list[int] = []
+        self._closed: list[bool] = []
         self._mark = 0
         self._grow()
 
@@ -79,6 +85,8 @@ class RMaxLearner:
             self._stamp.append(0)
             self._parent_node.append(-1)
             self._parent_action.append(-1)
+            self._best.append(0)
+            self._closed.append(False)
 
     def run_episode(self, start: int, max_steps: int) -> int:
         """Run one learning episode from state id ``start``.
@@ -132,7 +140,8 @@ class RMaxLearner:
         """Search the known model from ``state`` for the nearest open state, else a goal.
 
         An *open* state has an unknown action. The search tree is left in the parent
-        lists.
+        lists. From a *closed* state (one from which no open state is reachable any
+        more) the search stops at the cheapest goal.
 
         Returns:
             The state found (``-1`` if neither is reachable) and the states searched.
@@ -140,12 +149,20 @@ class RMaxLearner:
         self._mark += 1
         self._stamp[state] = self._mark
         self._parent_node[state] = -1
-        if self._uniform_cost:
-            return self._nearest_by_breadth(state)
-        return self._nearest_by_cost(state)
+        closed = self._closed[state]
+        search = self._nearest_by_breadth if self._uniform_cost else self._nearest_by_cost
+        target, visited = search(state, closed)
+        if not closed and (target < 0 or self.task.is_goal[target]):
+            # Nothing open is reachable: the whole region searched is fully known, and
+            # stays so (its transitions all lead back into it), so later searches from
+            # it may stop at the cheapest goal.
+            for node in visited:
+                self._closed[node] = True
+        return target, len(visited)
 
-    def _nearest_by_breadth(self, state: int) -> tuple[int, int]:
-        """Breadth-first search for equal action costs."""
+    def _nearest_by_breadth(self, state: int, closed: bool) -> tuple[int, list[int]]:
+        """Breadth-first search for equal action costs; returns the target and the
+        states searched."""
         width, unknown_left, next_state = (
             self.task.action_count,
             self.unknown_left,
@@ -158,10 +175,12 @@ class RMaxLearner:
             node = queue[head]
             head += 1
             if is_goal[node]:
+                if closed:
+                    return node, queue
                 goal = node if goal < 0 else goal
                 continue
             if unknown_left[node]:
-                return node, len(queue)
+                return node, queue
             base = node * width
             for action, reached in enumerate(next_state[base : base + width]):
                 if stamp[reached] != mark:
@@ -169,32 +188,50 @@ class RMaxLearner:
                     parent_node[reached] = node
                     parent_action[reached] = action
                     queue.append(reached)
-        return goal, len(queue)
+        return goal, queue
 
-    def _nearest_by_cost(self, state: int) -> tuple[int, int]:
-        """Dijkstra's search for unequal action costs (nearest = cheapest)."""
-        task, width, unknown_left = self.task, self.task.action_count, self.unknown_left
-        costs, next_state = task.action_costs, task.next_state
-        best = {state: 0.0}
-        heap, goal = [(0.0, state)], -1
-        while heap:
-            cost, node = heapq.heappop(heap)
-            if cost > best[node]:
-                continue
-            if task.is_goal[node]:
-                goal = node if goal < 0 else goal
-                continue
-            if unknown_left[node]:
-                return node, len(best)
-            for action in range(width):
-                reached = next_state[node * width + action]
-                total = cost + costs[action]
-                if total < best.get(reached, float("inf")):
-                    best[reached] = total
-                    self._parent_node[reached] = node
-                    self._parent_action[reached] = action
-                    heapq.heappush(heap, (total, reached))
-        return goal, len(best)
+    def _nearest_by_cost(self, state: int, closed: bool) -> tuple[int, list[int]]:
+        """Dial's bucketed Dijkstra search for unequal whole action costs (0 allowed);
+        returns the target and the states searched."""
+        width, unknown_left, next_state = (
+            self.task.action_count,
+            self.unknown_left,
+            self.task.next_state,
+        )
+        is_goal, stamp, mark, best = self.task.is_goal, self._stamp, self._mark, self._best
+        parent_node, parent_action, costs = self._parent_node, self._parent_action, self._costs
+        best[state] = 0
+        buckets: list[list[int]] = [[state]]
+        level, visited, goal = 0, [state], -1
+        while level < len(buckets):
+            bucket = buckets[level]
+            head = 0
+            while head < len(bucket):  # zero-cost moves append to the bucket being read
+                node = bucket[head]
+                head += 1
+                if best[node] != level:
+                    continue  # reached more cheaply since
+                if is_goal[node]:
+                    if closed:
+                        return node, visited
+                    goal = node if goal < 0 else goal
+                    continue
+                if unknown_left[node]:
+                    return node, visited
+                base = node * width
+                for action, reached in enumerate(next_state[base : base + width]):
+                    total = level + costs[action]
+                    if stamp[reached] != mark or total < best[reached]:
+                        if stamp[reached] != mark:
+                            visited.append(reached)
+                        stamp[reached] = mark
+                        best[reached] = total
+                        parent_node[reached] = node
+                        parent_action[reached] = action
+                        buckets.extend([] for _ in range(total + 1 - len(buckets)))
+                        buckets[total].append(reached)
+            level += 1
+        return goal, visited
 
     def greedy_action(self, state: int) -> int:
         """Return the learned policy's action in ``state`` (the plan's first action)."""
