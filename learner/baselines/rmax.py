@@ -201,7 +201,8 @@ class RMaxLearner:
         is_goal, stamp, mark, best = self.task.is_goal, self._stamp, self._mark, self._best
         parent_node, parent_action, costs = self._parent_node, self._parent_action, self._costs
         best[state] = 0
-        buckets: list[list[int]] = [[state]]
+        # Buckets by path cost; a new entry lies at most the largest action cost ahead.
+        buckets: list[list[int]] = [[state], *([] for _ in range(max(costs)))]
         level, visited, goal = 0, [state], -1
         while level < len(buckets):
             bucket = buckets[level]
@@ -228,9 +229,10 @@ class RMaxLearner:
                         best[reached] = total
                         parent_node[reached] = node
                         parent_action[reached] = action
-                        buckets.extend([] for _ in range(total + 1 - len(buckets)))
                         buckets[total].append(reached)
             level += 1
+            if any(buckets[level:]):
+                buckets.append([])
         return goal, visited
 
     def greedy_action(self, state: int) -> int:
