@@ -17,6 +17,7 @@ then only exploits), which makes it optimal on the instance.
 
 from __future__ import annotations
 
+import heapq
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -74,6 +75,9 @@ class RMaxLearner:
         self._parent_action: list[int] = []
         self._best: list[int] = []
         self._closed: list[bool] = []
+        self._bound: list[int] = []
+        self._unreachable = -1
+        self._work = 0
         self._mark = 0
         self._grow()
 
@@ -87,6 +91,7 @@ class RMaxLearner:
             self._parent_action.append(-1)
             self._best.append(0)
             self._closed.append(False)
+            self._bound.append(0)
 
     def run_episode(self, start: int, max_steps: int) -> int:
         """Run one learning episode from state id ``start``.
@@ -146,6 +151,10 @@ class RMaxLearner:
         Returns:
             The state found (``-1`` if neither is reachable) and the states searched.
         """
+        if not self._closed[state]:
+            target = self._nearest_guided(state)
+            if target >= 0:
+                return target, 1
         self._mark += 1
         self._stamp[state] = self._mark
         self._parent_node[state] = -1
@@ -159,6 +168,80 @@ class RMaxLearner:
             for node in visited:
                 self._closed[node] = True
         return target, len(visited)
+
+    def _nearest_guided(self, state: int) -> int:
+        """A* search for the cheapest open state, guided by :attr:`_bound`; -1 if none.
+
+        ``_bound[s]`` is the cost from ``s`` to its nearest open state when the bounds
+        were last computed. That cost never falls as learning goes on (states only
+        close; new transitions leave open states, which were at cost 0), so the old
+        values are a consistent heuristic. They are recomputed once the searches since
+        have handled twice as many states as the model has.
+        """
+        if self._work > 2 * len(self._bound):
+            self._refresh_bounds()
+        bound, unreachable = self._bound, self._unreachable
+        if bound[state] == unreachable:
+            return -1
+        width, unknown_left, next_state = (
+            self.task.action_count,
+            self.unknown_left,
+            self.task.next_state,
+        )
+        is_goal, stamp, best, costs = self.task.is_goal, self._stamp, self._best, self._costs
+        parent_node, parent_action = self._parent_node, self._parent_action
+        self._mark += 1
+        mark = self._mark
+        stamp[state], best[state], parent_node[state] = mark, 0, -1
+        heap = [(bound[state], state)]
+        pushed = 1
+        while heap:
+            estimate, node = heapq.heappop(heap)
+            cost = best[node]
+            if estimate != cost + bound[node]:
+                continue  # reached more cheaply since
+            if unknown_left[node]:
+                self._work += pushed
+                return node
+            if is_goal[node]:
+                continue
+            base = node * width
+            for action, reached in enumerate(next_state[base : base + width]):
+                ahead = bound[reached]
+                total = cost + costs[action]
+                if ahead != unreachable and (stamp[reached] != mark or total < best[reached]):
+                    stamp[reached], best[reached] = mark, total
+                    parent_node[reached], parent_action[reached] = node, action
+                    heapq.heappush(heap, (total + ahead, reached))
+                    pushed += 1
+        self._work += pushed
+        return -1
+
+    def _refresh_bounds(self) -> None:
+        """Recompute :attr:`_bound`: a backward search from every open state."""
+        task, width, costs = self.task, self.task.action_count, self._costs
+        next_state, unknown_left = task.next_state, self.unknown_left
+        count = task.state_count
+        self._unreachable = unreachable = 1 + count * max(costs)
+        predecessors: list[list[tuple[int, int]]] = [[] for _ in range(count)]
+        for node in range(count):
+            if not task.is_goal[node]:
+                base = node * width
+                for action in range(width - unknown_left[node]):  # the known prefix
+                    predecessors[next_state[base + action]].append((node, costs[action]))
+        bound = [unreachable] * count
+        heap = [(0, node) for node in range(count) if unknown_left[node]]
+        for _, node in heap:
+            bound[node] = 0
+        while heap:
+            cost, node = heapq.heappop(heap)
+            if cost != bound[node]:
+                continue
+            for before, step in predecessors[node]:
+                if cost + step < bound[before]:
+                    bound[before] = cost + step
+                    heapq.heappush(heap, (cost + step, before))
+        self._bound, self._work = bound, 0
 
     def _nearest_by_breadth(self, state: int, closed: bool) -> tuple[int, list[int]]:
         """Breadth-first search for equal action costs; returns the target and the
