@@ -152,9 +152,9 @@ class RMaxLearner:
             The state found (``-1`` if neither is reachable) and the states searched.
         """
         if not self._closed[state]:
-            target = self._nearest_guided(state)
+            target, searched = self._nearest_guided(state)
             if target >= 0:
-                return target, 1
+                return target, searched
         self._mark += 1
         self._stamp[state] = self._mark
         self._parent_node[state] = -1
@@ -169,20 +169,23 @@ class RMaxLearner:
                 self._closed[node] = True
         return target, len(visited)
 
-    def _nearest_guided(self, state: int) -> int:
-        """A* search for the cheapest open state, guided by :attr:`_bound`; -1 if none.
+    def _nearest_guided(self, state: int) -> tuple[int, int]:
+        """A* search for the cheapest open state, guided by :attr:`_bound`.
 
         ``_bound[s]`` is the cost from ``s`` to its nearest open state when the bounds
         were last computed. That cost never falls as learning goes on (states only
         close; new transitions leave open states, which were at cost 0), so the old
         values are a consistent heuristic. They are recomputed once the searches since
         have handled twice as many states as the model has.
+
+        Returns:
+            The open state (``-1`` if none is reachable) and the states pushed.
         """
         if self._work > 2 * len(self._bound):
             self._refresh_bounds()
         bound, unreachable = self._bound, self._unreachable
         if bound[state] == unreachable:
-            return -1
+            return -1, 0
         width, unknown_left, next_state = (
             self.task.action_count,
             self.unknown_left,
@@ -202,7 +205,7 @@ class RMaxLearner:
                 continue  # reached more cheaply since
             if unknown_left[node]:
                 self._work += pushed
-                return node
+                return node, pushed
             if is_goal[node]:
                 continue
             base = node * width
@@ -215,7 +218,7 @@ class RMaxLearner:
                     heapq.heappush(heap, (total + ahead, reached))
                     pushed += 1
         self._work += pushed
-        return -1
+        return -1, pushed
 
     def _refresh_bounds(self) -> None:
         """Recompute :attr:`_bound`: a backward search from every open state."""
