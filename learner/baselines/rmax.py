@@ -8,9 +8,10 @@ planned on the known transitions. Episodes are undiscounted here (the tasks end 
 goal), so with ``V_max`` above every real return that optimal policy is exactly:
 take the cheapest known path (least total action cost) to the nearest state with an
 unknown action and try that action (the first unknown one in the world's order); once
-no unknown pair is reachable, take the cheapest known path to the goal. The planner is
-Dijkstra's algorithm over the known transitions from the current state, and the plan
-is followed to its end, since the model cannot change on known transitions. The
+no unknown pair is reachable, take the cheapest known path to the goal. The planner
+is an A* search of the known transitions from the current state (see
+:meth:`RMaxLearner._nearest_guided`), and the plan is followed to its end, since the
+model cannot change on known transitions. The
 learned policy solves a start once no unknown pair is reachable from it (the policy
 then only exploits), which makes it optimal on the instance.
 """
