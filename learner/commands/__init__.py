@@ -6,5 +6,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "learner.commands.count",
     "learner.commands.evaluate",
     "learner.commands.reproduce",
+    "learner.commands.render",
+    "learner.commands.bench",
     "learner.commands.baseline",
 )
