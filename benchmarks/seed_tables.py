@@ -31,8 +31,8 @@ from learner.errors import LearnerError
 from worlds.errors import WorldError
 from worlds.registry import get_world
 
-#: Default action budget of one baseline run (far above the seed's largest, 10.5 M).
-DEFAULT_MAX_ACTIONS = 200_000_000
+#: Default action budget of one baseline run (about six times the seed's largest, 10.5 M).
+DEFAULT_MAX_ACTIONS = 60_000_000
 
 Cell = dict[str, Any]
 
@@ -168,7 +168,9 @@ def plot(tables: list[Table], cells: list[list[Cell]], path: Path) -> None:
     axes.set_ylabel("training metric (minutes, log scale)")
     axes.set_xticks(ticks, labels)
     axes.set_title("Learning metric per task and algorithm (1 s per action, 10 s per episode)")
-    axes.legend(handles=handles, ncols=6, fontsize="small")
+    axes.legend(
+        handles=handles, ncols=6, fontsize="small", loc="upper center", bbox_to_anchor=(0.5, -0.07)
+    )
     figure.tight_layout()
     figure.savefig(path, dpi=120)
     plt.close(figure)
