@@ -19,6 +19,12 @@ from worlds.base import Action
 #: Reward on completing the task, on top of the action's cost (section 5.2.6).
 GOAL_REWARD = 10.0
 
+#: The least cost a baseline pays for an action: "each action costs the robot 1 unit"
+#: (5.2.6). The worlds' free focus actions (blocks' UP/NEXT/PUT, keyed_rooms' NK) would
+#: otherwise give zero-reward loops in which optimistic Q-values never fall, and Q-learning
+#: cycles on them for ever; dearer actions (green_box's PP, 3) keep their cost.
+LEAST_ACTION_COST = 1.0
+
 #: Marks a transition of :attr:`TabularTask.next_state` that was never attempted.
 UNVISITED = -1
 
@@ -73,7 +79,8 @@ class TabularTask:
     Attributes:
         action_names: The world's task actions, in its order (reversal actions are
             never used by the baselines).
-        action_costs: Their costs, in energy units.
+        action_costs: What each costs the learner: the world's cost, at least
+            :data:`LEAST_ACTION_COST`.
         action_is_physical: Whether each action is physical (else a focus action).
         action_count: Number of actions, ``len(action_names)``.
         next_state: Flat list; ``next_state[s * action_count + a]`` is the id reached
@@ -107,7 +114,7 @@ class TabularTask:
                 )
         self.goal_reward = goal_reward
         self.action_names = tuple(a.name for a in actions)
-        self.action_costs = tuple(float(a.cost) for a in actions)
+        self.action_costs = tuple(max(float(a.cost), LEAST_ACTION_COST) for a in actions)
         self.action_is_physical = tuple(a.kind == "physical" for a in actions)
         self.action_count = len(actions)
         self.next_state: list[int] = []
