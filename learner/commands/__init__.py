@@ -5,6 +5,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "learner.commands.show",
     "learner.commands.count",
     "learner.commands.evaluate",
+    "learner.commands.learn",
     "learner.commands.reproduce",
     "learner.commands.render",
     "learner.commands.bench",
