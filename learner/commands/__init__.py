@@ -9,4 +9,5 @@ COMMAND_MODULES: tuple[str, ...] = (
     "learner.commands.reproduce",
     "learner.commands.render",
     "learner.commands.bench",
+    "learner.commands.baseline",
 )
