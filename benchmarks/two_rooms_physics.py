@@ -104,7 +104,6 @@ def learn_both() -> None:
     """Learn two_rooms with the memory learner on both backends; print times and checks."""
     from learner.learn import learn
     from learner.options import LearnOptions
-
     from scenes.registry import make_env
 
     options = LearnOptions(algo="memory")

@@ -119,3 +119,18 @@ def test_render_robot_writes_the_png_and_nothing_else(capsys, tmp_path: Path) ->
 def test_render_and_bench_reject_bad_arguments_in_one_line(capsys, argv, message) -> None:
     status, _, err = run(capsys, *argv)
     assert status == 2 and message in err and len(err.strip().splitlines()) == 1
+
+
+def test_learn_runs_the_baselines_by_the_seeds_protocol(capsys, tmp_path: Path) -> None:
+    status, out, _ = run(capsys, "learn", "two_rooms", "--algo", "qlearning", "--out",
+                         str(tmp_path))  # fmt: skip
+    stats = json.loads((tmp_path / "stats.json").read_text())
+    assert status == 0 and "solved all 792 starts" in out
+    assert (stats["algo"], stats["backend"], stats["converged"]) == ("qlearning", "symbolic", True)
+
+
+def test_a_baseline_that_runs_out_of_budget_says_so_in_one_line(capsys, tmp_path: Path) -> None:
+    status, _, err = run(capsys, "learn", "two_rooms", "--algo", "rmax", "--max-actions", "50",
+                         "--out", str(tmp_path))  # fmt: skip
+    assert status == 2 and "ran out of its budget (--max-actions 50)" in err
+    assert len(err.strip().splitlines()) == 1

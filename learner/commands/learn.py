@@ -23,7 +23,13 @@ from learner.options import ALGORITHMS, CANDIDATE_ORDERS, DEEPENINGS, TIE_RULES,
 from learner.policy import write_atomically
 
 NAME = "learn"
-HELP = "learn a deictic policy from the world's training examples (basic, memory, reversing)"
+HELP = (
+    "learn a policy: the deictic learners (basic, memory, reversing) from the training "
+    "examples, or the qlearning/rmax baselines by the seed's protocol"
+)
+
+#: Baselines that ``--algo`` hands to ``deictic baseline`` (default tuning).
+BASELINES = ("qlearning", "rmax")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -32,7 +38,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     Every :class:`LearnOptions` choice has a flag; the defaults are the options'.
     """
     add_world_argument(parser)
-    parser.add_argument("--algo", default="memory", help=f"one of {', '.join(ALGORITHMS)}")
+    parser.add_argument(
+        "--algo", default="memory", help=f"one of {', '.join(ALGORITHMS + BASELINES)}"
+    )
+    parser.add_argument("--max-actions", type=int, help="qlearning/rmax: action budget")
+    parser.add_argument("--max-episodes", type=int, help="qlearning/rmax: episode budget")
     parser.add_argument("--out", required=True, metavar="DIR", help="directory for the outputs")
     parser.add_argument(
         "--max-size", type=int, help="maxSize: the entry limit (default: none, every cell)"
@@ -90,6 +100,8 @@ def options_from(args: argparse.Namespace) -> LearnOptions:
 
 def run(args: argparse.Namespace) -> int:
     """Learn, write the three files, print a one-line summary."""
+    if args.algo in BASELINES:
+        return run_baseline(args)
     cls = world_class(args)
     env = make_env(args.backend, cls.name)
     options = options_from(args)
@@ -114,3 +126,28 @@ def run(args: argparse.Namespace) -> int:
         f"{stats['policy_entries']} entries, {stats['tied_policies']} tied; wrote {out}/"
     )
     return 0
+
+
+def run_baseline(args: argparse.Namespace) -> int:
+    """Run ``--algo qlearning|rmax`` as ``deictic baseline`` does, with its default tuning.
+
+    ``--variant`` then names a baseline variant (``deictic baseline --help``); the
+    baselines learn on the symbolic backend only.
+    """
+    from learner.commands import baseline
+
+    if args.backend != "symbolic":
+        raise UsageError(
+            f"--backend {args.backend} is not available for {args.algo}; valid: symbolic"
+        )
+    argv = [args.world, "--algo", args.algo, "--seed", str(args.seed), "--out", args.out]
+    for flag, value in (
+        ("--variant", args.variant),
+        ("--max-actions", args.max_actions),
+        ("--max-episodes", args.max_episodes),
+    ):
+        if value is not None:
+            argv += [flag, str(value)]
+    parser = argparse.ArgumentParser(prog="deictic learn")
+    baseline.add_arguments(parser)
+    return baseline.run(parser.parse_args(argv))
