@@ -11,6 +11,7 @@ from hypothesis import strategies as st
 
 from learner.executor import execute
 from learner.reference import reference_policy
+from tests.world_checks import assert_relabelling_maps_a_walk
 from worlds.blocks import Blocks, BlocksConfig
 from worlds.blocks_layouts import block_names, count_layouts, layouts, locate
 from worlds.env import SymbolicEnv
@@ -231,15 +232,7 @@ def test_undo_restores_every_transition_of_a_random_walk_reversal_moves_included
 def test_relabelling_maps_every_transition_and_descriptor_onto_the_other_instance(seed) -> None:
     rng = np.random.default_rng(seed)
     world = Blocks.random(rng, int(rng.integers(2, 9)))
-    other, mapping = world.relabelled(rng)
-    assert other.start() == mapping(world.start())
-    config = world.start()
-    for _ in range(40):
-        action = world.actions[int(rng.integers(len(world.actions)))].name
-        after = world.step(config, action)
-        assert other.step(mapping(config), action) == mapping(after)
-        assert other.descriptor(mapping(after)) == world.descriptor(after)
-        config = after
+    assert_relabelling_maps_a_walk(world, rng, steps=40)
 
 
 def test_json_round_trips_and_bad_documents_name_the_problem() -> None:

@@ -11,6 +11,7 @@ from hypothesis import strategies as st
 
 from learner.executor import execute
 from learner.reference import reference_policy
+from tests.world_checks import assert_relabelling_maps_a_walk
 from worlds.cheapest import cheapest_solution
 from worlds.env import SymbolicEnv
 from worlds.errors import InvalidInstanceError, SizeOutOfRangeError, UnknownActionError
@@ -216,15 +217,7 @@ def test_undo_restores_every_transition_of_a_random_walk_reversals_included(seed
 def test_recolouring_maps_every_transition_and_descriptor_onto_the_other_instance(seed) -> None:
     rng = np.random.default_rng(seed)
     world = GreenBox.random(rng, int(rng.integers(2, 9)))
-    other, mapping = world.relabelled(rng)
-    assert other.start() == mapping(world.start())
-    config = world.start()
-    for _ in range(60):
-        action = world.actions[int(rng.integers(len(world.actions)))].name
-        after = world.step(config, action)
-        assert other.step(mapping(config), action) == mapping(after)
-        assert other.descriptor(mapping(after)) == world.descriptor(after)
-        config = after
+    assert_relabelling_maps_a_walk(world, rng, steps=60)
 
 
 def test_json_round_trips_and_bad_documents_name_the_problem() -> None:

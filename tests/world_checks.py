@@ -5,6 +5,8 @@ from __future__ import annotations
 from collections.abc import Hashable, Iterable
 from typing import Any
 
+import numpy as np
+
 from learner.executor import Execution, execute
 from learner.reference import reference_policy
 from worlds.base import World
@@ -32,3 +34,16 @@ def assert_undo_restores(world: World[Any], configs: Iterable[Hashable]) -> None
 def run_reference(world: World[Any]) -> Execution:
     """Run the seed's published policy for ``world`` on the symbolic backend."""
     return execute(reference_policy(world), SymbolicEnv(), world)
+
+
+def assert_relabelling_maps_a_walk(world: World[Any], rng: np.random.Generator, steps: int) -> None:
+    """Check that ``world.relabelled`` maps every transition and descriptor of a random walk."""
+    other, mapping = world.relabelled(rng)
+    assert other.start() == mapping(world.start())
+    config = world.start()
+    for _ in range(steps):
+        action = world.actions[int(rng.integers(len(world.actions)))].name
+        after = world.step(config, action)
+        assert other.step(mapping(config), action) == mapping(after)
+        assert other.descriptor(mapping(after)) == world.descriptor(after)
+        config = after
