@@ -24,11 +24,11 @@ from dataclasses import dataclass
 from learner.behaviour import same_behaviour
 from learner.evaluate import evaluate
 from learner.executor import execute
+from learner.held_out_sets import held_out
 from learner.learn import LearningResult, learn
 from learner.metric import metric_minutes
 from learner.options import ALGORITHMS, LearnOptions
 from learner.reference import reference_path, reference_policy
-from learner.test_sets import held_out
 from worlds.env import SymbolicEnv
 from worlds.registry import all_worlds
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import argparse
 
-from learner.commands.reproduce import format_rows, published_policy_rows
+from deictic.commands.reproduce import format_rows, published_policy_rows
 
 
 def main() -> None:

@@ -25,7 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from benchmarks.seed_figures import MINUTES_PER_DAY, TABLES, Column, Table
-from learner.baselines.cli_glue import ALGORITHMS, run_baseline
+from deictic.baseline_runs import ALGORITHMS, run_baseline
 from learner.baselines.protocol import Budget
 from learner.errors import LearnerError
 from worlds.errors import WorldError

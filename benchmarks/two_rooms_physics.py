@@ -18,7 +18,7 @@ import time
 
 import numpy as np
 
-from learner.commands.common import load_policy
+from deictic.inputs import load_policy
 from learner.executor import execute
 from scenes.physical_env import PhysicalEnv
 from worlds.env import StepResult, SymbolicEnv

@@ -2,7 +2,7 @@
 
 import pytest
 
-from learner.backends import make_env
+from deictic.backends import make_env
 from learner.errors import UsageError
 from learner.learn import learn
 from learner.options import LearnOptions

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 
-from learner.cli import main
+from deictic.cli import main
 
 
 def run(capsys, *argv: str) -> tuple[int, str, str]:

@@ -8,11 +8,11 @@ import pytest
 
 from learner.behaviour import same_behaviour
 from learner.executor import execute
+from learner.held_out_sets import held_out
 from learner.learn import cost_table, coverage_key, learn, learn_all, smallest_key
 from learner.options import LearnOptions
 from learner.policy import Policy
 from learner.reference import reference_policy
-from learner.test_sets import held_out
 from tests.corridor import Corridor
 from worlds.env import SymbolicEnv
 from worlds.name_tags import NameTags

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from learner.cli import main
+from deictic.cli import main
 
 STATS_KEYS = {
     "world",

@@ -6,10 +6,10 @@ from __future__ import annotations
 import pytest
 
 from learner.evaluate import evaluate
+from learner.held_out_sets import held_out
 from learner.learn import learn
 from learner.options import ALGORITHMS, LearnOptions
 from learner.reference import reference_policy
-from learner.test_sets import held_out
 from worlds.registry import all_worlds
 
 #: Instances taken from each part of a held-out set (the benchmark runs them all).

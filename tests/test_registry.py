@@ -10,9 +10,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from learner.executor import execute
+from learner.held_out_sets import BUILDERS
 from learner.policy import switch_target
 from learner.reference import reference_path, reference_policy
-from learner.test_sets import BUILDERS
 from worlds.base import World
 from worlds.env import SymbolicEnv
 from worlds.errors import UnknownWorldError

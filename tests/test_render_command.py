@@ -4,7 +4,7 @@ import json
 
 import cv2
 
-from learner.cli import main
+from deictic.cli import main
 
 INSTANCE = {
     "orientation": "east-west",

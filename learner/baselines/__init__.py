@@ -4,6 +4,6 @@ Both learn over a world's *propositional* features (a Markov description of the
 configuration, ``World.propositional``), on one fixed instance environment and its
 set of start configurations, with the seed's reward: -cost per action and +10 on
 completion (5.2.6). :mod:`learner.baselines.protocol` trains until the greedy policy
-solves every start configuration; :mod:`learner.baselines.cli_glue` writes the
+solves every start configuration; :mod:`deictic.baseline_runs` writes the
 ``stats.json`` of ``deictic learn``.
 """

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from learner.commands.common import add_world_argument, load_policy, world_class
+from deictic.inputs import add_world_argument, load_policy, world_class
 from learner.policy import format_descriptor_table
 
 NAME = "show"

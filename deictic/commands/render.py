@@ -4,7 +4,7 @@
 * ``deictic render robot --skill write --out write.mp4`` films one arm skill (H.264);
 * ``deictic render WORLD --policy P --out run.mp4 [--seed S] [--size N] [--instance F]``
   films the robot performing a policy on the MuJoCo backend in a random (or given)
-  instance (:mod:`learner.filming`).
+  instance (:mod:`deictic.filming`).
 """
 
 from __future__ import annotations
@@ -18,10 +18,10 @@ from typing import Any
 
 import numpy as np
 
-from learner.commands.common import load_policy
+from deictic.filming import film
+from deictic.inputs import load_policy
 from learner.errors import UsageError
 from learner.evaluate import read_instances
-from learner.filming import film
 from worlds.base import World
 from worlds.registry import get_world, world_names
 

@@ -1,6 +1,6 @@
 """The ``deictic`` command line.
 
-Each sub-command lives in its own module of :mod:`learner.commands` (listed in
+Each sub-command lives in its own module of :mod:`deictic.commands` (listed in
 ``COMMAND_MODULES``) defining ``NAME``, ``HELP``, ``add_arguments(parser)`` and
 ``run(args) -> int``. Any :class:`~learner.errors.LearnerError` or
 :class:`~worlds.errors.WorldError` becomes a one-line ``deictic: error: ...`` on
@@ -15,7 +15,7 @@ import sys
 from collections.abc import Sequence
 from typing import NoReturn
 
-from learner.commands import COMMAND_MODULES
+from deictic.commands import COMMAND_MODULES
 from learner.errors import LearnerError
 from worlds.errors import WorldError
 

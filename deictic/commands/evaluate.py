@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
-from learner.commands.common import (
+from deictic.inputs import (
     add_world_argument,
     load_policy,
     parse_range,

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import os
 
-from learner.commands.common import print_json
+from deictic.inputs import print_json
 from learner.errors import UsageError
 
 NAME = "bench"

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from learner.commands.common import print_json
+from deictic.inputs import print_json
 from worlds.registry import all_worlds
 
 NAME = "worlds"

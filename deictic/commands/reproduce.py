@@ -15,12 +15,12 @@ from typing import Any
 
 from tqdm import tqdm
 
-from learner.commands.common import print_json
+from deictic.inputs import print_json
 from learner.evaluate import evaluate
+from learner.held_out_sets import held_out
 from learner.learn import LearningResult, cost_table, learn_all
 from learner.policy import Policy
 from learner.reference import reference_path, reference_policy
-from learner.test_sets import held_out
 from worlds.base import World
 from worlds.registry import all_worlds, get_world
 

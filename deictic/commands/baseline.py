@@ -11,7 +11,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from learner.baselines.cli_glue import ALGORITHMS, run_baseline
+from deictic.baseline_runs import ALGORITHMS, run_baseline
 from learner.baselines.protocol import EPISODE_STEP_LIMIT, Budget
 from learner.baselines.qlearning import QLearningOptions
 from learner.baselines.rmax import RMaxOptions

@@ -6,7 +6,7 @@ import json
 
 import pytest
 
-from learner.baselines.cli_glue import metric_minutes, run_baseline
+from deictic.baseline_runs import metric_minutes, run_baseline
 from learner.baselines.protocol import Budget, BudgetExhaustedError
 from learner.errors import UsageError
 from worlds.hanoi import Hanoi

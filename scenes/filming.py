@@ -1,62 +1,27 @@
-"""Filming a policy on the MuJoCo backend: an MP4 with the descriptor, action,
-sub-policy and energy on each frame.
+"""Filming a run on the MuJoCo backend: an Env wrapper that writes an MP4 as it acts.
 
-The policy runs on the physics backend (every action by the robot's skills, every
-descriptor from its perception, checked against the symbolic model). A camera follows
-the robot. The captions come from the same run on the symbolic model, which the
-cross-check holds equal to the physical one.
+:class:`FilmingEnv` wraps a :class:`~scenes.physical_env.PhysicalEnv`: every control
+period of a skill may become a frame (real time at 20 fps), with the caption of the
+action being performed drawn on it, and a camera that follows the robot. The captions
+are given by the caller (the app computes them from the symbolic run, which the
+cross-check holds equal to the physical one).
 """
 
 from __future__ import annotations
 
-import sys
 from collections.abc import Hashable
 from pathlib import Path
 from typing import Any
 
 from tqdm import tqdm
 
-from learner.backends import make_env
-from learner.errors import LearnerError
-from learner.executor import Execution, execute
-from learner.policy import Policy, policy_column
 from worlds.base import World
-from worlds.env import Counters, StepResult, SymbolicEnv
+from worlds.env import Counters, StepResult
 
-#: The battery the robot starts with, in energy units (seed 1.1.6).
-ENERGY = 100.0
 #: Control periods (10 ms of simulated time) between two frames: real time at 20 fps.
 PERIODS_PER_FRAME = 5
 #: Frames held at the start and at the end of the video.
 HOLD_FRAMES = 20
-
-
-class RenderFailedError(LearnerError):
-    """The physical run could not be rendered (a skill failed or perception disagreed)."""
-
-
-def labels(policy: Policy, instance: World[Any]) -> list[list[str]]:
-    """The overlay lines of each physical action of ``policy``'s run on ``instance``."""
-    run = execute(policy, SymbolicEnv(), instance, trace=True)
-    table = instance.descriptor_table
-    energy, lines = ENERGY, []
-    for cycle in run.trace:
-        row = table.rows[cycle.descriptor - 1]
-        features = " ".join(
-            f"{name}={value}" for name, value in zip(table.features, row, strict=True) if value
-        )
-        for action in cycle.actions:
-            if action in {a.name for a in instance.actions}:
-                lines.append(
-                    [
-                        f"{table.label(cycle.descriptor)}: {features}",
-                        f"policy {policy_column(cycle.subpolicy)}, action "
-                        f"{' '.join(cycle.actions)}",
-                        f"energy left {energy:.0f}",
-                    ]
-                )
-                energy -= instance.action(action).cost
-    return lines
 
 
 class FilmingEnv:
@@ -144,32 +109,3 @@ class FilmingEnv:
         if self.camera is not None:
             self.camera.close()
         self.env.close()
-
-
-def film(
-    policy: Policy, instance: World[Any], out: Path, size: tuple[int, int] = (640, 480)
-) -> tuple[Execution, int]:
-    """Film ``policy`` on ``instance`` on the MuJoCo backend into ``out``.
-
-    Returns:
-        The execution record and the number of frames written.
-
-    Raises:
-        UsageError: If the world has no MuJoCo scene.
-        RenderFailedError: If a skill fails or perception disagrees with the model.
-    """
-    from scenes.errors import SceneError
-
-    captions = labels(policy, instance)
-    env = make_env("mujoco", instance.name)
-    with tqdm(total=len(captions), desc=f"render {instance.name}", file=sys.stderr) as bar:
-        filming = FilmingEnv(env, captions, out, size, bar)
-        try:
-            run = execute(policy, filming, instance)
-            final = "task complete (Q)" if run.solved else f"stopped: {run.reason}"
-            filming.hold([final, f"energy left {ENERGY - run.cost:.0f}"])
-        except SceneError as error:
-            raise RenderFailedError(str(error)) from None
-        finally:
-            filming.close()
-    return run, filming.writer.frames

@@ -3,7 +3,7 @@
 Writes ``DIR/policy.json``, ``DIR/policy.md`` (the seed's table layout) and
 ``DIR/stats.json``; progress goes to stderr. ``--backend mujoco`` learns on the physics
 backend: every action performed by the robot in the world's MuJoCo scene, every
-descriptor perceived (:mod:`learner.backends`).
+descriptor perceived (:mod:`deictic.backends`).
 """
 
 from __future__ import annotations
@@ -15,8 +15,8 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from learner.backends import BACKENDS, make_env
-from learner.commands.common import add_world_argument, world_class
+from deictic.backends import BACKENDS, make_env
+from deictic.inputs import add_world_argument, world_class
 from learner.errors import UsageError
 from learner.learn import learn
 from learner.options import ALGORITHMS, CANDIDATE_ORDERS, DEEPENINGS, TIE_RULES, LearnOptions
@@ -134,7 +134,7 @@ def run_baseline(args: argparse.Namespace) -> int:
     ``--variant`` then names a baseline variant (``deictic baseline --help``); the
     baselines learn on the symbolic backend only.
     """
-    from learner.commands import baseline
+    from deictic.commands import baseline
 
     if args.backend != "symbolic":
         raise UsageError(

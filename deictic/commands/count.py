@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from learner.commands.common import print_json, world_class
+from deictic.inputs import print_json, world_class
 from learner.errors import UsageError
 
 NAME = "count"

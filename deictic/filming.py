@@ -1,0 +1,84 @@
+"""Filming a policy on the MuJoCo backend: an MP4 with the descriptor, action,
+sub-policy and energy on each frame.
+
+The policy runs on the physics backend (every action by the robot's skills, every
+descriptor from its perception, checked against the symbolic model). A camera follows
+the robot. The captions come from the same run on the symbolic model, which the
+cross-check holds equal to the physical one.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Any
+
+from tqdm import tqdm
+
+from deictic.backends import make_env
+from learner.errors import LearnerError
+from learner.executor import Execution, execute
+from learner.policy import Policy, policy_column
+from scenes.filming import FilmingEnv
+from worlds.base import World
+from worlds.env import SymbolicEnv
+
+#: The battery the robot starts with, in energy units (seed 1.1.6).
+ENERGY = 100.0
+
+
+class RenderFailedError(LearnerError):
+    """The physical run could not be rendered (a skill failed or perception disagreed)."""
+
+
+def labels(policy: Policy, instance: World[Any]) -> list[list[str]]:
+    """The overlay lines of each physical action of ``policy``'s run on ``instance``."""
+    run = execute(policy, SymbolicEnv(), instance, trace=True)
+    table = instance.descriptor_table
+    energy, lines = ENERGY, []
+    for cycle in run.trace:
+        row = table.rows[cycle.descriptor - 1]
+        features = " ".join(
+            f"{name}={value}" for name, value in zip(table.features, row, strict=True) if value
+        )
+        for action in cycle.actions:
+            if action in {a.name for a in instance.actions}:
+                lines.append(
+                    [
+                        f"{table.label(cycle.descriptor)}: {features}",
+                        f"policy {policy_column(cycle.subpolicy)}, action "
+                        f"{' '.join(cycle.actions)}",
+                        f"energy left {energy:.0f}",
+                    ]
+                )
+                energy -= instance.action(action).cost
+    return lines
+
+
+def film(
+    policy: Policy, instance: World[Any], out: Path, size: tuple[int, int] = (640, 480)
+) -> tuple[Execution, int]:
+    """Film ``policy`` on ``instance`` on the MuJoCo backend into ``out``.
+
+    Returns:
+        The execution record and the number of frames written.
+
+    Raises:
+        UsageError: If the world has no MuJoCo scene.
+        RenderFailedError: If a skill fails or perception disagrees with the model.
+    """
+    from scenes.errors import SceneError
+
+    captions = labels(policy, instance)
+    env = make_env("mujoco", instance.name)
+    with tqdm(total=len(captions), desc=f"render {instance.name}", file=sys.stderr) as bar:
+        filming = FilmingEnv(env, captions, out, size, bar)
+        try:
+            run = execute(policy, filming, instance)
+            final = "task complete (Q)" if run.solved else f"stopped: {run.reason}"
+            filming.hold([final, f"energy left {ENERGY - run.cost:.0f}"])
+        except SceneError as error:
+            raise RenderFailedError(str(error)) from None
+        finally:
+            filming.close()
+    return run, filming.writer.frames
