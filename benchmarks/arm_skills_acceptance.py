@@ -46,12 +46,12 @@ from scenes.workbench import (
     make_workbench,
     tag,
 )
-from skills.arm_result import ArmFailure
-from skills.bimanual import lift_box, put_box
-from skills.grasp import grasp
-from skills.park import park
-from skills.put import put
-from skills.write import BoardCell, erase, write
+from skills.arm.bimanual import lift_box, put_box
+from skills.arm.grasp import grasp
+from skills.arm.park import park
+from skills.arm.put import put
+from skills.arm.result import ArmFailure
+from skills.arm.write import BoardCell, erase, write
 
 KNOCK: tuple[float, float, float] = (0.0, 0.0, 200.0)
 """Force of the knock on a carried block, in newtons, for 0.15 s (a test disturbance)."""

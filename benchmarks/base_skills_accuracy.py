@@ -15,8 +15,8 @@ import math
 import numpy as np
 
 from scenes.arena import build_arena, compile_arena, ground_truth_base_pose, tile_centre
-from skills.base_actions import ACTIONS, next_grid_pose
-from skills.mobile_base import make_mobile_base
+from skills.base.actions import ACTIONS, next_grid_pose
+from skills.base.mobile_base import make_mobile_base
 from skills.result import SkillStatus
 
 WALLED_ROOM_TILES: int = 5

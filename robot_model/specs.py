@@ -13,7 +13,7 @@ WHEEL_RADIUS: float = 0.09
 ROLLING_RADIUS: float = 0.089987
 """Loaded rolling radius of the wheels (centre travel per radian), in metres.
 
-Measured with ``skills.calibration.calibrate_rolling_radius`` (range finder against a wall); it
+Measured with ``skills.base.calibration.calibrate_rolling_radius`` (range finder against a wall); it
 is 13 micrometres less than ``WHEEL_RADIUS`` because the tyres sink into the floor under load.
 """
 

@@ -26,15 +26,15 @@ from scenes.ink_board import (
 )
 from scenes.skill_bench import median_row
 from scenes.workbench import TABLE_HEIGHT, FreeObject, Workbench, block, make_workbench
-from skills.arm_result import ArmResult
-from skills.arms import Arms
-from skills.bimanual import lift_box, put_box
+from skills.arm.arms import Arms
+from skills.arm.bimanual import lift_box, put_box
+from skills.arm.grasp import grasp
+from skills.arm.lid import close_lid, open_lid
+from skills.arm.press import press
+from skills.arm.put import put
+from skills.arm.result import ArmResult
+from skills.arm.write import BoardCell, erase, write
 from skills.errors import SkillParameterError
-from skills.grasp import grasp
-from skills.lid import close_lid, open_lid
-from skills.press import press
-from skills.put import put
-from skills.write import BoardCell, erase, write
 
 _BLOCK = (0.35, -0.18)
 _BOX = FreeObject("box", (0.06, 0.1, 0.05), (0.37, 0.0, TABLE_HEIGHT + 0.05), 0.0, 0.3)

@@ -8,8 +8,8 @@ import numpy as np
 from dm_control import mjcf
 
 from scenes.arena import build_arena, compile_arena
+from skills.base.mobile_base import make_mobile_base
 from skills.errors import SkillParameterError
-from skills.mobile_base import make_mobile_base
 
 ARENA_TILES: int = 5
 """Edge of the square open arena the benchmark drives in, in tiles."""

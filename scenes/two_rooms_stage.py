@@ -24,7 +24,7 @@ from scenes.two_rooms import (
     heading_degrees,
     same_rooms,
 )
-from skills.mobile_base import MobileBase, make_mobile_base
+from skills.base.mobile_base import MobileBase, make_mobile_base
 from skills.result import SkillResult
 from worlds.grid import HEADINGS
 from worlds.two_rooms import TwoRooms, TwoRoomsConfig

@@ -18,10 +18,10 @@ from robot_model.home import reset_to_home
 from scenes.arena import ROBOT_PREFIX, build_arena
 from scenes.fixtures import ButtonMechanism, LidBoxSpec, add_button, add_lid_box, add_pallet
 from scenes.ink_board import BoardSpec, InkBoard, add_eraser, add_ink_board, add_marker
-from skills.arm_ik import SIDES, ArmKinematics, HandTarget, top_down_rotation
-from skills.arms import Arms, SceneMechanism
-from skills.grasp import FINGER_INNER_OFFSET, grip
-from skills.grasp_assist import add_assist_welds
+from skills.arm.arms import Arms, SceneMechanism
+from skills.arm.grasp import FINGER_INNER_OFFSET, grip
+from skills.arm.grasp_assist import add_assist_welds
+from skills.arm.ik import SIDES, ArmKinematics, HandTarget, top_down_rotation
 
 ROBOT_POSITION: np.ndarray = np.array([0.5, 0.5, 0.0])
 """World position of the robot's base frame origin at reset, in metres."""

@@ -6,7 +6,7 @@ from typing import Protocol
 
 import mujoco
 
-from skills.base_io import BaseIO
+from skills.base.io import BaseIO
 from skills.errors import SimulationWarningError, SkillParameterError
 from skills.result import SkillOutcome, SkillResult, SkillStatus
 

@@ -18,9 +18,9 @@ from scenes.workbench import (
     make_workbench,
     tag,
 )
-from skills.arm_result import ArmResult
-from skills.arms import Arms
-from skills.grasp import grasp
+from skills.arm.arms import Arms
+from skills.arm.grasp import grasp
+from skills.arm.result import ArmResult
 
 BLOCK_AT: tuple[float, float] = (0.35, -0.18)
 """Where the test block starts on the table, base frame ``(x, y)``, metres."""

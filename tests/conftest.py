@@ -8,7 +8,7 @@ import mujoco
 import numpy as np
 
 from scenes.arena import WallSegment, build_arena, compile_arena
-from skills.mobile_base import MobileBase, make_mobile_base
+from skills.base.mobile_base import MobileBase, make_mobile_base
 
 
 def make_base(

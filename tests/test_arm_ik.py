@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from scenes.workbench import TORSO_LIFT, ready_posture
-from skills.arm_ik import (
+from skills.arm.ik import (
     ArmKinematics,
     HandTarget,
     hand_rotation,

@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from skills.arm_trajectory import JointPath, JointTrajectory
+from skills.arm.trajectory import JointPath, JointTrajectory
 from skills.errors import SkillParameterError
 
 

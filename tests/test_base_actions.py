@@ -7,7 +7,7 @@ import pytest
 
 from benchmarks.base_skills_accuracy import AccuracyReport, run_sequence
 from scenes.arena import WallSegment, ground_truth_base_pose, tile_centre
-from skills.base_actions import grid_step, next_grid_pose
+from skills.base.actions import grid_step, next_grid_pose
 from skills.errors import SkillParameterError
 from skills.result import SkillStatus
 from tests.conftest import make_base

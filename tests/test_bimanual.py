@@ -2,8 +2,8 @@ import numpy as np
 import pytest
 
 from scenes.workbench import TABLE_HEIGHT, make_workbench
-from skills.arm_result import ArmFailure
-from skills.bimanual import lift_box, put_box
+from skills.arm.bimanual import lift_box, put_box
+from skills.arm.result import ArmFailure
 from skills.result import SkillStatus
 from tests.arm_helpers import BOX
 

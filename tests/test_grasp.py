@@ -2,9 +2,9 @@ import numpy as np
 import pytest
 
 from scenes.workbench import TABLE_HEIGHT
-from skills.arm_result import ArmFailure
+from skills.arm.grasp import closing_yaw, grasp
+from skills.arm.result import ArmFailure
 from skills.errors import SkillParameterError
-from skills.grasp import closing_yaw, grasp
 from skills.result import SkillStatus
 from tests.arm_helpers import BLOCK_AT, TAG_AT, table_scene
 

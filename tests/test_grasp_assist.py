@@ -1,7 +1,7 @@
 import pytest
 
-from skills.arm_motion import GripperPhase, run_phases
-from skills.grasp_assist import TOUCH_THRESHOLD, WELD_PREFIX
+from skills.arm.grasp_assist import TOUCH_THRESHOLD, WELD_PREFIX
+from skills.arm.motion import GripperPhase, run_phases
 from tests.arm_helpers import grasp_block, table_scene
 
 

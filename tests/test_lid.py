@@ -1,8 +1,8 @@
 import pytest
 
 from scenes.workbench import make_workbench
+from skills.arm.lid import close_lid, open_lid
 from skills.errors import SkillParameterError
-from skills.lid import close_lid, open_lid
 from tests.arm_helpers import LID_BOX
 
 

@@ -1,8 +1,8 @@
 import numpy as np
 import pytest
 
+from skills.arm.park import park
 from skills.errors import SkillParameterError
-from skills.park import park
 from tests.arm_helpers import grasp_block, table_scene
 
 

@@ -3,9 +3,9 @@ import pytest
 
 from scenes.fixtures import ButtonMechanism
 from scenes.workbench import make_workbench
-from skills.arm_result import ArmFailure
+from skills.arm.press import press
+from skills.arm.result import ArmFailure
 from skills.errors import SkillParameterError
-from skills.press import press
 from tests.arm_helpers import BUTTON_TOP
 
 

@@ -2,8 +2,8 @@ import numpy as np
 import pytest
 
 from scenes.workbench import TABLE_HEIGHT
-from skills.arm_result import ArmFailure
-from skills.put import put
+from skills.arm.put import put
+from skills.arm.result import ArmFailure
 from skills.result import SkillStatus
 from tests.arm_helpers import grasp_block, table_scene
 

@@ -7,12 +7,12 @@ import pytest
 
 from scenes.ink_board import ERASER_TOOL_LENGTH, MARKER_TOOL_LENGTH, InkBoard
 from scenes.workbench import TABLE_HEIGHT, Workbench, make_workbench
-from skills.bimanual import lift_box, put_box
-from skills.lid import close_lid, open_lid
-from skills.park import park
-from skills.press import press
-from skills.put import put
-from skills.write import BoardCell, erase, write
+from skills.arm.bimanual import lift_box, put_box
+from skills.arm.lid import close_lid, open_lid
+from skills.arm.park import park
+from skills.arm.press import press
+from skills.arm.put import put
+from skills.arm.write import BoardCell, erase, write
 from tests.arm_helpers import (
     BOX,
     BUTTON_TOP,

@@ -3,7 +3,7 @@
 import pytest
 
 from robot_model.specs import ROLLING_RADIUS, WHEEL_RADIUS
-from skills.calibration import CalibrationError, calibrate_rolling_radius
+from skills.base.calibration import CalibrationError, calibrate_rolling_radius
 from tests.conftest import make_base
 
 

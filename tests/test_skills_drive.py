@@ -8,9 +8,9 @@ import pytest
 
 from robot_model.home import home_targets
 from scenes.arena import ROBOT_PREFIX, ground_truth_base_pose, tile_centre
-from skills.drive import DriveStraight
+from skills.base.drive import DriveStraight
+from skills.base.profile import JerkLimitedProfile
 from skills.errors import SkillParameterError
-from skills.profile import JerkLimitedProfile
 from skills.result import SkillStatus
 from tests.conftest import make_base
 

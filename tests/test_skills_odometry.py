@@ -6,8 +6,8 @@ import mujoco
 import pytest
 
 from scenes.arena import ground_truth_base_pose, tile_centre
-from skills.drive import DriveStraight
-from skills.odometry import wrap_angle
+from skills.base.drive import DriveStraight
+from skills.base.odometry import wrap_angle
 from tests.conftest import make_base
 
 

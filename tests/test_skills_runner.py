@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from skills.drive import DriveStraight
+from skills.base.drive import DriveStraight
 from skills.errors import SkillParameterError
 from skills.result import SkillStatus
 from skills.runner import SkillRunner

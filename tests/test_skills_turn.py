@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from scenes.arena import ground_truth_base_pose, tile_centre
+from skills.base.turn import TurnInPlace
 from skills.result import SkillStatus
-from skills.turn import TurnInPlace
 from tests.conftest import make_base
 
 

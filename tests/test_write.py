@@ -3,10 +3,10 @@ import pytest
 
 from scenes.ink_board import ERASER_TOOL_LENGTH, MARKER_TOOL_LENGTH, BoardSpec, InkBoard
 from scenes.workbench import make_workbench
-from skills.arm_result import ArmFailure
+from skills.arm.park import park
+from skills.arm.result import ArmFailure
+from skills.arm.write import BoardCell, erase, write
 from skills.errors import SkillParameterError
-from skills.park import park
-from skills.write import BoardCell, erase, write
 from tests.arm_helpers import board_scene
 
 

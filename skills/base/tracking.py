@@ -13,10 +13,10 @@ import abc
 import enum
 import math
 
-from skills.base_io import BaseIO
+from skills.base.io import BaseIO
+from skills.base.odometry import Odometry
+from skills.base.profile import JerkLimitedProfile
 from skills.errors import SkillParameterError
-from skills.odometry import Odometry
-from skills.profile import JerkLimitedProfile
 from skills.result import SkillOutcome, SkillStatus
 
 BUMPER_FORCE_THRESHOLD: float = 1.0

@@ -7,9 +7,9 @@ import mujoco
 
 from robot_model.home import ROBOT_PREFIX
 from robot_model.tiles import tile_centre
-from skills.base_actions import BaseActions
-from skills.base_io import BaseIO
-from skills.odometry import Odometry
+from skills.base.actions import BaseActions
+from skills.base.io import BaseIO
+from skills.base.odometry import Odometry
 from skills.runner import SkillRunner
 
 

@@ -12,13 +12,13 @@ outward, retreat upward.
 
 import numpy as np
 
-from skills.arm_ik import SIDES, HandTarget, hand_rotation
-from skills.arm_motion import CheckPhase, LagGuard, MovePhase, run_phases
-from skills.arm_result import ArmFailure, ArmResult, refused
-from skills.arms import LINE_SPACING, Arms, HeldObject
+from skills.arm.arms import LINE_SPACING, Arms, HeldObject
+from skills.arm.grasp import DESCENT_SPEED, FINGER_BELOW_HAND, SURFACE_CLEARANCE, rotation_z
+from skills.arm.ik import SIDES, HandTarget, hand_rotation
+from skills.arm.motion import CheckPhase, LagGuard, MovePhase, run_phases
+from skills.arm.put import DESCENT_OVERSHOOT
+from skills.arm.result import ArmFailure, ArmResult, refused
 from skills.errors import SkillParameterError, UnreachableTargetError
-from skills.grasp import DESCENT_SPEED, FINGER_BELOW_HAND, SURFACE_CLEARANCE, rotation_z
-from skills.put import DESCENT_OVERSHOOT
 
 PALM_HALF_THICKNESS: float = 0.025
 """Distance from the hand site to the palm face that presses the box, in metres."""

@@ -10,13 +10,13 @@ While carrying, losing fingertip contact ends the skill with ``OBJECT_LOST``.
 
 import numpy as np
 
-from skills.arm_ik import HandTarget, line_targets
-from skills.arm_motion import CheckPhase, GripperPhase, LagGuard, MovePhase, run_phases
-from skills.arm_result import ArmFailure, ArmResult, refused
-from skills.arms import LINE_SPACING, Arms
+from skills.arm.arms import LINE_SPACING, Arms
+from skills.arm.grasp import APPROACH_HEIGHT, DESCENT_SPEED, closing_yaw, rotation_z
+from skills.arm.grasp_assist import TOUCH_THRESHOLD
+from skills.arm.ik import HandTarget, line_targets
+from skills.arm.motion import CheckPhase, GripperPhase, LagGuard, MovePhase, run_phases
+from skills.arm.result import ArmFailure, ArmResult, refused
 from skills.errors import UnreachableTargetError
-from skills.grasp import APPROACH_HEIGHT, DESCENT_SPEED, closing_yaw, rotation_z
-from skills.grasp_assist import TOUCH_THRESHOLD
 
 DESCENT_OVERSHOOT: float = 0.015
 """How far below the expected contact height the guarded descent may go, in metres."""

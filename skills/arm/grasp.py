@@ -10,10 +10,10 @@ and ends in the typed failure ``NOTHING_GRASPED``.
 
 import numpy as np
 
-from skills.arm_ik import HandTarget, line_targets, top_down_rotation
-from skills.arm_motion import CheckPhase, GripperPhase, MovePhase, TouchGuard, holds, run_phases
-from skills.arm_result import ArmFailure, ArmResult, refused
-from skills.arms import LINE_SPACING, Arms, HeldObject
+from skills.arm.arms import LINE_SPACING, Arms, HeldObject
+from skills.arm.ik import HandTarget, line_targets, top_down_rotation
+from skills.arm.motion import CheckPhase, GripperPhase, MovePhase, TouchGuard, holds, run_phases
+from skills.arm.result import ArmFailure, ArmResult, refused
 from skills.errors import SkillParameterError, UnreachableTargetError
 
 APPROACH_HEIGHT: float = 0.07

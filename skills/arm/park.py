@@ -4,10 +4,10 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from skills.arm_ik import SIDES
-from skills.arm_motion import MovePhase, holds, run_phases
-from skills.arm_result import ArmResult
-from skills.arms import Arms
+from skills.arm.arms import Arms
+from skills.arm.ik import SIDES
+from skills.arm.motion import MovePhase, holds, run_phases
+from skills.arm.result import ArmResult
 from skills.errors import SkillParameterError
 
 PARK_BUDGET: float = 3.0

@@ -7,12 +7,12 @@ reports contact (``NO_CONTACT`` if the descent ends without it), push ``travel``
 
 import numpy as np
 
-from skills.arm_ik import HandTarget, line_targets, top_down_rotation
-from skills.arm_motion import GripperPhase, MovePhase, TouchGuard, run_phases
-from skills.arm_result import ArmFailure, ArmResult, refused
-from skills.arms import LINE_SPACING, Arms
+from skills.arm.arms import LINE_SPACING, Arms
+from skills.arm.grasp import APPROACH_HEIGHT, DESCENT_SPEED, FINGER_BELOW_HAND
+from skills.arm.ik import HandTarget, line_targets, top_down_rotation
+from skills.arm.motion import GripperPhase, MovePhase, TouchGuard, run_phases
+from skills.arm.result import ArmFailure, ArmResult, refused
 from skills.errors import SkillParameterError, UnreachableTargetError
-from skills.grasp import APPROACH_HEIGHT, DESCENT_SPEED, FINGER_BELOW_HAND
 
 OVERTRAVEL: float = 0.006
 """Extra push beyond ``travel``, in metres, taken up by the compliance of arm and button."""

@@ -28,8 +28,8 @@ import mujoco
 import numpy as np
 from dm_control import mjcf
 
-from skills.arm_ik import SIDES
-from skills.arm_io import ArmIO
+from skills.arm.ik import SIDES
+from skills.arm.io import ArmIO
 
 TOUCH_THRESHOLD: float = 0.5
 """Normal force on a fingertip touch sensor above which it reports contact, in newtons."""

@@ -11,13 +11,13 @@ import math
 
 from robot_model.specs import FOOTPRINT_RADIUS, FRONT_RANGEFINDER, RANGEFINDER_RADIUS
 from robot_model.tiles import tile_centre
-from skills.base_io import BaseIO
-from skills.drive import DriveStraight
+from skills.base.drive import DriveStraight
+from skills.base.io import BaseIO
+from skills.base.odometry import Odometry, wrap_angle
+from skills.base.turn import TurnInPlace
 from skills.errors import SkillParameterError
-from skills.odometry import Odometry, wrap_angle
 from skills.result import SkillOutcome, SkillResult, SkillStatus
 from skills.runner import SkillRunner
-from skills.turn import TurnInPlace
 
 CLEARANCE_MARGIN: float = 0.05
 """Free space required between the footprint and an obstacle at the end of an F, in metres."""

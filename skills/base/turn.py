@@ -9,9 +9,9 @@ from robot_model.specs import (
     TURN_MAX_RATE,
     WHEEL_TRACK,
 )
-from skills.base_io import BaseIO
-from skills.odometry import Odometry
-from skills.tracking import ProfileTrackingSkill
+from skills.base.io import BaseIO
+from skills.base.odometry import Odometry
+from skills.base.tracking import ProfileTrackingSkill
 
 HEADING_GAIN: float = 10.0
 """Yaw rate command per radian of heading error, in 1/s."""

@@ -8,15 +8,15 @@ import mujoco
 import numpy as np
 
 from robot_model.specs import ARM_JOINT_SUFFIXES
-from skills.arm_ik import SIDES
-from skills.base_io import actuator_id, sensor_address
+from skills.arm.ik import SIDES
+from skills.base.io import actuator_id, sensor_address
 from skills.errors import SkillParameterError
 
 
 class ArmIO:
     """Reads the arms' encoders and touch sensors and writes their position commands.
 
-    Joint vectors have shape (14,), left arm then right arm, as in ``skills.arm_ik``.
+    Joint vectors have shape (14,), left arm then right arm, as in ``skills.arm.ik``.
 
     Args:
         model: Compiled model containing the robot.

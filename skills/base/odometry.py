@@ -3,7 +3,7 @@
 import math
 
 from robot_model.specs import ROLLING_RADIUS
-from skills.base_io import BaseIO
+from skills.base.io import BaseIO
 
 
 def wrap_angle(angle: float) -> float:

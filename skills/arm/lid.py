@@ -12,12 +12,12 @@ stiff hinge holds the lid wherever it is left. All IK waypoints are solved befor
 
 import numpy as np
 
-from skills.arm_ik import HandTarget, hand_rotation, line_targets
-from skills.arm_motion import GripperPhase, MovePhase, run_phases
-from skills.arm_result import ArmFailure, ArmResult, refused
-from skills.arms import LINE_SPACING, Arms
+from skills.arm.arms import LINE_SPACING, Arms
+from skills.arm.grasp import DESCENT_SPEED
+from skills.arm.ik import HandTarget, hand_rotation, line_targets
+from skills.arm.motion import GripperPhase, MovePhase, run_phases
+from skills.arm.result import ArmFailure, ArmResult, refused
 from skills.errors import SkillParameterError, UnreachableTargetError
-from skills.grasp import DESCENT_SPEED
 
 ARC_STEP: float = np.radians(4.0)
 """Angle between the IK waypoints along the lid's arc, in radians."""

@@ -7,9 +7,9 @@ the rolling radius. The result is stored as ``robot_model.specs.ROLLING_RADIUS``
 """
 
 from robot_model.specs import FRONT_RANGEFINDER
-from skills.drive import DriveStraight
+from skills.base.drive import DriveStraight
+from skills.base.odometry import Odometry
 from skills.errors import SkillError
-from skills.odometry import Odometry
 from skills.runner import SkillRunner
 
 

@@ -3,8 +3,8 @@
 import numpy as np
 import ruckig
 
+from skills.base.profile import JerkLimitedProfile
 from skills.errors import SkillParameterError
-from skills.profile import JerkLimitedProfile
 
 
 class JointTrajectory:

@@ -13,11 +13,11 @@ from typing import Protocol
 
 import numpy as np
 
-from skills.arm_result import ArmFailure, ArmResult
-from skills.arm_trajectory import JointPath, JointTrajectory
-from skills.arms import Arms
+from skills.arm.arms import Arms
+from skills.arm.grasp_assist import TOUCH_THRESHOLD, fingertips_touch
+from skills.arm.result import ArmFailure, ArmResult
+from skills.arm.trajectory import JointPath, JointTrajectory
 from skills.errors import SkillParameterError
-from skills.grasp_assist import TOUCH_THRESHOLD, fingertips_touch
 from skills.result import SkillOutcome, SkillStatus
 
 SETTLE_TIME: float = 0.05

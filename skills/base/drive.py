@@ -9,9 +9,9 @@ from robot_model.specs import (
     ROLLING_RADIUS,
     WHEEL_TRACK,
 )
-from skills.base_io import BaseIO
-from skills.odometry import Odometry, wrap_angle
-from skills.tracking import ProfileTrackingSkill
+from skills.base.io import BaseIO
+from skills.base.odometry import Odometry, wrap_angle
+from skills.base.tracking import ProfileTrackingSkill
 
 ALONG_TRACK_GAIN: float = 12.0
 """Speed command per metre of along-track error, in 1/s."""

@@ -15,11 +15,11 @@ from typing import Protocol
 import mujoco
 import numpy as np
 
-from skills.arm_ik import SIDES, ArmKinematics, HandTarget, line_targets
-from skills.arm_io import ArmIO
-from skills.base_io import BaseIO
+from skills.arm.grasp_assist import GraspAssist
+from skills.arm.ik import SIDES, ArmKinematics, HandTarget, line_targets
+from skills.arm.io import ArmIO
+from skills.base.io import BaseIO
 from skills.errors import UnreachableTargetError
-from skills.grasp_assist import GraspAssist
 from skills.runner import SkillRunner
 
 JOINT_MAX_VELOCITY: float = 2.0

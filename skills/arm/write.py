@@ -13,10 +13,10 @@ import dataclasses
 
 import numpy as np
 
-from skills.arm_ik import HandTarget, hand_rotation, line_targets
-from skills.arm_motion import CheckPhase, MovePhase, holds, run_phases
-from skills.arm_result import ArmFailure, ArmResult, refused
-from skills.arms import Arms
+from skills.arm.arms import Arms
+from skills.arm.ik import HandTarget, hand_rotation, line_targets
+from skills.arm.motion import CheckPhase, MovePhase, holds, run_phases
+from skills.arm.result import ArmFailure, ArmResult, refused
 from skills.errors import SkillParameterError, UnreachableTargetError
 
 HOVER: float = 0.02

@@ -1,0 +1,1 @@
+"""The mobile base: encoders and IMU, odometry, jerk-limited drive and turn, F/L/R."""
