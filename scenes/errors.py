@@ -23,3 +23,7 @@ class PerceptionMismatchError(SceneError):
 
     The message names the action, the differing quantities and both values.
     """
+
+
+class NoFocusActionsError(SceneError):
+    """A focus action asked of a stage whose world has none."""

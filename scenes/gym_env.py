@@ -14,7 +14,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from scenes.physical_env import PhysicalEnv
+from scenes.registry import make_env
 from worlds.env import Env
 from worlds.gym_env import DeicticEnv
 
@@ -47,7 +47,7 @@ class MuJoCoDeicticEnv(DeicticEnv):
 
     def make_backend(self) -> Env:
         """Return the physics backend."""
-        return PhysicalEnv(self.world_class.name)
+        return make_env(self.world_class.name)
 
     def render(self) -> np.ndarray | str | None:
         """Return an RGB frame (``rgb_array``) or the propositional state (``ansi``)."""

@@ -1,9 +1,10 @@
-"""The Env protocol on MuJoCo, with the action-by-action cross-check.
+"""The Env protocol on MuJoCo for any stage, with the action-by-action cross-check.
 
-``reset`` builds (or resets) the scene of the start configuration; ``act`` runs the
-robot's skills; ``state`` and ``descriptor`` come from perception. After every reset
-and physical action the perceived configuration and features are compared with the
-symbolic world's prediction; a difference stops the run with a
+``reset`` builds (or resets) the stage's scene in the start configuration; ``act`` runs
+a physical action through the stage's skills, or a focus action through its gaze;
+``state`` and ``descriptor`` come from perception. After every reset and every action
+the perceived configuration, quantities and features are compared with the symbolic
+world's prediction; a difference stops the run with a
 :class:`~scenes.errors.PerceptionMismatchError` naming each differing quantity.
 """
 
@@ -14,25 +15,24 @@ from typing import Any
 
 from perception.errors import PerceptionError
 from scenes.errors import PerceptionMismatchError, SkillFailedError
-from scenes.registry import make_stage
+from scenes.stage import Percept, Stage
 from skills.result import SkillStatus
 from worlds.base import World
 from worlds.env import Counters, StepResult
 
 
 class PhysicalEnv:
-    """The Env protocol on the MuJoCo scenes (see :class:`worlds.env.Env`).
+    """The Env protocol on a stage's MuJoCo scenes (see :class:`worlds.env.Env`).
 
     Args:
-        world: Registry name of the world whose scenes to run.
+        stage: The world's stage (:func:`scenes.registry.make_stage`).
     """
 
-    def __init__(self, world: str) -> None:
+    def __init__(self, stage: Stage[Any]) -> None:
         self.counters = Counters()
-        self.stage = make_stage(world)
+        self.stage = stage
         self._world: World[Any] | None = None
-        self._config: Hashable | None = None
-        self._features: tuple[Any, ...] = ()
+        self._percept: Percept[Any] | None = None
 
     @property
     def world(self) -> World[Any]:
@@ -64,14 +64,18 @@ class PhysicalEnv:
     def state(self) -> Hashable:
         """Return the perceived configuration."""
         self.world  # noqa: B018 - raises before reset
-        return self._config
+        return self._percept.config
 
     def descriptor(self) -> int:
         """Return the descriptor number of the perceived features."""
-        return self.world.descriptor_table.index(self._features)
+        return self.world.descriptor_table.index(self._percept.features)
 
     def act(self, action: str) -> StepResult:
-        """Run ``action``'s skill, perceive, and check against the symbolic prediction.
+        """Perform ``action``, perceive, and check against the symbolic prediction.
+
+        A physical action runs the stage's skills and counts as physical; a focus
+        action moves only the robot's attention (its head or gaze) and counts as
+        mental.
 
         Raises:
             SkillFailedError: If the skill fails instead of succeeding or refusing.
@@ -80,30 +84,47 @@ class PhysicalEnv:
         """
         world = self.world
         spec = world.action(action)
-        before = self._config
+        before = self._percept.config
         predicted = world.step(before, action)
-        result = self.stage.act(action)
-        self.counters.physical_actions += 1
+        if spec.kind == "physical":
+            result = self.stage.act(action)
+            self.counters.physical_actions += 1
+        else:
+            result = self.stage.focus(action)
+            self.counters.mental_actions += 1
         self.counters.cost += spec.cost
         self.counters.sim_seconds += result.sim_seconds
         if result.status is SkillStatus.FAILED:
             raise SkillFailedError(f"{action} from {before} failed: {result.reason}")
         self._check(f"{action} from {before}", predicted)
-        return StepResult(
-            cost=spec.cost, changed=self._config != before, complete=world.is_goal(self._config)
-        )
+        after = self._percept.config
+        return StepResult(cost=spec.cost, changed=after != before, complete=world.is_goal(after))
 
     def _check(self, what: str, predicted: Hashable) -> None:
         try:
-            config, perceived = self.stage.perceive()
+            perceived = self.stage.perceive()
         except PerceptionError as error:
             raise PerceptionMismatchError(f"after {what}: {error}") from error
-        expected = self.stage.expected(predicted)
-        differing = [
-            f"{name} perceived {perceived[name]!r}, predicted {expected[name]!r}"
-            for name in expected
-            if perceived[name] != expected[name]
-        ]
+        differing = differences(perceived, self.stage.expected(predicted))
         if differing:
             raise PerceptionMismatchError(f"after {what}: " + "; ".join(differing))
-        self._config, self._features = config, self.stage.features(perceived)
+        self._percept = perceived
+
+
+def differences(perceived: Percept[Any], expected: Percept[Any]) -> list[str]:
+    """Name every quantity, the features and the configuration where two percepts differ.
+
+    Returns:
+        One ``"<name> perceived <value>, predicted <value>"`` string per difference,
+        quantities first (they say why), in the expected percept's order.
+    """
+    found = [
+        f"{name} perceived {perceived.quantities.get(name)!r}, predicted {value!r}"
+        for name, value in expected.quantities.items()
+        if perceived.quantities.get(name) != value
+    ]
+    if perceived.features != expected.features:
+        found.append(f"features perceived {perceived.features!r}, predicted {expected.features!r}")
+    if perceived.config != expected.config:
+        found.append(f"configuration perceived {perceived.config!r}, predicted {expected.config!r}")
+    return found

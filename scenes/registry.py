@@ -1,7 +1,9 @@
-"""The registry of MuJoCo scenes: which worlds have one, and how to stage them.
+"""The registry of MuJoCo stages: which worlds have a scene, and how to stage them.
 
-Entries are import strings, so listing the scenes imports nothing heavy; the stage
-module is imported when a :class:`~scenes.physical_env.PhysicalEnv` needs it.
+:data:`STAGES` is the one place a new scene is added: the CLI verbs (``--backend
+mujoco``, ``render WORLD``), videos and the ``deictic/<Name>-MuJoCo-v0`` Gymnasium ids
+all follow from it. Entries are import strings, so listing the scenes imports nothing
+heavy; a stage module is imported when a stage is made.
 """
 
 from __future__ import annotations
@@ -12,6 +14,8 @@ from typing import Any
 import gymnasium
 
 from scenes.errors import UnknownSceneError
+from scenes.physical_env import PhysicalEnv
+from scenes.stage import Stage
 from worlds.gym_env import MAX_EPISODE_STEPS, env_id
 from worlds.registry import get_world
 
@@ -26,7 +30,7 @@ def scene_worlds() -> list[str]:
     return list(STAGES)
 
 
-def make_stage(world: str) -> Any:
+def make_stage(world: str) -> Stage[Any]:
     """Return a new stage for ``world``.
 
     Raises:
@@ -40,12 +44,14 @@ def make_stage(world: str) -> Any:
     return getattr(importlib.import_module(module), name)()
 
 
-def make_env(world: str) -> Any:
-    """Return a :class:`~scenes.physical_env.PhysicalEnv` for ``world`` (the learner's
-    ``--backend mujoco`` factory)."""
-    from scenes.physical_env import PhysicalEnv
+def make_env(world: str) -> PhysicalEnv:
+    """Return a :class:`~scenes.physical_env.PhysicalEnv` on a new stage for ``world``
+    (the ``--backend mujoco`` factory).
 
-    return PhysicalEnv(world)
+    Raises:
+        UnknownSceneError: Naming the worlds that have scenes.
+    """
+    return PhysicalEnv(make_stage(world))
 
 
 def register_gym_envs() -> None:

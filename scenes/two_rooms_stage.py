@@ -8,12 +8,13 @@ compares what it perceives with the symbolic prediction.
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Any
 
 import mujoco
 
 from perception.two_rooms import TwoRoomsPerception
 from robot_model.home import ROBOT_PREFIX
+from scenes.errors import NoFocusActionsError
+from scenes.stage import Percept
 from scenes.two_rooms import (
     CHARGER_COLOUR,
     HEAD_CAMERAS,
@@ -42,6 +43,8 @@ class TwoRoomsStage:
 
     see_through: tuple[str, ...] = (CHARGER_COLOUR,)
     """Materials videos draw translucent: the lamp over the charger would hide the robot."""
+    video_cameras: tuple[str, ...] = ()
+    """No fixed scene camera: videos follow the robot's base."""
 
     def __init__(self) -> None:
         self.scene: CompiledScene | None = None
@@ -88,33 +91,38 @@ class TwoRoomsStage:
         """Run the skill of ``action`` (``F``, ``L`` or ``R``)."""
         return self._base.actions.act(action)
 
-    def perceive(self) -> tuple[TwoRoomsConfig, dict[str, Any]]:
-        """Return the perceived configuration and every perceived quantity by name."""
+    def focus(self, action: str) -> SkillResult:
+        """two_rooms has no focus actions.
+
+        Raises:
+            NoFocusActionsError: Always.
+        """
+        raise NoFocusActionsError(f"two_rooms has no focus action {action!r}")
+
+    def perceive(self) -> Percept[TwoRoomsConfig]:
+        """Return the perceived configuration, quantities and features."""
         self.scene.blink()
         percept = self.perception.perceive(self.scene.data)
         tile = self._tags.get(percept.tag)
-        config = TwoRoomsConfig(tile, percept.heading)
-        return config, {
+        quantities = {
             "tile": f"{percept.tag} {tile}",
             "heading": HEADINGS[percept.heading],
             "ChargeTileDir": percept.charge,
             "DoorwayDir": percept.doorway,
             "LED": percept.led,
         }
+        return Percept(TwoRoomsConfig(tile, percept.heading), quantities, percept.features)
 
-    def expected(self, config: TwoRoomsConfig) -> dict[str, Any]:
-        """Return what the robot should perceive in ``config``, named as :meth:`perceive`."""
+    def expected(self, config: TwoRoomsConfig) -> Percept[TwoRoomsConfig]:
+        """Return what the robot should perceive in ``config``, shaped as :meth:`perceive`."""
         world = self.world
         charge, doorway = world.features(config)
         tag = dict(world.propositional(config))["Tile"]
-        return {
+        quantities = {
             "tile": f"{tag} {config.tile}",
             "heading": HEADINGS[config.heading],
             "ChargeTileDir": charge,
             "DoorwayDir": doorway,
             "LED": world.leds()[world.room_of(config.tile)][1],
         }
-
-    def features(self, perceived: dict[str, Any]) -> tuple[Any, ...]:
-        """The descriptor features among the perceived quantities."""
-        return (perceived["ChargeTileDir"], perceived["DoorwayDir"])
+        return Percept(config, quantities, (charge, doorway))

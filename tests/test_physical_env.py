@@ -7,14 +7,17 @@ from learner.executor import execute
 from learner.reference import reference_policy
 from scenes.errors import PerceptionMismatchError, UnknownSceneError
 from scenes.physical_env import PhysicalEnv
-from scenes.registry import make_stage
+from scenes.registry import make_env, make_stage
+from scenes.stage import Percept
+from skills.result import SkillResult, SkillStatus
+from worlds.blocks import Blocks
 from worlds.env import SymbolicEnv
 from worlds.two_rooms import TwoRooms
 
 
 def test_physical_env_agrees_with_symbolic_env_on_300_random_actions_in_three_instances():
     rng = np.random.default_rng(2026)
-    physical, symbolic = PhysicalEnv("two_rooms"), SymbolicEnv()
+    physical, symbolic = make_env("two_rooms"), SymbolicEnv()
     blocked = 0
     for _ in range(3):
         world = TwoRooms.random(rng, 5)
@@ -46,10 +49,10 @@ def _trajectory(env: PhysicalEnv, world: TwoRooms, actions: str) -> list[bytes]:
 def test_an_episode_run_twice_is_bit_identical_in_the_same_and_in_a_new_scene():
     world = TwoRooms("east-west", ((3, 3), (2, 3)), 1, (4, 2), (0, 0), "SE")
     actions = "FFLFRFF"
-    first = PhysicalEnv("two_rooms")
+    first = make_env("two_rooms")
     once = _trajectory(first, world, actions)
     assert _trajectory(first, world, actions) == once
-    second = PhysicalEnv("two_rooms")
+    second = make_env("two_rooms")
     assert _trajectory(second, world, actions) == once
     first.close()
     second.close()
@@ -57,7 +60,7 @@ def test_an_episode_run_twice_is_bit_identical_in_the_same_and_in_a_new_scene():
 
 def test_a_perception_that_contradicts_the_prediction_stops_the_run_naming_the_feature():
     world = TwoRooms("east-west", ((3, 3), (2, 3)), 1, (4, 2), (0, 0), "E")
-    env = PhysicalEnv("two_rooms")
+    env = make_env("two_rooms")
     env.reset(world)
     moved = TwoRooms("east-west", ((3, 3), (2, 3)), 1, (1, 0), (0, 0), "E")
     env.stage.world = moved  # the symbolic model now expects the charger beside the robot
@@ -73,7 +76,7 @@ def test_a_world_without_a_scene_is_refused_naming_the_worlds_with_scenes():
 
 def test_a_feature_the_cameras_cannot_see_stops_the_run_saying_what_is_missing():
     world = TwoRooms("east-west", ((3, 3), (2, 3)), 1, (4, 2), (0, 0), "E")
-    env = PhysicalEnv("two_rooms")
+    env = make_env("two_rooms")
     env.reset(world)
     model = env.stage.scene.model
     model.mat_rgba[model.material("yellow").id] = (0.6, 0.6, 0.6, 1.0)  # paint the posts grey
@@ -85,7 +88,7 @@ def test_a_feature_the_cameras_cannot_see_stops_the_run_saying_what_is_missing()
 
 def test_table_1_1_run_on_physics_reaches_the_charger_in_random_instances():
     rng = np.random.default_rng(7)
-    env = PhysicalEnv("two_rooms")
+    env = make_env("two_rooms")
     for _ in range(3):
         world = TwoRooms.random(rng, 4)
         run = execute(reference_policy(world), env, world)
@@ -95,3 +98,60 @@ def test_table_1_1_run_on_physics_reaches_the_charger_in_random_instances():
             == execute(reference_policy(world), SymbolicEnv(), world).physical_actions
         )
     env.close()
+
+
+class _RecordingStage:
+    """A stage stand-in that 'perceives' a blocks world by following its model, and
+    records which of its methods PhysicalEnv called for each action."""
+
+    observer = None
+    see_through = ()
+    video_cameras = ()
+
+    def __init__(self) -> None:
+        self.calls: list[str] = []
+        self.world: Blocks | None = None
+        self.config = None
+
+    def reset(self, instance: Blocks) -> None:
+        self.world, self.config = instance, instance.start()
+
+    def act(self, action: str) -> SkillResult:
+        self.calls.append(f"act {action}")
+        self.config = self.world.step(self.config, action)
+        return SkillResult(SkillStatus.DONE, "", 2.0, 200)
+
+    def focus(self, action: str) -> SkillResult:
+        self.calls.append(f"focus {action}")
+        self.config = self.world.step(self.config, action)
+        return SkillResult(SkillStatus.DONE, "", 0.5, 50)
+
+    def perceive(self) -> Percept:
+        return self.expected(self.config)
+
+    def expected(self, config) -> Percept:
+        return Percept(config, {}, self.world.features(config))
+
+    def close(self) -> None:
+        self.calls.append("close")
+
+
+def test_focus_actions_go_to_the_stage_gaze_and_count_as_mental_not_physical():
+    stage = _RecordingStage()
+    env = PhysicalEnv(stage)
+    world = Blocks.training_examples()[0]
+    env.reset(world)
+    for action in ("NEXT", "UP", "MOVS", "PUT"):
+        env.act(action)
+    assert stage.calls == ["focus NEXT", "focus UP", "act MOVS", "focus PUT"]
+    assert (env.counters.physical_actions, env.counters.mental_actions) == (1, 3)
+    assert env.counters.sim_seconds == 2.0 + 3 * 0.5
+    assert env.state() == _symbolic_state_after(world, ("NEXT", "UP", "MOVS", "PUT"))
+
+
+def _symbolic_state_after(world: Blocks, actions: tuple[str, ...]):
+    env = SymbolicEnv()
+    env.reset(world)
+    for action in actions:
+        env.act(action)
+    return env.state()
