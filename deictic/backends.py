@@ -25,11 +25,23 @@ def make_env(backend: str, world: str) -> Env:
         return SymbolicEnv()
     if backend != "mujoco":
         raise UsageError(f"unknown backend {backend!r}; valid: {', '.join(BACKENDS)}")
+    require_scene(world)
     os.environ.setdefault("MUJOCO_GL", "egl")
-    from scenes.errors import SceneError
     from scenes.registry import make_env as make_physical_env
 
+    return make_physical_env(world)
+
+
+def require_scene(world: str) -> None:
+    """Check that the world named ``world`` has a MuJoCo scene (:data:`scenes.registry.STAGES`).
+
+    Raises:
+        UsageError: Naming the worlds that have scenes.
+    """
+    from scenes.errors import SceneError
+    from scenes.registry import check_scene
+
     try:
-        return make_physical_env(world)
+        check_scene(world)
     except SceneError as error:
         raise UsageError(str(error)) from None

@@ -30,8 +30,8 @@ def scene_worlds() -> list[str]:
     return list(STAGES)
 
 
-def make_stage(world: str) -> Stage[Any]:
-    """Return a new stage for ``world``.
+def check_scene(world: str) -> None:
+    """Check that ``world`` has a MuJoCo scene (without importing its stage).
 
     Raises:
         UnknownSceneError: Naming the worlds that have scenes.
@@ -40,6 +40,15 @@ def make_stage(world: str) -> Stage[Any]:
         raise UnknownSceneError(
             f"world {world!r} has no MuJoCo scene; worlds with scenes: {', '.join(STAGES)}"
         )
+
+
+def make_stage(world: str) -> Stage[Any]:
+    """Return a new stage for ``world``.
+
+    Raises:
+        UnknownSceneError: Naming the worlds that have scenes.
+    """
+    check_scene(world)
     module, name = STAGES[world].split(":")
     return getattr(importlib.import_module(module), name)()
 

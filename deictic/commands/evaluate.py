@@ -1,16 +1,23 @@
-"""``deictic evaluate``: run a policy on held-out instances."""
+"""``deictic evaluate``: run a policy on held-out instances.
+
+``--backend mujoco`` runs it on the robot (each action by its skills, each descriptor
+perceived, checked against the symbolic model); the report then adds the simulated
+seconds, the wall-clock seconds and the wall-clock seconds per physical action.
+"""
 
 from __future__ import annotations
 
 import argparse
 import inspect
 import sys
+import time
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 from tqdm import tqdm
 
+from deictic.backends import BACKENDS, make_env
 from deictic.inputs import (
     add_world_argument,
     load_policy,
@@ -35,6 +42,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--size", metavar="A:B", help="bounds of the size parameter (--random)")
     parser.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     parser.add_argument("--colours", type=int, help="box colours for green_box (default 5)")
+    parser.add_argument("--backend", default="symbolic", help=f"one of {', '.join(BACKENDS)}")
     parser.add_argument("--json", action="store_true", help="print a JSON object")
 
 
@@ -62,10 +70,24 @@ def run(args: argparse.Namespace) -> int:
         total = args.random
     first = cls.training_examples(args.variant)[0]
     policy = load_policy(args.policy, first)
-    with tqdm(total=total, desc=f"evaluate {cls.name}", file=sys.stderr, leave=False) as bar:
-        report = evaluate(policy, instances, progress=lambda done: bar.update(1))
+    env = make_env(args.backend, cls.name)
+    started = time.perf_counter()
+    try:
+        with tqdm(total=total, desc=f"evaluate {cls.name}", file=sys.stderr, leave=False) as bar:
+            report = evaluate(policy, instances, lambda: env, progress=lambda done: bar.update(1))
+    finally:
+        if args.backend != "symbolic":
+            env.close()  # the scene's renderers
+    document = report.to_json()
+    if args.backend != "symbolic":
+        wall = time.perf_counter() - started
+        document |= {
+            "sim_seconds": env.counters.sim_seconds,
+            "wall_seconds": wall,
+            "wall_per_action": wall / max(env.counters.physical_actions, 1),
+        }
     if args.json:
-        print_json(report.to_json())
+        print_json(document)
     else:
         ratio = "n/a" if report.optimal_ratio is None else f"{report.optimal_ratio:.3f}"
         print(
@@ -73,6 +95,12 @@ def run(args: argparse.Namespace) -> int:
             f"mean actions {report.mean_actions:.1f}, max {report.max_actions}, "
             f"optimal ratio {ratio}"
         )
+        if "wall_seconds" in document:
+            print(
+                f"  {args.backend}: {document['sim_seconds']:.1f} s simulated, "
+                f"{document['wall_seconds']:.1f} s wall, "
+                f"{document['wall_per_action']:.3f} s wall per physical action"
+            )
         for failure in report.failures:
             print(f"  failed: {failure['reason']}: {failure['instance']}")
     return 0 if report.solved == report.instances else 1

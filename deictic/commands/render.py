@@ -18,17 +18,19 @@ from typing import Any
 
 import numpy as np
 
+from deictic.backends import require_scene
 from deictic.filming import film
 from deictic.inputs import load_policy
 from learner.errors import UsageError
 from learner.evaluate import read_instances
+from scenes.registry import scene_worlds
 from worlds.base import World
 from worlds.registry import get_world, world_names
 
 NAME = "render"
 HELP = (
     "render offscreen: `robot` (four views as PNG, or one arm skill with --skill as MP4), "
-    "or WORLD --policy P (the robot performing the policy, MP4)"
+    "or WORLD --policy P (the robot performing the policy in the world's scene, MP4)"
 )
 
 TARGETS = ("robot",)
@@ -39,7 +41,7 @@ SKILLS = ("grasp", "put", "lift", "put_box", "write", "erase", "press", "open", 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """``TARGET --out PATH [--skill NAME] [--width W] [--height H]`` and the world options."""
     parser.add_argument(
-        "target", metavar="TARGET", help=f"what to render: {', '.join(TARGETS)} or a world"
+        "target", metavar="TARGET", help=f"what to render: {', '.join((*TARGETS, *scene_worlds()))}"
     )
     parser.add_argument("--out", required=True, help="output file: .png, or .mp4 for videos")
     parser.add_argument("--skill", help=f"robot: film one arm skill: {', '.join(SKILLS)}")
@@ -57,8 +59,9 @@ def run(args: argparse.Namespace) -> int:
     if args.target in TARGETS:
         return _robot(args)
     if args.target not in world_names():
-        valid = ", ".join((*TARGETS, *world_names()))
+        valid = ", ".join((*TARGETS, *scene_worlds()))
         raise UsageError(f"unknown render target {args.target!r}; valid targets: {valid}")
+    require_scene(args.target)
     return _world(args)
 
 

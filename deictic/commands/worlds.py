@@ -1,10 +1,11 @@
-"""``deictic worlds``: the registered worlds and their parameters."""
+"""``deictic worlds``: the registered worlds, their parameters, and which have a scene."""
 
 from __future__ import annotations
 
 import argparse
 
 from deictic.inputs import print_json
+from scenes.registry import scene_worlds
 from worlds.registry import all_worlds
 
 NAME = "worlds"
@@ -18,6 +19,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Print one entry per registered world."""
+    scenes = scene_worlds()
     entries = [
         {
             "name": cls.name,
@@ -30,6 +32,7 @@ def run(args: argparse.Namespace) -> int:
                 "max": cls.size_limits[1],
             },
             "parameters": list(cls.parameters),
+            "mujoco_scene": cls.name in scenes,
         }
         for cls in all_worlds()
     ]
@@ -39,7 +42,11 @@ def run(args: argparse.Namespace) -> int:
     for entry in entries:
         variants = ", ".join(entry["variants"])
         size = entry["size"]
-        print(f"{entry['name']}: {entry['title']} (seed {entry['section']}; variants: {variants})")
+        scene = "; MuJoCo scene" if entry["mujoco_scene"] else ""
+        print(
+            f"{entry['name']}: {entry['title']} "
+            f"(seed {entry['section']}; variants: {variants}{scene})"
+        )
         print(f"  size: {size['parameter']} {size['min']}..{size['max']}")
         for line in entry["parameters"]:
             print(f"  - {line}")
