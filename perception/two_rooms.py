@@ -1,25 +1,19 @@
-"""Perception of the two-rooms features from the robot's sensors (seed 1.1).
+"""Perception of the two-rooms feature inputs from the robot's sensors (seed 1.1).
 
-Each feature is the symbolic world's definition (:meth:`worlds.two_rooms.TwoRooms.features`)
-computed from sensor readings:
+The features themselves are defined once, in :mod:`worlds.two_rooms`
+(:func:`~worlds.two_rooms.charge_tile_dir`, :func:`~worlds.two_rooms.doorway_dir`, the
+room test :func:`~worlds.two_rooms.in_robot_room`); this module measures their inputs
+and calls those functions:
 
 * tile tag: the base RFID reader over the floor tags;
 * heading: the IMU orientation, quantised to the 45-degree grid;
-* the doorway: the two yellow door posts (head cameras + depth). Their axes stand on
-  tile corners, so in tile units relative to the robot's tile centre both coordinates are
-  half-integers; the wall runs along the axis where the posts differ, the doorway
-  tiles lie half a tile either side of the posts' midpoint across it;
-* "is it in my room?": a point is in the robot's room when it lies on the robot's side
-  of the wall line through the posts (each room is a rectangle on one side of it);
-* ChargeTileDir: ``Under`` when the base reader senses the charging pad's own tag, else
-  the green lamp hanging over the charging tile, rounded to a tile, when it is in the
-  robot's room (a lamp seen through the doorway is in the other room: ``None``);
-* DoorwayDir: the doorway tile on the robot's side of the wall, or the one beyond when
-  the robot stands on it;
-* LED colour: the colour of the corner LED in the robot's room.
-
-Bearings are classified by :func:`worlds.grid.cone_side` on the rounded integer tile
-offsets, exactly as the symbolic features are.
+* the door posts: the two yellow posts (head cameras + depth). Their axes stand on tile
+  corners, so their offsets from the robot's tile centre are odd in half tiles; a post
+  hidden behind the other, seen along the wall line, is inferred one tile farther on;
+* the charger: ``"under"`` when the base reader senses the charging pad's own tag, else
+  the green lamp hanging over the charging tile, rounded to a tile, when the room test
+  puts it in the robot's room (a lamp seen through the doorway is in the other room);
+* LED colour: the colour of the corner LED in the robot's room (the same room test).
 """
 
 from __future__ import annotations
@@ -32,7 +26,16 @@ import mujoco
 from perception.errors import FeatureNotSeenError
 from perception.head_views import HeadViews, Marker, MarkerSpec
 from perception.rfid import RfidReader
-from worlds.grid import cone_side
+from worlds.two_rooms import (
+    ChargerSighting,
+    NotADoorwayError,
+    PostOffset,
+    WallLine,
+    charge_tile_dir,
+    doorway_dir,
+    in_robot_room,
+    wall_line,
+)
 
 HEADING_TOLERANCE = 15.0
 """Largest IMU yaw error from the 45-degree grid that still reads as a heading, degrees."""
@@ -61,26 +64,26 @@ class TwoRoomsLook:
 
 @dataclass(frozen=True)
 class TwoRoomsPercept:
-    """The two-rooms features as perceived.
+    """The two-rooms feature inputs as perceived.
 
     Attributes:
         tag: Value of the floor tag under the robot.
         heading: Heading 0..7 clockwise from north.
-        charge: ChargeTileDir: ``"None"``, ``"Front"``, ``"Left"``, ``"Right"`` or ``"Under"``.
-        doorway: DoorwayDir: ``"Front"``, ``"Left"`` or ``"Right"``.
+        charger: The charging tile as sensed (:data:`worlds.two_rooms.ChargerSighting`).
+        posts: The door posts' offsets, half tiles, sorted.
         led: Colour of the LED in the robot's room.
     """
 
     tag: str
     heading: int
-    charge: str
-    doorway: str
+    charger: ChargerSighting
+    posts: tuple[PostOffset, PostOffset]
     led: str
 
     @property
     def features(self) -> tuple[str, str]:
-        """``(ChargeTileDir, DoorwayDir)`` in the descriptor table's order."""
-        return (self.charge, self.doorway)
+        """``(ChargeTileDir, DoorwayDir)`` by the world's feature functions."""
+        return (charge_tile_dir(self.heading, self.charger), doorway_dir(self.heading, self.posts))
 
 
 class TwoRoomsPerception:
@@ -138,23 +141,43 @@ class TwoRoomsPerception:
             raise FeatureNotSeenError("no floor RFID tag within the base reader's range")
         heading = self.heading(data)
         markers = self.views.markers(data, self._specs)
-        door = Doorway.from_posts(self._tiles(markers, self.look.door_post.colour))
+        posts = door_posts(self._tiles(markers, self.look.door_post.colour))
+        try:
+            wall = wall_line(posts)
+        except NotADoorwayError as error:
+            raise FeatureNotSeenError(str(error)) from None
+        return TwoRoomsPercept(
+            tag,
+            heading,
+            self._charger(data, markers, wall),
+            posts,
+            self._led(markers, wall),
+        )
+
+    def _charger(
+        self, data: mujoco.MjData, markers: list[Marker], wall: WallLine
+    ) -> ChargerSighting:
+        """``"under"`` by the pad's tag, else the lamp's tile when it is in the robot's room."""
         if self.charger_reader.read(data) is not None:
-            charge = "Under"
-        else:
-            lamps = [t for t in self._tiles(markers, self.look.charger_lamp.colour) if door.mine(t)]
-            if len(lamps) > 1:
-                raise FeatureNotSeenError(f"{len(lamps)} charger lamps seen in the robot's room")
-            charge = cone_side(heading, _tile(lamps[0])) if lamps else "None"
+            return "under"
+        lamps = [
+            t for t in self._tiles(markers, self.look.charger_lamp.colour) if in_robot_room(wall, t)
+        ]
+        if len(lamps) > 1:
+            raise FeatureNotSeenError(f"{len(lamps)} charger lamps seen in the robot's room")
+        return _tile(lamps[0]) if lamps else "other room"
+
+    def _led(self, markers: list[Marker], wall: WallLine) -> str:
+        """The colour of the one LED in the robot's room."""
         leds = [
             spec.colour
             for spec in self.look.leds
             for t in self._tiles(markers, spec.colour)
-            if door.mine(t)
+            if in_robot_room(wall, t)
         ]
         if len(leds) != 1:
             raise FeatureNotSeenError(f"expected one LED in the robot's room, saw {leds}")
-        return TwoRoomsPercept(tag, heading, charge, cone_side(heading, door.target()), leds[0])
+        return leds[0]
 
     def _tiles(self, markers: list[Marker], colour: str) -> list[tuple[float, float]]:
         """Marker axes of one colour in tile units ``(columns east, rows south)``."""
@@ -174,63 +197,26 @@ def _tile(offset: tuple[float, float]) -> tuple[int, int]:
     return tile
 
 
-@dataclass(frozen=True)
-class Doorway:
-    """The doorway as located from its two posts, in doubled tile units.
+def door_posts(seen: list[tuple[float, float]]) -> tuple[PostOffset, PostOffset]:
+    """The two door posts' offsets in half tiles, sorted, from the post axes seen (tiles).
 
-    Doubling keeps the half-integer post coordinates exact: post coordinates are odd.
+    Seen from far along the wall line (at least twice as far along it as across), the
+    nearer post hides the farther one, which then stands one tile farther along the wall.
 
-    Attributes:
-        across: Axis (0: columns, 1: rows) across the wall.
-        wall: Doubled coordinate of the wall line on that axis (odd).
-        along: Doubled coordinate of the doorway's centre along the wall (even).
+    Raises:
+        FeatureNotSeenError: If no post is seen, more than two are, or one post is seen
+            from an angle at which it cannot hide the other.
     """
-
-    across: int
-    wall: int
-    along: int
-
-    @classmethod
-    def from_posts(cls, posts: list[tuple[float, float]]) -> Doorway:
-        """Locate the doorway from its post axes (tile units).
-
-        Seen from far along the wall line (at least twice as far along it as across),
-        the nearer post hides the farther one, which then stands one tile farther
-        along the wall.
-
-        Raises:
-            FeatureNotSeenError: If no post is seen, one post is seen from an angle at
-                which it cannot hide the other, or two posts are not one tile apart on
-                a wall line.
-        """
-        doubled = [tuple(2 * math.floor(v) + 1 for v in post) for post in posts]
-        if len(doubled) == 1:
-            (a0, a1) = doubled[0]
-            along = 0 if abs(a0) > abs(a1) else 1
-            if abs(doubled[0][along]) < 2 * abs(doubled[0][1 - along]):
-                raise FeatureNotSeenError(f"one door post at {posts[0]} hides no other")
-            hidden = list(doubled[0])
-            hidden[along] += 2 if hidden[along] > 0 else -2
-            doubled.append((hidden[0], hidden[1]))
-        if len(doubled) != 2:
-            raise FeatureNotSeenError(f"expected the two door posts, saw {len(posts)}")
-        (a0, a1), (b0, b1) = doubled
-        if a0 == b0 and abs(a1 - b1) == 2:
-            return cls(0, a0, (a1 + b1) // 2)
-        if a1 == b1 and abs(a0 - b0) == 2:
-            return cls(1, a1, (a0 + b0) // 2)
-        raise FeatureNotSeenError(f"door posts at {posts} are not one tile apart on a wall")
-
-    def mine(self, point: tuple[float, float]) -> bool:
-        """Whether a point (tile units) is on the robot's side of the wall line."""
-        return (2 * point[self.across] - self.wall) * -self.wall > 0
-
-    def target(self) -> tuple[int, int]:
-        """The doorway tile on the robot's side, or the one beyond when standing on it."""
-        step = 1 if self.wall > 0 else -1
-        for across in (self.wall - step, self.wall + step):
-            doubled = [0, 0]
-            doubled[self.across], doubled[1 - self.across] = across, self.along
-            if doubled != [0, 0]:
-                break
-        return (doubled[0] // 2, doubled[1] // 2)
+    doubled = [tuple(2 * math.floor(v) + 1 for v in post) for post in seen]
+    if len(doubled) == 1:
+        post = doubled[0]
+        along = 0 if abs(post[0]) > abs(post[1]) else 1
+        if abs(post[along]) < 2 * abs(post[1 - along]):
+            raise FeatureNotSeenError(f"one door post at {seen[0]} hides no other")
+        hidden = list(post)
+        hidden[along] += 2 if hidden[along] > 0 else -2
+        doubled.append((hidden[0], hidden[1]))
+    if len(doubled) != 2:
+        raise FeatureNotSeenError(f"expected the two door posts, saw {len(seen)}")
+    first, second = sorted(doubled)
+    return ((first[0], first[1]), (second[0], second[1]))

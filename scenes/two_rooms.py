@@ -156,7 +156,7 @@ def wall_segments(world: TwoRooms) -> list[tuple[tuple[int, int], tuple[int, int
         edges.update(((c, r1), (c + 1, r1)) for c in range(c0, c1))
         edges.update(((c0, r), (c0, r + 1)) for r in range(r0, r1))
         edges.update(((c1, r), (c1, r + 1)) for r in range(r0, r1))
-    edges.discard(_doorway_edge(world))
+    edges.discard(world.door_corners)
     segments: list[tuple[tuple[int, int], tuple[int, int]]] = []
     for along in (0, 1):  # 0: edges running east-west, 1: running north-south
         runs = sorted((a[1 - along], a[along]) for a, b in edges if a[1 - along] == b[1 - along])
@@ -172,14 +172,6 @@ def wall_segments(world: TwoRooms) -> list[tuple[tuple[int, int], tuple[int, int
 
 def _corner(along: int, line: int, at: int) -> tuple[int, int]:
     return (at, line) if along == 0 else (line, at)
-
-
-def _doorway_edge(world: TwoRooms) -> tuple[tuple[int, int], tuple[int, int]]:
-    """The corners at the two ends of the doorway (symbolic corner coordinates)."""
-    (c, r), _ = world.doorway_tiles
-    if world.orientation == "east-west":
-        return ((c + 1, r), (c + 1, r + 1))
-    return ((c, r + 1), (c + 1, r + 1))
 
 
 def _materials(root: mjcf.RootElement, cols: int, rows: int) -> None:
@@ -292,7 +284,7 @@ def build_scene(world: TwoRooms) -> mjcf.RootElement:
             pos=(0.5 * (x0 + x1), 0.5 * (y0 + y1), 0.5 * WALL_HEIGHT),
             size=(*size, 0.5 * WALL_HEIGHT),
         )
-    for index, corner in enumerate(_doorway_edge(world)):
+    for index, corner in enumerate(world.door_corners):
         _marker(
             body,
             f"door_post_{index}",

@@ -11,7 +11,7 @@ from collections.abc import Callable
 
 import mujoco
 
-from perception.two_rooms import TwoRoomsPerception
+from perception.two_rooms import TwoRoomsPercept, TwoRoomsPerception
 from robot_model.home import ROBOT_PREFIX
 from scenes.errors import NoFocusActionsError
 from scenes.stage import Percept
@@ -100,29 +100,33 @@ class TwoRoomsStage:
         raise NoFocusActionsError(f"two_rooms has no focus action {action!r}")
 
     def perceive(self) -> Percept[TwoRoomsConfig]:
-        """Return the perceived configuration, quantities and features."""
+        """Return the perceived configuration, feature inputs and features."""
         self.scene.blink()
-        percept = self.perception.perceive(self.scene.data)
-        tile = self._tags.get(percept.tag)
-        quantities = {
-            "tile": f"{percept.tag} {tile}",
-            "heading": HEADINGS[percept.heading],
-            "ChargeTileDir": percept.charge,
-            "DoorwayDir": percept.doorway,
-            "LED": percept.led,
-        }
-        return Percept(TwoRoomsConfig(tile, percept.heading), quantities, percept.features)
+        seen = self.perception.perceive(self.scene.data)
+        return _percept(self._tags.get(seen.tag), seen)
 
     def expected(self, config: TwoRoomsConfig) -> Percept[TwoRoomsConfig]:
         """Return what the robot should perceive in ``config``, shaped as :meth:`perceive`."""
         world = self.world
-        charge, doorway = world.features(config)
-        tag = dict(world.propositional(config))["Tile"]
-        quantities = {
-            "tile": f"{tag} {config.tile}",
-            "heading": HEADINGS[config.heading],
-            "ChargeTileDir": charge,
-            "DoorwayDir": doorway,
-            "LED": world.leds()[world.room_of(config.tile)][1],
-        }
-        return Percept(config, quantities, (charge, doorway))
+        posts = world.door_posts(config.tile)
+        should = TwoRoomsPercept(
+            tag=dict(world.propositional(config))["Tile"],
+            heading=config.heading,
+            charger=world.charger_sighting(config.tile, posts),
+            posts=posts,
+            led=world.leds()[world.room_of(config.tile)][1],
+        )
+        return _percept(config.tile, should)
+
+
+def _percept(tile: tuple[int, int] | None, seen: TwoRoomsPercept) -> Percept[TwoRoomsConfig]:
+    """The stage's percept of the robot on ``tile`` that senses ``seen``; its features
+    come from the world's feature functions (:attr:`TwoRoomsPercept.features`)."""
+    quantities = {
+        "tile": f"{seen.tag} {tile}",
+        "heading": HEADINGS[seen.heading],
+        "charger": seen.charger,
+        "door posts": seen.posts,
+        "LED": seen.led,
+    }
+    return Percept(TwoRoomsConfig(tile, seen.heading), quantities, seen.features)

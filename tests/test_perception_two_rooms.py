@@ -1,12 +1,13 @@
 """Perception of the two_rooms features on rendered scenes, in both orientations."""
 
+import numpy as np
 import pytest
 
 from perception.errors import FeatureNotSeenError
-from perception.two_rooms import Doorway, TwoRoomsPerception
+from perception.two_rooms import TwoRoomsPerception, door_posts
 from robot_model.home import ROBOT_PREFIX
 from scenes.two_rooms import HEAD_CAMERAS, LOOK, PERCEPTION_IMAGE_SIZE, compile_scene
-from worlds.two_rooms import TwoRooms, TwoRoomsConfig
+from worlds.two_rooms import TwoRooms, TwoRoomsConfig, doorway_tile, in_robot_room, wall_line
 
 # Two 3 x 3 rooms; the robot stands in the first room's centre tile facing east (side
 # by side) or south (stacked), i.e. facing the second room.
@@ -60,7 +61,7 @@ def test_moving_the_charging_tile_changes_charge_tile_dir_as_the_robot_sees_it(
 ):
     world = _world(orientation, _beside(orientation, ahead, side))
     percept = _perceive(world)
-    assert percept.charge == expected
+    assert percept.features[0] == expected
     assert percept.features == world.features(world.start())
 
 
@@ -71,14 +72,14 @@ def test_a_charging_tile_in_the_other_room_reads_none_even_seen_through_the_door
     through_doorway = (4, 1) if orientation == "east-west" else (1, 4)
     world = _world(orientation, through_doorway)
     percept = _perceive(world)
-    assert percept.charge == "None"
-    assert percept.doorway == "Front"
+    assert percept.charger == "other room"
+    assert percept.features == ("None", "Front")
 
 
 @pytest.mark.parametrize("orientation", list(LAYOUTS))
 def test_the_robot_on_the_charging_tile_reads_under(orientation):
     percept = _perceive(_world(orientation, (1, 1)))
-    assert percept.charge == "Under"
+    assert percept.charger == "under" and percept.features[0] == "Under"
 
 
 @pytest.mark.parametrize("orientation", list(LAYOUTS))
@@ -115,24 +116,48 @@ def test_every_pose_of_small_rooms_perceives_the_symbolic_features(orientation):
     perception.close()
 
 
+def test_perception_measures_the_inputs_the_world_computes_in_random_instances_and_poses():
+    rng = np.random.default_rng(5)
+    for _ in range(3):
+        world = TwoRooms.random(rng, 3)
+        scene = compile_scene(world)
+        perception = TwoRoomsPerception(
+            scene.model, ROBOT_PREFIX, HEAD_CAMERAS, LOOK, PERCEPTION_IMAGE_SIZE
+        )
+        for _ in range(4):
+            tile = world.tiles[int(rng.integers(len(world.tiles)))]
+            config = TwoRoomsConfig(tile, int(rng.integers(8)))
+            scene.place_robot(config.tile, config.heading)
+            seen = perception.perceive(scene.data)
+            posts = world.door_posts(tile)
+            assert (seen.heading, seen.posts) == (config.heading, posts), world.to_json()
+            assert seen.charger == world.charger_sighting(tile, posts), world.to_json()
+            assert seen.features == world.features(config), world.to_json()
+        perception.close()
+
+
 def test_door_posts_locate_the_doorway_tiles_on_both_sides_of_the_wall():
-    door = Doorway.from_posts([(2.5, -0.5), (2.45, 0.52)])  # wall line 2.5 tiles east
-    assert (door.across, door.wall, door.along) == (0, 5, 0)
-    assert door.target() == (2, 0)  # the doorway tile on the robot's side
-    assert door.mine((1.0, 3.0)) and not door.mine((4.0, 0.0))
-    beside = Doorway.from_posts([(0.5, -0.5), (0.5, 0.5)])  # the robot is on the doorway tile
-    assert beside.target() == (1, 0)
+    posts = door_posts([(2.5, -0.5), (2.45, 0.52)])  # wall line 2.5 tiles east
+    assert posts == ((5, -1), (5, 1))
+    wall = wall_line(posts)
+    assert (wall.across, wall.wall, wall.along) == (0, 5, 0)
+    assert doorway_tile(wall) == (2, 0)  # the doorway tile on the robot's side
+    assert in_robot_room(wall, (1.0, 3.0)) and not in_robot_room(wall, (4.0, 0.0))
+    beside = wall_line(door_posts([(0.5, -0.5), (0.5, 0.5)]))  # the robot is on the doorway tile
+    assert doorway_tile(beside) == (1, 0)
 
 
 def test_a_door_post_hidden_behind_the_other_is_one_tile_farther_along_the_wall():
-    door = Doorway.from_posts([(0.5, -3.5)])  # seen down the wall line from 3.5 tiles
-    assert (door.across, door.wall, door.along) == (0, 1, -8)
+    posts = door_posts([(0.5, -3.5)])  # seen down the wall line from 3.5 tiles
+    assert posts == ((1, -9), (1, -7))
+    wall = wall_line(posts)
+    assert (wall.across, wall.wall, wall.along) == (0, 1, -8)
 
 
-def test_door_posts_that_do_not_frame_a_one_tile_doorway_are_an_error():
-    with pytest.raises(FeatureNotSeenError, match="not one tile apart"):
-        Doorway.from_posts([(0.5, 0.5), (2.5, 0.5)])
+def test_door_posts_that_cannot_be_two_seen_posts_are_an_error():
     with pytest.raises(FeatureNotSeenError, match="hides no other"):
-        Doorway.from_posts([(1.5, 1.5)])
+        door_posts([(1.5, 1.5)])
     with pytest.raises(FeatureNotSeenError, match="saw 0"):
-        Doorway.from_posts([])
+        door_posts([])
+    with pytest.raises(FeatureNotSeenError, match="saw 3"):
+        door_posts([(0.5, 0.5), (0.5, 1.5), (0.5, 2.5)])

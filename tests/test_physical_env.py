@@ -64,7 +64,9 @@ def test_a_perception_that_contradicts_the_prediction_stops_the_run_naming_the_f
     env.reset(world)
     moved = TwoRooms("east-west", ((3, 3), (2, 3)), 1, (1, 0), (0, 0), "E")
     env.stage.world = moved  # the symbolic model now expects the charger beside the robot
-    with pytest.raises(PerceptionMismatchError, match="ChargeTileDir perceived 'None', predicted"):
+    with pytest.raises(
+        PerceptionMismatchError, match="charger perceived 'other room', predicted \\(1, 0\\)"
+    ):
         env.act("L")
     env.close()
 

@@ -11,9 +11,15 @@ from learner.executor import execute
 from learner.reference import reference_policy
 from worlds.env import SymbolicEnv
 from worlds.errors import InvalidInstanceError, SizeOutOfRangeError, UnknownActionError
-from worlds.grid import HEADINGS
+from worlds.grid import HEADINGS, cone_side, offset
 from worlds.search import reachable
-from worlds.two_rooms import TwoRooms, TwoRoomsConfig
+from worlds.two_rooms import (
+    NotADoorwayError,
+    TwoRooms,
+    TwoRoomsConfig,
+    charge_tile_dir,
+    wall_line,
+)
 
 E, NE, SE, S = (HEADINGS.index(name) for name in ("E", "NE", "SE", "S"))
 
@@ -133,6 +139,54 @@ def test_the_features_follow_the_charger_and_the_doorway() -> None:
     assert world.features(TwoRoomsConfig((5, 4), SE))[0] == "Left"  # 31 degrees off
     assert world.features(TwoRoomsConfig((5, 4), NE))[0] == "Right"
     assert world.features(TwoRoomsConfig((8, 6), E))[0] == "Left"
+
+
+def _features_by_rooms(world: TwoRooms, config: TwoRoomsConfig) -> tuple[str, str]:
+    """The features by room membership and the doorway tiles, without the door posts."""
+    tile, heading = config.tile, config.heading
+    if world.room_of(world.charger) != world.room_of(tile):
+        charge = "None"
+    elif tile == world.charger:
+        charge = "Under"
+    else:
+        charge = cone_side(heading, offset(world.charger, tile))
+    near, far = world.doorway_tiles if world.room_of(tile) == 0 else world.doorway_tiles[::-1]
+    return (charge, cone_side(heading, offset(far if tile == near else near, tile)))
+
+
+def test_the_features_from_the_door_posts_equal_those_from_room_membership() -> None:
+    rng = np.random.default_rng(11)
+    for _ in range(40):
+        world = TwoRooms.random(rng, 6)
+        for tile in world.tiles:
+            for heading in range(8):
+                config = TwoRoomsConfig(tile, heading)
+                assert world.features(config) == _features_by_rooms(world, config)
+
+
+def test_the_door_posts_stand_on_the_doorway_corners_in_half_tiles() -> None:
+    world = TwoRooms.default()  # doorway between (4, 4) and (5, 4)
+    assert world.door_posts((4, 4)) == ((1, -1), (1, 1))
+    assert world.door_posts((0, 0)) == ((9, 7), (9, 9))
+    stacked = TwoRooms("north-south", ((3, 2), (3, 2)), 1, (0, 3), (0, 0), "S")
+    assert stacked.door_posts((1, 1)) == ((-1, 1), (1, 1))
+    assert stacked.charger_sighting((1, 1), stacked.door_posts((1, 1))) == "other room"
+    assert stacked.charger_sighting((2, 2), stacked.door_posts((2, 2))) == (-2, 1)
+    assert stacked.charger_sighting((0, 3), stacked.door_posts((0, 3))) == "under"
+
+
+def test_charge_tile_dir_reads_under_none_or_the_side_of_the_charger() -> None:
+    assert charge_tile_dir(E, "under") == "Under"
+    assert charge_tile_dir(E, "other room") == "None"
+    assert charge_tile_dir(E, (3, 1)) == "Front"
+    assert charge_tile_dir(S, (3, 1)) == "Left"
+
+
+def test_door_posts_that_do_not_frame_a_one_tile_doorway_are_an_error() -> None:
+    with pytest.raises(NotADoorwayError, match="not one tile apart"):
+        wall_line(((1, 1), (5, 1)))
+    with pytest.raises(NotADoorwayError, match="not one tile apart"):
+        wall_line(((1, 1), (3, 3)))
 
 
 def test_a_charger_in_the_start_room_is_approached_directly() -> None:

@@ -32,13 +32,13 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, replace
-from typing import Any, Self
+from typing import Any, Literal, Self
 
 import numpy as np
 
 from worlds.base import Action, DescriptorTable, World, as_names, check_size, require
-from worlds.errors import InvalidInstanceError
-from worlds.grid import HEADINGS, Rect, ahead, cone_side, heading_index, offset
+from worlds.errors import InvalidInstanceError, WorldError
+from worlds.grid import HEADINGS, Rect, Side, ahead, cone_side, heading_index, offset
 from worlds.registry import register
 from worlds.search import reachable, shortest_solution
 
@@ -61,6 +61,92 @@ _TABLE = DescriptorTable(
 
 # The reverse of a move: turn around (four 45-degree turns), drive back, turn around.
 _UNDO_FORWARD = ("L", "L", "L", "L", "F", "L", "L", "L", "L")
+
+
+# The descriptor features as functions of what the robot perceives. Offsets are
+# ``(columns east, rows south)`` from the centre of the robot's tile; the world
+# computes the inputs from its geometry (:meth:`TwoRooms.features`), the robot's
+# perception measures them (``perception.two_rooms``), and both call these functions.
+
+#: A door post's offset in half tiles: posts stand on tile corners, so both are odd.
+PostOffset = tuple[int, int]
+#: The charging tile as sensed: its offset in tiles when it is in the robot's room,
+#: ``"under"`` when the robot's RFID reader is on it, else ``"other room"``.
+ChargerSighting = tuple[int, int] | Literal["under", "other room"]
+
+
+class NotADoorwayError(WorldError):
+    """Two door posts that do not frame a one-tile doorway in a wall."""
+
+
+@dataclass(frozen=True, slots=True)
+class WallLine:
+    """The shared wall as located from the two door posts, in half tiles.
+
+    Attributes:
+        across: Axis across the wall (0: the wall runs north-south, 1: east-west).
+        wall: Offset of the wall line on that axis (odd).
+        along: Offset of the doorway's centre along the wall (even).
+    """
+
+    across: int
+    wall: int
+    along: int
+
+
+def wall_line(posts: tuple[PostOffset, PostOffset]) -> WallLine:
+    """Locate the wall and the doorway from the two door posts.
+
+    Raises:
+        NotADoorwayError: If the posts are not one tile apart on a wall line.
+    """
+    (a0, a1), (b0, b1) = posts
+    if a0 == b0 and abs(a1 - b1) == 2:
+        return WallLine(0, a0, (a1 + b1) // 2)
+    if a1 == b1 and abs(a0 - b0) == 2:
+        return WallLine(1, a1, (a0 + b0) // 2)
+    raise NotADoorwayError(f"door posts at {posts} (half tiles) are not one tile apart on a wall")
+
+
+def in_robot_room(wall: WallLine, point: tuple[float, float]) -> bool:
+    """The room test: whether a point (offset in tiles) lies in the robot's room.
+
+    Each room is a rectangle on one side of the wall line; the robot's centre is at
+    the origin, so its room is the side the origin is on.
+    """
+    return (2 * point[wall.across] - wall.wall) * -wall.wall > 0
+
+
+def doorway_tile(wall: WallLine) -> tuple[int, int]:
+    """The doorway-tile choice: the doorway tile on the robot's side of the wall, or
+    the one beyond it when the robot stands on it (offset in tiles)."""
+    step = 1 if wall.wall > 0 else -1
+    for across in (wall.wall - step, wall.wall + step):
+        doubled = [0, 0]
+        doubled[wall.across], doubled[1 - wall.across] = across, wall.along
+        if doubled != [0, 0]:
+            break
+    return (doubled[0] // 2, doubled[1] // 2)
+
+
+def charge_tile_dir(heading: int, charger: ChargerSighting) -> str:
+    """ChargeTileDir: ``"Under"``, ``"None"`` (in the other room, unseen through the
+    walls), else the side of the charging tile (:func:`worlds.grid.cone_side`)."""
+    if charger == "under":
+        return "Under"
+    if charger == "other room":
+        return "None"
+    return cone_side(heading, charger)
+
+
+def doorway_dir(heading: int, posts: tuple[PostOffset, PostOffset]) -> Side:
+    """DoorwayDir: the side of :func:`doorway_tile` (so ``Front`` on the doorway tile
+    only when facing straight through the opening).
+
+    Raises:
+        NotADoorwayError: If the posts are not one tile apart on a wall line.
+    """
+    return cone_side(heading, doorway_tile(wall_line(posts)))
 
 
 @dataclass(frozen=True, slots=True)
@@ -116,9 +202,13 @@ class TwoRooms(World[TwoRoomsConfig]):
         if orientation == "east-west":
             second, shared = Rect(w1, 0, w2, h2), min(h1, h2)
             self.doorway_tiles = ((w1 - 1, doorway), (w1, doorway))
+            self.door_corners = ((w1, doorway), (w1, doorway + 1))
         else:
             second, shared = Rect(0, h1, w2, h2), min(w1, w2)
             self.doorway_tiles = ((doorway, h1 - 1), (doorway, h1))
+            self.door_corners = ((doorway, h1), (doorway + 1, h1))
+        """The tile corners at the two ends of the doorway, where the door posts stand
+        (corner ``(i, j)`` is the north-west corner of tile ``(i, j)``)."""
         if not (isinstance(doorway, int) and 0 <= doorway < shared):
             raise InvalidInstanceError(
                 f"doorway {doorway!r} is not on the shared wall; valid: 0 to {shared - 1}"
@@ -136,6 +226,7 @@ class TwoRooms(World[TwoRoomsConfig]):
                 f"tags must name all {len(self.tiles)} tiles, got {len(self.tags)}"
             )
         self._tag = dict(zip(self.tiles, self.tags, strict=True))
+        self._features: dict[TwoRoomsConfig, tuple[str, str]] = {}
 
     def _tile(self, value: Any, key: str) -> tuple[int, int]:
         tile = tuple(value) if isinstance(value, list | tuple) else ()
@@ -204,7 +295,7 @@ class TwoRooms(World[TwoRoomsConfig]):
         """Table 1.1's seven descriptors."""
         return _TABLE
 
-    def features(self, config: TwoRoomsConfig) -> tuple[Any, ...]:
+    def features(self, config: TwoRoomsConfig) -> tuple[str, str]:
         """ChargeTileDir and DoorwayDir, both relative to the robot's heading.
 
         The robot sees the bearing from its tile's centre to a target tile's centre.
@@ -219,6 +310,11 @@ class TwoRooms(World[TwoRoomsConfig]):
           when the robot stands on that tile, the side of the doorway tile beyond it
           (so ``Front`` only when facing straight through the opening).
 
+        Both are computed by the module's feature functions (:func:`charge_tile_dir`,
+        :func:`doorway_dir`) from the quantities the robot perceives, which here come
+        from the geometry (:meth:`door_posts`, :meth:`charger_sighting`); the robot's
+        perception measures the same quantities and calls the same functions.
+
         Table 1.1's policy always reaches the charger: each ``F`` taken on ``Front``
         is legal (a target within 22.5 degrees of a straight heading is more rows or
         columns ahead than aside, and of a diagonal one is ahead in both axes, so the
@@ -230,17 +326,35 @@ class TwoRooms(World[TwoRoomsConfig]):
         path is not always a shortest one; docs/seed-notes.md says why a 45-degree
         cone, which would be, is not used.)
         """
-        tile, heading = config.tile, config.heading
-        room = self.room_of(tile)
-        if self.room_of(self.charger) != room:
-            charge = "None"
-        elif tile == self.charger:
-            charge = "Under"
-        else:
-            charge = cone_side(heading, offset(self.charger, tile))
-        near, far = self.doorway_tiles if room == 0 else self.doorway_tiles[::-1]
-        target = far if tile == near else near
-        return (charge, cone_side(heading, offset(target, tile)))
+        features = self._features.get(config)
+        if features is None:
+            posts = self.door_posts(config.tile)
+            features = (
+                charge_tile_dir(config.heading, self.charger_sighting(config.tile, posts)),
+                doorway_dir(config.heading, posts),
+            )
+            self._features[config] = features
+        return features
+
+    def door_posts(self, tile: tuple[int, int]) -> tuple[PostOffset, PostOffset]:
+        """The two door posts' offsets from ``tile``'s centre, in half tiles, sorted.
+
+        The posts stand on :attr:`door_corners`, the corners at the two ends of the
+        doorway's edge (listed in increasing order, so the offsets are sorted).
+        """
+        (c0, r0), (c1, r1) = self.door_corners
+        x, y = 2 * tile[0] + 1, 2 * tile[1] + 1
+        return ((2 * c0 - x, 2 * r0 - y), (2 * c1 - x, 2 * r1 - y))
+
+    def charger_sighting(
+        self, tile: tuple[int, int], posts: tuple[PostOffset, PostOffset]
+    ) -> ChargerSighting:
+        """What a robot on ``tile`` senses of the charging tile (the room test by the
+        door posts, :func:`in_robot_room`)."""
+        if tile == self.charger:
+            return "under"
+        target = offset(self.charger, tile)
+        return target if in_robot_room(wall_line(posts), target) else "other room"
 
     def propositional(self, config: TwoRoomsConfig) -> tuple[tuple[str, Any], ...]:
         """Tile (the RFID tag id under the robot) and Facing (1.1.3)."""
