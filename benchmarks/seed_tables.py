@@ -25,7 +25,8 @@ from pathlib import Path
 from typing import Any
 
 from benchmarks.seed_figures import MINUTES_PER_DAY, TABLES, Column, Table
-from deictic.baseline_runs import ALGORITHMS, run_baseline
+from deictic.baseline_runs import run_baseline
+from learner.baselines import BASELINES
 from learner.baselines.protocol import Budget
 from learner.errors import LearnerError
 from worlds.errors import WorldError
@@ -52,7 +53,7 @@ def run_cell(table: Table, column: Column, args: argparse.Namespace) -> Cell:
     began = time.perf_counter()
     try:
         world = get_world(table.world)
-        if column.algo in ALGORITHMS:
+        if column.algo in BASELINES:
             stats = run_baseline(
                 world,
                 column.algo,

@@ -21,23 +21,16 @@ from typing import Any
 
 import numpy as np
 
+from learner.baselines import BASELINES
 from learner.baselines.protocol import Budget, BudgetExhaustedError, TrainingResult, train
 from learner.baselines.qlearning import QLearner, QLearningOptions
 from learner.baselines.rmax import RMaxLearner, RMaxOptions
 from learner.baselines.starts import baseline_variants, start_sets
 from learner.baselines.tabular import TabularTask
 from learner.errors import UsageError
+from learner.metric import metric_minutes
 from learner.policy import write_atomically
 from worlds.base import World
-
-ALGORITHMS = ("qlearning", "rmax")
-SECONDS_PER_ACTION = 1.0
-SECONDS_PER_EPISODE = 10.0
-
-
-def metric_minutes(physical_actions: int, episodes: int) -> float:
-    """The seed's metric (5.1): 1 s per physical action, 10 s per episode, in minutes."""
-    return (physical_actions * SECONDS_PER_ACTION + episodes * SECONDS_PER_EPISODE) / 60.0
 
 
 def make_learner(
@@ -56,7 +49,7 @@ def make_learner(
         return QLearner(task, qlearning or QLearningOptions(), rng)
     if algo == "rmax":
         return RMaxLearner(task, rmax or RMaxOptions(), rng)
-    raise UsageError(f"unknown baseline algorithm {algo!r}; valid: {', '.join(ALGORITHMS)}")
+    raise UsageError(f"unknown baseline algorithm {algo!r}; valid: {', '.join(BASELINES)}")
 
 
 def run_baseline(
@@ -92,8 +85,8 @@ def run_baseline(
         UsageError: On a bad algorithm, variant or budget.
         NotLearnableError: For ``inspect``.
     """
-    if algo not in ALGORITHMS:
-        raise UsageError(f"unknown baseline algorithm {algo!r}; valid: {', '.join(ALGORITHMS)}")
+    if algo not in BASELINES:
+        raise UsageError(f"unknown baseline algorithm {algo!r}; valid: {', '.join(BASELINES)}")
     budget = budget or Budget()
     parts = start_sets(world.name, variant, quick)
     chosen = variant or baseline_variants(world.name)[0]

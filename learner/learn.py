@@ -18,7 +18,7 @@ from learner.errors import LearningFailedError
 from learner.extend import Entries, PolicySearch, SearchCounts, used_subpolicies
 from learner.memory import Explorer
 from learner.metric import metric_minutes
-from learner.options import LearnOptions
+from learner.options import ALGORITHMS, LearnOptions
 from learner.policy import RETURN, Policy, switch_target
 from worlds.base import World
 from worlds.env import Env, SymbolicEnv
@@ -306,7 +306,7 @@ def choose(
 
 
 def learn_all(
-    algos: Sequence[str] = ("basic", "memory", "reversing"),
+    algos: Sequence[str] = ALGORITHMS,
     options: LearnOptions | None = None,
 ) -> list[LearningResult]:
     """Learn every registered world (every variant) with every algorithm in ``algos``.

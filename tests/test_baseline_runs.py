@@ -6,9 +6,10 @@ import json
 
 import pytest
 
-from deictic.baseline_runs import metric_minutes, run_baseline
+from deictic.baseline_runs import run_baseline
 from learner.baselines.protocol import Budget, BudgetExhaustedError
 from learner.errors import UsageError
+from learner.metric import metric_minutes
 from worlds.hanoi import Hanoi
 from worlds.name_tags import NameTags
 

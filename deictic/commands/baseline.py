@@ -10,8 +10,10 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import Any
 
-from deictic.baseline_runs import ALGORITHMS, run_baseline
+from deictic.baseline_runs import run_baseline
+from learner.baselines import BASELINES
 from learner.baselines.protocol import EPISODE_STEP_LIMIT, Budget
 from learner.baselines.qlearning import QLearningOptions
 from learner.baselines.rmax import RMaxOptions
@@ -25,7 +27,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     """``WORLD --algo A [--variant V] [--seed S] [budget] [tuning] [--quick] --out DIR``."""
     defaults_q, defaults_r = QLearningOptions(), RMaxOptions()
     parser.add_argument("world", metavar="WORLD", help="a registered world (not inspect)")
-    parser.add_argument("--algo", required=True, choices=ALGORITHMS, help="the baseline")
+    parser.add_argument("--algo", required=True, choices=BASELINES, help="the baseline")
     parser.add_argument("--variant", help="the baseline variant (default: the seed's)")
     parser.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     parser.add_argument("--max-actions", type=int, help="action budget (default: none)")
@@ -68,10 +70,15 @@ def run(args: argparse.Namespace) -> int:
         qlearning=QLearningOptions(args.learning_rate, args.discount, args.epsilon),
         rmax=RMaxOptions(args.known_threshold),
     )
-    print(
+    print(summary(stats, args.out))
+    return 0
+
+
+def summary(stats: dict[str, Any], out: Path) -> str:
+    """The one-line summary of a baseline run whose ``stats.json`` is in ``out``."""
+    return (
         f"{stats['algo']} on {stats['world']} ({stats['variant']}): solved all "
         f"{stats['starts']:,} starts after {stats['physical_actions']:,} physical and "
         f"{stats['mental_actions']:,} focus actions, {stats['episodes']:,} episodes, "
-        f"{stats['metric_minutes'] / 1440:.3g} days; wrote {args.out / 'stats.json'}"
+        f"{stats['metric_minutes'] / 1440:.3g} days; wrote {out / 'stats.json'}"
     )
-    return 0

@@ -16,20 +16,21 @@ from pathlib import Path
 from tqdm import tqdm
 
 from deictic.backends import BACKENDS, make_env
+from deictic.baseline_runs import run_baseline
 from deictic.inputs import add_world_argument, world_class
+from learner.baselines import BASELINES
+from learner.baselines.protocol import Budget
 from learner.errors import UsageError
 from learner.learn import learn
 from learner.options import ALGORITHMS, CANDIDATE_ORDERS, DEEPENINGS, TIE_RULES, LearnOptions
 from learner.policy import write_atomically
+from worlds.registry import get_world
 
 NAME = "learn"
 HELP = (
     "learn a policy: the deictic learners (basic, memory, reversing) from the training "
     "examples, or the qlearning/rmax baselines by the seed's protocol"
 )
-
-#: Baselines that ``--algo`` hands to ``deictic baseline`` (default tuning).
-BASELINES = ("qlearning", "rmax")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -101,7 +102,7 @@ def options_from(args: argparse.Namespace) -> LearnOptions:
 def run(args: argparse.Namespace) -> int:
     """Learn, write the three files, print a one-line summary."""
     if args.algo in BASELINES:
-        return run_baseline(args)
+        return learn_baseline(args)
     cls = world_class(args)
     env = make_env(args.backend, cls.name)
     options = options_from(args)
@@ -128,26 +129,26 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def run_baseline(args: argparse.Namespace) -> int:
+def learn_baseline(args: argparse.Namespace) -> int:
     """Run ``--algo qlearning|rmax`` as ``deictic baseline`` does, with its default tuning.
 
     ``--variant`` then names a baseline variant (``deictic baseline --help``); the
     baselines learn on the symbolic backend only.
     """
-    from deictic.commands import baseline
+    from deictic.commands.baseline import summary
 
     if args.backend != "symbolic":
         raise UsageError(
             f"--backend {args.backend} is not available for {args.algo}; valid: symbolic"
         )
-    argv = [args.world, "--algo", args.algo, "--seed", str(args.seed), "--out", args.out]
-    for flag, value in (
-        ("--variant", args.variant),
-        ("--max-actions", args.max_actions),
-        ("--max-episodes", args.max_episodes),
-    ):
-        if value is not None:
-            argv += [flag, str(value)]
-    parser = argparse.ArgumentParser(prog="deictic learn")
-    baseline.add_arguments(parser)
-    return baseline.run(parser.parse_args(argv))
+    out = Path(args.out)
+    stats = run_baseline(
+        get_world(args.world),
+        args.algo,
+        variant=args.variant,
+        seed=args.seed,
+        budget=Budget(args.max_actions, args.max_episodes),
+        out_dir=out,
+    )
+    print(summary(stats, out))
+    return 0

@@ -19,6 +19,7 @@ from deictic.inputs import print_json
 from learner.evaluate import evaluate
 from learner.held_out_sets import held_out
 from learner.learn import LearningResult, cost_table, learn_all
+from learner.options import ALGORITHMS
 from learner.policy import Policy
 from learner.reference import reference_path, reference_policy
 from worlds.base import World
@@ -30,7 +31,6 @@ HELP = (
     "and check learned and published policies on the held-out test sets"
 )
 
-ALGOS = ("basic", "memory", "reversing")
 #: The learner whose policies are printed and evaluated (they behave alike).
 SHOWN_ALGO = "reversing"
 
@@ -47,7 +47,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Learn, print, evaluate; exit 1 if any held-out instance is not solved."""
-    results: list[LearningResult] = [] if args.published_only else learn_all(ALGOS)
+    results: list[LearningResult] = [] if args.published_only else learn_all(ALGORITHMS)
     learned = [r for r in results if r.algo == SHOWN_ALGO]
     policies = [(get_world(r.world), r.variant, r.policy, f"learned ({r.algo})") for r in learned]
     rows = policy_rows(published_policies() + policies, full=args.full, seed=args.seed)

@@ -7,3 +7,6 @@ completion (5.2.6). :mod:`learner.baselines.protocol` trains until the greedy po
 solves every start configuration; :mod:`deictic.baseline_runs` writes the
 ``stats.json`` of ``deictic learn``.
 """
+
+#: The baselines' algorithm names (the deictic learners': :data:`learner.options.ALGORITHMS`).
+BASELINES: tuple[str, ...] = ("qlearning", "rmax")
