@@ -89,8 +89,13 @@ class CameraRenderer:
         focal = 0.5 * self.height / np.tan(0.5 * fovy)
         return Intrinsics(focal, (self.width - 1) / 2.0, (self.height - 1) / 2.0)
 
-    def render(self, data: mujoco.MjData, camera: str) -> CameraImages:
-        """Render RGB, depth and segmentation images of ``camera`` in ``data``."""
+    def render_rgbd(self, data: mujoco.MjData, camera: str) -> tuple[np.ndarray, np.ndarray]:
+        """Render the RGB and depth images of ``camera`` only (no segmentation pass).
+
+        Returns:
+            ``(height, width, 3)`` uint8 colour and ``(height, width)`` float32 depth
+            along the optical axis, metres.
+        """
         camera_id = self.camera_id(camera)
         renderer = self._renderer
         renderer.update_scene(data, camera=camera_id, scene_option=self._options)
@@ -100,6 +105,13 @@ class CameraRenderer:
         renderer.update_scene(data, camera=camera_id, scene_option=self._options)
         depth = renderer.render().astype(np.float32)
         renderer.disable_depth_rendering()
+        return rgb, depth
+
+    def render(self, data: mujoco.MjData, camera: str) -> CameraImages:
+        """Render RGB, depth and segmentation images of ``camera`` in ``data``."""
+        rgb, depth = self.render_rgbd(data, camera)
+        camera_id = self.camera_id(camera)
+        renderer = self._renderer
         renderer.enable_segmentation_rendering()
         renderer.update_scene(data, camera=camera_id, scene_option=self._options)
         segmentation = renderer.render()

@@ -1,0 +1,369 @@
+"""The manipulation object detector: boxes on a work surface, their stacks and free places.
+
+One head RGB-D frame (:class:`perception.levelled_camera.LevelledCamera`: encoders,
+forward kinematics, IMU levelling) is segmented with OpenCV:
+
+* **foreground by depth**: a pixel belongs to an object when its point stands more
+  than :data:`SURFACE_CLEARANCE` above the work surface inside the work region;
+* **identity by colour**: each object has a printed colour of the scene's legend (a
+  saturated hue, :class:`ColourLegend`); a foreground pixel takes the legend colour
+  of the nearest hue within :data:`HUE_TOLERANCE`; each connected region of one
+  colour is one object (objects of one colour must not touch).
+
+Each object is measured as an upright box: its top is the highest point, its bottom
+the lowest visible point; its footprint (centre, size, yaw) is the minimum-area
+rectangle (``cv2.minAreaRect``) of its top face's points, or, for an object whose top
+is covered, of all its visible points, completed away from the camera to a square.
+:func:`build_stacks` groups objects by height and footprint overlap, and
+:func:`free_places` says which candidate places no object covers.
+
+Tolerances (noise-free renders of 320 x 240 pixels at about 0.6 m; stated once here):
+position :data:`POSITION_TOLERANCE`, size :data:`SIZE_TOLERANCE`, yaw
+:data:`YAW_TOLERANCE`, stacking gap :data:`SUPPORT_GAP`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import cv2
+import mujoco
+import numpy as np
+
+from perception.levelled_camera import Capture, LevelledCamera
+
+POSITION_TOLERANCE = 0.008
+"""Largest error of a perceived object centre (top visible), metres."""
+SIZE_TOLERANCE = 0.008
+"""Largest error of a perceived full extent of an object, metres."""
+YAW_TOLERANCE = np.deg2rad(8.0)
+"""Largest error of a perceived yaw (top visible), radians."""
+SUPPORT_GAP = 0.012
+"""Largest gap between an object's bottom and its support's top, metres."""
+SURFACE_CLEARANCE = 0.004
+"""Points less than this above the work surface are the surface, metres."""
+TOP_BAND = 0.005
+"""Points less than this below an object's highest point are its top face, metres."""
+HUE_TOLERANCE = 6
+"""Largest distance of a pixel's hue from a legend hue (OpenCV units, 0..179)."""
+MIN_SATURATION = 150
+"""Least saturation of an object's pixel (OpenCV units, 0..255)."""
+LEVEL_NORMAL = np.deg2rad(15.0)
+"""Largest tilt of a surface normal from vertical on a top face, radians."""
+MIN_PIXELS = 6
+"""Fewest pixels of a region that make an object."""
+MIN_TOP_PIXELS = 6
+"""Fewest top-face pixels that measure the footprint from the top."""
+
+
+@dataclass(frozen=True)
+class ColourLegend:
+    """The printed colours that name the objects: name -> RGB in ``[0, 1]``.
+
+    Args:
+        colours: Object name -> ``(r, g, b)``; every colour must be saturated and the
+            hues at least ``2 * HUE_TOLERANCE`` apart.
+
+    Raises:
+        ValueError: If a colour is too pale or two hues are too close.
+    """
+
+    colours: Mapping[str, tuple[float, float, float]]
+
+    def __post_init__(self) -> None:
+        hues = self.hues
+        for name, (_, saturation) in hues.items():
+            if saturation < MIN_SATURATION + 20:
+                raise ValueError(f"colour of {name!r} is too pale (saturation {saturation})")
+        names = list(hues)
+        for i, first in enumerate(names):
+            for second in names[i + 1 :]:
+                if hue_distance(hues[first][0], hues[second][0]) < 2 * HUE_TOLERANCE:
+                    raise ValueError(f"colours of {first!r} and {second!r} are too alike")
+
+    @property
+    def hues(self) -> dict[str, tuple[int, int]]:
+        """Name -> ``(hue, saturation)`` in OpenCV units."""
+        found = {}
+        for name, rgb in self.colours.items():
+            pixel = np.array([[[round(255 * c) for c in rgb[:3]]]], dtype=np.uint8)
+            hue, saturation, _ = cv2.cvtColor(pixel, cv2.COLOR_RGB2HSV)[0, 0]
+            found[name] = (int(hue), int(saturation))
+        return found
+
+
+def hue_distance(first: np.ndarray | int, second: np.ndarray | int) -> np.ndarray | int:
+    """Return the circular distance between OpenCV hues (period 180)."""
+    difference = np.abs(np.asarray(first, dtype=int) - np.asarray(second, dtype=int)) % 180
+    return np.minimum(difference, 180 - difference)
+
+
+def spread_colours(count: int) -> list[tuple[float, float, float]]:
+    """Return ``count`` fully saturated RGB colours with evenly spread hues.
+
+    Raises:
+        ValueError: If more colours are asked for than :data:`HUE_TOLERANCE` separates.
+    """
+    if count > 180 // (2 * HUE_TOLERANCE + 2):
+        raise ValueError(f"at most {180 // (2 * HUE_TOLERANCE + 2)} colours, asked for {count}")
+    colours = []
+    for index in range(count):
+        hsv = np.array([[[round(180 * index / count), 255, 230]]], dtype=np.uint8)
+        rgb = cv2.cvtColor(hsv, cv2.COLOR_HSV2RGB)[0, 0] / 255.0
+        colours.append(tuple(float(c) for c in rgb))
+    return colours
+
+
+@dataclass(frozen=True)
+class SeenObject:
+    """One object as the camera sees it, in the levelled base frame.
+
+    Attributes:
+        name: The legend name of its colour.
+        position: ``(3,)`` centre of its box, metres.
+        half_size: ``(3,)`` half extents: along ``yaw``, across it, and up, metres.
+        yaw: Direction of its narrower horizontal axis, radians in ``[-pi/2, pi/2)``.
+        top_visible: Whether its top face was seen (else the footprint is completed).
+        pixels: Pixels it covers.
+    """
+
+    name: str
+    position: np.ndarray
+    half_size: np.ndarray
+    yaw: float
+    top_visible: bool
+    pixels: int
+
+    @property
+    def top(self) -> float:
+        """Height of its top, metres."""
+        return float(self.position[2] + self.half_size[2])
+
+    @property
+    def bottom(self) -> float:
+        """Height of its bottom, metres."""
+        return float(self.position[2] - self.half_size[2])
+
+    def covers(self, point: np.ndarray, margin: float = 0.0) -> bool:
+        """Whether the horizontal ``point`` lies in its footprint grown by ``margin`` m."""
+        offset = np.asarray(point, dtype=float)[:2] - self.position[:2]
+        cos, sin = np.cos(self.yaw), np.sin(self.yaw)
+        along, across = cos * offset[0] + sin * offset[1], -sin * offset[0] + cos * offset[1]
+        return bool(
+            abs(along) <= self.half_size[0] + margin and abs(across) <= self.half_size[1] + margin
+        )
+
+
+@dataclass(frozen=True)
+class WorkRegion:
+    """The work surface in the levelled base frame.
+
+    Attributes:
+        height: Height of the surface, metres.
+        x_range: ``(near, far)`` extent along +x, metres.
+        y_range: ``(right, left)`` extent along +y, metres.
+    """
+
+    height: float
+    x_range: tuple[float, float]
+    y_range: tuple[float, float]
+
+
+class ObjectDetector:
+    """Finds the legend's objects on a work surface in one camera's frame.
+
+    Args:
+        camera: The levelled camera (the robot's head RGB-D camera).
+        legend: The objects' colours.
+        region: The work surface.
+    """
+
+    def __init__(self, camera: LevelledCamera, legend: ColourLegend, region: WorkRegion) -> None:
+        self.camera = camera
+        self.legend = legend
+        self.region = region
+        hues = legend.hues
+        self._names = list(hues)
+        self._hues = np.array([hues[name][0] for name in self._names])
+
+    def close(self) -> None:
+        """Free the camera's rendering context."""
+        self.camera.close()
+
+    def detect(self, data: mujoco.MjData) -> list[SeenObject]:
+        """Render the camera and return every legend object it sees, by name order."""
+        return self.measure(self.camera.capture(data))
+
+    def measure(self, capture: Capture) -> list[SeenObject]:
+        """Return every legend object in ``capture``, by name order."""
+        labels = self._label_pixels(capture)
+        normals = surface_normals(capture.points)
+        found = []
+        for index, name in enumerate(self._names):
+            mask = (labels == index).astype(np.uint8)
+            count, regions, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
+            for region in range(1, count):
+                if stats[region, cv2.CC_STAT_AREA] >= MIN_PIXELS:
+                    pixels = regions == region
+                    found.append(
+                        self._measure_object(name, capture.points[pixels], normals[pixels], capture)
+                    )
+        return found
+
+    def _label_pixels(self, capture: Capture) -> np.ndarray:
+        region = self.region
+        points = capture.points
+        foreground = (
+            capture.seen
+            & (points[..., 2] > region.height + SURFACE_CLEARANCE)
+            & (points[..., 0] >= region.x_range[0])
+            & (points[..., 0] <= region.x_range[1])
+            & (points[..., 1] >= region.y_range[0])
+            & (points[..., 1] <= region.y_range[1])
+        )
+        hsv = cv2.cvtColor(np.ascontiguousarray(capture.rgb), cv2.COLOR_RGB2HSV)
+        distances = hue_distance(hsv[..., :1], self._hues[None, None, :])
+        nearest = np.argmin(distances, axis=-1)
+        close = np.take_along_axis(distances, nearest[..., None], axis=-1)[..., 0]
+        keep = foreground & (hsv[..., 1] >= MIN_SATURATION) & (close <= HUE_TOLERANCE)
+        return np.where(keep, nearest, -1)
+
+    def _measure_object(
+        self, name: str, points: np.ndarray, normals: np.ndarray, capture: Capture
+    ) -> SeenObject:
+        top = float(points[:, 2].max())
+        bottom = float(points[:, 2].min())
+        distance = float(np.median(np.linalg.norm(points - capture.camera_position, axis=1)))
+        pixel = distance * capture.pixel_size
+        if bottom <= self.region.height + SURFACE_CLEARANCE + 2 * pixel:
+            bottom = self.region.height  # the foreground cut hides the lowest rows
+        band = points[:, 2] >= top - TOP_BAND
+        upward = np.abs(normals[:, 2]) >= np.cos(LEVEL_NORMAL)
+        top_visible = int((band & upward).sum()) >= MIN_TOP_PIXELS
+        if top_visible:
+            centre, extents, yaw = _top_footprint(points[band])
+        else:
+            centre, extents, yaw = _side_footprint(points, normals, capture.camera_position)
+        width, length = extents + pixel
+        if width > length:
+            width, length, yaw = length, width, yaw + np.pi / 2
+        yaw = float((yaw + np.pi / 2) % np.pi - np.pi / 2)
+        height = top - bottom
+        return SeenObject(
+            name=name,
+            position=np.array([centre[0], centre[1], top - height / 2]),
+            half_size=np.array([width / 2, length / 2, height / 2]),
+            yaw=yaw,
+            top_visible=top_visible,
+            pixels=len(points),
+        )
+
+
+def _top_footprint(face: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
+    """Centre, ``(2,)`` extents along and across the yaw, and yaw of a top face."""
+    (cx, cy), (width, length), angle = cv2.minAreaRect(face[:, :2].astype(np.float32))
+    return np.array([cx, cy]), np.array([width, length]), float(np.deg2rad(angle))
+
+
+def _side_footprint(
+    points: np.ndarray, normals: np.ndarray, camera: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, float]:
+    """The footprint of a box whose top is covered, from its visible sides.
+
+    The yaw is the mean direction of the sides' horizontal normals modulo a quarter
+    turn; the extents are the visible points' spans along and across it, each
+    completed away from the camera to the larger span (a square footprint).
+    """
+    sideways = np.abs(normals[:, 2]) <= np.sin(LEVEL_NORMAL)
+    angles = np.arctan2(normals[sideways, 1], normals[sideways, 0])
+    yaw = float(np.angle(np.exp(4j * angles).sum()) / 4) if len(angles) else 0.0
+    axes = np.array([[np.cos(yaw), np.sin(yaw)], [-np.sin(yaw), np.cos(yaw)]])
+    local = points[:, :2] @ axes.T
+    low, high = local.min(axis=0), local.max(axis=0)
+    span = (high - low).max()
+    away = np.sign(axes @ (0.5 * (low + high) @ axes - camera[:2]))
+    low = np.where(away > 0, low, high - span)
+    high = np.where(away > 0, low + span, high)
+    return 0.5 * (low + high) @ axes, high - low, yaw
+
+
+def surface_normals(points: np.ndarray) -> np.ndarray:
+    """Return the ``(height, width, 3)`` unit surface normals of a point image.
+
+    Each normal is the cross product of the point image's gradients along the columns
+    and rows (depth edges give wild normals, which no test below accepts).
+    """
+    normals = np.cross(np.gradient(points, axis=1), np.gradient(points, axis=0))
+    lengths = np.linalg.norm(normals, axis=-1, keepdims=True)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.nan_to_num(normals / lengths)
+
+
+@dataclass(frozen=True)
+class Stacks:
+    """Objects grouped by what stands on what.
+
+    Attributes:
+        stacks: Each stack bottom object first; stacks by name of their bottom object.
+        loose: Objects neither on the surface nor on another object (held, say).
+    """
+
+    stacks: tuple[tuple[SeenObject, ...], ...]
+    loose: tuple[SeenObject, ...]
+
+    def names(self) -> tuple[tuple[str, ...], ...]:
+        """The stacks as names, bottom first."""
+        return tuple(tuple(item.name for item in stack) for stack in self.stacks)
+
+    def find(self, name: str) -> tuple[int, int] | None:
+        """Return ``(stack index, height)`` of the object called ``name``, or ``None``."""
+        for index, stack in enumerate(self.stacks):
+            for height, item in enumerate(stack):
+                if item.name == name:
+                    return index, height
+        return None
+
+
+def build_stacks(objects: Sequence[SeenObject], surface_height: float) -> Stacks:
+    """Group objects into stacks by height and footprint overlap.
+
+    An object stands on the surface when its bottom is within :data:`SUPPORT_GAP` of
+    it, and on another object when its bottom is within :data:`SUPPORT_GAP` of that
+    object's top and its centre lies in that object's footprint (grown by
+    :data:`POSITION_TOLERANCE`).
+    """
+    stacks: list[list[SeenObject]] = []
+    loose = []
+    for item in sorted(objects, key=lambda seen: (seen.bottom, seen.name)):
+        if abs(item.bottom - surface_height) <= SUPPORT_GAP:
+            stacks.append([item])
+            continue
+        for stack in stacks:
+            below = stack[-1]
+            if abs(item.bottom - below.top) <= SUPPORT_GAP and below.covers(
+                item.position, POSITION_TOLERANCE
+            ):
+                stack.append(item)
+                break
+        else:
+            loose.append(item)
+    ordered = sorted(stacks, key=lambda stack: stack[0].name)
+    return Stacks(tuple(tuple(stack) for stack in ordered), tuple(loose))
+
+
+def free_places(
+    candidates: Sequence[np.ndarray], objects: Sequence[SeenObject], half_size: float
+) -> list[int]:
+    """Return the indices of the candidate places no object's footprint comes near.
+
+    Args:
+        candidates: Horizontal ``(x, y)`` centres of places, metres.
+        objects: The objects seen.
+        half_size: Half the footprint of what is to be put there, metres.
+    """
+    return [
+        index
+        for index, place in enumerate(candidates)
+        if not any(item.covers(place, half_size + POSITION_TOLERANCE) for item in objects)
+    ]

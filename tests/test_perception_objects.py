@@ -1,0 +1,114 @@
+"""The object detector measures boxes on a table from a pan-tilt RGB-D head, levelled."""
+
+import numpy as np
+import pytest
+
+from perception.levelled_camera import LevelledCamera
+from perception.objects import (
+    POSITION_TOLERANCE,
+    SIZE_TOLERANCE,
+    YAW_TOLERANCE,
+    ColourLegend,
+    ObjectDetector,
+    WorkRegion,
+    build_stacks,
+    free_places,
+)
+from tests.pan_tilt_head import COLOURS, NAMES, TABLE_TOP, pan_tilt_scene
+
+
+def _detector(model) -> ObjectDetector:
+    region = WorkRegion(TABLE_TOP, (0.25, 0.65), (-0.4, 0.4))
+    return ObjectDetector(LevelledCamera(model, "", "head_rgbd"), ColourLegend(COLOURS), region)
+
+
+def _truth_in_levelled_frame(model, data, name) -> tuple[np.ndarray, float]:
+    base = data.body("base")
+    rotation = base.xmat.reshape(3, 3)
+    heading = np.arctan2(rotation[1, 0], rotation[0, 0])
+    cos, sin = np.cos(heading), np.sin(heading)
+    unturn = np.array([[cos, sin, 0.0], [-sin, cos, 0.0], [0.0, 0.0, 1.0]])
+    body = data.body(name)
+    matrix = body.xmat.reshape(3, 3)
+    yaw = np.arctan2(matrix[1, 0], matrix[0, 0]) - heading
+    return unturn @ (body.xpos - base.xpos), float(yaw)
+
+
+def _yaw_error(first: float, second: float) -> float:
+    """Yaw difference of square footprints (period a quarter turn), radians."""
+    return abs((first - second + np.pi / 4) % (np.pi / 2) - np.pi / 4)
+
+
+BOXES = {
+    "A": (0.40, 0.10, TABLE_TOP + 0.02, 0.0, 0.02),
+    "B": (0.40, 0.10, TABLE_TOP + 0.06, 0.1, 0.02),
+    "C": (0.45, -0.12, TABLE_TOP + 0.025, 0.35, 0.025),
+    "D": (0.50, 0.0, TABLE_TOP + 0.02, -0.5, 0.02),
+}
+
+
+@pytest.mark.parametrize(
+    ("base_quat", "pan"),
+    [((1.0, 0.0, 0.0, 0.0), 0.0), ((0.9659, 0.0087, 0.0175, 0.2588), 0.15)],
+    ids=["level", "turned-and-tilted"],
+)
+def test_every_box_is_found_where_it_stands_with_its_size_and_yaw(base_quat, pan):
+    boxes = BOXES
+    if pan:  # the base is turned 30 degrees and tilted: move the boxes with it
+        model, data = pan_tilt_scene({}, base_quat, pan)
+        base = data.body("base").xmat.reshape(3, 3)
+        heading = np.arctan2(base[1, 0], base[0, 0])
+        cos, sin = np.cos(heading), np.sin(heading)
+        boxes = {
+            name: (cos * x - sin * y, sin * x + cos * y, z, yaw + heading, h)
+            for name, (x, y, z, yaw, h) in BOXES.items()
+        }
+    model, data = pan_tilt_scene(boxes, base_quat, pan)
+    detector = _detector(model)
+    seen = {item.name: item for item in detector.detect(data)}
+    detector.close()
+    assert sorted(seen) == list(NAMES)
+    for name, item in seen.items():
+        position, yaw = _truth_in_levelled_frame(model, data, name)
+        half = boxes[name][4]
+        tolerance = POSITION_TOLERANCE if item.top_visible else 2 * POSITION_TOLERANCE
+        assert np.linalg.norm(item.position - position) < tolerance, name
+        np.testing.assert_allclose(2 * item.half_size, 2 * half, atol=SIZE_TOLERANCE)
+        if item.top_visible:
+            assert _yaw_error(item.yaw, yaw) < YAW_TOLERANCE, name
+
+
+def test_the_stacks_group_boxes_by_height_and_footprint():
+    model, data = pan_tilt_scene(BOXES)
+    detector = _detector(model)
+    stacks = build_stacks(detector.detect(data), TABLE_TOP)
+    detector.close()
+    assert stacks.names() == (("A", "B"), ("C",), ("D",))
+    assert stacks.loose == ()
+    assert stacks.find("B") == (0, 1)
+    assert stacks.find("E") is None
+
+
+def test_a_raised_box_is_loose_not_stacked():
+    model, data = pan_tilt_scene({"A": (0.4, 0.0, TABLE_TOP + 0.1, 0.0, 0.02)})
+    detector = _detector(model)
+    stacks = build_stacks(detector.detect(data), TABLE_TOP)
+    detector.close()
+    assert stacks.stacks == ()
+    assert [item.name for item in stacks.loose] == ["A"]
+
+
+def test_free_places_are_those_no_footprint_comes_near():
+    model, data = pan_tilt_scene(BOXES)
+    detector = _detector(model)
+    seen = detector.detect(data)
+    detector.close()
+    candidates = [np.array(p) for p in ((0.40, 0.10), (0.40, 0.25), (0.45, -0.07), (0.3, -0.3))]
+    assert free_places(candidates, seen, 0.02) == [1, 3]
+
+
+def test_a_legend_with_two_alike_colours_is_refused():
+    with pytest.raises(ValueError, match="too alike"):
+        ColourLegend({"A": (1.0, 0.0, 0.0), "B": (1.0, 0.05, 0.0)})
+    with pytest.raises(ValueError, match="too pale"):
+        ColourLegend({"A": (0.6, 0.5, 0.5)})
