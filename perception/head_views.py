@@ -99,18 +99,20 @@ class HeadViews:
         imu_site = model.sensor(prefix + "imu_orientation").objid[0]
         self._imu_in_base = rotation_matrix(model.site_quat[imu_site])
         joints = sorted({j for c in self.cameras for j in chain_joints(model, c, self._base)})
-        self._readings = {joint: self._reader(joint) for joint in joints}
+        self._encoders = {joint: self._encoder(joint) for joint in joints}
         self._intrinsics = {c: self.renderer.intrinsics(c) for c in self.cameras}
 
-    def _reader(self, joint: str) -> tuple[str, int]:
-        """Encoder sensor of a joint, or the position servo's command when it has none."""
+    def _encoder(self, joint: str) -> int:
+        """Sensor-data address of a joint's encoder.
+
+        Raises:
+            UnknownSensorError: If the joint has no encoder (a servo's command is not a
+                measurement, so there is no fallback).
+        """
         encoder = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_SENSOR, joint + "_encoder")
-        if encoder >= 0:
-            return ("sensor", int(self.model.sensor_adr[encoder]))
-        actuator = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_ACTUATOR, joint)
-        if actuator < 0:
-            raise UnknownSensorError(f"joint {joint!r} has neither an encoder nor a servo")
-        return ("command", actuator)
+        if encoder < 0:
+            raise UnknownSensorError(f"joint {joint!r} of the camera chain has no encoder")
+        return int(self.model.sensor_adr[encoder])
 
     def close(self) -> None:
         """Free the rendering context."""
@@ -124,10 +126,7 @@ class HeadViews:
 
     def camera_pose(self, data: mujoco.MjData, camera: str) -> Transform:
         """Return the pose of ``camera`` (full name) in the base frame, from the encoders."""
-        joints = {
-            joint: float(data.sensordata[index] if kind == "sensor" else data.ctrl[index])
-            for joint, (kind, index) in self._readings.items()
-        }
+        joints = {joint: float(data.sensordata[index]) for joint, index in self._encoders.items()}
         return camera_in_base(self.model, camera, self._base, joints)
 
     def points(self, data: mujoco.MjData, specs: Sequence[MarkerSpec]) -> dict[str, np.ndarray]:

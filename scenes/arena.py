@@ -62,6 +62,43 @@ def _add_wall(worldbody: mjcf.Element, name: str, wall: WallSegment) -> None:
     )
 
 
+def scene_root(model: str, ambient: float) -> mjcf.RootElement:
+    """Return an empty scene with the physics every scene of the robot uses.
+
+    Angles in radians; 2 ms steps of the implicit-fast integrator; elliptic friction
+    cones with an impedance ratio of 10 (grasps hold without slip); a headlight of
+    grey ``ambient`` (0 to 1).
+    """
+    root = mjcf.RootElement(model=model)
+    root.compiler.angle = "radian"
+    root.option.timestep = 0.002
+    root.option.integrator = "implicitfast"
+    root.option.cone = "elliptic"
+    root.option.impratio = 10
+    root.visual.headlight.ambient = (ambient, ambient, ambient)
+    return root
+
+
+def add_floor(root: mjcf.RootElement, width: float, depth: float, light_height: float) -> None:
+    """Add the floor plane over ``[0, width] x [0, depth]`` metres (material ``floor``,
+    which the scene defines) and a light ``light_height`` metres above its centre."""
+    root.worldbody.add("light", pos=(0.5 * width, 0.5 * depth, light_height), dir=(0, 0, -1))
+    root.worldbody.add(
+        "geom",
+        name="floor",
+        type="plane",
+        pos=(0.5 * width, 0.5 * depth, 0),
+        size=(0.5 * width, 0.5 * depth, 0.1),
+        material="floor",
+    )
+
+
+def add_tag(body: mjcf.Element, name: str, xy: tuple[float, float], **style: object) -> None:
+    """Add an RFID tag: a thin disc site named ``name`` on the floor at ``xy`` (metres);
+    ``style`` holds site attributes such as ``material`` or ``group``."""
+    body.add("site", name=name, type="cylinder", pos=(*xy, 0.001), size=(0.03, 0.001), **style)
+
+
 def build_arena(
     cols: int,
     rows: int,
@@ -95,13 +132,7 @@ def build_arena(
     if not (0 <= robot_tile[0] < cols and 0 <= robot_tile[1] < rows):
         raise ArenaError(f"robot tile {robot_tile} lies outside the {cols} x {rows} arena")
 
-    arena = mjcf.RootElement(model="arena")
-    arena.compiler.angle = "radian"
-    arena.option.timestep = 0.002
-    arena.option.integrator = "implicitfast"
-    arena.option.cone = "elliptic"
-    arena.option.impratio = 10
-    arena.visual.headlight.ambient = (0.4, 0.4, 0.4)
+    arena = scene_root("arena", ambient=0.4)
     arena.asset.add(
         "texture",
         name="tiles",
@@ -117,27 +148,10 @@ def build_arena(
     arena.asset.add("material", name="wall", rgba=(0.55, 0.60, 0.66, 1))
     arena.asset.add("material", name="tag", rgba=(0.9, 0.9, 0.2, 1))
 
-    width, depth = cols * TILE_SIZE, rows * TILE_SIZE
-    arena.worldbody.add("light", pos=(0.5 * width, 0.5 * depth, 4.0), dir=(0, 0, -1))
-    arena.worldbody.add(
-        "geom",
-        name="floor",
-        type="plane",
-        pos=(0.5 * width, 0.5 * depth, 0),
-        size=(0.5 * width, 0.5 * depth, 0.1),
-        material="floor",
-    )
+    add_floor(arena, cols * TILE_SIZE, rows * TILE_SIZE, light_height=4.0)
     for col in range(cols):
         for row in range(rows):
-            x, y = tile_centre(col, row)
-            arena.worldbody.add(
-                "site",
-                name=f"tag_{col}_{row}",
-                type="cylinder",
-                pos=(x, y, 0.001),
-                size=(0.03, 0.001),
-                material="tag",
-            )
+            add_tag(arena.worldbody, f"tag_{col}_{row}", tile_centre(col, row), material="tag")
 
     walls = list(interior_walls)
     if outer_walls:

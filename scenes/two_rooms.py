@@ -37,7 +37,7 @@ from perception.two_rooms import TwoRoomsLook
 from robot_model import TILE_SIZE, load_robot
 from robot_model.home import ROBOT_PREFIX, reset_to_home
 from robot_model.tiles import tile_centre
-from scenes.arena import compile_arena
+from scenes.arena import add_floor, add_tag, compile_arena, scene_root
 from worlds.two_rooms import TwoRooms
 
 WALL_HEIGHT = 2.0
@@ -239,39 +239,16 @@ def build_scene(world: TwoRooms) -> mjcf.RootElement:
     """
     place = Placement.of(world)
     cols = max(room.column + room.width for room in world.rooms)
-    root = mjcf.RootElement(model="two_rooms")
-    root.compiler.angle = "radian"
-    root.option.timestep = 0.002
-    root.option.integrator = "implicitfast"
-    root.option.cone = "elliptic"
-    root.option.impratio = 10
-    root.visual.headlight.ambient = (0.45, 0.45, 0.45)
+    root = scene_root("two_rooms", ambient=0.45)
     root.visual.rgba.rangefinder = (1.0, 1.0, 0.1, 0.0)  # rays drawn invisible
     root.visual.quality.offsamples = 0  # one fragment a pixel: colour and depth agree
     root.visual.__getattr__("global").offwidth = 1280
     root.visual.__getattr__("global").offheight = 960
     _materials(root, cols, place.rows)
     body = root.worldbody
-    width, depth = cols * TILE_SIZE, place.rows * TILE_SIZE
-    body.add("light", pos=(0.5 * width, 0.5 * depth, 6.0), dir=(0, 0, -1), castshadow=True)
-    body.add(
-        "geom",
-        name="floor",
-        type="plane",
-        pos=(0.5 * width, 0.5 * depth, 0),
-        size=(0.5 * width, 0.5 * depth, 0.1),
-        material="floor",
-    )
+    add_floor(root, cols * TILE_SIZE, place.rows * TILE_SIZE, light_height=6.0)
     for tile, tag in zip(world.tiles, world.tags, strict=True):
-        x, y = place.centre(tile)
-        body.add(
-            "site",
-            name=f"{TAG_PREFIX}{tag}",
-            type="cylinder",
-            pos=(x, y, 0.001),
-            size=(0.03, 0.001),
-            group=4,
-        )
+        add_tag(body, f"{TAG_PREFIX}{tag}", place.centre(tile), group=4)
     for index, (start, end) in enumerate(wall_segments(world)):
         (x0, y0), (x1, y1) = place.corner(start), place.corner(end)
         half = 0.5 * math.hypot(x1 - x0, y1 - y0) + 0.5 * WALL_THICKNESS

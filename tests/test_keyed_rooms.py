@@ -16,7 +16,7 @@ from worlds.env import SymbolicEnv
 from worlds.errors import InvalidInstanceError, SizeOutOfRangeError, UnknownActionError
 from worlds.keyed_rooms import KeyedRooms, KeyedRoomsConfig
 from worlds.keyed_rooms_layouts import count_room_layouts
-from worlds.keyed_rooms_parts import Door, Entry, Key, Room
+from worlds.keyed_rooms_room_specs import Door, Entry, Key, Room
 
 N, E, S, W = 0, 2, 4, 6
 

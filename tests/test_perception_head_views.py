@@ -1,9 +1,12 @@
 """Markers from the head cameras: clustering points and finding the cylinders' axes."""
 
 import numpy as np
+import pytest
 
+from perception.errors import UnknownSensorError
 from perception.head_views import HeadViews, MarkerSpec, cluster
 from robot_model.home import ROBOT_PREFIX
+from scenes.arena import build_arena, compile_arena
 from scenes.two_rooms import HEAD_CAMERAS, LOOK, compile_scene
 from worlds.two_rooms import TwoRooms
 
@@ -33,3 +36,11 @@ def test_the_head_cameras_locate_the_door_posts_charger_lamp_and_led_of_a_scene(
     assert {("yellow", 1.5, 0.5), ("yellow", 1.5, -0.5), ("green", 3.0, 0.0)} <= found
     (led,) = [(east, north) for colour, east, north in found if colour == "red"]
     assert np.allclose(led, (-1.35, 1.35), atol=0.06)
+
+
+def test_a_camera_chain_joint_without_an_encoder_is_an_error_not_read_from_its_servo():
+    arena = build_arena(2, 2, outer_walls=False)
+    arena.find("sensor", ROBOT_PREFIX + "torso_lift_encoder").remove()
+    model, _ = compile_arena(arena)
+    with pytest.raises(UnknownSensorError, match="torso_lift' of the camera chain has no"):
+        HeadViews(model, ROBOT_PREFIX, ("head_rgbd",))

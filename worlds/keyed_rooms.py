@@ -54,7 +54,7 @@ from worlds.keyed_rooms_layouts import (
     place_rooms,
     random_rooms,
 )
-from worlds.keyed_rooms_parts import Room, parse_rooms
+from worlds.keyed_rooms_room_specs import Room, parse_rooms
 from worlds.registry import register
 
 _ACTIONS = (

@@ -1,6 +1,6 @@
 """Room layouts of the keyed-rooms world: 2D placement, generation, counts, search.
 
-:func:`place_rooms` lays a sequence of :class:`~worlds.keyed_rooms_parts.Room` out in
+:func:`place_rooms` lays a sequence of :class:`~worlds.keyed_rooms_room_specs.Room` out in
 2D and checks it is physically realisable; :func:`random_rooms` draws one;
 :func:`count_room_layouts` counts one room's partial environments (5.6.1);
 :func:`fewest_actions` finds an instance's optimal solution length and
@@ -18,7 +18,7 @@ import numpy as np
 
 from worlds.errors import InvalidInstanceError
 from worlds.grid import HEADINGS, Rect, ahead
-from worlds.keyed_rooms_parts import MAX_SIDE, OPPOSITE, WALLS, Door, Entry, Key, Room
+from worlds.keyed_rooms_room_specs import MAX_SIDE, OPPOSITE, WALLS, Door, Entry, Key, Room
 
 if TYPE_CHECKING:
     from worlds.keyed_rooms import KeyedRooms

@@ -1,4 +1,4 @@
-"""The parts of a keyed-rooms instance: rooms, doors and keys, and their JSON.
+"""The room specifications of a keyed-rooms instance: rooms, their doors and keys, and their JSON.
 
 A :class:`Room` is one room's specification (its size, exit and entry doors and
 keys), in the room's own 1-based ``(x, y)`` coordinates (x = column from the west,
