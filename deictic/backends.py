@@ -1,6 +1,6 @@
 """The Env backends a command can run on: ``symbolic`` and ``mujoco``.
 
-``mujoco`` imports the physics stack only when asked for (DESIGN.md: the learner
+``mujoco`` imports the physics stack only when asked for (docs/design.md: the learner
 imports it only for ``--backend mujoco``).
 """
 

@@ -1,4 +1,4 @@
-"""The held-out test sets of the foundation issue, one builder per world.
+"""The held-out test sets of every world, one builder per world.
 
 Each builder returns named parts (a description and the instances). ``full=False``
 gives the reduced sets that the main job and the tests run; ``full=True`` the sizes

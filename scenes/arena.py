@@ -79,9 +79,49 @@ def scene_root(model: str, ambient: float) -> mjcf.RootElement:
     return root
 
 
-def add_floor(root: mjcf.RootElement, width: float, depth: float, light_height: float) -> None:
-    """Add the floor plane over ``[0, width] x [0, depth]`` metres (material ``floor``,
-    which the scene defines) and a light ``light_height`` metres above its centre."""
+@dataclasses.dataclass(frozen=True)
+class FloorLook:
+    """How the floor's tile texture looks.
+
+    Attributes:
+        builtin: MuJoCo's built-in texture, ``"flat"`` or ``"checker"``.
+        rgb1: First colour, 0 to 1 each.
+        rgb2: Second colour (checker only); ``None`` for MuJoCo's default.
+        mark_rgb: Colour of the tile edges.
+        tiles_per_texture: Floor tiles one texture image spans along each axis.
+    """
+
+    builtin: str
+    rgb1: tuple[float, float, float]
+    rgb2: tuple[float, float, float] | None
+    mark_rgb: tuple[float, float, float]
+    tiles_per_texture: int = 1
+
+
+#: The arena's floor: plain tiles with dark edges.
+ARENA_FLOOR = FloorLook("flat", (0.76, 0.74, 0.70), None, (0.3, 0.3, 0.3))
+
+
+def add_floor(
+    root: mjcf.RootElement, cols: int, rows: int, light_height: float, look: FloorLook
+) -> None:
+    """Add the tiled floor plane over ``cols x rows`` tiles from the origin (texture
+    ``tiles``, material ``floor``) and a light ``light_height`` metres above its centre."""
+    colours = {"rgb1": look.rgb1} if look.rgb2 is None else {"rgb1": look.rgb1, "rgb2": look.rgb2}
+    root.asset.add(
+        "texture",
+        name="tiles",
+        type="2d",
+        builtin=look.builtin,
+        width=256,
+        height=256,
+        **colours,
+        mark="edge",
+        markrgb=look.mark_rgb,
+    )
+    repeat = (cols / look.tiles_per_texture, rows / look.tiles_per_texture)
+    root.asset.add("material", name="floor", texture="tiles", texrepeat=repeat)
+    width, depth = cols * TILE_SIZE, rows * TILE_SIZE
     root.worldbody.add("light", pos=(0.5 * width, 0.5 * depth, light_height), dir=(0, 0, -1))
     root.worldbody.add(
         "geom",
@@ -133,22 +173,9 @@ def build_arena(
         raise ArenaError(f"robot tile {robot_tile} lies outside the {cols} x {rows} arena")
 
     arena = scene_root("arena", ambient=0.4)
-    arena.asset.add(
-        "texture",
-        name="tiles",
-        type="2d",
-        builtin="flat",
-        width=256,
-        height=256,
-        rgb1=(0.76, 0.74, 0.70),
-        mark="edge",
-        markrgb=(0.3, 0.3, 0.3),
-    )
-    arena.asset.add("material", name="floor", texture="tiles", texrepeat=(cols, rows))
+    add_floor(arena, cols, rows, light_height=4.0, look=ARENA_FLOOR)
     arena.asset.add("material", name="wall", rgba=(0.55, 0.60, 0.66, 1))
     arena.asset.add("material", name="tag", rgba=(0.9, 0.9, 0.2, 1))
-
-    add_floor(arena, cols * TILE_SIZE, rows * TILE_SIZE, light_height=4.0)
     for col in range(cols):
         for row in range(rows):
             add_tag(arena.worldbody, f"tag_{col}_{row}", tile_centre(col, row), material="tag")

@@ -34,16 +34,8 @@ class MuJoCoDeicticEnv(DeicticEnv):
     """
 
     metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array", "ansi"], "render_fps": 4}
-
-    def __init__(
-        self,
-        world: str,
-        variant: str | None = None,
-        size: int | None = None,
-        render_mode: str | None = None,
-    ) -> None:
-        self._camera: Any = None
-        super().__init__(world, variant, size, render_mode)
+    _camera: Any = None
+    """The ``rgb_array`` camera, made at the first render."""
 
     def make_backend(self) -> Env:
         """Return the physics backend."""

@@ -37,7 +37,7 @@ from perception.two_rooms import TwoRoomsLook
 from robot_model import TILE_SIZE, load_robot
 from robot_model.home import ROBOT_PREFIX, reset_to_home
 from robot_model.tiles import tile_centre
-from scenes.arena import add_floor, add_tag, compile_arena, scene_root
+from scenes.arena import FloorLook, add_floor, add_tag, compile_arena, scene_root
 from worlds.two_rooms import TwoRooms
 
 WALL_HEIGHT = 2.0
@@ -65,6 +65,9 @@ CHARGER_TAG = "rfid_charger_pad"
 """Site name of the charging tile's own RFID tag (prefix ``rfid_charger_``)."""
 TAG_PREFIX = "rfid_tag_"
 """Site-name prefix of the floor tiles' RFID tags."""
+
+#: The floor: a checker of two warm greys, two tiles a square.
+FLOOR = FloorLook("checker", (0.74, 0.72, 0.68), (0.68, 0.66, 0.62), (0.35, 0.35, 0.35), 2)
 
 #: Marker colours, as named by :data:`perception.colour.COLOUR_RANGES`.
 DOOR_POST_COLOUR = "yellow"
@@ -174,20 +177,7 @@ def _corner(along: int, line: int, at: int) -> tuple[int, int]:
     return (at, line) if along == 0 else (line, at)
 
 
-def _materials(root: mjcf.RootElement, cols: int, rows: int) -> None:
-    root.asset.add(
-        "texture",
-        name="tiles",
-        type="2d",
-        builtin="checker",
-        width=256,
-        height=256,
-        rgb1=(0.74, 0.72, 0.68),
-        rgb2=(0.68, 0.66, 0.62),
-        mark="edge",
-        markrgb=(0.35, 0.35, 0.35),
-    )
-    root.asset.add("material", name="floor", texture="tiles", texrepeat=(cols / 2, rows / 2))
+def _materials(root: mjcf.RootElement) -> None:
     root.asset.add("material", name="wall", rgba=(0.62, 0.64, 0.68, 1))
     root.asset.add("material", name="pad", rgba=(0.25, 0.45, 0.30, 1))
     for colour, rgb in _RGB.items():
@@ -244,9 +234,9 @@ def build_scene(world: TwoRooms) -> mjcf.RootElement:
     root.visual.quality.offsamples = 0  # one fragment a pixel: colour and depth agree
     root.visual.__getattr__("global").offwidth = 1280
     root.visual.__getattr__("global").offheight = 960
-    _materials(root, cols, place.rows)
+    add_floor(root, cols, place.rows, light_height=6.0, look=FLOOR)
+    _materials(root)
     body = root.worldbody
-    add_floor(root, cols * TILE_SIZE, place.rows * TILE_SIZE, light_height=6.0)
     for tile, tag in zip(world.tiles, world.tags, strict=True):
         add_tag(body, f"{TAG_PREFIX}{tag}", place.centre(tile), group=4)
     for index, (start, end) in enumerate(wall_segments(world)):
@@ -325,7 +315,7 @@ class CompiledScene:
     def place_robot(self, tile: tuple[int, int], heading: int) -> None:
         """Reset the simulation with the robot at rest at home on ``tile`` facing ``heading``.
 
-        Resetting is the only time poses are written directly (DESIGN.md).
+        Resetting is the only time poses are written directly (docs/design.md).
         """
         model, data = self.model, self.data
         mujoco.mj_resetData(model, data)

@@ -1,4 +1,4 @@
-"""Properties every registered world must have (the domain contract of DESIGN.md)."""
+"""Properties every registered world must have (the domain contract of worlds/base.py)."""
 
 from __future__ import annotations
 

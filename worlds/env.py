@@ -49,7 +49,7 @@ class StepResult:
 
 
 class Env(Protocol):
-    """The environment interface of DESIGN.md.
+    """The environment interface (docs/design.md, "The Env contract").
 
     Implementations: :class:`SymbolicEnv` here, and the MuJoCo ``PhysicalEnv`` in
     ``scenes``.
