@@ -62,6 +62,83 @@ def _add_wall(worldbody: mjcf.Element, name: str, wall: WallSegment) -> None:
     )
 
 
+def scene_root(model: str, ambient: float) -> mjcf.RootElement:
+    """Return an empty scene with the physics every scene of the robot uses.
+
+    Angles in radians; 2 ms steps of the implicit-fast integrator; elliptic friction
+    cones with an impedance ratio of 10 (grasps hold without slip); a headlight of
+    grey ``ambient`` (0 to 1).
+    """
+    root = mjcf.RootElement(model=model)
+    root.compiler.angle = "radian"
+    root.option.timestep = 0.002
+    root.option.integrator = "implicitfast"
+    root.option.cone = "elliptic"
+    root.option.impratio = 10
+    root.visual.headlight.ambient = (ambient, ambient, ambient)
+    return root
+
+
+@dataclasses.dataclass(frozen=True)
+class FloorLook:
+    """How the floor's tile texture looks.
+
+    Attributes:
+        builtin: MuJoCo's built-in texture, ``"flat"`` or ``"checker"``.
+        rgb1: First colour, 0 to 1 each.
+        rgb2: Second colour (checker only); ``None`` for MuJoCo's default.
+        mark_rgb: Colour of the tile edges.
+        tiles_per_texture: Floor tiles one texture image spans along each axis.
+    """
+
+    builtin: str
+    rgb1: tuple[float, float, float]
+    rgb2: tuple[float, float, float] | None
+    mark_rgb: tuple[float, float, float]
+    tiles_per_texture: int = 1
+
+
+#: The arena's floor: plain tiles with dark edges.
+ARENA_FLOOR = FloorLook("flat", (0.76, 0.74, 0.70), None, (0.3, 0.3, 0.3))
+
+
+def add_floor(
+    root: mjcf.RootElement, cols: int, rows: int, light_height: float, look: FloorLook
+) -> None:
+    """Add the tiled floor plane over ``cols x rows`` tiles from the origin (texture
+    ``tiles``, material ``floor``) and a light ``light_height`` metres above its centre."""
+    colours = {"rgb1": look.rgb1} if look.rgb2 is None else {"rgb1": look.rgb1, "rgb2": look.rgb2}
+    root.asset.add(
+        "texture",
+        name="tiles",
+        type="2d",
+        builtin=look.builtin,
+        width=256,
+        height=256,
+        **colours,
+        mark="edge",
+        markrgb=look.mark_rgb,
+    )
+    repeat = (cols / look.tiles_per_texture, rows / look.tiles_per_texture)
+    root.asset.add("material", name="floor", texture="tiles", texrepeat=repeat)
+    width, depth = cols * TILE_SIZE, rows * TILE_SIZE
+    root.worldbody.add("light", pos=(0.5 * width, 0.5 * depth, light_height), dir=(0, 0, -1))
+    root.worldbody.add(
+        "geom",
+        name="floor",
+        type="plane",
+        pos=(0.5 * width, 0.5 * depth, 0),
+        size=(0.5 * width, 0.5 * depth, 0.1),
+        material="floor",
+    )
+
+
+def add_tag(body: mjcf.Element, name: str, xy: tuple[float, float], **style: object) -> None:
+    """Add an RFID tag: a thin disc site named ``name`` on the floor at ``xy`` (metres);
+    ``style`` holds site attributes such as ``material`` or ``group``."""
+    body.add("site", name=name, type="cylinder", pos=(*xy, 0.001), size=(0.03, 0.001), **style)
+
+
 def build_arena(
     cols: int,
     rows: int,
@@ -95,49 +172,13 @@ def build_arena(
     if not (0 <= robot_tile[0] < cols and 0 <= robot_tile[1] < rows):
         raise ArenaError(f"robot tile {robot_tile} lies outside the {cols} x {rows} arena")
 
-    arena = mjcf.RootElement(model="arena")
-    arena.compiler.angle = "radian"
-    arena.option.timestep = 0.002
-    arena.option.integrator = "implicitfast"
-    arena.option.cone = "elliptic"
-    arena.option.impratio = 10
-    arena.visual.headlight.ambient = (0.4, 0.4, 0.4)
-    arena.asset.add(
-        "texture",
-        name="tiles",
-        type="2d",
-        builtin="flat",
-        width=256,
-        height=256,
-        rgb1=(0.76, 0.74, 0.70),
-        mark="edge",
-        markrgb=(0.3, 0.3, 0.3),
-    )
-    arena.asset.add("material", name="floor", texture="tiles", texrepeat=(cols, rows))
+    arena = scene_root("arena", ambient=0.4)
+    add_floor(arena, cols, rows, light_height=4.0, look=ARENA_FLOOR)
     arena.asset.add("material", name="wall", rgba=(0.55, 0.60, 0.66, 1))
     arena.asset.add("material", name="tag", rgba=(0.9, 0.9, 0.2, 1))
-
-    width, depth = cols * TILE_SIZE, rows * TILE_SIZE
-    arena.worldbody.add("light", pos=(0.5 * width, 0.5 * depth, 4.0), dir=(0, 0, -1))
-    arena.worldbody.add(
-        "geom",
-        name="floor",
-        type="plane",
-        pos=(0.5 * width, 0.5 * depth, 0),
-        size=(0.5 * width, 0.5 * depth, 0.1),
-        material="floor",
-    )
     for col in range(cols):
         for row in range(rows):
-            x, y = tile_centre(col, row)
-            arena.worldbody.add(
-                "site",
-                name=f"tag_{col}_{row}",
-                type="cylinder",
-                pos=(x, y, 0.001),
-                size=(0.03, 0.001),
-                material="tag",
-            )
+            add_tag(arena.worldbody, f"tag_{col}_{row}", tile_centre(col, row), material="tag")
 
     walls = list(interior_walls)
     if outer_walls:
