@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -13,6 +12,7 @@ import numpy as np
 from learner.errors import UsageError
 from learner.executor import execute
 from learner.policy import Policy
+from learner.text_files import parse_json, read_text
 from worlds.base import World
 from worlds.env import Env, SymbolicEnv
 from worlds.errors import InvalidInstanceError
@@ -115,24 +115,21 @@ def read_instances(
 ) -> list[World[Any]]:
     """Read a JSON-lines file of instances in ``world``'s documented format.
 
+    Each instance is held to the limits :meth:`~worlds.base.World.check_limits`
+    states (those of random instances), and the file to :mod:`learner.text_files`'s.
+
     Raises:
         UsageError: If the file cannot be read, or a line is not JSON or not a
-            valid instance (the message names the line).
+            valid instance within the limits (the message names the line).
     """
-    try:
-        lines = Path(path).read_text().splitlines()
-    except OSError as error:
-        raise UsageError(f"cannot read instances file {str(path)!r}: {error.strerror}") from None
+    lines = read_text(path, "instances file", UsageError).splitlines()
     instances = []
     for number, line in enumerate(lines, start=1):
         if not line.strip():
             continue
+        document = parse_json(line, f"{path}:{number}", UsageError)
         try:
-            document = json.loads(line)
-        except json.JSONDecodeError as error:
-            raise UsageError(f"{path}:{number}: not JSON ({error.msg})") from None
-        try:
-            instances.append(world.from_json(document, variant))
+            instances.append(world.parse(document, variant))
         except InvalidInstanceError as error:
             raise UsageError(f"{path}:{number}: {error}") from None
     if not instances:

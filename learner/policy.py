@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from learner.errors import PolicyFormatError
+from learner.text_files import parse_json, read_text
 from worlds.base import World
 
 MAIN = 0
@@ -136,6 +137,7 @@ class Policy:
                 if not isinstance(action, str):
                     raise PolicyFormatError(f"action for {label} must be a string")
                 entries[(index, int(label[1:]))] = action
+        _check_columns(entries, len(policies))
         policy = cls(str(name), str(variant), entries, str(document.get("source", "")))
         if world is not None:
             policy.check(world)
@@ -149,6 +151,11 @@ class Policy:
         """
         if self.world != world.name:
             raise PolicyFormatError(f"policy is for world {self.world!r}, not {world.name!r}")
+        if self.variant != world.variant:
+            raise PolicyFormatError(
+                f"policy is for variant {self.variant!r} of {world.name}, not "
+                f"{world.variant!r}; valid variants: {', '.join(type(world).variants)}"
+            )
         valid = [a.name for a in world.actions]
         size = len(world.descriptor_table)
         for (_, descriptor), action in self.entries.items():
@@ -167,21 +174,14 @@ class Policy:
 
     @classmethod
     def load(cls, path: Path, world: World[Any] | None = None) -> Policy:
-        """Read a policy written by :meth:`save`.
+        """Read a policy written by :meth:`save` (:mod:`learner.text_files`'s limits).
 
         Raises:
-            PolicyFormatError: If the file is missing, not JSON, or malformed.
+            PolicyFormatError: If the file cannot be read, is not UTF-8 JSON, or is
+                malformed.
         """
-        try:
-            text = Path(path).read_text()
-        except OSError as error:
-            raise PolicyFormatError(
-                f"cannot read policy file {str(path)!r}: {error.strerror}"
-            ) from None
-        try:
-            document = json.loads(text)
-        except json.JSONDecodeError as error:
-            raise PolicyFormatError(f"policy file {str(path)!r} is not JSON: {error.msg}") from None
+        text = read_text(path, "policy file", PolicyFormatError)
+        document = parse_json(text, f"policy file {str(path)!r}", PolicyFormatError)
         return cls.from_json(document, world)
 
     # ------------------------------------------------------------------ table
@@ -204,6 +204,29 @@ class Policy:
             values = ["" if cell is None else str(cell) for cell in cells]
             lines.append(_row([f"D{number}", *values, *actions]))
         return "\n".join(lines) + "\n"
+
+
+def _check_columns(entries: Mapping[tuple[int, int], str], columns: int) -> None:
+    """Check that the sub-policy columns are ``x1..xK`` without gaps and that every
+    switch ``xk`` names one of them (so a policy's size is bounded by its file's).
+
+    Raises:
+        PolicyFormatError: Naming the missing column or the bad switch target.
+    """
+    last = columns - 1
+    used = {index for index, _ in entries}
+    if used and max(used) > last:
+        raise PolicyFormatError(
+            f"sub-policy {policy_column(max(used))!r} needs the columns x1 to "
+            f"{policy_column(max(used))}; the policy has {columns} columns"
+        )
+    for action in entries.values():
+        target = switch_target(action)
+        if target is not None and target > last:
+            valid = ", ".join(policy_column(k) for k in range(1, last + 1)) or "none"
+            raise PolicyFormatError(
+                f"switch {action!r} names no sub-policy of the policy; valid targets: {valid}"
+            )
 
 
 def format_descriptor_table(world: World[Any]) -> str:

@@ -102,6 +102,10 @@ class Corridor(World[Cell]):
     def random(cls, rng: np.random.Generator, size: int, variant: str | None = None) -> Self:
         return cls(size, variant)
 
+    def size(self) -> int:
+        """The number of cells."""
+        return self.length
+
     def to_json(self) -> dict[str, Any]:
         return {"length": self.length}
 

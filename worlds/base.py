@@ -32,6 +32,7 @@ from worlds.errors import (
     SizeOutOfRangeError,
     UnknownActionError,
     UnknownVariantError,
+    WorldError,
 )
 
 Config = TypeVar("Config", bound=Hashable)
@@ -267,6 +268,31 @@ class World(ABC, Generic[Config]):
                 illegal instance; the message names the bad value.
         """
 
+    @classmethod
+    def parse(cls, document: Any, variant: str | None = None) -> Self:
+        """Build an instance from a user's JSON document, within :meth:`check_limits`.
+
+        :meth:`from_json` for documents from outside (files, Gymnasium reset options):
+        a document that is not an object, or whose values are of a shape the world's
+        parser trips over, is refused like any other invalid instance.
+
+        Raises:
+            InvalidInstanceError: Naming the bad value (or the size and its limits).
+        """
+        if not isinstance(document, dict):
+            raise InvalidInstanceError(
+                f"a {cls.name} instance must be a JSON object, got {type(document).__name__}"
+            )
+        try:
+            instance = cls.from_json(document, variant)
+        except (TypeError, KeyError, IndexError, AttributeError, ValueError) as error:
+            if isinstance(error, WorldError):
+                raise
+            raise InvalidInstanceError(
+                f"not a valid {cls.name} instance ({type(error).__name__}: {error})"
+            ) from None
+        return instance.check_limits()
+
     @abstractmethod
     def relabelled(self, rng: np.random.Generator) -> tuple[Self, Callable[[Config], Config]]:
         """Return an equivalent instance with other object names, and the config map.
@@ -293,6 +319,24 @@ class World(ABC, Generic[Config]):
         Raises:
             InvalidInstanceError: On an option value the world cannot count.
         """
+
+    @abstractmethod
+    def size(self) -> int:
+        """Return the instance's size parameter, in :attr:`size_name` units.
+
+        It is the ``size`` that :meth:`random` would need to draw an instance this
+        large, so :meth:`check_limits` holds instances read from files to the same
+        limits as random ones.
+        """
+
+    def check_limits(self) -> Self:
+        """Return the instance after checking its size lies in :attr:`size_limits`.
+
+        Raises:
+            SizeOutOfRangeError: Naming the parameter, its value and the limits.
+        """
+        check_size(type(self), self.size())
+        return self
 
     def optimum(self) -> int | None:
         """Return the least number of physical actions that solves the instance.

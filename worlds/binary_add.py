@@ -260,6 +260,10 @@ class BinaryAdd(World[BinaryAddConfig]):
         digits = rng.integers(0, 2, size=(2, size))
         return cls(*("".join(str(int(d)) for d in row) for row in digits), variant)
 
+    def size(self) -> int:
+        """The size parameter: the number of bits of each addend."""
+        return len(self.addend1)
+
     def to_json(self) -> dict[str, Any]:
         """``{"addends": [addend1, addend2]}``."""
         return {"addends": [self.addend1, self.addend2]}

@@ -347,6 +347,10 @@ class Blocks(World[BlocksConfig]):
                 starts.append(cls(stacks, variant))
         return starts
 
+    def size(self) -> int:
+        """The size parameter: the number of blocks."""
+        return len(self.blocks)
+
     def to_json(self) -> dict[str, Any]:
         """``{"stacks": [[...], ...]}``, left to right, bottom block first."""
         return {"stacks": [list(stack) for stack in self.stacks]}

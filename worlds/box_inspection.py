@@ -266,6 +266,10 @@ class Inspect(World[InspectConfig]):
         check_size(cls, size)
         return cls([CONTENTS[int(k)] for k in rng.integers(0, 2, size=size)], variant=variant)
 
+    def size(self) -> int:
+        """The size parameter: the number of boxes on the belt."""
+        return len(self.contents)
+
     def to_json(self) -> dict[str, Any]:
         """``{"contents": [...], "names": [...]}``."""
         return {"contents": list(self.contents), "names": list(self.names)}

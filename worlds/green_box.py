@@ -312,6 +312,10 @@ class GreenBox(World[GreenBoxConfig]):
         """Return every start of ``size`` boxes in ``colours`` colours (5.4.6's test set)."""
         return [cls(pallets, colours, variant) for pallets in _arrangements(size, colours)]
 
+    def size(self) -> int:
+        """The size parameter: the number of pallets (or of boxes, if more)."""
+        return max(len(self.pallets), sum(len(p) for p in self.pallets))
+
     def to_json(self) -> dict[str, Any]:
         """``{"pallets": [...], "colours": M}``."""
         return {"pallets": list(self.pallets), "colours": self.colours}

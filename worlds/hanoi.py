@@ -217,6 +217,10 @@ class Hanoi(World[HanoiConfig]):
         """``size`` boxes with sizes ``1..size`` (the size of each box is immaterial)."""
         return cls(check_size(cls, size), variant=variant)
 
+    def size(self) -> int:
+        """The size parameter: the number of boxes."""
+        return self.boxes
+
     def to_json(self) -> dict[str, Any]:
         """``{"boxes": N, "sizes": [...]}``."""
         return {"boxes": self.boxes, "sizes": list(self.sizes)}

@@ -371,6 +371,10 @@ class KeyedRooms(World[KeyedRoomsConfig]):
         y = int(rng.integers(1, first.height + 1))
         return cls(rooms, (x, y, FOUR_HEADINGS[int(rng.integers(4))]), variant)
 
+    def size(self) -> int:
+        """The size parameter: the number of rooms."""
+        return len(self.rooms)
+
     def to_json(self) -> dict[str, Any]:
         """The module docstring's document."""
         return {

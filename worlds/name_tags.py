@@ -235,6 +235,10 @@ class NameTags(World[NameTagsConfig]):
         picks = rng.choice(len(NAME_POOL), size=size, replace=False)
         return cls([NAME_POOL[i] for i in picks], variant)
 
+    def size(self) -> int:
+        """The size parameter: the number of tags."""
+        return len(self.names)
+
     def to_json(self) -> dict[str, Any]:
         """``{"names": [...]}``."""
         return {"names": list(self.names)}

@@ -294,6 +294,10 @@ class TwoRooms(World[TwoRoomsConfig]):
         heading = HEADINGS[int(rng.integers(8))]
         return cls(orientation, rooms, doorway, charger, start, heading, variant=variant)
 
+    def size(self) -> int:
+        """The size parameter: the longest side of either room, in tiles."""
+        return max(max(side) for side in self.sizes)
+
     def to_json(self) -> dict[str, Any]:
         """The module docstring's document."""
         return {
