@@ -68,18 +68,21 @@ def execute(
 
     Failures are: no entry for the perceived descriptor, a repeated
     (configuration, sub-policy) pair (the policy loops), a recursive switch, ``Q``
-    outside a task-complete configuration, or more than ``max_actions`` actions.
+    outside a task-complete configuration, or more actions than the run's cap.
 
     Args:
         policy: The policy to run.
         env: Any Env-protocol environment.
         instance: The instance environment to reset to.
-        max_actions: Optional bound on physical plus mental actions.
+        max_actions: A bound on physical plus mental actions below the instance's
+            :meth:`~worlds.base.World.action_cap`, which every run has.
         trace: Record every perception cycle.
 
     Returns:
         The :class:`Execution` record.
     """
+    cap = instance.action_cap()
+    limit = cap if max_actions is None else min(max_actions, cap)
     env.reset(instance)
     world = env.world
     result = Execution()
@@ -128,11 +131,9 @@ def execute(
             result.mental_actions += 1
         if spec.switch is not None:
             subpolicy = 1 if spec.switch == "sub" else MAIN
-        if (
-            max_actions is not None
-            and result.physical_actions + result.mental_actions > max_actions
-        ):
-            result.reason = f"more than {max_actions} actions"
+        if result.physical_actions + result.mental_actions > limit:
+            whose = "the instance's action cap" if limit == cap else "max_actions"
+            result.reason = f"more than {limit:,} actions ({whose})"
             return result
 
 

@@ -4,7 +4,10 @@ from __future__ import annotations
 
 from learner.executor import execute
 from learner.policy import Policy
+from learner.reference import reference_policy
+from worlds.base import MAX_ACTION_CAP, MIN_ACTION_CAP
 from worlds.env import SymbolicEnv
+from worlds.hanoi import Hanoi
 from worlds.name_tags import NameTags
 
 WORLD = NameTags(["Ann", "Bob"])  # D1 at the start; R then reaches the goal (D5)
@@ -64,4 +67,18 @@ def test_returning_from_the_main_policy_is_refused() -> None:
 
 def test_an_action_bound_stops_a_long_run() -> None:
     run = execute(policy(main_D1="R", main_D5="Q"), SymbolicEnv(), WORLD, max_actions=0)
-    assert run.reason == "more than 0 actions"
+    assert run.reason == "more than 0 actions (max_actions)"
+
+
+def test_a_run_that_exceeds_the_instances_action_cap_fails_with_that_reason(monkeypatch) -> None:
+    instance = Hanoi(8)
+    monkeypatch.setattr(Hanoi, "action_cap", lambda self: 100)
+    run = execute(reference_policy(instance), SymbolicEnv(), instance)
+    assert not run.solved and run.reason == "more than 100 actions (the instance's action cap)"
+
+
+def test_the_action_cap_grows_with_the_instance_and_is_bounded() -> None:
+    assert Hanoi(3).action_cap() == MIN_ACTION_CAP
+    assert Hanoi(12).action_cap() == 4 * 2**12
+    assert Hanoi(30).action_cap() == MAX_ACTION_CAP
+    assert NameTags(["Bob", "Ann"]).action_cap() == max(MIN_ACTION_CAP, 100 * 9)

@@ -40,6 +40,13 @@ Config = TypeVar("Config", bound=Hashable)
 ActionKind = Literal["physical", "focus"]
 PolicySwitch = Literal["sub", "main"]
 
+#: :meth:`World.action_cap`'s actions per squared (size + 1).
+ACTIONS_PER_SIZE_SQUARED = 100
+#: The smallest action cap of a run.
+MIN_ACTION_CAP = 1_000
+#: The largest action cap of any run (about 20 s of the symbolic executor).
+MAX_ACTION_CAP = 2_000_000
+
 #: The feature value of a descriptor-table cell that matches anything ("don't care").
 DONT_CARE = None
 
@@ -338,6 +345,16 @@ class World(ABC, Generic[Config]):
         check_size(type(self), self.size())
         return self
 
+    def action_cap(self) -> int:
+        """Return the most actions (physical plus focus) a policy run may take here.
+
+        ``ACTIONS_PER_SIZE_SQUARED * (size + 1) ** 2``, at least
+        :data:`MIN_ACTION_CAP` and at most :data:`MAX_ACTION_CAP`: thirty times what
+        the published policies need on random instances of every world (at most
+        ``3.2 * (size + 1) ** 2``). Worlds whose solutions grow faster override it.
+        """
+        return bounded_cap(ACTIONS_PER_SIZE_SQUARED * (self.size() + 1) ** 2)
+
     def optimum(self) -> int | None:
         """Return the least number of physical actions that solves the instance.
 
@@ -349,6 +366,11 @@ class World(ABC, Generic[Config]):
     def describe(self) -> str:
         """Return a one-line human description of the instance."""
         return f"{self.name} {self.to_json()}"
+
+
+def bounded_cap(actions: int) -> int:
+    """Clip an action cap to ``[MIN_ACTION_CAP, MAX_ACTION_CAP]``."""
+    return max(MIN_ACTION_CAP, min(MAX_ACTION_CAP, actions))
 
 
 def check_size(cls: type[World[Any]], size: int) -> int:

@@ -23,7 +23,7 @@ from typing import Any, Self
 
 import numpy as np
 
-from worlds.base import Action, DescriptorTable, World, check_size, require
+from worlds.base import Action, DescriptorTable, World, bounded_cap, check_size, require
 from worlds.errors import InvalidInstanceError
 from worlds.registry import register
 
@@ -262,6 +262,11 @@ class Hanoi(World[HanoiConfig]):
     def optimum(self) -> int:
         """The Tower of Hanoi's ``2**N - 1`` moves."""
         return 2**self.boxes - 1
+
+    def action_cap(self) -> int:
+        """Four actions per optimal move (a move and a turn take two; twice that),
+        within :data:`worlds.base.MAX_ACTION_CAP` (so 20 boxes or more exceed it)."""
+        return bounded_cap(4 * 2**self.boxes)
 
 
 def _larger(first: tuple[int, ...], second: tuple[int, ...]) -> bool:
