@@ -13,24 +13,24 @@ and the per-part figures. ``baseline_summary.json`` holds the parts and the opti
 
 from __future__ import annotations
 
-import json
 import time
 from dataclasses import asdict
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from deictic.outputs import OutputSet
 from learner.baselines.protocol import Budget, BudgetExhaustedError, TrainingResult, train
 from learner.baselines.qlearning import QLearner, QLearningOptions
 from learner.baselines.rmax import RMaxLearner, RMaxOptions
 from learner.baselines.starts import baseline_variants, start_sets
 from learner.baselines.tabular import TabularTask
 from learner.errors import UsageError
-from learner.policy import write_atomically
 from worlds.base import World
 
 ALGORITHMS = ("qlearning", "rmax")
+#: The files a run writes into its output folder.
+OUTPUTS = ("stats.json", "baseline_summary.json")
 SECONDS_PER_ACTION = 1.0
 SECONDS_PER_EPISODE = 10.0
 
@@ -65,7 +65,7 @@ def run_baseline(
     variant: str | None = None,
     seed: int = 0,
     budget: Budget | None = None,
-    out_dir: Path | None = None,
+    outputs: OutputSet | None = None,
     quick: bool = False,
     qlearning: QLearningOptions | None = None,
     rmax: RMaxOptions | None = None,
@@ -78,8 +78,9 @@ def run_baseline(
         variant: A baseline variant (:func:`learner.baselines.starts.baseline_variants`).
         seed: Seeds the one :class:`numpy.random.Generator` of the run.
         budget: Action and episode limits over all parts together, and the episode cap.
-        out_dir: Where to write ``stats.json`` and ``baseline_summary.json`` (none if
-            ``None``). They are written before a budget error is raised.
+        outputs: Where to write :data:`OUTPUTS` (nothing if ``None``), only when
+            every part converged: a failed run leaves the folder as it was, and the
+            budget error carries its figures.
         quick: The reduced start sets.
         qlearning: Q-learning's tuning (defaults documented in its class).
         rmax: R-max's tuning.
@@ -112,17 +113,18 @@ def run_baseline(
             break
     stats = _stats(world.name, chosen, algo, seed, results, time.perf_counter() - began)
     stats["converged"] = len(results) == len(parts) and stats["converged"]
-    if out_dir is not None:
+    if outputs is not None and stats["converged"]:
         options = (
             asdict(qlearning or QLearningOptions())
             if algo == "qlearning"
             else asdict(rmax or RMaxOptions())
         )
-        summary = {**stats, "options": options, "budget": asdict(budget), "quick": quick}
-        write_atomically(Path(out_dir) / "stats.json", json.dumps(stats, indent=2) + "\n")
-        write_atomically(
-            Path(out_dir) / "baseline_summary.json", json.dumps(summary, indent=2) + "\n"
+        outputs.write_json("stats.json", stats)
+        outputs.write_json(
+            "baseline_summary.json",
+            {**stats, "options": options, "budget": asdict(budget), "quick": quick},
         )
+        outputs.commit()
     if not stats["converged"]:
         unsolved = f"{len(parts) - len(results)} of {len(parts)} parts not started"
         if results and not results[-1][1].converged:

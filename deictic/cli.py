@@ -2,22 +2,31 @@
 
 Each sub-command lives in its own module of :mod:`deictic.commands` (listed in
 ``COMMAND_MODULES``) defining ``NAME``, ``HELP``, ``add_arguments(parser)`` and
-``run(args) -> int``. Any :class:`~learner.errors.LearnerError` or
-:class:`~worlds.errors.WorldError` becomes a one-line ``deictic: error: ...`` on
-stderr and exit status 2, with no traceback.
+``run(args) -> int``. This module is the one place where failures become messages:
+any :class:`~learner.errors.LearnerError` or :class:`~worlds.errors.WorldError`, and
+any ``OSError``, ``UnicodeDecodeError`` or ``RecursionError`` on the way in or out,
+becomes a one-line ``deictic: error: ...`` on stderr and exit status 2, with no
+traceback; argparse's own errors get a "did you mean" for a mistyped choice; the
+option values no command can use are refused before any work
+(:func:`deictic.inputs.check_arguments`); and SIGINT or SIGTERM ends the run with
+``deictic: interrupted; DIR unchanged`` and exit status 130 or 143
+(:mod:`deictic.interrupts`, :mod:`deictic.outputs`).
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import re
 import sys
 from collections.abc import Sequence
 from typing import NoReturn
 
+from deictic import interrupts, outputs
 from deictic.commands import COMMAND_MODULES
+from deictic.inputs import check_arguments
 from learner.errors import LearnerError
-from worlds.errors import WorldError
+from worlds.errors import WorldError, did_you_mean
 
 EXIT_USAGE = 2
 
@@ -26,7 +35,11 @@ class OneLineErrorParser(argparse.ArgumentParser):
     """An argument parser whose errors are a single line and exit status 2."""
 
     def error(self, message: str) -> NoReturn:
-        """Print ``deictic: error: <message>`` and exit with status 2."""
+        """Print ``deictic: error: <message>`` (with a "did you mean") and exit 2."""
+        choice = re.search(r"invalid choice: '(.*)' \(choose from (.*)\)$", message)
+        if choice:
+            valid = [name.strip(" '") for name in choice.group(2).split(",")]
+            message += did_you_mean(choice.group(1), valid)
         self.exit(EXIT_USAGE, f"deictic: error: {message}\n")
 
 
@@ -50,16 +63,38 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the exit status."""
-    parser = build_parser()
-    args = parser.parse_args(argv)
+    outputs.CREATED.clear()
+    with interrupts.installed():
+        return _run(argv)
+
+
+def _run(argv: Sequence[str] | None) -> int:
+    """Parse and run one command, turning every failure into its one line."""
     try:
+        args = build_parser().parse_args(argv)
+        check_arguments(args)
         return int(args.run(args))
-    except (LearnerError, WorldError) as error:
-        message = str(error).splitlines()[0] if str(error) else type(error).__name__
-        print(f"deictic: error: {message}", file=sys.stderr)
-        return EXIT_USAGE
+    except interrupts.Interrupted as stop:
+        states = "; ".join(o.state() for o in outputs.CREATED) or "nothing written"
+        print(f"deictic: interrupted; {states}", file=sys.stderr)
+        return stop.exit_status
     except BrokenPipeError:
         return 0
+    except (LearnerError, WorldError) as error:
+        return fail(str(error).splitlines()[0] if str(error) else type(error).__name__)
+    except OSError as error:
+        where = f" {error.filename!r}" if error.filename else ""
+        return fail(f"{error.strerror or error}{where}")
+    except UnicodeDecodeError as error:
+        return fail(f"input is not UTF-8 text ({error.reason} at byte {error.start})")
+    except RecursionError:
+        return fail("input nested too deeply to read")
+
+
+def fail(message: str) -> int:
+    """Print ``deictic: error: <message>`` (one line) on stderr; return exit status 2."""
+    print(f"deictic: error: {message}", file=sys.stderr)
+    return EXIT_USAGE
 
 
 if __name__ == "__main__":

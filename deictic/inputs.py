@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from pathlib import Path
 from typing import Any
@@ -19,6 +20,49 @@ def add_world_argument(parser: argparse.ArgumentParser) -> None:
     """Add the positional ``WORLD`` and the ``--variant`` option."""
     parser.add_argument("world", metavar="WORLD", help="a registered world (see `deictic worlds`)")
     parser.add_argument("--variant", help="the world's action-set variant (default: its first)")
+
+
+#: Options (by ``dest``) that must be 0 or more.
+NON_NEGATIVE = frozenset({"seed", "max_subpolicies"})
+#: Options (by ``dest``) that must be 1 or more when given.
+POSITIVE = frozenset(
+    {"max_actions", "max_episodes", "episode_limit", "random", "repeats", "known_threshold"}
+    | {"max_size", "deepen_from", "colours"}
+)
+#: Options (by ``dest``) naming a path or a value that may not be empty.
+NOT_EMPTY = frozenset({"out", "policy", "instances", "instance", "world", "target", "variant"})
+
+
+def check_arguments(args: argparse.Namespace) -> None:
+    """Refuse option values no command can use, whatever the command.
+
+    Every float must be finite (``nan`` and ``inf`` would reach ``stats.json`` as
+    invalid JSON), the counts of :data:`POSITIVE` at least 1, those of
+    :data:`NON_NEGATIVE` at least 0, and the paths and names of :data:`NOT_EMPTY`
+    not empty.
+
+    Raises:
+        UsageError: Naming the option, the value and what it must be.
+    """
+    for dest, value in sorted(vars(args).items()):
+        flag = "--" + dest.replace("_", "-")
+        if isinstance(value, float) and not math.isfinite(value):
+            raise UsageError(f"{flag} {value} must be a finite number")
+        if isinstance(value, int) and not isinstance(value, bool):
+            if dest in NON_NEGATIVE and value < 0:
+                raise UsageError(f"{flag} {value} must be 0 or more")
+            if dest in POSITIVE and value < 1:
+                raise UsageError(f"{flag} {value} must be 1 or more")
+        if dest in NOT_EMPTY and isinstance(value, str | Path) and not str(value).strip():
+            shown = flag if dest not in ("world", "target") else dest.upper()
+            raise UsageError(f"{shown} {str(value)!r} is empty")
+
+
+def add_force_argument(parser: argparse.ArgumentParser) -> None:
+    """Add ``--force``: replace a previous run's files in ``--out`` (else refused)."""
+    parser.add_argument(
+        "--force", action="store_true", help="replace the files of a previous run in --out"
+    )
 
 
 def world_class(args: argparse.Namespace) -> type[World[Any]]:

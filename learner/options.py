@@ -8,6 +8,7 @@ is a field of :class:`LearnOptions`; ``docs/learner.md`` explains them.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Literal
 
@@ -142,8 +143,9 @@ class LearnOptions:
         if self.tie_rule not in TIE_RULES:
             raise UsageError(f"unknown tie rule {self.tie_rule!r}; valid: {', '.join(TIE_RULES)}")
         for name in ("mental_cost", "action_seconds", "episode_seconds"):
-            if getattr(self, name) < 0:
-                raise UsageError(f"{name} {getattr(self, name)} must not be negative")
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= 0):
+                raise UsageError(f"{name} {value} must be a finite number, 0 or more")
 
     @property
     def uses_memory(self) -> bool:

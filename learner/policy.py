@@ -14,14 +14,13 @@ from __future__ import annotations
 import json
 import os
 import re
-import tempfile
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from learner.errors import PolicyFormatError
-from learner.text_files import parse_json, read_text
+from learner.text_files import create_exclusive, parse_json, read_text
 from worlds.base import World
 
 MAIN = 0
@@ -246,15 +245,16 @@ def _row(cells: list[str]) -> str:
 def write_atomically(path: Path, text: str) -> None:
     """Write ``text`` to ``path`` through a temporary file and a rename.
 
-    A crash or an error leaves any earlier file at ``path`` intact.
+    A crash or an error leaves any earlier file at ``path`` intact; the file gets
+    the permissions the umask gives.
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    handle, temporary = create_exclusive(path.parent, path.name)
     try:
-        with os.fdopen(handle, "w") as stream:
+        with os.fdopen(handle, "w", encoding="utf-8") as stream:
             stream.write(text)
         os.replace(temporary, path)
     except BaseException:
-        Path(temporary).unlink(missing_ok=True)
+        temporary.unlink(missing_ok=True)
         raise

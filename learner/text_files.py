@@ -1,15 +1,17 @@
-"""Reading the user's text files (policies, instances): bounded, UTF-8, JSON.
+"""The user's text files: reading them bounded, UTF-8 and JSON; creating new ones.
 
 Every way a file can be unreadable (missing, a directory, a device or a pipe that
 never ends, too large, not UTF-8, JSON nested too deeply or with an integer too long)
 becomes one :class:`~learner.errors.LearnerError` naming the file and the reason,
-never a traceback or a read that does not return.
+never a traceback or a read that does not return. New files are created with the
+permissions the umask gives (``0666 & ~umask``), never ``0600``.
 """
 
 from __future__ import annotations
 
 import json
 import os
+import secrets
 import stat
 from pathlib import Path
 from typing import Any
@@ -71,3 +73,23 @@ def parse_json(text: str, where: str, error: type[LearnerError]) -> Any:
         raise error(f"{where} is not usable JSON: nested too deeply") from None
     except ValueError as failure:
         raise error(f"{where} is not usable JSON: {failure}") from None
+
+
+def create_exclusive(directory: Path, name: str) -> tuple[int, Path]:
+    """Create a new hidden file ``.NAME.<random>.tmp.SUFFIX`` in ``directory``.
+
+    It ends in ``name``'s own suffix, since video writers choose their format by it.
+
+    Returns:
+        The open file descriptor (write-only) and the path.
+
+    Raises:
+        OSError: If the file cannot be created.
+    """
+    suffix = Path(name).suffix
+    while True:
+        path = Path(directory) / f".{name}.{secrets.token_hex(4)}.tmp{suffix}"
+        try:
+            return os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666), path
+        except FileExistsError:
+            continue

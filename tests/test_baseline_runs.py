@@ -1,4 +1,4 @@
-"""run_baseline: the stats.json of deictic learn, and a budget error that still writes it."""
+"""run_baseline: the stats.json of deictic learn, and a budget error that writes nothing."""
 
 from __future__ import annotations
 
@@ -6,7 +6,8 @@ import json
 
 import pytest
 
-from deictic.baseline_runs import metric_minutes, run_baseline
+from deictic.baseline_runs import OUTPUTS, metric_minutes, run_baseline
+from deictic.outputs import OutputSet
 from learner.baselines.protocol import Budget, BudgetExhaustedError
 from learner.errors import UsageError
 from worlds.hanoi import Hanoi
@@ -27,7 +28,7 @@ STATS_KEYS = {
 
 
 def test_stats_json_has_the_deictic_learners_keys(tmp_path) -> None:
-    stats = run_baseline(Hanoi, "rmax", variant="3", out_dir=tmp_path)
+    stats = run_baseline(Hanoi, "rmax", variant="3", outputs=OutputSet(tmp_path, OUTPUTS))
     written = json.loads((tmp_path / "stats.json").read_text())
     assert set(written) >= STATS_KEYS and written["converged"] is True
     assert written["tied_policies"] is None and written["policy_entries"] > 0
@@ -44,11 +45,14 @@ def test_the_same_seed_gives_the_same_stats() -> None:
     assert first["episodes"] == second["episodes"]
 
 
-def test_an_exhausted_budget_writes_unconverged_stats_then_raises(tmp_path) -> None:
+def test_an_exhausted_budget_raises_and_leaves_the_output_folder_as_it_was(tmp_path) -> None:
+    (tmp_path / "stats.json").write_text("earlier\n")
+    outputs = OutputSet(tmp_path, OUTPUTS, force=True)
     with pytest.raises(BudgetExhaustedError, match=r"ran out of its budget \(--max-actions 200\)"):
-        run_baseline(NameTags, "qlearning", budget=Budget(max_actions=200), out_dir=tmp_path)
-    written = json.loads((tmp_path / "stats.json").read_text())
-    assert written["converged"] is False and written["physical_actions"] == 200
+        run_baseline(NameTags, "qlearning", budget=Budget(max_actions=200), outputs=outputs)
+    outputs.discard()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["stats.json"]
+    assert (tmp_path / "stats.json").read_text() == "earlier\n"
 
 
 def test_an_unknown_algorithm_names_the_valid_ones() -> None:

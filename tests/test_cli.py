@@ -113,7 +113,7 @@ def test_render_robot_writes_the_png_and_nothing_else(capsys, tmp_path: Path) ->
             "multiples of 16",
         ),
         (("bench", "arms"), "unknown benchmark 'arms'; valid: skills"),
-        (("bench", "skills", "--repeats", "0"), "--repeats 0 must be at least 1"),
+        (("bench", "skills", "--repeats", "0"), "--repeats 0 must be 1 or more"),
     ],
 )
 def test_render_and_bench_reject_bad_arguments_in_one_line(capsys, argv, message) -> None:

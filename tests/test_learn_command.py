@@ -52,10 +52,13 @@ def test_a_variant_and_a_fixed_max_size_are_passed_on(tmp_path: Path) -> None:
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (["--algo", "greedy"], "unknown algorithm 'greedy'; valid: basic, memory, reversing"),
+        (
+            ["--algo", "greedy"],
+            "unknown --algo 'greedy'; valid: basic, memory, reversing, qlearning, rmax",
+        ),
         (["--backend", "unity"], "unknown backend 'unity'; valid: symbolic, mujoco"),
         (["--backend", "mujoco"], "world 'name_tags' has no MuJoCo scene"),
-        (["--max-size", "0"], "max_size 0 must be a positive number of entries"),
+        (["--max-size", "0"], "--max-size 0 must be 1 or more"),
         (["--variant", "fast"], "unknown variant 'fast' for name_tags"),
     ],
 )

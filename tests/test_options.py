@@ -33,7 +33,9 @@ def test_memory_and_undo_follow_from_the_algorithm() -> None:
         ("deepening", "sideways", "unknown deepening 'sideways'"),
         ("deepen_from", 0, "deepen_from 0 must be a positive size"),
         ("tie_rule", "coin", "unknown tie rule 'coin'"),
-        ("episode_seconds", -1.0, "episode_seconds -1.0 must not be negative"),
+        ("episode_seconds", -1.0, "episode_seconds -1.0 must be a finite number, 0 or more"),
+        ("action_seconds", float("nan"), "action_seconds nan must be a finite number"),
+        ("episode_seconds", float("inf"), "episode_seconds inf must be a finite number"),
     ],
 )
 def test_a_bad_option_is_refused_with_a_message_naming_it(

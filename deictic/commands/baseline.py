@@ -11,7 +11,9 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from deictic.baseline_runs import ALGORITHMS, run_baseline
+from deictic.baseline_runs import ALGORITHMS, OUTPUTS, run_baseline
+from deictic.inputs import add_force_argument
+from deictic.outputs import OutputSet
 from learner.baselines.protocol import EPISODE_STEP_LIMIT, Budget
 from learner.baselines.qlearning import QLearningOptions
 from learner.baselines.rmax import RMaxOptions
@@ -52,26 +54,32 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="R-max: attempts before a pair is known",
     )
     parser.add_argument("--quick", action="store_true", help="the reduced start sets")
-    parser.add_argument("--out", required=True, type=Path, help="output directory")
+    parser.add_argument("--out", required=True, help="output directory")
+    add_force_argument(parser)
 
 
 def run(args: argparse.Namespace) -> int:
     """Train, write the files and print one summary line."""
-    stats = run_baseline(
-        get_world(args.world),
-        args.algo,
-        variant=args.variant,
-        seed=args.seed,
-        budget=Budget(args.max_actions, args.max_episodes, args.episode_limit),
-        out_dir=args.out,
-        quick=args.quick,
-        qlearning=QLearningOptions(args.learning_rate, args.discount, args.epsilon),
-        rmax=RMaxOptions(args.known_threshold),
-    )
+    cls = get_world(args.world)
+    budget = Budget(args.max_actions, args.max_episodes, args.episode_limit)
+    qlearning = QLearningOptions(args.learning_rate, args.discount, args.epsilon)
+    rmax = RMaxOptions(args.known_threshold)
+    with OutputSet(args.out, OUTPUTS, force=args.force) as outputs:
+        stats = run_baseline(
+            cls,
+            args.algo,
+            variant=args.variant,
+            seed=args.seed,
+            budget=budget,
+            outputs=outputs,
+            quick=args.quick,
+            qlearning=qlearning,
+            rmax=rmax,
+        )
     print(
         f"{stats['algo']} on {stats['world']} ({stats['variant']}): solved all "
         f"{stats['starts']:,} starts after {stats['physical_actions']:,} physical and "
         f"{stats['mental_actions']:,} focus actions, {stats['episodes']:,} episodes, "
-        f"{stats['metric_minutes'] / 1440:.3g} days; wrote {args.out / 'stats.json'}"
+        f"{stats['metric_minutes'] / 1440:.3g} days; wrote {Path(args.out) / 'stats.json'}"
     )
     return 0

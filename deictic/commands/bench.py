@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import argparse
-import os
 
+from deictic.backends import use_offscreen_gl
 from deictic.inputs import print_json
 from learner.errors import UsageError
 
@@ -25,9 +25,7 @@ def run(args: argparse.Namespace) -> int:
     """Run the benchmark and print one row per skill."""
     if args.suite not in SUITES:
         raise UsageError(f"unknown benchmark {args.suite!r}; valid: {', '.join(SUITES)}")
-    if args.repeats < 1:
-        raise UsageError(f"--repeats {args.repeats} must be at least 1")
-    os.environ.setdefault("MUJOCO_GL", "egl")
+    use_offscreen_gl()
     from scenes.arm_bench import bench_arm_skills
     from scenes.skill_bench import bench_skills
 

@@ -9,18 +9,17 @@ descriptor perceived (:mod:`deictic.backends`).
 from __future__ import annotations
 
 import argparse
-import json
 import sys
-from pathlib import Path
 
 from tqdm import tqdm
 
 from deictic.backends import BACKENDS, make_env
-from deictic.inputs import add_world_argument, world_class
+from deictic.inputs import add_force_argument, add_world_argument, world_class
+from deictic.outputs import OutputSet, json_text
 from learner.errors import UsageError
 from learner.learn import learn
 from learner.options import ALGORITHMS, CANDIDATE_ORDERS, DEEPENINGS, TIE_RULES, LearnOptions
-from learner.policy import write_atomically
+from worlds.errors import did_you_mean
 
 NAME = "learn"
 HELP = (
@@ -30,6 +29,8 @@ HELP = (
 
 #: Baselines that ``--algo`` hands to ``deictic baseline`` (default tuning).
 BASELINES = ("qlearning", "rmax")
+#: The files written into ``--out``.
+OUTPUTS = ("policy.json", "policy.md", "stats.json")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -44,6 +45,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--max-actions", type=int, help="qlearning/rmax: action budget")
     parser.add_argument("--max-episodes", type=int, help="qlearning/rmax: episode budget")
     parser.add_argument("--out", required=True, metavar="DIR", help="directory for the outputs")
+    add_force_argument(parser)
     parser.add_argument(
         "--max-size", type=int, help="maxSize: the entry limit (default: none, every cell)"
     )
@@ -100,30 +102,40 @@ def options_from(args: argparse.Namespace) -> LearnOptions:
 
 def run(args: argparse.Namespace) -> int:
     """Learn, write the three files, print a one-line summary."""
+    if args.algo not in ALGORITHMS + BASELINES:
+        valid = ALGORITHMS + BASELINES
+        raise UsageError(
+            f"unknown --algo {args.algo!r}; valid: {', '.join(valid)}"
+            f"{did_you_mean(args.algo, valid)}"
+        )
     if args.algo in BASELINES:
         return run_baseline(args)
+    if args.max_actions is not None or args.max_episodes is not None:
+        raise UsageError(
+            f"--max-actions and --max-episodes apply to --algo {', '.join(BASELINES)}, "
+            f"not {args.algo!r}"
+        )
     cls = world_class(args)
-    env = make_env(args.backend, cls.name)
     options = options_from(args)
-    out = Path(args.out)
-    if out.exists() and not out.is_dir():
-        raise UsageError(f"--out {str(out)!r} exists and is not a directory")
-    with tqdm(desc=f"learn {cls.name} ({options.algo})", file=sys.stderr, leave=False) as bar:
+    with OutputSet(args.out, OUTPUTS, force=args.force) as outputs:
+        env = make_env(args.backend, cls.name)
+        with tqdm(desc=f"learn {cls.name} ({options.algo})", file=sys.stderr, leave=False) as bar:
 
-        def progress(index: int, total: int, size: int) -> None:
-            bar.set_postfix_str(f"example {index + 1}/{total}, maxSize {size}")
-            bar.update(1)
+            def progress(index: int, total: int, size: int) -> None:
+                bar.set_postfix_str(f"example {index + 1}/{total}, maxSize {size}")
+                bar.update(1)
 
-        result = learn(cls, args.variant, options, env=env, progress=progress)
-    example = cls.training_examples(result.variant)[0]
-    stats = result.stats(args.backend)
-    write_atomically(out / "policy.json", json.dumps(result.policy.to_json(), indent=2) + "\n")
-    write_atomically(out / "policy.md", result.policy.format_table(example))
-    write_atomically(out / "stats.json", json.dumps(stats, indent=2) + "\n")
+            result = learn(cls, args.variant, options, env=env, progress=progress)
+        example = cls.training_examples(result.variant)[0]
+        stats = result.stats(args.backend)
+        outputs.write_text("policy.json", json_text(result.policy.to_json()))
+        outputs.write_text("policy.md", result.policy.format_table(example))
+        outputs.write_text("stats.json", json_text(stats))
+        outputs.commit()
     print(
         f"{cls.name}/{result.variant} {options.algo}: {stats['physical_actions']} physical "
         f"actions, {stats['episodes']} episodes, {stats['metric_minutes']:.1f} min, "
-        f"{stats['policy_entries']} entries, {stats['tied_policies']} tied; wrote {out}/"
+        f"{stats['policy_entries']} entries, {stats['tied_policies']} tied; wrote {args.out}/"
     )
     return 0
 
@@ -141,6 +153,7 @@ def run_baseline(args: argparse.Namespace) -> int:
             f"--backend {args.backend} is not available for {args.algo}; valid: symbolic"
         )
     argv = [args.world, "--algo", args.algo, "--seed", str(args.seed), "--out", args.out]
+    argv += ["--force"] if args.force else []
     for flag, value in (
         ("--variant", args.variant),
         ("--max-actions", args.max_actions),

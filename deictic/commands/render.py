@@ -10,19 +10,20 @@
 from __future__ import annotations
 
 import argparse
-import os
-import tempfile
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from deictic.backends import use_offscreen_gl
 from deictic.filming import film
-from deictic.inputs import load_policy
+from deictic.inputs import add_force_argument, load_policy
+from deictic.outputs import OutputSet
 from learner.errors import UsageError
 from learner.evaluate import read_instances
 from worlds.base import World
+from worlds.errors import did_you_mean
 from worlds.registry import get_world, world_names
 
 NAME = "render"
@@ -42,6 +43,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "target", metavar="TARGET", help=f"what to render: {', '.join(TARGETS)} or a world"
     )
     parser.add_argument("--out", required=True, help="output file: .png, or .mp4 for videos")
+    add_force_argument(parser)
     parser.add_argument("--skill", help=f"robot: film one arm skill: {', '.join(SKILLS)}")
     parser.add_argument("--width", type=int, default=640, help="width (of one view), pixels")
     parser.add_argument("--height", type=int, default=480, help="height (of one view), pixels")
@@ -58,7 +60,10 @@ def run(args: argparse.Namespace) -> int:
         return _robot(args)
     if args.target not in world_names():
         valid = ", ".join((*TARGETS, *world_names()))
-        raise UsageError(f"unknown render target {args.target!r}; valid targets: {valid}")
+        raise UsageError(
+            f"unknown render target {args.target!r}; valid targets: {valid}"
+            f"{did_you_mean(args.target, (*TARGETS, *world_names()))}"
+        )
     return _world(args)
 
 
@@ -70,12 +75,15 @@ def _robot(args: argparse.Namespace) -> int:
         what = "a skill video" if args.skill else "the robot views"
         raise UsageError(f"--out {args.out!r} must end in {suffix} for {what}")
     if args.skill is not None and args.skill not in SKILLS:
-        raise UsageError(f"unknown skill {args.skill!r}; valid skills: {', '.join(SKILLS)}")
+        raise UsageError(
+            f"unknown skill {args.skill!r}; valid skills: {', '.join(SKILLS)}"
+            f"{did_you_mean(args.skill, SKILLS)}"
+        )
     if not (16 <= args.width <= 4096 and 16 <= args.height <= 4096):
         raise UsageError(f"size {args.width}x{args.height} is out of range; 16 to 4096")
     if args.skill and (args.width % 16 or args.height % 16):
         raise UsageError(f"video size {args.width}x{args.height} must be multiples of 16")
-    os.environ.setdefault("MUJOCO_GL", "egl")
+    use_offscreen_gl()
     if args.skill:
         from scenes.arm_video import render_skill_video
 
@@ -87,24 +95,21 @@ def _robot(args: argparse.Namespace) -> int:
         def draw(path: Path) -> None:
             render_robot_views(path, width=args.width, height=args.height)
 
-    write_through_temporary(out, draw)
+    write_through_temporary(args, draw)
     print(out)
     return 0
 
 
-def write_through_temporary(out: Path, draw: Callable[[Path], None]) -> None:
-    """Call ``draw`` on a temporary file beside ``out``, then rename it to ``out``.
+def write_through_temporary(args: argparse.Namespace, draw: Callable[[Path], None]) -> None:
+    """Call ``draw`` on a temporary file beside ``--out``, then rename it to ``--out``.
 
-    Whatever was at ``out`` stays intact if drawing fails.
+    ``--out`` is checked first (:class:`deictic.outputs.OutputSet`); whatever was
+    there stays intact if drawing fails or is interrupted, and an earlier file is
+    replaced only with ``--force``.
     """
-    out.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(dir=out.parent, prefix=f".{out.stem}.", suffix=out.suffix)
-    os.close(handle)
-    try:
-        draw(Path(temporary))
-        os.replace(temporary, out)
-    finally:
-        Path(temporary).unlink(missing_ok=True)
+    with OutputSet.single_file(args.out, force=args.force) as outputs:
+        draw(outputs.temporary(outputs.names[0]))
+        outputs.commit()
 
 
 def _instance(args: argparse.Namespace, cls: type[World[Any]]) -> World[Any]:
@@ -129,16 +134,16 @@ def _world(args: argparse.Namespace) -> int:
     cls.check_variant(args.variant)
     instance = _instance(args, cls)
     policy = load_policy(args.policy, instance)
-    os.environ.setdefault("MUJOCO_GL", "egl")
+    use_offscreen_gl()
     result: list[Any] = []
 
     def draw(path: Path) -> None:
         result.extend(film(policy, instance, path, (args.width, args.height)))
 
-    write_through_temporary(out, draw)
+    write_through_temporary(args, draw)
     execution, frames = result
     print(
-        f"{cls.name}: {'solved' if execution.solved else 'not solved'} in "
+        f"{cls.name}: {'solved' if execution.solved else f'not solved ({execution.reason})'} in "
         f"{execution.physical_actions} physical actions; wrote {frames} frames to {out}"
     )
     return 0 if execution.solved else 1

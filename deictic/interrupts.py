@@ -1,0 +1,65 @@
+"""Ctrl-C and SIGTERM: one line and exit 130/143, outputs as they were or complete.
+
+:func:`installed` makes SIGINT and SIGTERM raise :class:`Interrupted` in the main
+thread, so every ``finally`` and context manager on the way out runs (temporary
+files are removed, video writers closed). :func:`deferred` holds both signals back
+while a set of outputs is renamed into place (:mod:`deictic.outputs`), so a run
+stopped at any moment leaves its output folder either unchanged or complete.
+"""
+
+from __future__ import annotations
+
+import signal
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
+from types import FrameType
+
+#: The signals that end a run.
+SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+
+class Interrupted(BaseException):
+    """SIGINT or SIGTERM arrived; a ``BaseException`` so no ``except Exception`` eats it.
+
+    Attributes:
+        signum: The signal number.
+        exit_status: The shell's convention, ``128 + signum`` (130, 143).
+    """
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signal.Signals(signum).name)
+        self.signum = signum
+        self.exit_status = 128 + signum
+
+
+def _raise(signum: int, frame: FrameType | None) -> None:
+    raise Interrupted(signum)
+
+
+@contextmanager
+def installed() -> Iterator[None]:
+    """Make SIGINT and SIGTERM raise :class:`Interrupted` inside the block.
+
+    The previous handlers come back when it ends. Outside the main thread (where
+    Python cannot set handlers) the block runs with the handlers as they are.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = {number: signal.signal(number, _raise) for number in SIGNALS}
+    try:
+        yield
+    finally:
+        for number, handler in previous.items():
+            signal.signal(number, handler)
+
+
+@contextmanager
+def deferred() -> Iterator[None]:
+    """Hold SIGINT and SIGTERM back inside the block; they arrive when it ends."""
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, SIGNALS)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
