@@ -14,7 +14,7 @@ use encoders and touch. Parts:
 * ``failures``: closing on nothing, an unreachable target and an object knocked out of the
   hand during a carry, each with its own typed failure.
 
-Run it as ``MUJOCO_GL=egl PYTHONPATH=. python benchmarks/arm_skills_acceptance.py`` (``--help``
+Run it as ``MUJOCO_GL=egl python -m benchmarks.arm_skills_acceptance`` (``--help``
 for the sizes); it prints a JSON summary.
 """
 

@@ -3,7 +3,7 @@
 Every action's end pose (ground truth from the simulator) is compared with the predicted tile
 centre and heading. The predictor is the plain grid model: L and R turn by one step, F moves to
 the next tile unless that tile lies outside a walled room, in which case the robot must refuse
-and stay. Run it as ``PYTHONPATH=. python benchmarks/base_skills_accuracy.py`` (``--help`` for
+and stay. Run it as ``python -m benchmarks.base_skills_accuracy`` (``--help`` for
 the sizes); it prints a JSON summary and a markdown table.
 """
 

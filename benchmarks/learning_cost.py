@@ -1,6 +1,6 @@
 """Learning cost of every world and algorithm beside the seed's Tables 6.1, 6.2, 6.5.
 
-Run: ``PYTHONPATH=. python benchmarks/learning_cost.py [--algos basic,memory,reversing]
+Run: ``python -m benchmarks.learning_cost [--algos basic,memory,reversing]
 [--worlds name_tags,hanoi] [--check]``.
 
 For each world (each variant) and algorithm it prints our physical actions, episodes

@@ -1,6 +1,6 @@
 """Actions per second of the Q-learning loop on each world's comparison start set.
 
-Usage: ``PYTHONPATH=. python benchmarks/qlearning_speed.py [--actions N] [--quick]``.
+Usage: ``python -m benchmarks.qlearning_speed [--actions N] [--quick]``.
 
 For every world with a baseline protocol, trains Q-learning (default tuning, seed 0)
 for at most ``--actions`` actions and reports two rates measured side by side:

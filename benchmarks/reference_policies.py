@@ -1,6 +1,6 @@
 """Run every published policy on the seed's full held-out test sets.
 
-Usage: ``python benchmarks/reference_policies.py [--seed S]``. Prints a markdown table
+Usage: ``python -m benchmarks.reference_policies [--seed S]``. Prints a markdown table
 (solved, mean and max physical actions, optimality ratio, wall seconds and instances
 per second of the symbolic executor).
 """

@@ -5,7 +5,7 @@ Prints, per part, the instances solved, the mean and max physical and mental (fo
 and policy) actions, how many runs used exactly the optimum number of block moves,
 and the seconds.
 
-Run: ``PYTHONPATH=. python benchmarks/reference_policies_blocks.py [count] [seed]``.
+Run: ``python -m benchmarks.reference_policies_blocks [count] [seed]``.
 """
 
 from __future__ import annotations

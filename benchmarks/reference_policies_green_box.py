@@ -6,7 +6,7 @@ actions and cost, and the seconds; then, on every start of 2 to 5 boxes, how oft
 the policy's cost equals the least cost (Dijkstra, :mod:`worlds.cheapest`) and its
 physical actions the least number (breadth-first search), with the worst cases.
 
-Run: ``PYTHONPATH=. python benchmarks/reference_policies_green_box.py [count] [seed]``.
+Run: ``python -m benchmarks.reference_policies_green_box [count] [seed]``.
 """
 
 from __future__ import annotations

@@ -3,7 +3,7 @@
 The tests stop at 12 boxes; this runs the published policy up to 20 boxes (about a
 million moves) and prints, per size, the moves taken, the optimum and the seconds.
 
-Run: ``PYTHONPATH=. python benchmarks/reference_policies_hanoi.py [max_boxes]``.
+Run: ``python -m benchmarks.reference_policies_hanoi [max_boxes]``.
 """
 
 from __future__ import annotations

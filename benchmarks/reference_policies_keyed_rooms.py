@@ -1,6 +1,6 @@
 """Table 5.26's policy on many random keyed-rooms environments of 1 to 5 rooms.
 
-Usage: ``PYTHONPATH=. python benchmarks/reference_policies_keyed_rooms.py [environments]``
+Usage: ``python -m benchmarks.reference_policies_keyed_rooms [environments]``
 
 Prints the environments solved, the mean and maximum physical actions, and how often
 the policy's action count equals the breadth-first-search optimum, for all

@@ -1,6 +1,6 @@
 """Table 1.1's policy on every start of many random two-rooms instances.
 
-Usage: ``PYTHONPATH=. python benchmarks/reference_policies_two_rooms.py [instances] [side]``
+Usage: ``python -m benchmarks.reference_policies_two_rooms [instances] [side]``
 
 Prints the number of starts solved, the mean and maximum physical actions, and how
 often the policy's action count equals the optimum (a breadth-first search backward

@@ -1,6 +1,6 @@
 """Regenerate the seed's learning-cost comparisons from real runs.
 
-Usage: ``PYTHONPATH=. python benchmarks/seed_tables.py [--quick] [--no-deictic]
+Usage: ``python -m benchmarks.seed_tables [--quick] [--no-deictic]
 [--tables 5.6,5.33] [--seed S] [--max-actions N] [--out DIR]``.
 
 For Tables 5.6, 5.13, 5.18, 5.23, 5.27, 5.33, section 1.1.6's two-room run and

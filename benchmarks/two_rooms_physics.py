@@ -1,6 +1,6 @@
 """Two-rooms on the MuJoCo backend: policies on 50 physics starts, per-action wall time.
 
-Usage: ``MUJOCO_GL=egl python benchmarks/two_rooms_physics.py [--policy P] [--seed S]
+Usage: ``MUJOCO_GL=egl python -m benchmarks.two_rooms_physics [--policy P] [--seed S]
 [--learn]``. Draws 5 random instances of different sizes (3 to 7 tiles a side, any
 orientation, doorway and charger) and 10 random starts in each, runs the policy
 (``reference``: Table 1.1, or a ``policy.json``) on the physics backend with the
