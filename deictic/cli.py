@@ -10,7 +10,9 @@ traceback; argparse's own errors get a "did you mean" for a mistyped choice; the
 option values no command can use are refused before any work
 (:func:`deictic.inputs.check_arguments`); and SIGINT or SIGTERM ends the run with
 ``deictic: interrupted; DIR unchanged`` and exit status 130 or 143
-(:mod:`deictic.interrupts`, :mod:`deictic.outputs`).
+(:mod:`deictic.interrupts`, :mod:`deictic.outputs`). The signal handlers are in
+place before the commands (NumPy, Gymnasium, the worlds) are imported, so a Ctrl-C
+during start-up ends the same way.
 """
 
 from __future__ import annotations
@@ -24,9 +26,7 @@ from typing import NoReturn
 
 from deictic import interrupts, outputs
 from deictic.commands import COMMAND_MODULES
-from deictic.inputs import check_arguments
 from learner.errors import LearnerError
-from worlds.errors import WorldError, did_you_mean
 
 EXIT_USAGE = 2
 
@@ -36,6 +36,8 @@ class OneLineErrorParser(argparse.ArgumentParser):
 
     def error(self, message: str) -> NoReturn:
         """Print ``deictic: error: <message>`` (with a "did you mean") and exit 2."""
+        from worlds.errors import did_you_mean
+
         choice = re.search(r"invalid choice: '(.*)' \(choose from (.*)\)$", message)
         if choice:
             valid = [name.strip(" '") for name in choice.group(2).split(",")]
@@ -71,24 +73,46 @@ def main(argv: Sequence[str] | None = None) -> int:
 def _run(argv: Sequence[str] | None) -> int:
     """Parse and run one command, turning every failure into its one line."""
     try:
+        from deictic.inputs import check_arguments
+
         args = build_parser().parse_args(argv)
         check_arguments(args)
         return int(args.run(args))
     except interrupts.Interrupted as stop:
-        states = "; ".join(o.state() for o in outputs.CREATED) or "nothing written"
-        print(f"deictic: interrupted; {states}", file=sys.stderr)
-        return stop.exit_status
-    except BrokenPipeError:
-        return 0
-    except (LearnerError, WorldError) as error:
-        return fail(str(error).splitlines()[0] if str(error) else type(error).__name__)
-    except OSError as error:
+        return interrupted(stop)
+    except (LearnerError, OSError, UnicodeDecodeError, RecursionError) as error:
+        stop = interrupts.interruption(error)
+        if stop is not None:
+            return interrupted(stop)
+        return 0 if isinstance(error, BrokenPipeError) else fail(one_line(error))
+    except Exception as error:
+        from worlds.errors import WorldError
+
+        stop = interrupts.interruption(error)
+        if stop is not None:
+            return interrupted(stop)
+        if not isinstance(error, WorldError):
+            raise
+        return fail(one_line(error))
+
+
+def interrupted(stop: interrupts.Interrupted) -> int:
+    """Print ``deictic: interrupted; DIR unchanged`` (or complete); return 130 or 143."""
+    states = "; ".join(o.state() for o in outputs.CREATED) or "nothing written"
+    print(f"deictic: interrupted; {states}", file=sys.stderr)
+    return stop.exit_status
+
+
+def one_line(error: BaseException) -> str:
+    """The first line of ``error``'s message, the file named for an ``OSError``."""
+    if isinstance(error, OSError) and not isinstance(error, LearnerError):
         where = f" {error.filename!r}" if error.filename else ""
-        return fail(f"{error.strerror or error}{where}")
-    except UnicodeDecodeError as error:
-        return fail(f"input is not UTF-8 text ({error.reason} at byte {error.start})")
-    except RecursionError:
-        return fail("input nested too deeply to read")
+        return f"{error.strerror or error}{where}"
+    if isinstance(error, UnicodeDecodeError):
+        return f"input is not UTF-8 text ({error.reason} at byte {error.start})"
+    if isinstance(error, RecursionError):
+        return "input nested too deeply to read"
+    return str(error).splitlines()[0] if str(error) else type(error).__name__
 
 
 def fail(message: str) -> int:

@@ -33,6 +33,21 @@ class Interrupted(BaseException):
         self.exit_status = 128 + signum
 
 
+def interruption(error: BaseException | None) -> Interrupted | None:
+    """Return the :class:`Interrupted` that ``error`` is or was raised while handling.
+
+    Cleaning up after a signal can fail in turn (a video encoder that got the same
+    Ctrl-C closes its pipe); the run still ended because of the signal.
+    """
+    seen: set[int] = set()
+    while error is not None and id(error) not in seen:
+        if isinstance(error, Interrupted):
+            return error
+        seen.add(id(error))
+        error = error.__cause__ or error.__context__
+    return None
+
+
 def _raise(signum: int, frame: FrameType | None) -> None:
     raise Interrupted(signum)
 
@@ -57,9 +72,26 @@ def installed() -> Iterator[None]:
 
 @contextmanager
 def deferred() -> Iterator[None]:
-    """Hold SIGINT and SIGTERM back inside the block; they arrive when it ends."""
-    previous = signal.pthread_sigmask(signal.SIG_BLOCK, SIGNALS)
+    """Hold SIGINT and SIGTERM back inside the block; they arrive when it ends.
+
+    In the main thread the handlers are swapped for ones that only note the signal
+    (a signal blocked in one thread would still reach Python through any other
+    thread), and a noted signal is raised again once the handlers are back.
+    Elsewhere the block runs with the signals blocked in its thread.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        previous_mask = signal.pthread_sigmask(signal.SIG_BLOCK, SIGNALS)
+        try:
+            yield
+        finally:
+            signal.pthread_sigmask(signal.SIG_SETMASK, previous_mask)
+        return
+    noted: list[int] = []
+    previous = {number: signal.signal(number, lambda s, _: noted.append(s)) for number in SIGNALS}
     try:
         yield
     finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+        for number, handler in previous.items():
+            signal.signal(number, handler)
+        for number in dict.fromkeys(noted):
+            signal.raise_signal(number)

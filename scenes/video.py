@@ -107,7 +107,12 @@ class Mp4Writer:
         path.parent.mkdir(parents=True, exist_ok=True)
         self.frames = 0
         self._writer = imageio_ffmpeg.write_frames(
-            str(path), (width, height), fps=fps, codec="libx264", pix_fmt_out="yuv420p"
+            str(path),
+            (width, height),
+            fps=fps,
+            codec="libx264",
+            pix_fmt_out="yuv420p",
+            ffmpeg_log_level="quiet",  # failures surface as exceptions, not log lines
         )
         self._writer.send(None)
 
