@@ -20,6 +20,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import re
+import signal
 import sys
 from collections.abc import Sequence
 from typing import NoReturn
@@ -77,7 +78,9 @@ def _run(argv: Sequence[str] | None) -> int:
 
         args = build_parser().parse_args(argv)
         check_arguments(args)
-        return int(args.run(args))
+        status = int(args.run(args))
+        stop = interrupts.received()
+        return status if stop is None else interrupted(stop)
     except interrupts.Interrupted as stop:
         return interrupted(stop)
     except (LearnerError, OSError, UnicodeDecodeError, RecursionError) as error:
@@ -121,5 +124,17 @@ def fail(message: str) -> int:
     return EXIT_USAGE
 
 
+def program() -> NoReturn:
+    """The ``deictic`` program: :func:`main` on ``sys.argv``, then exit with its status.
+
+    Once the run has ended, SIGINT and SIGTERM are ignored while the interpreter
+    shuts down (the outputs are final; MuJoCo's renderers take a moment to close).
+    """
+    status = main()
+    for number in interrupts.SIGNALS:
+        signal.signal(number, signal.SIG_IGN)
+    sys.exit(status)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    program()

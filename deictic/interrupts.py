@@ -9,11 +9,14 @@ stopped at any moment leaves its output folder either unchanged or complete.
 
 from __future__ import annotations
 
+import functools
 import signal
+import sys
 import threading
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from types import FrameType
+from typing import Any
 
 #: The signals that end a run.
 SIGNALS = (signal.SIGINT, signal.SIGTERM)
@@ -48,24 +51,49 @@ def interruption(error: BaseException | None) -> Interrupted | None:
     return None
 
 
+#: The signals received inside :func:`installed`, in order.
+RECEIVED: list[Interrupted] = []
+
+
 def _raise(signum: int, frame: FrameType | None) -> None:
-    raise Interrupted(signum)
+    stop = Interrupted(signum)
+    RECEIVED.append(stop)
+    raise stop
+
+
+def _swallow_interrupted(unraisable: Any, fallback: Callable[[Any], None]) -> None:
+    """An :class:`Interrupted` raised inside a finaliser (``__del__``) is noted in
+    :data:`RECEIVED`, not printed; anything else goes to ``fallback``."""
+    if not isinstance(unraisable.exc_value, Interrupted):
+        fallback(unraisable)
+
+
+def received() -> Interrupted | None:
+    """The first signal received inside :func:`installed`, even one that Python could
+    not raise (it arrived in a finaliser and was swallowed), or ``None``."""
+    return RECEIVED[0] if RECEIVED else None
 
 
 @contextmanager
 def installed() -> Iterator[None]:
     """Make SIGINT and SIGTERM raise :class:`Interrupted` inside the block.
 
-    The previous handlers come back when it ends. Outside the main thread (where
-    Python cannot set handlers) the block runs with the handlers as they are.
+    The previous handlers come back when it ends. A signal that arrives while a
+    finaliser runs cannot unwind the run (Python ignores exceptions there); it is
+    noted all the same (:func:`received`). Outside the main thread (where Python
+    cannot set handlers) the block runs with the handlers as they are.
     """
     if threading.current_thread() is not threading.main_thread():
         yield
         return
+    RECEIVED.clear()
     previous = {number: signal.signal(number, _raise) for number in SIGNALS}
+    hook = sys.unraisablehook
+    sys.unraisablehook = functools.partial(_swallow_interrupted, fallback=hook)
     try:
         yield
     finally:
+        sys.unraisablehook = hook
         for number, handler in previous.items():
             signal.signal(number, handler)
 
