@@ -36,7 +36,9 @@ def read_text(path: Path | str, what: str, error: type[LearnerError]) -> str:
     """
     shown = repr(str(path))
     try:
-        with open(path, "rb") as stream:
+        # Non-blocking, so that opening a FIFO returns at once (and is then refused).
+        handle = os.open(path, os.O_RDONLY | os.O_NONBLOCK)
+        with os.fdopen(handle, "rb") as stream:
             if not stat.S_ISREG(os.fstat(stream.fileno()).st_mode):
                 raise error(f"cannot read {what} {shown}: not a regular file")
             data = stream.read(MAX_INPUT_BYTES + 1)
