@@ -11,7 +11,9 @@ trial is *unchanged* when the folder is byte for byte as before, *complete* when
 holds every output file of this run (JSON files parse) and nothing of the previous
 run, and *broken* otherwise (a mix, a missing file, a temporary file left). It also
 checks the exit status (130 or 143 with one ``deictic: interrupted; ...`` line, or
-0 if the command finished first) and that no traceback was printed. ``evaluate``
+0 if the command finished first) and that no traceback was printed; a signal that
+comes during the interpreter's start-up, before the CLI has set its handlers, takes
+its default action (the table says so). ``evaluate``
 writes no files: its trials check the status, the message and that ``--json``
 output is either absent or complete.
 """
@@ -128,10 +130,15 @@ def trial(name: str, delay: float, signum: int, previous: bool, work: Path) -> d
     else:
         complete = status == 0 and json.loads(stdout)["instances"] == 300
         folder = "complete" if complete else ("unchanged" if not stdout else "broken: stdout")
+    if status == -signum and not stderr:
+        exit_ok, shown = False, f"killed at {delay:.2f} s, before the CLI's handlers"
+    else:
+        shown = "ok" if exit_ok else f"bad ({status}: {lines[-1:] if lines else ''})"
     return {
         "command": name,
         "signal": signal.Signals(signum).name,
-        "exit": "ok" if exit_ok else f"bad ({status}: {lines[-1:] if lines else ''})",
+        "delay": f"{delay:.3f}",
+        "exit": shown,
         "folder": folder,
         "finished_first": str(status == 0),
     }
@@ -160,7 +167,9 @@ def main() -> None:
                 signum = SIGNALS[index % 2]
                 rows.append(trial(name, delay, signum, index % 4 < 2, work))
                 print(rows[-1], file=sys.stderr)
-    counts = Counter((r["command"], r["signal"], r["folder"], r["exit"]) for r in rows)
+    counts = Counter(
+        (r["command"], r["signal"], r["folder"], r["exit"].split(" at ")[0]) for r in rows
+    )
     lines = [
         f"{len(rows)} kills ({args.kills_per_command} per command, seed {args.seed}).",
         "",
@@ -170,8 +179,14 @@ def main() -> None:
     for (command, signum, folder, exit_ok), count in sorted(counts.items()):
         lines.append(f"| {command} | {signum} | {folder} | {exit_ok} | {count} |")
     finished = sum(r["finished_first"] == "True" for r in rows)
-    broken = sum(r["folder"].startswith("broken") or r["exit"] != "ok" for r in rows)
-    lines += ["", f"finished before the signal: {finished}; broken or bad exit: {broken}"]
+    broken = sum(r["folder"].startswith("broken") for r in rows)
+    bad = [r for r in rows if r["exit"] != "ok"]
+    lines += [
+        "",
+        f"finished before the signal: {finished}; broken folders: {broken}; "
+        f"other exits: {len(bad)}",
+        *(f"- {r['command']} {r['signal']}: {r['exit']}" for r in bad),
+    ]
     table = "\n".join(lines) + "\n"
     print(table, end="")
     if args.out is not None:

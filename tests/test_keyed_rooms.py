@@ -354,3 +354,9 @@ def test_backing_up_and_putting_down_undo_a_door_passage_a_pick_up_and_the_exit(
     assert world.undo(over, "P", lifted) == ("D", "NK", "NK")
     assert world.undo(over, "NK", world.step(over, "NK")) == ("NK", "NK")
     assert world.undo(over, "F", world.step(over, "F")) == ()
+
+
+def test_room_layouts_count_in_closed_form_up_to_the_largest_room() -> None:
+    # 199,959,840 is what enumerating every key multiset of a 6 x 6 room gave.
+    assert KeyedRooms.count(room=(6, 6)) == {"room_layouts": 199_959_840}
+    assert KeyedRooms.count(room=(9, 9)) == {"room_layouts": 5_003_418_600}

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from collections import deque
 from collections.abc import Sequence
-from itertools import combinations_with_replacement
+from math import comb
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -81,7 +81,7 @@ def door_positions(width: int, height: int) -> list[tuple[tuple[int, int], str]]
 
 
 def count_room_layouts(room: Any, colours: Sequence[str]) -> int:
-    """Count one room's partial environments by enumeration (5.6.1).
+    """Count one room's partial environments (5.6.1): doors by enumeration, keys in closed form.
 
     The rule that reproduces the seed's 884,520 for a 3 x 3 room with red, blue and
     green: an exit door at any wall tile of any wall (12 positions: a corner tile has
@@ -106,13 +106,14 @@ def count_room_layouts(room: Any, colours: Sequence[str]) -> int:
     width, height = room
     positions = door_positions(width, height)
     doors = sum(1 for _, exit_wall in positions for _, wall in positions if wall != exit_wall)
-    pairs = [((x, y), c) for x in range(width) for y in range(height) for c in colours]
+    # Multisets of ``number`` (tile, colour) pairs out of ``pairs``, less those without
+    # the exit colour: C(n + k - 1, k) - C(n - tiles + k - 1, k), in closed form.
+    tiles = width * height
+    pairs = tiles * len(colours)
     key_sets = sum(
-        1
-        for colour in colours
+        comb(pairs + number - 1, number) - comb(pairs - tiles + number - 1, number)
+        for _ in colours
         for number in (1, 2, 3)
-        for keys in combinations_with_replacement(pairs, number)
-        if any(c == colour for _, c in keys)
     )
     return doors * key_sets
 
