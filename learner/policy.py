@@ -14,13 +14,13 @@ from __future__ import annotations
 import json
 import os
 import re
-import tempfile
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from learner.errors import PolicyFormatError
+from learner.text_files import create_exclusive, parse_json, read_text
 from worlds.base import World
 
 MAIN = 0
@@ -136,6 +136,7 @@ class Policy:
                 if not isinstance(action, str):
                     raise PolicyFormatError(f"action for {label} must be a string")
                 entries[(index, int(label[1:]))] = action
+        _check_columns(entries, len(policies))
         policy = cls(str(name), str(variant), entries, str(document.get("source", "")))
         if world is not None:
             policy.check(world)
@@ -149,6 +150,11 @@ class Policy:
         """
         if self.world != world.name:
             raise PolicyFormatError(f"policy is for world {self.world!r}, not {world.name!r}")
+        if self.variant != world.variant:
+            raise PolicyFormatError(
+                f"policy is for variant {self.variant!r} of {world.name}, not "
+                f"{world.variant!r}; valid variants: {', '.join(type(world).variants)}"
+            )
         valid = [a.name for a in world.actions]
         size = len(world.descriptor_table)
         for (_, descriptor), action in self.entries.items():
@@ -167,21 +173,14 @@ class Policy:
 
     @classmethod
     def load(cls, path: Path, world: World[Any] | None = None) -> Policy:
-        """Read a policy written by :meth:`save`.
+        """Read a policy written by :meth:`save` (:mod:`learner.text_files`'s limits).
 
         Raises:
-            PolicyFormatError: If the file is missing, not JSON, or malformed.
+            PolicyFormatError: If the file cannot be read, is not UTF-8 JSON, or is
+                malformed.
         """
-        try:
-            text = Path(path).read_text()
-        except OSError as error:
-            raise PolicyFormatError(
-                f"cannot read policy file {str(path)!r}: {error.strerror}"
-            ) from None
-        try:
-            document = json.loads(text)
-        except json.JSONDecodeError as error:
-            raise PolicyFormatError(f"policy file {str(path)!r} is not JSON: {error.msg}") from None
+        text = read_text(path, "policy file", PolicyFormatError)
+        document = parse_json(text, f"policy file {str(path)!r}", PolicyFormatError)
         return cls.from_json(document, world)
 
     # ------------------------------------------------------------------ table
@@ -206,6 +205,29 @@ class Policy:
         return "\n".join(lines) + "\n"
 
 
+def _check_columns(entries: Mapping[tuple[int, int], str], columns: int) -> None:
+    """Check that the sub-policy columns are ``x1..xK`` without gaps and that every
+    switch ``xk`` names one of them (so a policy's size is bounded by its file's).
+
+    Raises:
+        PolicyFormatError: Naming the missing column or the bad switch target.
+    """
+    last = columns - 1
+    used = {index for index, _ in entries}
+    if used and max(used) > last:
+        raise PolicyFormatError(
+            f"sub-policy {policy_column(max(used))!r} needs the columns x1 to "
+            f"{policy_column(max(used))}; the policy has {columns} columns"
+        )
+    for action in entries.values():
+        target = switch_target(action)
+        if target is not None and target > last:
+            valid = ", ".join(policy_column(k) for k in range(1, last + 1)) or "none"
+            raise PolicyFormatError(
+                f"switch {action!r} names no sub-policy of the policy; valid targets: {valid}"
+            )
+
+
 def format_descriptor_table(world: World[Any]) -> str:
     """Return a world's descriptor table as markdown (blank = don't care)."""
     table = world.descriptor_table
@@ -223,15 +245,16 @@ def _row(cells: list[str]) -> str:
 def write_atomically(path: Path, text: str) -> None:
     """Write ``text`` to ``path`` through a temporary file and a rename.
 
-    A crash or an error leaves any earlier file at ``path`` intact.
+    A crash or an error leaves any earlier file at ``path`` intact; the file gets
+    the permissions the umask gives.
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    handle, temporary = create_exclusive(path.parent, path.name)
     try:
-        with os.fdopen(handle, "w") as stream:
+        with os.fdopen(handle, "w", encoding="utf-8") as stream:
             stream.write(text)
         os.replace(temporary, path)
     except BaseException:
-        Path(temporary).unlink(missing_ok=True)
+        temporary.unlink(missing_ok=True)
         raise

@@ -32,12 +32,20 @@ from worlds.errors import (
     SizeOutOfRangeError,
     UnknownActionError,
     UnknownVariantError,
+    WorldError,
 )
 
 Config = TypeVar("Config", bound=Hashable)
 
 ActionKind = Literal["physical", "focus"]
 PolicySwitch = Literal["sub", "main"]
+
+#: :meth:`World.action_cap`'s actions per squared (size + 1).
+ACTIONS_PER_SIZE_SQUARED = 100
+#: The smallest action cap of a run.
+MIN_ACTION_CAP = 1_000
+#: The largest action cap of any run (about 20 s of the symbolic executor).
+MAX_ACTION_CAP = 2_000_000
 
 #: The feature value of a descriptor-table cell that matches anything ("don't care").
 DONT_CARE = None
@@ -267,6 +275,31 @@ class World(ABC, Generic[Config]):
                 illegal instance; the message names the bad value.
         """
 
+    @classmethod
+    def parse(cls, document: Any, variant: str | None = None) -> Self:
+        """Build an instance from a user's JSON document, within :meth:`check_limits`.
+
+        :meth:`from_json` for documents from outside (files, Gymnasium reset options):
+        a document that is not an object, or whose values are of a shape the world's
+        parser trips over, is refused like any other invalid instance.
+
+        Raises:
+            InvalidInstanceError: Naming the bad value (or the size and its limits).
+        """
+        if not isinstance(document, dict):
+            raise InvalidInstanceError(
+                f"a {cls.name} instance must be a JSON object, got {type(document).__name__}"
+            )
+        try:
+            instance = cls.from_json(document, variant)
+        except (TypeError, KeyError, IndexError, AttributeError, ValueError) as error:
+            if isinstance(error, WorldError):
+                raise
+            raise InvalidInstanceError(
+                f"not a valid {cls.name} instance ({type(error).__name__}: {error})"
+            ) from None
+        return instance.check_limits()
+
     @abstractmethod
     def relabelled(self, rng: np.random.Generator) -> tuple[Self, Callable[[Config], Config]]:
         """Return an equivalent instance with other object names, and the config map.
@@ -294,6 +327,34 @@ class World(ABC, Generic[Config]):
             InvalidInstanceError: On an option value the world cannot count.
         """
 
+    @abstractmethod
+    def size(self) -> int:
+        """Return the instance's size parameter, in :attr:`size_name` units.
+
+        It is the ``size`` that :meth:`random` would need to draw an instance this
+        large, so :meth:`check_limits` holds instances read from files to the same
+        limits as random ones.
+        """
+
+    def check_limits(self) -> Self:
+        """Return the instance after checking its size lies in :attr:`size_limits`.
+
+        Raises:
+            SizeOutOfRangeError: Naming the parameter, its value and the limits.
+        """
+        check_size(type(self), self.size())
+        return self
+
+    def action_cap(self) -> int:
+        """Return the most actions (physical plus focus) a policy run may take here.
+
+        ``ACTIONS_PER_SIZE_SQUARED * (size + 1) ** 2``, at least
+        :data:`MIN_ACTION_CAP` and at most :data:`MAX_ACTION_CAP`: thirty times what
+        the published policies need on random instances of every world (at most
+        ``3.2 * (size + 1) ** 2``). Worlds whose solutions grow faster override it.
+        """
+        return bounded_cap(ACTIONS_PER_SIZE_SQUARED * (self.size() + 1) ** 2)
+
     def optimum(self) -> int | None:
         """Return the least number of physical actions that solves the instance.
 
@@ -305,6 +366,11 @@ class World(ABC, Generic[Config]):
     def describe(self) -> str:
         """Return a one-line human description of the instance."""
         return f"{self.name} {self.to_json()}"
+
+
+def bounded_cap(actions: int) -> int:
+    """Clip an action cap to ``[MIN_ACTION_CAP, MAX_ACTION_CAP]``."""
+    return max(MIN_ACTION_CAP, min(MAX_ACTION_CAP, actions))
 
 
 def check_size(cls: type[World[Any]], size: int) -> int:
