@@ -14,8 +14,10 @@ from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any
 
+from learner.best_first import learn_best_first
 from learner.errors import LearningFailedError
 from learner.extend import Entries, PolicySearch, SearchCounts, used_subpolicies
+from learner.legality import LearnedLegality
 from learner.memory import Explorer
 from learner.metric import metric_minutes
 from learner.options import LearnOptions
@@ -162,8 +164,16 @@ def learn_policy(
     """
     if not examples:
         raise LearningFailedError("there are no training examples to learn from")
-    explorer = Explorer(env, options)
     counts = SearchCounts()
+    if options.algo == "fast":
+        legality = LearnedLegality()
+        explorer = Explorer(env, options, legality)
+        successes, sizes = learn_best_first(explorer, examples, options, counts, legality)
+        counts.failed_actions = explorer.failed_actions
+        least = min(cost for cost, _ in successes)
+        size = max(len(entries) for _, entries in successes)
+        return [(c, p) for c, p in successes if c == least], counts, sizes, size
+    explorer = Explorer(env, options)
     fewest = 0 if options.subpolicy_deepening else options.max_subpolicies
     for subpolicies in range(fewest, options.max_subpolicies + 1):
         limited = replace(options, max_subpolicies=subpolicies)

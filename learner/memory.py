@@ -20,11 +20,12 @@ from __future__ import annotations
 
 import heapq
 from collections.abc import Hashable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from itertools import count
 from typing import Any
 
 from learner.errors import NondeterminismError
+from learner.legality import LearnedLegality
 from learner.options import LearnOptions
 from learner.reversing import undo_route
 from worlds.base import World
@@ -204,11 +205,16 @@ class Explorer:
     Args:
         env: Any Env-protocol environment.
         options: The learner's options (algorithm and metric times).
+        legality: Told about every transition performed, when given
+            (:mod:`learner.legality`).
     """
 
-    def __init__(self, env: Env, options: LearnOptions) -> None:
+    def __init__(
+        self, env: Env, options: LearnOptions, legality: LearnedLegality | None = None
+    ) -> None:
         self.env = env
         self.options = options
+        self.legality = legality
         self._memories: dict[int, TransitionMemory] = {}
         self._starts: dict[int, Outcome] = {}
         self._instances: dict[int, World[Any]] = {}
@@ -261,9 +267,25 @@ class Explorer:
 
     # ------------------------------------------------------------ actions
     def recall(self, state: Hashable, action: str) -> Outcome | None:
-        """Return the remembered outcome of ``action`` in ``state`` (offline), if any."""
+        """Return the remembered outcome of ``action`` in ``state`` (offline), if any.
+
+        With :attr:`LearnOptions.shares_physical_parts`, an action's outcome is also
+        known from any action declaring the same physical part.
+        """
         memory = self.memory
-        return None if memory is None else memory.recall(state, action)
+        if memory is None:
+            return None
+        known = memory.recall(state, action)
+        if known is not None or not self.options.shares_physical_parts:
+            return known
+        spec = self.world.action(action)
+        part = spec.physical_part or action
+        for other in self.world.actions:
+            if other.name != action and (other.physical_part or other.name) == part:
+                shared = memory.recall(state, other.name)
+                if shared is not None:
+                    return replace(shared, cost=spec.cost)
+        return None
 
     def nearest(self, needs: list[tuple[Hashable, str]]) -> tuple[Hashable, str]:
         """Return the transition in ``needs`` that the robot can reach most cheaply.
@@ -278,7 +300,7 @@ class Explorer:
         for position, (state, _) in enumerate(needs):
             order.setdefault(state, position)
         best: tuple[float, int] | None = None
-        if not self.options.uses_undo or not self._on_current:
+        if self.options.resets_when_cheaper or not self._on_current:
             reset = self.options.episode_seconds
             for state, position in order.items():
                 option = (reset + memory.route_from_start(state)[0], position)
@@ -301,7 +323,7 @@ class Explorer:
         """
         memory = self.memory
         if memory is not None:
-            known = memory.recall(state, action)
+            known = self.recall(state, action)
             if known is not None:
                 return known
             self._travel(memory, state)
@@ -342,6 +364,9 @@ class Explorer:
         self, memory: TransitionMemory, state: Hashable, action: str, outcome: Outcome
     ) -> None:
         memory.record(state, action, outcome, self.seconds_of((action,)))
+        perceived = memory.perceived.get(state)  # not between the steps of an undo route
+        if self.legality is not None and perceived is not None:
+            self.legality.observe(perceived[0], action, outcome.state != state)
         if self.options.uses_undo and outcome.state != state:
             self._learn_undo(memory, state, action, outcome.state)
 
@@ -375,13 +400,13 @@ class Explorer:
             if here == target:
                 return
             limit = None
-            if not self.options.uses_undo:
+            if self.options.resets_when_cheaper:
                 limit = self.options.episode_seconds + via_start
             direct = memory.cheapest_route(here, target, limit=limit)
             if direct is not None:
                 self._follow(direct[1], target)
                 return
-            if self.options.uses_undo:
+            if not self.options.resets_when_cheaper:
                 raise NondeterminismError("no known route back; the undo actions did not return")
         self._reset()
         self._follow(from_start, target)

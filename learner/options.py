@@ -13,8 +13,14 @@ from typing import Literal
 
 from learner.errors import UsageError
 
-Algorithm = Literal["basic", "memory", "reversing"]
-ALGORITHMS: tuple[Algorithm, ...] = ("basic", "memory", "reversing")
+Algorithm = Literal["basic", "memory", "reversing", "fast"]
+ALGORITHMS: tuple[Algorithm, ...] = ("basic", "memory", "reversing", "fast")
+
+Legality = Literal["trust", "defer", "defer-until-failure"]
+LEGALITIES: tuple[Legality, ...] = ("trust", "defer", "defer-until-failure")
+
+Anytime = Literal["off", "replay"]
+ANYTIMES: tuple[Anytime, ...] = ("off", "replay")
 
 CandidateOrder = Literal["actions-first", "switches-first"]
 CANDIDATE_ORDERS: tuple[CandidateOrder, ...] = ("actions-first", "switches-first")
@@ -34,7 +40,10 @@ class LearnOptions:
         algo: ``"basic"`` (chapter 4: a new episode for every trial policy),
             ``"memory"`` (6.2: transition memory, offline replay, catching up) or
             ``"reversing"`` (6.4: memory, and backing up by undo actions instead of
-            resetting, so one episode per training example).
+            resetting, so one episode per training example) or ``"fast"`` (memory and
+            undo actions with the best-first trial scheduler of
+            :mod:`learner.best_first`, learned legality, shared physical parts and
+            resets when cheaper; not exact: see ``docs/learner.md``).
         max_size: ``maxSize`` of Figure 4.4: the most entries a policy may have
             before a learning situation stops extending it. ``None`` (the default)
             is no limit: the number of ``(sub-policy, descriptor)`` cells, so every
@@ -101,6 +110,22 @@ class LearnOptions:
             (the first in search order).
         action_seconds: Seconds per physical action in the seed's metric (1).
         episode_seconds: Seconds per episode set-up in the seed's metric (10).
+        legality: ``fast`` only: what an action that changed nothing teaches
+            (:mod:`learner.legality`). ``"defer"`` (default): it is presumed illegal
+            under the descriptor it was tried in, and candidate entries that would
+            try it again there are deferred until it is seen legal under that
+            descriptor, or until the trials of their size are exhausted without a
+            success; ``"defer-until-failure"``: deferred until the search would
+            otherwise fail; ``"trust"``: every candidate is tried.
+        share_physical_parts: ``fast`` only: one performed outcome of an action
+            tells the outcome of every action declaring the same physical part
+            (:attr:`worlds.base.Action.physical_part`; default ``True``).
+        reset_when_cheaper: ``fast`` only: to reach a state, a reset plus the known
+            route from the start is taken when it is cheaper than the undo route
+            (default ``True``; ``reversing`` always backs up by undo actions).
+        anytime: ``fast`` only: ``"off"`` (default) searches the last example's
+            size level to the end; ``"replay"`` stops at the first policy that
+            also passes the experience-only check of :mod:`learner.anytime`.
     """
 
     algo: Algorithm = "memory"
@@ -120,6 +145,10 @@ class LearnOptions:
     tie_rule: TieRule = "coverage"
     action_seconds: float = 1.0
     episode_seconds: float = 10.0
+    legality: Legality = "defer"
+    share_physical_parts: bool = True
+    reset_when_cheaper: bool = True
+    anytime: Anytime = "off"
 
     def __post_init__(self) -> None:
         if self.algo not in ALGORITHMS:
@@ -141,6 +170,12 @@ class LearnOptions:
             )
         if self.tie_rule not in TIE_RULES:
             raise UsageError(f"unknown tie rule {self.tie_rule!r}; valid: {', '.join(TIE_RULES)}")
+        if self.legality not in LEGALITIES:
+            raise UsageError(
+                f"unknown legality rule {self.legality!r}; valid: {', '.join(LEGALITIES)}"
+            )
+        if self.anytime not in ANYTIMES:
+            raise UsageError(f"unknown anytime mode {self.anytime!r}; valid: {', '.join(ANYTIMES)}")
         for name in ("mental_cost", "action_seconds", "episode_seconds"):
             if getattr(self, name) < 0:
                 raise UsageError(f"{name} {getattr(self, name)} must not be negative")
@@ -152,5 +187,15 @@ class LearnOptions:
 
     @property
     def uses_undo(self) -> bool:
-        """Whether the learner backs up by undo actions (``reversing``)."""
-        return self.algo == "reversing"
+        """Whether the learner backs up by undo actions (``reversing``, ``fast``)."""
+        return self.algo in ("reversing", "fast")
+
+    @property
+    def resets_when_cheaper(self) -> bool:
+        """Whether a reset may replace travel when cheaper (``memory``; ``fast`` by option)."""
+        return not self.uses_undo or (self.algo == "fast" and self.reset_when_cheaper)
+
+    @property
+    def shares_physical_parts(self) -> bool:
+        """Whether outcomes are shared between actions of one physical part (``fast``)."""
+        return self.algo == "fast" and self.share_physical_parts

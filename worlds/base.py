@@ -55,12 +55,17 @@ class Action:
         switch: For the compound actions of binary addition (5.5.3): after the
             physical part, switch to the sub-policy (``"sub"``) or back to the main
             policy (``"main"``). ``None`` for ordinary actions.
+        physical_part: The action whose physical part this one performs, when it is
+            another action plus a policy switch (binary addition's ``W0.s`` and
+            ``W0.q`` write as ``W0`` does): one performed outcome of any of them
+            tells the outcome of all. ``None``: its own physical part.
     """
 
     name: str
     kind: ActionKind
     cost: float = 1.0
     switch: PolicySwitch | None = None
+    physical_part: str | None = None
 
     def __post_init__(self) -> None:
         if self.kind not in ("physical", "focus"):

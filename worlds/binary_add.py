@@ -37,10 +37,10 @@ _MOVES = (Action("L", "physical"), Action("R", "physical"))
 _WRITES = (Action("W0", "physical"), Action("W1", "physical"))
 _COMPOUND_ACTIONS = (
     *_WRITES,
-    Action("W0.s", "physical", switch="sub"),
-    Action("W1.s", "physical", switch="sub"),
-    Action("W0.q", "physical", switch="main"),
-    Action("W1.q", "physical", switch="main"),
+    Action("W0.s", "physical", switch="sub", physical_part="W0"),
+    Action("W1.s", "physical", switch="sub", physical_part="W1"),
+    Action("W0.q", "physical", switch="main", physical_part="W0"),
+    Action("W1.q", "physical", switch="main", physical_part="W1"),
     *_MOVES,
 )
 #: A carry write is two physical actions (write, then mark) in one perception cycle,
