@@ -28,10 +28,12 @@ from __future__ import annotations
 
 import heapq
 from collections import Counter
-from collections.abc import Hashable, Sequence
+from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass, field
+from functools import partial
 from typing import Any
 
+from learner.anytime import ReplayCheck
 from learner.errors import LearningFailedError
 from learner.extend import (
     Blocked,
@@ -82,6 +84,9 @@ class BestFirstSearch(PolicySearch):
         legality: The learned legality shared by all examples.
         seeds: ``(total cost on the earlier examples, seed policy)`` pairs.
         last: Whether this is the last training example (branch and bound).
+        accept: The anytime check (:mod:`learner.anytime`): given a success, the
+            ``(cost on the later examples, completed policy)`` that ends the whole
+            search with it, or ``None`` to go on. ``None``: no anytime stop.
     """
 
     def __init__(
@@ -93,6 +98,7 @@ class BestFirstSearch(PolicySearch):
         legality: LearnedLegality,
         seeds: Sequence[tuple[float, Entries]],
         last: bool = False,
+        accept: Callable[[Entries], tuple[float, Entries] | None] | None = None,
     ) -> None:
         super().__init__(explorer, start, options, counts, last)
         self.legality = legality
@@ -106,6 +112,9 @@ class BestFirstSearch(PolicySearch):
         self._found_level: Level | None = None
         self._seeds = seeds
         self._found: list[tuple[tuple[int, ...], float, Entries]] = []
+        self.accept = accept
+        #: Whether the anytime check accepted a policy (then the only success).
+        self.accepted = False
         for index, (cost, seed) in enumerate(seeds):
             self._queue(Queued(self._level(seed), cost, (index,), seed, None))
 
@@ -128,6 +137,8 @@ class BestFirstSearch(PolicySearch):
     # ------------------------------------------------------------ scheduling
     def _step(self) -> bool:
         """Do the next piece of work; ``False`` when the example's search is over."""
+        if self.accepted:
+            return False
         normal = self._lowest_normal()
         deferred = self._lowest_deferred(normal)
         if self._found_level is not None:
@@ -208,6 +219,11 @@ class BestFirstSearch(PolicySearch):
         elif ending is not None:
             cost, policy = ending
             total = base + cost
+            accepted = self.accept(policy) if self.accept is not None else None
+            if accepted is not None:
+                self._found = [(item.key, total + accepted[0], accepted[1])]
+                self.accepted = True
+                return
             self._found.append((item.key, total, policy))
             if self._found_level is None:
                 self._found_level = item.level
@@ -258,15 +274,21 @@ def learn_best_first(
     successes: list[tuple[float, Entries]] = [(0.0, {})]
     searches: list[BestFirstSearch] = []
     sizes: list[int] = []
+    check = ReplayCheck(explorer, examples, options) if options.anytime == "replay" else None
     index = 0
     while index < len(examples):
         start = explorer.begin_example(index, examples[index])
         if len(searches) == index:
             last = index == len(examples) - 1
-            searches.append(
-                BestFirstSearch(explorer, start, options, counts, legality, successes, last)
+            accept = None if check is None else partial(check.passes, index=index)
+            search = BestFirstSearch(
+                explorer, start, options, counts, legality, successes, last, accept
             )
+            searches.append(search)
         successes = searches[index].next_level()
+        if searches[index].accepted:
+            sizes[index:] = [len(successes)]
+            break
         if successes:
             sizes[index:] = [len(successes)]
             index += 1

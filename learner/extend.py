@@ -230,6 +230,10 @@ class PolicySearch:
                 self.bound = min(self.bound, total)
 
     # ------------------------------------------------------------ the run
+    def run_from_start(self, entries: Entries) -> Ending:
+        """Follow ``entries`` from the example's start (one trial run, not counted)."""
+        return self._run(entries, self._start_snapshot(), 0.0)
+
     def _start_snapshot(self) -> Snapshot:
         z = ZState(self.start.state)
         return Snapshot(z, self.start.descriptor, frozenset((z,)), 0.0, False)

@@ -255,6 +255,10 @@ class Explorer:
         """Whether the robot physically stands in ``state`` of the current example."""
         return self._on_current and self.env.state() == state
 
+    def recalled_start(self, index: int) -> Outcome | None:
+        """The start of example ``index`` if it was perceived (with memory), else ``None``."""
+        return self._starts.get(index) if self.options.uses_memory else None
+
     @property
     def memory(self) -> TransitionMemory | None:
         """The current example's memory (``None`` without memory)."""

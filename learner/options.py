@@ -145,7 +145,7 @@ class LearnOptions:
     tie_rule: TieRule = "coverage"
     action_seconds: float = 1.0
     episode_seconds: float = 10.0
-    legality: Legality = "defer"
+    legality: Legality = "defer-until-failure"
     share_physical_parts: bool = True
     reset_when_cheaper: bool = True
     anytime: Anytime = "off"

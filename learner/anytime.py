@@ -1,0 +1,74 @@
+"""The anytime stop of ``--algo fast --anytime replay``: accept a policy early.
+
+In an exact search most of the cost on some tasks is the proof that no cheaper
+policy exists (hanoi finds its optimal policy long before its search ends). The
+anytime mode stops the search of a training example at the first success that
+passes an experience-only check:
+
+    **replay**: the policy, followed offline from the experience memory, solves
+    every training example after this one. A remaining example whose memory does
+    not know a transition the policy needs is inconclusive, and the search goes on;
+    in the last example nothing remains, so its first success is accepted.
+
+The check uses only what the robot has perceived (the memories of the examples);
+it never acts and never looks at a world model. It can be wrong: the accepted
+policy is neither proven cheapest nor known to generalise beyond the examples.
+``benchmarks/learning_cost.py --anytime`` reports, per task, whether the accepted
+policy solved its held-out set.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+from learner.extend import Entries, PolicySearch, SearchCounts
+from learner.memory import Explorer
+from learner.options import LearnOptions
+from worlds.base import World
+
+
+class ReplayCheck:
+    """The replay criterion for the examples after one example.
+
+    Args:
+        explorer: The robot, whose memories are read (offline only).
+        examples: All training examples, in order.
+        options: The learner's options.
+    """
+
+    def __init__(
+        self, explorer: Explorer, examples: Sequence[World[Any]], options: LearnOptions
+    ) -> None:
+        self.explorer = explorer
+        self.examples = examples
+        self.options = options
+
+    def passes(self, policy: Entries, index: int) -> tuple[float, Entries] | None:
+        """Replay the policy found in example ``index`` on the later examples offline.
+
+        Args:
+            policy: The policy found in example ``index``.
+            index: The example it was found in.
+
+        Returns:
+            ``(summed cost on the later examples, the policy with the Q entries those
+            completions write)``, or ``None`` if some later example is not solved or
+            needs a transition its memory does not know. The explorer is left in
+            example ``index``.
+        """
+        total = 0.0
+        try:
+            for later in range(index + 1, len(self.examples)):
+                start = self.explorer.recalled_start(later)
+                if start is None:
+                    return None
+                self.explorer.begin_example(later, self.examples[later])
+                search = PolicySearch(self.explorer, start, self.options, SearchCounts())
+                ending = search.run_from_start(policy)
+                if not isinstance(ending, tuple):
+                    return None
+                total, policy = total + ending[0], ending[1]
+        finally:
+            self.explorer.begin_example(index, self.examples[index])
+        return total, policy
