@@ -261,8 +261,15 @@ def learn_best_first(
     options: LearnOptions,
     counts: SearchCounts,
     legality: LearnedLegality,
+    progress: Callable[[int, int, int], None] | None = None,
 ) -> tuple[list[tuple[float, Entries]], list[int]]:
-    """Search the examples in order, each once, with :class:`BestFirstSearch`.
+    """Search the examples in order with :class:`BestFirstSearch`.
+
+    Each example's search yields the successes of its smallest level. If a later
+    example has no extension of them, the earlier example's search resumes for its
+    next level (backtracking); so an example is searched again only when a later
+    one forces it. ``progress`` is called after each example's level with
+    ``(example index, number of examples, entries of the largest success)``.
 
     Returns:
         The successes of the last example (all at its smallest level) in
@@ -286,6 +293,8 @@ def learn_best_first(
             )
             searches.append(search)
         successes = searches[index].next_level()
+        if progress is not None:
+            progress(index, len(examples), max((len(e) for _, e in successes), default=0))
         if searches[index].accepted:
             sizes[index:] = [len(successes)]
             break

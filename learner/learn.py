@@ -87,8 +87,12 @@ class LearningResult:
         )
 
     def stats(self, backend: str = "symbolic") -> dict[str, Any]:
-        """Return the ``stats.json`` document of ``deictic learn``."""
-        return {
+        """Return the ``stats.json`` document of ``deictic learn``.
+
+        ``fast`` adds its ``legality``, ``anytime``, ``share_physical_parts`` and
+        ``reset_when_cheaper`` options.
+        """
+        document = {
             "world": self.world,
             "variant": self.variant,
             "algo": self.algo,
@@ -105,6 +109,10 @@ class LearningResult:
             "failed_actions": self.failed_actions,
             "max_size": self.max_size,
         }
+        if self.algo == "fast":
+            for name in ("legality", "anytime", "share_physical_parts", "reset_when_cheaper"):
+                document[name] = getattr(self.options, name)
+        return document
 
 
 def coverage_key(entries: Entries) -> tuple[int, int, int, int]:
@@ -168,7 +176,7 @@ def learn_policy(
     if options.algo == "fast":
         legality = LearnedLegality()
         explorer = Explorer(env, options, legality)
-        successes, sizes = learn_best_first(explorer, examples, options, counts, legality)
+        successes, sizes = learn_best_first(explorer, examples, options, counts, legality, progress)
         counts.failed_actions = explorer.failed_actions
         least = min(cost for cost, _ in successes)
         size = max(len(entries) for _, entries in successes)

@@ -19,12 +19,20 @@ from deictic.backends import BACKENDS, make_env
 from deictic.inputs import add_world_argument, world_class
 from learner.errors import UsageError
 from learner.learn import learn
-from learner.options import ALGORITHMS, CANDIDATE_ORDERS, DEEPENINGS, TIE_RULES, LearnOptions
+from learner.options import (
+    ALGORITHMS,
+    ANYTIMES,
+    CANDIDATE_ORDERS,
+    DEEPENINGS,
+    LEGALITIES,
+    TIE_RULES,
+    LearnOptions,
+)
 from learner.policy import write_atomically
 
 NAME = "learn"
 HELP = (
-    "learn a policy: the deictic learners (basic, memory, reversing) from the training "
+    "learn a policy: the deictic learners (basic, memory, reversing, fast) from the training "
     "examples, or the qlearning/rmax baselines by the seed's protocol"
 )
 
@@ -77,6 +85,26 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         action="store_true",
         help="basic: a new episode for every trial policy (no resuming at the gap)",
     )
+    parser.add_argument(
+        "--legality",
+        default=LearnOptions.legality,
+        help=f"fast: what a failed action teaches; one of {', '.join(LEGALITIES)}",
+    )
+    parser.add_argument(
+        "--anytime",
+        default=LearnOptions.anytime,
+        help=f"fast: stop early by an experience-only check; one of {', '.join(ANYTIMES)}",
+    )
+    parser.add_argument(
+        "--no-shared-parts",
+        action="store_true",
+        help="fast: do not share outcomes between actions of one physical part",
+    )
+    parser.add_argument(
+        "--undo-only",
+        action="store_true",
+        help="fast: always back up by undo actions, never reset when cheaper",
+    )
     parser.add_argument("--action-seconds", type=float, default=LearnOptions.action_seconds)
     parser.add_argument("--episode-seconds", type=float, default=LearnOptions.episode_seconds)
 
@@ -93,6 +121,10 @@ def options_from(args: argparse.Namespace) -> LearnOptions:
         deepening=args.deepening,
         tie_rule=args.tie_rule,
         resume_at_gap=not args.literal,
+        legality=args.legality,
+        anytime=args.anytime,
+        share_physical_parts=not args.no_shared_parts,
+        reset_when_cheaper=not args.undo_only,
         action_seconds=args.action_seconds,
         episode_seconds=args.episode_seconds,
     )
