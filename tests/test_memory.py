@@ -5,6 +5,7 @@ from __future__ import annotations
 from learner.memory import Explorer, Outcome, Route, TransitionMemory
 from learner.options import LearnOptions
 from tests.corridor import Cell, Corridor
+from worlds.binary_add import BinaryAdd
 from worlds.env import SymbolicEnv
 
 
@@ -83,3 +84,23 @@ def test_the_memory_keeps_the_cheapest_route_from_the_start() -> None:
     assert memory.cheapest_route("b", "c") == (1.0, ["y"])
     assert memory.cheapest_route("c", "a") is None
     assert memory.distances("a", {"b", "c"}) == [("b", 1.0), ("c", 1.0)]
+
+
+def test_fast_backs_up_by_a_reset_when_that_is_cheaper_than_the_undo_route() -> None:
+    explorer, env = explorer_in(Corridor(20, "reach"), "fast")
+    walk_right(explorer, 15)
+    explorer.act(Cell(0), "L")  # back by undo: 15 s; a reset: 10 s; then the illegal L
+    assert (env.counters.physical_actions, env.counters.episodes) == (15 + 1, 2)
+
+
+def test_one_outcome_serves_every_action_of_the_same_physical_part() -> None:
+    env = SymbolicEnv()
+    example = BinaryAdd.training_examples("compound")[1]
+    for algo, shared in (("fast", True), ("reversing", False)):
+        explorer = Explorer(env, LearnOptions(algo=algo))
+        start = explorer.begin_example(0, example)
+        written = explorer.act(start.state, "W1")
+        assert (explorer.recall(start.state, "W1.s") == written) is shared
+        assert (explorer.recall(start.state, "W0.s") is None) and explorer.recall(
+            start.state, "L"
+        ) is None

@@ -41,3 +41,28 @@ def test_a_bad_option_is_refused_with_a_message_naming_it(
 ) -> None:
     with pytest.raises(UsageError, match=message.replace("(", r"\(")):
         LearnOptions(**{field: value})
+
+
+def test_the_fast_options_have_their_documented_defaults_and_act_only_with_fast() -> None:
+    options = LearnOptions()
+    assert (options.legality, options.anytime) == ("defer-until-failure", "off")
+    assert options.share_physical_parts and options.reset_when_cheaper
+    assert not options.shares_physical_parts and options.resets_when_cheaper
+    assert not LearnOptions(algo="reversing").resets_when_cheaper
+    fast = LearnOptions(algo="fast")
+    assert fast.uses_undo and fast.shares_physical_parts and fast.resets_when_cheaper
+    assert not LearnOptions(algo="fast", reset_when_cheaper=False).resets_when_cheaper
+
+
+@pytest.mark.parametrize(
+    ("field", "value", "message"),
+    [
+        ("legality", "guess", "unknown legality rule 'guess'; valid: trust, defer"),
+        ("anytime", "soon", "unknown anytime mode 'soon'; valid: off, replay"),
+    ],
+)
+def test_a_bad_fast_option_is_refused_naming_the_valid_ones(
+    field: str, value: object, message: str
+) -> None:
+    with pytest.raises(UsageError, match=message):
+        LearnOptions(**{field: value})
