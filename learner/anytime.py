@@ -2,19 +2,21 @@
 
 In an exact search most of the cost on some tasks is the proof that no cheaper
 policy exists (hanoi finds its optimal policy long before its search ends). The
-anytime mode stops the search of a training example at the first success that
-passes an experience-only check:
+anytime mode stops early by two experience-only rules:
 
-    **replay**: the policy, followed offline from the experience memory, solves
-    every training example after this one. A remaining example whose memory does
-    not know a transition the policy needs is inconclusive, and the search goes on;
-    in the last example nothing remains, so its first success is accepted.
+* in an example before the last, the search ends at the first success that,
+  followed offline from the experience memory, solves every later training example
+  (:class:`ReplayCheck`). A later example whose memory does not know a transition
+  the policy needs is inconclusive, and the search goes on (so the rule can fire
+  only where the search came back to an earlier example);
+* in the last example, the robot stops acting at the first success: the trials the
+  memory can still run without acting are finished, and the tie rule chooses among
+  the successes found (``offline_finish`` of :class:`~learner.best_first.BestFirstSearch`).
 
-The check uses only what the robot has perceived (the memories of the examples);
-it never acts and never looks at a world model. It can be wrong: the accepted
-policy is neither proven cheapest nor known to generalise beyond the examples.
-``benchmarks/learning_cost.py --anytime`` reports, per task, whether the accepted
-policy solved its held-out set.
+Both use only what the robot has perceived; neither acts nor looks at a world
+model. They can be wrong: the accepted policy is neither proven cheapest nor known
+to generalise. ``benchmarks/learning_cost.py`` reports, per task, whether the
+anytime policy solved its held-out set.
 """
 
 from __future__ import annotations

@@ -87,6 +87,8 @@ class BestFirstSearch(PolicySearch):
         accept: The anytime check (:mod:`learner.anytime`): given a success, the
             ``(cost on the later examples, completed policy)`` that ends the whole
             search with it, or ``None`` to go on. ``None``: no anytime stop.
+        offline_finish: After the first success, go on with the trials the memory
+            can run without acting only (the anytime mode's last example).
     """
 
     def __init__(
@@ -99,6 +101,7 @@ class BestFirstSearch(PolicySearch):
         seeds: Sequence[tuple[float, Entries]],
         last: bool = False,
         accept: Callable[[Entries], tuple[float, Entries] | None] | None = None,
+        offline_finish: bool = False,
     ) -> None:
         super().__init__(explorer, start, options, counts, last)
         self.legality = legality
@@ -113,6 +116,7 @@ class BestFirstSearch(PolicySearch):
         self._seeds = seeds
         self._found: list[tuple[tuple[int, ...], float, Entries]] = []
         self.accept = accept
+        self.offline_finish = offline_finish
         #: Whether the anytime check accepted a policy (then the only success).
         self.accepted = False
         for index, (cost, seed) in enumerate(seeds):
@@ -151,6 +155,8 @@ class BestFirstSearch(PolicySearch):
             return False
         if self._runnable and self._runnable[0].level == normal:
             self._run_trial(heapq.heappop(self._runnable))
+        elif self.offline_finish and self._found_level is not None:
+            return False
         else:
             self._perform_nearest(normal)
         return True
@@ -287,9 +293,10 @@ def learn_best_first(
         start = explorer.begin_example(index, examples[index])
         if len(searches) == index:
             last = index == len(examples) - 1
-            accept = None if check is None else partial(check.passes, index=index)
+            accept = None if check is None or last else partial(check.passes, index=index)
+            offline = check is not None and last
             search = BestFirstSearch(
-                explorer, start, options, counts, legality, successes, last, accept
+                explorer, start, options, counts, legality, successes, last, accept, offline
             )
             searches.append(search)
         successes = searches[index].next_level()

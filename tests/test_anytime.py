@@ -47,7 +47,7 @@ def test_a_later_example_never_visited_is_inconclusive() -> None:
     assert ReplayCheck(explorer, examples, OPTIONS).passes(REACH, 0) is None
 
 
-def test_the_last_example_accepts_its_first_success_and_hanoi_costs_less() -> None:
+def test_the_robot_stops_acting_at_the_first_success_of_the_last_example() -> None:
     exact = learn(Hanoi, options=LearnOptions(algo="fast"))
     anytime = learn(Hanoi, options=OPTIONS)
     assert len(anytime.tied) == 1
