@@ -1,7 +1,7 @@
 """Learning cost of every world and algorithm beside the seed's Tables 6.1, 6.2, 6.5.
 
-Run: ``PYTHONPATH=. python benchmarks/learning_cost.py [--algos basic,memory,reversing]
-[--worlds name_tags,hanoi] [--check]``.
+Run: ``PYTHONPATH=. python benchmarks/learning_cost.py [--algos basic,memory,reversing,fast]
+[--worlds name_tags,hanoi] [--check] [--summary]``.
 
 For each world (each variant) and algorithm it prints our physical actions, episodes
 and metric minutes (1 s an action, 10 s an episode), the wall time, the number of
@@ -10,6 +10,12 @@ and a lower bound: the chosen policy's own execution on the training examples pl
 one episode per example (no learner can spend less than performing the task once).
 ``--check`` also runs the chosen policy and the published one on the held-out test
 set and says whether they behave the same (same world actions on every instance).
+
+``--summary`` prints one row per task instead: the seed's best minutes (Table 6.5),
+our best exact-mode algorithm (the cheapest of ``--algos``), its ratio to the seed's
+best and to the floor (the lower bound above), and whether its policy solved the
+whole held-out set; then ``fast --anytime replay`` beside it, with the same checks
+(the held-out sets only judge, they never choose an algorithm).
 
 The seed's figures are typed in from the dissertation and labelled as the seed's;
 they never enter our columns.
@@ -121,15 +127,69 @@ def matches_published(result: LearningResult, world: type) -> str:
     return f"{verdict} ({ours.mean_actions:.1f} vs {theirs.mean_actions:.1f} actions)"
 
 
+def held_out_verdict(result: LearningResult, world: type) -> str:
+    """``solved/instances`` of the chosen policy on the whole held-out set."""
+    instances = [i for part in held_out(world, result.variant) for i in part.instances]
+    report = evaluate(result.policy, instances)
+    return f"{report.solved}/{report.instances}"
+
+
+def summary(worlds: list[type], algos: list[str]) -> None:
+    """Print our best against the seed's best and the floor, one row per task."""
+    print(
+        "| task | seed best min | our best | min | / seed | floor min | / floor | held-out | "
+        "anytime min | / seed | held-out |"
+    )
+    print("|" + " --- |" * 11)
+    at_most = {1.0: 0, 0.5: 0}
+    universal = True
+    for world in worlds:
+        for variant in world.variants:
+            seed = min(f.minutes for f in SEED[(world.name, variant)].values())
+            runs = [learn(world, variant, LearnOptions(algo=algo)) for algo in algos]
+            best = min(runs, key=lambda r: r.metric_minutes)
+            anytime = learn(world, variant, LearnOptions(algo="fast", anytime="replay"))
+            floor = lower_bound_minutes(best, world)
+            verdict = held_out_verdict(best, world)
+            anytime_verdict = held_out_verdict(anytime, world)
+            solved, total = verdict.split("/")
+            universal = universal and solved == total
+            for limit in at_most:
+                at_most[limit] += best.metric_minutes <= limit * seed
+            cells = [
+                f"{world.name}/{variant}",
+                f"{seed:g}",
+                best.algo,
+                f"{best.metric_minutes:.2f}",
+                f"{best.metric_minutes / seed:.2f}",
+                f"{floor:.2f}",
+                f"{best.metric_minutes / floor:.2f}",
+                verdict,
+                f"{anytime.metric_minutes:.2f}",
+                f"{anytime.metric_minutes / seed:.2f}",
+                anytime_verdict,
+            ]
+            print("| " + " | ".join(cells) + " |", flush=True)
+    rows = sum(len(w.variants) for w in worlds)
+    print(
+        f"\nour best at most 1.0 x the seed's best on {at_most[1.0]}/{rows} tasks, at most "
+        f"0.5 x on {at_most[0.5]}/{rows}; every best policy solved its held-out set: {universal}"
+    )
+
+
 def main() -> int:
     """Learn, print the table; exit 0."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--algos", default=",".join(ALGORITHMS))
     parser.add_argument("--worlds", help="comma-separated world names (default: all)")
     parser.add_argument("--check", action="store_true", help="compare with the published policy")
+    parser.add_argument("--summary", action="store_true", help="our best against the seed's")
     args = parser.parse_args()
     algos = args.algos.split(",")
     chosen = set(args.worlds.split(",")) if args.worlds else None
+    if args.summary:
+        summary([w for w in all_worlds() if chosen is None or w.name in chosen], algos)
+        return 0
     header = (
         "| world | algo | ours actions | ours episodes | ours min | wall s | tied | "
         "seed actions | seed episodes | seed min | ours/seed | lower bound min |"
