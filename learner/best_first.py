@@ -3,7 +3,8 @@
 ExtendPolicy (:mod:`learner.extend`) searches depth-first and exhaustively, and
 LearnPolicy deepens ``maxSize`` by restarting from the first example. Here the trials
 of one training example are ordered by their *level* (fewest sub-policies, then
-fewest entries) and, within a level, by the cost so far:
+fewest entries beyond one a descriptor, :attr:`LearnOptions.deepen_from`) and,
+within a level, by the cost so far:
 
 * trials that only replay remembered transitions run first (they are free);
 * when only trials waiting on a new transition remain in the lowest level, the
@@ -49,7 +50,7 @@ from learner.memory import Explorer, Outcome
 from learner.options import LearnOptions
 from worlds.base import World
 
-#: A trial's level: (sub-policies, entries). Smaller levels are searched first.
+#: A trial's level: (sub-policies, entries beyond the free ones). Smaller levels first.
 Level = tuple[int, int]
 
 
@@ -58,7 +59,7 @@ class Queued:
     """One trial waiting in the scheduler.
 
     Attributes:
-        level: (sub-policies, entries) of its policy.
+        level: (sub-policies, entries beyond the free ones) of its policy.
         cost: Its total cost so far (earlier examples plus this run).
         key: Its place in depth-first order (unique; the final order of successes).
         entries: The policy.
@@ -200,6 +201,7 @@ class BestFirstSearch(PolicySearch):
                 heapq.heappush(self._runnable, item)
 
     def _level(self, entries: Entries) -> Level:
+        """(sub-policies, entries beyond :attr:`free_entries`): no sub-policy, no level."""
         free = self.free_entries
         return used_subpolicies(entries), max(len(entries), free) - free
 

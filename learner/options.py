@@ -57,7 +57,9 @@ class LearnOptions:
             entries beyond one per descriptor are added only as the examples force
             them (the fewest sub-policy entries). ``1`` searches the smallest
             solving policies only (cheap on name tags, but on blocks the smallest
-            policies are dearer than the cheapest and do not generalise).
+            policies are dearer than the cheapest and do not generalise). With
+            ``fast`` it is the number of entries a policy has before its size
+            raises its level (:mod:`learner.best_first`).
         deepening: With ``deepen_max_size``, what growing ``maxSize`` redoes.
             ``"restart"`` (default): LearnPolicy starts again from the first example with the larger
             ``maxSize`` (exact iterative deepening: all minimum-cost policies of the
