@@ -201,7 +201,7 @@ class BestFirstSearch(PolicySearch):
                 heapq.heappush(self._runnable, item)
 
     def _level(self, entries: Entries) -> Level:
-        """(sub-policies, entries beyond :attr:`free_entries`): no sub-policy, no level."""
+        """Return (sub-policies, entries beyond :attr:`free_entries`)."""
         free = self.free_entries
         return used_subpolicies(entries), max(len(entries), free) - free
 
