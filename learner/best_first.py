@@ -315,7 +315,8 @@ def learn_best_first(
         if not searches:
             raise LearningFailedError(
                 f"no policy solves training example {index + 1} "
-                f"({examples[index].describe()}) with max_subpolicies={options.max_subpolicies}"
+                f"({examples[index].describe()}) with max_size={options.max_size}, "
+                f"max_subpolicies={options.max_subpolicies}"
             )
         index -= 1
     return successes, sizes
