@@ -15,7 +15,8 @@ set and says whether they behave the same (same world actions on every instance)
 our best exact-mode algorithm (the cheapest of ``--algos``), its ratio to the seed's
 best and to the floor (the lower bound above), and whether its policy solved the
 whole held-out set; then ``fast --anytime replay`` beside it, with the same checks
-(the held-out sets only judge, they never choose an algorithm).
+(the held-out sets only judge, they never choose an algorithm), and whether
+``fast`` chose the same policy as ``reversing``.
 
 The seed's figures are typed in from the dissertation and labelled as the seed's;
 they never enter our columns.
@@ -138,9 +139,9 @@ def summary(worlds: list[type], algos: list[str]) -> None:
     """Print our best against the seed's best and the floor, one row per task."""
     print(
         "| task | seed best min | our best | min | / seed | floor min | / floor | held-out | "
-        "anytime min | / seed | held-out |"
+        "anytime min | / seed | held-out | fast = reversing |"
     )
-    print("|" + " --- |" * 11)
+    print("|" + " --- |" * 12)
     at_most = {1.0: 0, 0.5: 0}
     universal = True
     for world in worlds:
@@ -168,6 +169,7 @@ def summary(worlds: list[type], algos: list[str]) -> None:
                 f"{anytime.metric_minutes:.2f}",
                 f"{anytime.metric_minutes / seed:.2f}",
                 anytime_verdict,
+                _same_policy(runs),
             ]
             print("| " + " | ".join(cells) + " |", flush=True)
     rows = sum(len(w.variants) for w in worlds)
@@ -175,6 +177,14 @@ def summary(worlds: list[type], algos: list[str]) -> None:
         f"\nour best at most 1.0 x the seed's best on {at_most[1.0]}/{rows} tasks, at most "
         f"0.5 x on {at_most[0.5]}/{rows}; every best policy solved its held-out set: {universal}"
     )
+
+
+def _same_policy(runs: list[LearningResult]) -> str:
+    """Whether ``fast`` chose the very policy ``reversing`` chose (``n/a`` if not both ran)."""
+    chosen = {r.algo: r.policy.entries for r in runs}
+    if "fast" not in chosen or "reversing" not in chosen:
+        return "n/a"
+    return "yes" if chosen["fast"] == chosen["reversing"] else "no"
 
 
 def main() -> int:
