@@ -197,7 +197,7 @@ CASES = [
     ),
     (
         (*LEARN, "--algo", "greedy"),
-        ["unknown --algo 'greedy'", "valid: basic, memory, reversing, qlearning, rmax"],
+        ["unknown --algo 'greedy'", "valid: basic, memory, reversing, fast, qlearning, rmax"],
     ),
     ((*LEARN, "--algo", "revers"), ["--algo 'revers'", "did you mean 'reversing'?"]),
     ((*LEARN, "--backend", "unity"), ["backend 'unity'", "valid: symbolic, mujoco"]),

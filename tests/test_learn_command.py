@@ -54,7 +54,7 @@ def test_a_variant_and_a_fixed_max_size_are_passed_on(tmp_path: Path) -> None:
     [
         (
             ["--algo", "greedy"],
-            "unknown --algo 'greedy'; valid: basic, memory, reversing, qlearning, rmax",
+            "unknown --algo 'greedy'; valid: basic, memory, reversing, fast, qlearning, rmax",
         ),
         (["--backend", "unity"], "unknown backend 'unity'; valid: symbolic, mujoco"),
         (["--backend", "mujoco"], "world 'name_tags' has no MuJoCo scene"),
