@@ -12,7 +12,7 @@ from learner.errors import UsageError
 from learner.policy import Policy
 from learner.reference import reference_policy
 from worlds.base import World
-from worlds.registry import get_world
+from worlds.registry import world_variant
 
 
 def add_world_argument(parser: argparse.ArgumentParser) -> None:
@@ -22,10 +22,8 @@ def add_world_argument(parser: argparse.ArgumentParser) -> None:
 
 
 def world_class(args: argparse.Namespace) -> type[World[Any]]:
-    """Return the world class named by ``args.world`` after checking ``--variant``."""
-    cls = get_world(args.world)
-    cls.check_variant(args.variant)
-    return cls
+    """Return the class of ``args.world``'s ``--variant`` (a task-argument variant's own)."""
+    return world_variant(args.world, args.variant)
 
 
 def load_policy(spec: str, instance: World[Any]) -> Policy:

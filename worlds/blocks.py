@@ -146,9 +146,15 @@ class Blocks(World[BlocksConfig]):
                 raise InvalidInstanceError(
                     f"block name {block!r} is not valid; names must not contain '.' or be {TABLE!r}"
                 )
-        if "A" not in blocks or "B" not in blocks:
-            raise InvalidInstanceError(f"stacks must include blocks 'A' and 'B', got {blocks!r}")
+        if any(block not in blocks for block in self.goal):
+            names = " and ".join(repr(block) for block in self.goal)
+            raise InvalidInstanceError(f"stacks must include blocks {names}, got {blocks!r}")
         self.blocks = tuple(sorted(blocks))
+
+    @property
+    def goal(self) -> tuple[str, str]:
+        """The blocks ``(X, Y)`` of the goal ``on(X, Y)``: ``("A", "B")`` (5.3)."""
+        return ("A", "B")
 
     # ----------------------------------------------------------------- actions
     @property
@@ -224,7 +230,8 @@ class Blocks(World[BlocksConfig]):
 
     def is_goal(self, config: BlocksConfig) -> bool:
         """Block A directly on block B (focus and sticker anywhere)."""
-        return support(config.stacks, "A") == "B"
+        top, bottom = self.goal
+        return support(config.stacks, top) == bottom
 
     def undo(self, before: BlocksConfig, action: str, after: BlocksConfig) -> tuple[str, ...]:
         """Return the actions that restore ``before`` exactly, focus and sticker included.
@@ -403,14 +410,15 @@ class Blocks(World[BlocksConfig]):
         way to the table, then A onto B, achieves this bound.
         """
         stacks = canonical(self.stacks)
-        if support(stacks, "A") == "B":
+        top, bottom = self.goal
+        if support(stacks, top) == bottom:
             return 0
         above: dict[str, set[str]] = {}
-        for block in ("A", "B"):
+        for block in (top, bottom):
             index, height = locate(stacks, block)
             above[block] = set(stacks[index][height + 1 :])
-        twice = "A" in above["B"]
-        return len((above["A"] | above["B"]) - {"A"}) + 1 + twice
+        twice = top in above[bottom]
+        return len((above[top] | above[bottom]) - {top}) + 1 + twice
 
 
 def _label(block: str) -> str:

@@ -134,9 +134,11 @@ class GreenBox(World[GreenBoxConfig]):
                 f"pallets must hold as many boxes as there are pallets (2 or more), got "
                 f"{len(boxes)} boxes on {len(self.pallets)} pallets"
             )
-        if boxes.count(GREEN) != 1:
+        target = self.target
+        if boxes.count(target) != 1:
             raise InvalidInstanceError(
-                f"pallets must hold exactly one green box {GREEN!r}, got {boxes.count(GREEN)}"
+                f"pallets must hold exactly one {'green' if target == GREEN else 'target'} "
+                f"box {target!r}, got {boxes.count(target)}"
             )
         unknown = [c for c in boxes if c not in COLOURS]
         if unknown:
@@ -150,6 +152,11 @@ class GreenBox(World[GreenBoxConfig]):
                 f"colours={self.colours} allows only {', '.join(COLOURS[: self.colours])}, "
                 f"but the pallets use {COLOURS[used - 1]!r}"
             )
+
+    @property
+    def target(self) -> str:
+        """The colour code of the box to pick up: green, ``G`` (5.4)."""
+        return GREEN
 
     # ----------------------------------------------------------------- actions
     @property
@@ -210,7 +217,7 @@ class GreenBox(World[GreenBoxConfig]):
 
     def is_goal(self, config: GreenBoxConfig) -> bool:
         """The robot holds the green box."""
-        return config.holding == GREEN
+        return config.holding == self.target
 
     def undo(self, before: GreenBoxConfig, action: str, after: GreenBoxConfig) -> tuple[str, ...]:
         """Return the actions that restore ``before`` exactly, focus included.
