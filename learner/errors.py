@@ -21,3 +21,7 @@ class LearningFailedError(LearnerError):
 
 class NondeterminismError(LearnerError):
     """The environment did not repeat a transition the learner had experienced."""
+
+
+class SubtaskFailedError(LearnerError):
+    """A learned task called as a high-level action did not complete its task."""

@@ -29,6 +29,7 @@ WORLD_MODULES: tuple[str, ...] = (
 VARIANT_MODULES: tuple[str, ...] = (
     "worlds.blocks_args",
     "worlds.green_box_args",
+    "worlds.blocks_tower",
 )
 
 _REGISTRY: dict[str, type[World[Any]]] = {}

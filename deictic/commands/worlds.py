@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 from deictic.inputs import print_json
-from worlds.registry import all_worlds
+from worlds.registry import all_worlds, variant_names
 
 NAME = "worlds"
 HELP = "list the registered task worlds with their specification parameters"
@@ -23,7 +23,7 @@ def run(args: argparse.Namespace) -> int:
             "name": cls.name,
             "title": cls.title,
             "section": cls.section,
-            "variants": list(cls.variants),
+            "variants": variant_names(cls.name),
             "size": {
                 "parameter": cls.size_name,
                 "min": cls.size_limits[0],
