@@ -18,8 +18,10 @@ from deictic.inputs import (
     print_json,
     world_class,
 )
+from deictic.interrupt_options import add_interrupt_arguments, interrupting_env
 from learner.errors import UsageError
 from learner.evaluate import evaluate, random_instances, read_instances
+from worlds.env import SymbolicEnv
 
 NAME = "evaluate"
 HELP = "run a policy (the published one, or a learned policy file) on held-out instances"
@@ -36,6 +38,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     parser.add_argument("--colours", type=int, help="box colours for green_box (default 5)")
     parser.add_argument("--json", action="store_true", help="print a JSON object")
+    add_interrupt_arguments(parser)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -62,10 +65,15 @@ def run(args: argparse.Namespace) -> int:
         total = args.random
     first = cls.training_examples(args.variant)[0]
     policy = load_policy(args.policy, first)
+    interrupting = interrupting_env(args, policy, first)
+    factory = SymbolicEnv if interrupting is None else lambda: interrupting
     with tqdm(total=total, desc=f"evaluate {cls.name}", file=sys.stderr, leave=False) as bar:
-        report = evaluate(policy, instances, progress=lambda done: bar.update(1))
+        report = evaluate(policy, instances, factory, progress=lambda done: bar.update(1))
+    document = report.to_json()
+    if interrupting is not None:
+        document.update(interrupting.finish().to_json())
     if args.json:
-        print_json(report.to_json())
+        print_json(document)
     else:
         ratio = "n/a" if report.optimal_ratio is None else f"{report.optimal_ratio:.3f}"
         print(
@@ -73,6 +81,11 @@ def run(args: argparse.Namespace) -> int:
             f"mean actions {report.mean_actions:.1f}, max {report.max_actions}, "
             f"optimal ratio {ratio}"
         )
+        if interrupting is not None:
+            print(
+                f"  {document['interruptions']} interruptions, "
+                f"{document['extra_actions']} extra actions"
+            )
         for failure in report.failures:
             print(f"  failed: {failure['reason']}: {failure['instance']}")
     return 0 if report.solved == report.instances else 1

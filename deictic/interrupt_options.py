@@ -1,0 +1,51 @@
+"""The ``--interrupt`` options of ``deictic evaluate`` (seed 7.3.3, :mod:`learner.interrupt`)."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+import numpy as np
+
+from deictic.inputs import load_policy
+from learner.interrupt import Errand, InterruptingEnv, PolicyErrand, RandomErrand
+from learner.policy import Policy
+from worlds.base import World
+from worlds.env import SymbolicEnv
+
+
+def add_interrupt_arguments(parser: argparse.ArgumentParser) -> None:
+    """``--interrupt K [--errand random|reference|PATH]``."""
+    parser.add_argument(
+        "--interrupt",
+        type=int,
+        metavar="K",
+        help="interrupt each run at K random moments; report interruptions, extra_actions",
+    )
+    parser.add_argument(
+        "--errand",
+        default="random",
+        metavar="random|reference|PATH",
+        help="what an interruption does: 1-4 random actions (default), or another policy "
+        "of the world run to its Q (two_rooms reference: go to the charger)",
+    )
+
+
+def interrupting_env(
+    args: argparse.Namespace, policy: Policy, instance: World[Any]
+) -> InterruptingEnv | None:
+    """Return the interrupting symbolic env of ``args``, or ``None`` without ``--interrupt``.
+
+    Raises:
+        UsageError: On a non-positive ``K``.
+        PolicyFormatError: On an errand policy file that cannot be read.
+    """
+    if args.interrupt is None:
+        return None
+    errand: Errand = (
+        RandomErrand()
+        if args.errand == "random"
+        else PolicyErrand(load_policy(args.errand, instance))
+    )
+    rng = np.random.default_rng([args.seed, 7_3_3])
+    return InterruptingEnv(SymbolicEnv(), policy, args.interrupt, rng, errand)

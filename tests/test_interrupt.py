@@ -1,0 +1,76 @@
+"""Interruptible policies: errands in the middle of a run, then resume (learner.interrupt)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from learner.errors import UsageError
+from learner.evaluate import evaluate, random_instances
+from learner.executor import execute
+from learner.interrupt import InterruptingEnv, PolicyErrand, RandomErrand
+from learner.policy import Policy
+from learner.reference import reference_policy
+from worlds.env import SymbolicEnv
+from worlds.registry import all_worlds
+from worlds.two_rooms import TwoRooms
+
+SIZES = {"hanoi": (1, 6), "keyed_rooms": (1, 3), "binary_add": (1, 12)}
+
+
+@pytest.mark.parametrize("cls", all_worlds(), ids=lambda c: c.name)
+def test_every_world_solves_every_run_with_three_interruptions_and_counts_them(cls) -> None:
+    rng = np.random.default_rng(11)
+    low = cls.size_limits[0]
+    sizes = SIZES.get(cls.name, (low, low + 6))
+    instances = list(random_instances(cls, 40, sizes, rng))
+    policy = reference_policy(instances[0])
+    plain = evaluate(policy, instances)
+    wrapper = InterruptingEnv(SymbolicEnv(), policy, 3, np.random.default_rng(1))
+    report = evaluate(policy, instances, lambda: wrapper)
+    tally = wrapper.finish()
+    assert report.solved == plain.solved == 40
+    assert report.mean_actions == plain.mean_actions
+    assert tally.interruptions == 120 and tally.changed_returns == 0
+    assert tally.extra_actions > 0 and tally.extra_physical_actions >= 0
+
+
+def test_extra_actions_are_the_errands_and_the_returns_exactly() -> None:
+    world = TwoRooms.default()
+    policy = reference_policy(world)
+    errand = RandomErrand((1, 1))
+    inner = SymbolicEnv()
+    wrapper = InterruptingEnv(inner, policy, 1, np.random.default_rng(0), errand)
+    plain = execute(policy, SymbolicEnv(), world)
+    before = inner.counters.physical_actions + inner.counters.mental_actions
+    outcome = execute(policy, wrapper, world)
+    tally = wrapper.finish()
+    total = inner.counters.physical_actions + inner.counters.mental_actions - before
+    baseline = plain.physical_actions + plain.mental_actions
+    assert outcome.solved and tally.interruptions == 1
+    assert tally.extra_actions == total - 2 * baseline
+    assert tally.extra_actions in (0, 1 + 1, 1 + 9)  # nothing changed, a turn, or a move
+
+
+def test_a_go_to_charger_errand_reaches_the_charger_and_comes_back() -> None:
+    world = TwoRooms.default()
+    policy = reference_policy(world)
+    env = SymbolicEnv()
+    env.reset(world)
+    start = env.state()
+    done = PolicyErrand(policy).run(env, np.random.default_rng(0))
+    assert world.is_goal(env.state()) and done
+    for before, action, after in reversed(done):
+        for reverse in world.undo(before, action, after):
+            env.act(reverse)
+    assert env.state() == start
+
+
+def test_bad_interruption_settings_are_usage_errors() -> None:
+    policy = reference_policy(TwoRooms.default())
+    with pytest.raises(UsageError, match="--interrupt 0"):
+        InterruptingEnv(SymbolicEnv(), policy, 0, np.random.default_rng(0))
+    with pytest.raises(UsageError, match="1 <= low <= high"):
+        RandomErrand((3, 2))
+    with pytest.raises(UsageError, match="main policy only"):
+        PolicyErrand(Policy("two_rooms", "default", {(1, 1): "F"}))

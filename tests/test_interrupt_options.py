@@ -1,0 +1,38 @@
+"""``deictic evaluate --interrupt K [--errand ...]`` (deictic.interrupt_options)."""
+
+from __future__ import annotations
+
+import json
+
+from deictic.cli import main
+
+
+def run(capsys, *argv: str) -> tuple[int, str, str]:
+    try:
+        status = main(list(argv))
+    except SystemExit as stop:
+        status = int(stop.code)
+    captured = capsys.readouterr()
+    return status, captured.out, captured.err
+
+
+def test_evaluate_with_interruptions_reports_them_and_the_extra_actions(capsys) -> None:
+    argv = ("evaluate", "blocks", "--policy", "reference", "--random", "30", "--size", "2:8")
+    status, out, _ = run(capsys, *argv, "--interrupt", "2", "--json")
+    report = json.loads(out)
+    assert status == 0 and report["solved"] == 30
+    assert report["interruptions"] == 60 and report["extra_actions"] > 0
+    status, plain, _ = run(capsys, *argv, "--json")
+    assert json.loads(plain)["mean_actions"] == report["mean_actions"]
+
+
+def test_a_two_rooms_errand_can_be_the_go_to_charger_policy(capsys) -> None:
+    argv = ("evaluate", "two_rooms", "--policy", "reference", "--random", "10")
+    status, out, _ = run(capsys, *argv, "--interrupt", "1", "--errand", "reference")
+    assert status == 0 and "solved 10/10" in out and "10 interruptions" in out
+
+
+def test_a_bad_interrupt_count_is_a_one_line_error(capsys) -> None:
+    argv = ("evaluate", "hanoi", "--policy", "reference", "--random", "2", "--interrupt", "0")
+    status, _, err = run(capsys, *argv)
+    assert status == 2 and err.startswith("deictic: error: --interrupt 0")
