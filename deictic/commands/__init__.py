@@ -6,6 +6,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "deictic.commands.count",
     "deictic.commands.evaluate",
     "deictic.commands.learn",
+    "deictic.commands.imitate",
     "deictic.commands.reproduce",
     "deictic.commands.render",
     "deictic.commands.bench",

@@ -21,6 +21,7 @@ from deictic.inputs import (
 from deictic.interrupt_options import add_interrupt_arguments, interrupting_env
 from learner.errors import UsageError
 from learner.evaluate import evaluate, random_instances, read_instances
+from learner.imitate import read_learned_descriptor
 from worlds.env import SymbolicEnv
 
 NAME = "evaluate"
@@ -64,6 +65,9 @@ def run(args: argparse.Namespace) -> int:
         instances = random_instances(cls, args.random, sizes, rng, args.variant, **options)
         total = args.random
     first = cls.training_examples(args.variant)[0]
+    learned = None if args.policy == "reference" else read_learned_descriptor(args.policy, cls.name)
+    if learned is not None:  # a policy learned by imitation carries its descriptor
+        first, instances = learned.wrap(first), [learned.wrap(i) for i in instances]
     policy = load_policy(args.policy, first)
     interrupting = interrupting_env(args, policy, first)
     factory = SymbolicEnv if interrupting is None else lambda: interrupting
