@@ -1,0 +1,47 @@
+"""``deictic imitate`` and evaluating its policy with ``deictic evaluate``."""
+
+from __future__ import annotations
+
+import json
+
+from benchmarks.make_demos import main as make_demos
+from deictic.cli import main
+
+
+def run(capsys, *argv: str) -> tuple[int, str, str]:
+    try:
+        status = main(list(argv))
+    except SystemExit as stop:
+        status = int(stop.code)
+    captured = capsys.readouterr()
+    return status, captured.out, captured.err
+
+
+def test_imitate_writes_a_policy_with_its_descriptor_that_evaluate_runs(capsys, tmp_path) -> None:
+    out = tmp_path / "run"
+    status, text, _ = run(capsys, "imitate", "hanoi", "--demos", "2", "--out", str(out))
+    assert status == 0 and "2 demonstrations" in text
+    document = json.loads((out / "policy.json").read_text())
+    assert document["descriptor"]["grammar"] == "percepts"
+    assert json.loads((out / "stats.json").read_text())["demonstrations"] == 2
+    assert "| D1 |" in (out / "policy.md").read_text()
+    argv = ("evaluate", "hanoi", "--policy", str(out / "policy.json"), "--random", "20")
+    status, text, _ = run(capsys, *argv, "--size", "1:9")
+    assert status == 0 and "solved 20/20" in text
+
+
+def test_imitate_reads_demonstrations_made_by_the_script(capsys, tmp_path) -> None:
+    demos = tmp_path / "demos.jsonl"
+    make_demos(["two_rooms", "--count", "8", "--out", str(demos)])
+    out = tmp_path / "run"
+    argv = ("imitate", "two_rooms", "--demos", "8", "--from", str(demos), "--out", str(out))
+    status, text, _ = run(capsys, *argv)
+    assert status == 0 and "cone(charger), cone(doorway)" in text
+
+
+def test_bad_imitation_input_is_a_one_line_error(capsys, tmp_path) -> None:
+    out = str(tmp_path / "x")
+    status, _, err = run(capsys, "imitate", "hanoi", "--demos", "0", "--out", out)
+    assert status == 2 and err.startswith("deictic: error: --demos 0")
+    status, _, err = run(capsys, "imitate", "keyed_rooms", "--demos", "1", "--out", out)
+    assert status == 2 and "offers no percepts" in err
