@@ -5,16 +5,7 @@ from __future__ import annotations
 import json
 
 from benchmarks.make_demos import main as make_demos
-from deictic.cli import main
-
-
-def run(capsys, *argv: str) -> tuple[int, str, str]:
-    try:
-        status = main(list(argv))
-    except SystemExit as stop:
-        status = int(stop.code)
-    captured = capsys.readouterr()
-    return status, captured.out, captured.err
+from tests.test_cli import run
 
 
 def test_imitate_writes_a_policy_with_its_descriptor_that_evaluate_runs(capsys, tmp_path) -> None:

@@ -4,16 +4,7 @@ from __future__ import annotations
 
 import json
 
-from deictic.cli import main
-
-
-def run(capsys, *argv: str) -> tuple[int, str, str]:
-    try:
-        status = main(list(argv))
-    except SystemExit as stop:
-        status = int(stop.code)
-    captured = capsys.readouterr()
-    return status, captured.out, captured.err
+from tests.test_cli import run
 
 
 def test_evaluate_with_interruptions_reports_them_and_the_extra_actions(capsys) -> None:

@@ -85,26 +85,26 @@ class GreenBoxArgs(GreenBox):
     def features(self, config: GreenBoxConfig) -> tuple[Any, ...]:
         """FocusObj, Holding, OneStack, with colours classed against the target.
 
+        The robot sees the target colour as the default task sees green: the
+        default features of the configuration with the two colours exchanged, their
+        classes renamed.
+
         * FocusObj: ``"Pallet"``, ``"AboveStack"``, or the class (``"Target"`` or
           ``"notTarget"``) of the box the focus is on, seen or held.
         * Holding: the class of the held box, ``"None"`` with empty hands.
         * OneStack: the robot sees boxes on exactly one pallet of the row.
         """
-        stack = config.pallets[config.robot]
-        focus = config.focus
-        if focus == -1:
-            focused = self._class(config.holding)
-        elif focus == 0:
-            focused = "Pallet"
-        elif focus > len(stack):
-            focused = "AboveStack"
-        else:
-            focused = self._class(stack[focus - 1])
-        holding = "None" if config.holding is None else self._class(config.holding)
-        return (focused, holding, sum(1 for p in config.pallets if p) == 1)
-
-    def _class(self, colour: str | None) -> str:
-        return "Target" if colour == self._target else "notTarget"
+        swap = {GREEN: self._target, self._target: GREEN}
+        holding = None if config.holding is None else swap.get(config.holding, config.holding)
+        seen_as_green = replace(
+            config, pallets=swap_colours(config.pallets, GREEN, self._target), holding=holding
+        )
+        focused, held, one_stack = super().features(seen_as_green)
+        return (
+            _ARGUMENT_CLASSES.get(focused, focused),
+            _ARGUMENT_CLASSES.get(held, held),
+            one_stack,
+        )
 
     # ---------------------------------------------------------- the domain
     @classmethod
