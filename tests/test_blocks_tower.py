@@ -37,8 +37,10 @@ def test_features_see_the_focus_pair_the_pairs_below_and_the_top() -> None:
 def test_bad_towers_are_rejected_with_the_bad_value_named() -> None:
     with pytest.raises(InvalidInstanceError, match="2 or more"):
         BlocksTower([["A", "B"]], ["A"])
-    with pytest.raises(InvalidInstanceError, match="'Z' is not in the stacks"):
+    with pytest.raises(InvalidInstanceError, match="'Z'"):
         BlocksTower([["A", "B"]], ["A", "Z"])
+    with pytest.raises(InvalidInstanceError, match="'Y' is not in the stacks"):
+        BlocksTower([["A", "B"]], ["A", "B", "Y"])
     with pytest.raises(InvalidInstanceError, match="must not repeat"):
         BlocksTower([["A", "B"]], ["A", "B", "A"])
     world = BlocksTower([["C", "A"], ["B"]], ["B", "C", "A"])

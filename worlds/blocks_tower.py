@@ -112,20 +112,15 @@ class BlocksTower(World[TowerConfig]):
         variant: str | None = None,
     ) -> None:
         super().__init__(variant)
-        if not isinstance(stacks, list | tuple) or not all(
-            isinstance(s, list | tuple) and s for s in stacks
-        ):
-            raise InvalidInstanceError(f"stacks must be a list of non-empty lists, got {stacks!r}")
         if not isinstance(tower, list | tuple) or len(tower) < 2:
             raise InvalidInstanceError(f"tower must list 2 or more blocks, got {tower!r}")
-        self.stacks = tuple(tuple(s) for s in stacks)
-        self.blocks = tuple(sorted(as_names([b for s in self.stacks for b in s], "stacks")))
         self.tower = as_names(tower, "tower")
+        # The blocks world of the same stacks checks them and performs undo's moves.
+        self._blocks = BlocksArgs(stacks, (self.tower[1], self.tower[0]))
+        self.stacks, self.blocks = self._blocks.stacks, self._blocks.blocks
         missing = [b for b in self.tower if b not in self.blocks]
         if missing:
             raise InvalidInstanceError(f"tower block {missing[0]!r} is not in the stacks")
-        # The blocks world of the same stacks performs the named moves of undo.
-        self._blocks = BlocksArgs(self.stacks, (self.tower[1], self.tower[0]))
 
     def place(self, stacks: Layout, block: str, target: str) -> Layout:
         """The effect of ``ON``: ``block`` directly on ``target`` (:func:`place_by_clearing`)."""
