@@ -11,6 +11,7 @@ from typing import Any
 
 from learner.policy import Policy
 from worlds.base import World
+from worlds.registry import get_world
 
 REFERENCE_DIR = Path(__file__).with_name("reference_policies")
 
@@ -18,7 +19,8 @@ REFERENCE_DIR = Path(__file__).with_name("reference_policies")
 def reference_path(world: type[World[Any]], variant: str | None = None) -> Path:
     """Return the file holding the published policy of ``world``'s ``variant``."""
     variant = world.check_variant(variant)
-    suffix = "" if variant == world.variants[0] else f".{variant}"
+    default = get_world(world.name).variants[0]  # a variant class's base world's default
+    suffix = "" if variant == default else f".{variant}"
     return REFERENCE_DIR / f"{world.name}{suffix}.json"
 
 

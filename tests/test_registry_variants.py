@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import pytest
 
+from learner.reference import reference_path
 from worlds.blocks import Blocks
 from worlds.blocks_args import BlocksArgs
 from worlds.errors import UnknownVariantError
@@ -30,3 +31,9 @@ def test_a_second_class_for_the_same_variant_is_refused() -> None:
 
     with pytest.raises(ValueError, match="registered twice"):
         register_variant(Impostor)
+
+
+def test_a_variant_class_has_no_published_policy_of_its_base_world() -> None:
+    assert reference_path(BlocksArgs, "args").name == "blocks.args.json"
+    assert not reference_path(BlocksArgs, "args").exists()
+    assert reference_path(Blocks, "default").name == "blocks.json"
