@@ -20,8 +20,8 @@ def test_a_registered_variant_class_is_found_by_world_and_variant_name() -> None
 
 
 def test_an_unknown_variant_names_the_valid_ones_registered_classes_included() -> None:
-    assert variant_names("blocks") == ["default", "args"]
-    with pytest.raises(UnknownVariantError, match="valid variants: default, args"):
+    assert variant_names("blocks") == ["default", "args", "tower"]
+    with pytest.raises(UnknownVariantError, match="valid variants: default, args, tower"):
         world_variant("blocks", "nope")
 
 
