@@ -1,6 +1,6 @@
 """Interrupted runs on every world (issue 16, part 3; seed 7.3.3).
 
-Run: ``python -m benchmarks.interruptions [--runs 1000] [--physics 10]``.
+Run: ``python -m benchmarks.interruptions [--runs 1000] [--physics 10] [--physics-only]``.
 
 For every registered world and K = 1, 2, 3 it runs the published policy on ``--runs``
 random instances, each interrupted at K random moments (:mod:`learner.interrupt`: an
@@ -8,7 +8,8 @@ errand of 1-4 random actions, the return by undo, resume), on the symbolic backe
 and prints the task success, the interruptions and the extra actions against the same
 runs uninterrupted; two_rooms also with the go-to-charger errand (its published
 policy). ``--physics N`` runs two_rooms, the staged world, on the MuJoCo backend the
-same way with N runs per K (``MUJOCO_GL=egl`` is set when missing).
+same way with N runs per K on rooms of 3 to 7 tiles a side (``MUJOCO_GL=egl`` is set
+when missing); ``--physics-only`` skips the symbolic table.
 """
 
 from __future__ import annotations
@@ -30,13 +31,25 @@ from worlds.registry import all_worlds
 SIZES = {"blocks": (2, 25), "hanoi": (1, 10), "binary_add": (1, 64), "inspect": (1, 50)}
 
 
+#: Room sides of the two_rooms instances on the MuJoCo backend (as
+#: ``benchmarks/two_rooms_physics.py``).
+PHYSICS_SIZES = (3, 7)
+
+
 def measure(
-    name: str, runs: int, count: int, env_factory: Callable[[], Env], charger: bool, seed: int
+    name: str,
+    runs: int,
+    count: int,
+    env_factory: Callable[[], Env],
+    charger: bool,
+    seed: int,
+    sizes: tuple[int, int] | None = None,
 ) -> str:
     """Return one table row: ``runs`` interrupted runs of world ``name`` with K = ``count``."""
     cls = next(c for c in all_worlds() if c.name == name)
     rng = np.random.default_rng(seed)
-    instances = list(random_instances(cls, runs, SIZES.get(name, cls.size_limits), rng))
+    sizes = sizes or SIZES.get(name, cls.size_limits)
+    instances = list(random_instances(cls, runs, sizes, rng))
     policy = reference_policy(instances[0])
     errand: Errand = PolicyErrand(policy) if charger else RandomErrand()
     wrapper = InterruptingEnv(env_factory(), policy, count, np.random.default_rng(seed + 1), errand)
@@ -56,14 +69,15 @@ def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=1000, help="symbolic runs per world and K")
     parser.add_argument("--physics", type=int, default=0, help="two_rooms MuJoCo runs per K")
+    parser.add_argument("--physics-only", action="store_true", help="skip the symbolic table")
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args(argv)
     print("| world | K | solved | interruptions | extra actions | per interruption | s |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
-    for cls in all_worlds():
+    for cls in [] if args.physics_only else all_worlds():
         for count in (1, 2, 3):
             print(measure(cls.name, args.runs, count, SymbolicEnv, False, args.seed), flush=True)
-    for count in (1, 2, 3):
+    for count in () if args.physics_only else (1, 2, 3):
         print(measure("two_rooms", args.runs, count, SymbolicEnv, True, args.seed), flush=True)
     if args.physics:
         print("\nMuJoCo backend:\n")
@@ -72,7 +86,10 @@ def main(argv: list[str] | None = None) -> None:
             def physical() -> Env:
                 return make_env("mujoco", "two_rooms")
 
-            print(measure("two_rooms", args.physics, count, physical, False, args.seed), flush=True)
+            row = measure(
+                "two_rooms", args.physics, count, physical, False, args.seed, PHYSICS_SIZES
+            )
+            print(row, flush=True)
 
 
 if __name__ == "__main__":
