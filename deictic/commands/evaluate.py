@@ -25,8 +25,10 @@ from deictic.inputs import (
     print_json,
     world_class,
 )
+from deictic.interrupt_options import add_interrupt_arguments, interrupting_env
 from learner.errors import UsageError
 from learner.evaluate import evaluate, random_instances, read_instances
+from learner.imitate import read_learned_descriptor
 
 NAME = "evaluate"
 HELP = "run a policy (the published one, or a learned policy file) on held-out instances"
@@ -44,6 +46,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--colours", type=int, help="box colours for green_box (default 5)")
     parser.add_argument("--backend", default="symbolic", help=f"one of {', '.join(BACKENDS)}")
     parser.add_argument("--json", action="store_true", help="print a JSON object")
+    add_interrupt_arguments(parser)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -69,16 +72,25 @@ def run(args: argparse.Namespace) -> int:
         instances = random_instances(cls, args.random, sizes, rng, args.variant, **options)
         total = args.random
     first = cls.training_examples(args.variant)[0]
+    learned = None if args.policy == "reference" else read_learned_descriptor(args.policy, cls.name)
+    if learned is not None:  # a policy learned by imitation carries its descriptor
+        first, instances = learned.wrap(first), [learned.wrap(i) for i in instances]
     policy = load_policy(args.policy, first)
     env = make_env(args.backend, cls.name)
+    interrupting = interrupting_env(args, policy, first, env)
+    runner = env if interrupting is None else interrupting
     started = time.perf_counter()
     try:
         with tqdm(total=total, desc=f"evaluate {cls.name}", file=sys.stderr, leave=False) as bar:
-            report = evaluate(policy, instances, lambda: env, progress=lambda done: bar.update(1))
+            report = evaluate(
+                policy, instances, lambda: runner, progress=lambda done: bar.update(1)
+            )
     finally:
         if args.backend != "symbolic":
             env.close()  # the scene's renderers
     document = report.to_json()
+    if interrupting is not None:
+        document.update(interrupting.finish().to_json())
     if args.backend != "symbolic":
         wall = time.perf_counter() - started
         document |= {
@@ -95,6 +107,11 @@ def run(args: argparse.Namespace) -> int:
             f"mean actions {report.mean_actions:.1f}, max {report.max_actions}, "
             f"optimal ratio {ratio}"
         )
+        if interrupting is not None:
+            print(
+                f"  {document['interruptions']} interruptions, "
+                f"{document['extra_actions']} extra actions"
+            )
         if "wall_seconds" in document:
             print(
                 f"  {args.backend}: {document['sim_seconds']:.1f} s simulated, "
