@@ -69,8 +69,12 @@ def film(
     """
     from scenes.errors import SceneError
 
-    captions = labels(policy, instance)
     env = make_env("mujoco", instance.name)
+    try:
+        env.check(instance)
+    except SceneError as error:
+        raise RenderFailedError(str(error)) from None
+    captions = labels(policy, instance)
     with tqdm(total=len(captions), desc=f"render {instance.name}", file=sys.stderr) as bar:
         filming = FilmingEnv(env, captions, out, size, bar)
         try:

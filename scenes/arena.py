@@ -159,6 +159,10 @@ def build_arena(
     return arena
 
 
+#: The farthest a camera's near clip plane may be, metres.
+MAX_NEAR_CLIP = 0.1
+
+
 def compile_arena(arena: mjcf.RootElement) -> tuple[mujoco.MjModel, mujoco.MjData]:
     """Compiles an arena and puts its robot at the home pose (see ``robot_model.home``).
 
@@ -169,6 +173,10 @@ def compile_arena(arena: mjcf.RootElement) -> tuple[mujoco.MjModel, mujoco.MjDat
         The compiled model and its data, forwarded, with the robot at rest.
     """
     model = mujoco.MjModel.from_xml_string(arena.to_xml_string(), arena.get_assets())
+    # MuJoCo's near clip plane is a fraction of the model's extent, so in a large arena
+    # it cut away what stands close to a camera (a two-rooms LED beside the robot once
+    # the rooms were 11 tiles a side); it is held to at most MAX_NEAR_CLIP metres.
+    model.vis.map.znear = min(model.vis.map.znear, MAX_NEAR_CLIP / model.stat.extent)
     data = mujoco.MjData(model)
     reset_to_home(model, data, ROBOT_PREFIX)
     return model, data

@@ -23,3 +23,10 @@ class PerceptionMismatchError(SceneError):
 
     The message names the action, the differing quantities and both values.
     """
+
+
+class BeyondSceneError(SceneError, ValueError):
+    """An instance larger than what the robot can perceive in the world's scene.
+
+    The message names the size, the reason and the largest size that works.
+    """

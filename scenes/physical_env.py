@@ -49,6 +49,17 @@ class PhysicalEnv:
         """Free the scene's rendering contexts."""
         self.stage.close()
 
+    def check(self, instance: World[Any]) -> None:
+        """Check, before any physics, that the robot can perceive ``instance`` in the
+        scene (a stage without limits accepts every instance).
+
+        Raises:
+            BeyondSceneError: Naming the size, the reason and the limit.
+        """
+        check = getattr(self.stage, "check", None)
+        if check is not None:
+            check(instance)
+
     def reset(self, instance: World[Any]) -> None:
         """Set the scene up in ``instance``'s start configuration; counts one episode.
 

@@ -14,6 +14,7 @@ import mujoco
 
 from perception.two_rooms import TwoRoomsPerception
 from robot_model.home import ROBOT_PREFIX
+from scenes.errors import BeyondSceneError
 from scenes.two_rooms import (
     CHARGER_COLOUR,
     HEAD_CAMERAS,
@@ -31,6 +32,10 @@ from worlds.two_rooms import TwoRooms, TwoRoomsConfig
 
 #: Turn of one L or R, degrees.
 TURN_STEP = 45.0
+#: The longest room side, tiles, whose scene the robot perceives everywhere: from the far
+#: corner of 29-tile rooms the head cameras no longer resolve the two door posts along
+#: the wall (measured; the symbolic model takes up to 30).
+MAX_PERCEIVED_SIDE = 28
 
 
 class TwoRoomsStage:
@@ -58,8 +63,26 @@ class TwoRoomsStage:
             self.perception.close()
             self.perception = None
 
+    def check(self, world: TwoRooms) -> None:
+        """Check that the robot can perceive ``world`` in its scene.
+
+        Raises:
+            BeyondSceneError: If a room side exceeds :data:`MAX_PERCEIVED_SIDE`.
+        """
+        if world.size() > MAX_PERCEIVED_SIDE:
+            raise BeyondSceneError(
+                f"two_rooms rooms with a side of {world.size()} tiles are beyond what the "
+                "robot's head cameras resolve in the MuJoCo scene (the door posts, from "
+                f"the far corner); valid: sides up to {MAX_PERCEIVED_SIDE} tiles"
+            )
+
     def reset(self, world: TwoRooms) -> None:
-        """Set the robot down at ``world``'s start tile and heading."""
+        """Set the robot down at ``world``'s start tile and heading.
+
+        Raises:
+            BeyondSceneError: If a room side exceeds :data:`MAX_PERCEIVED_SIDE`.
+        """
+        self.check(world)
         if self.scene is None or not same_rooms(self.scene.world, world):
             self.close()
             self.scene = compile_scene(world)

@@ -82,6 +82,8 @@ INSTANCES = {
     "inspect101.jsonl": json.dumps({"contents": ["ok"] * 101}).encode(),
     "pallets41.jsonl": json.dumps({"pallets": ["G" + "R" * 40] + [""] * 40}).encode(),
     "mistyped.jsonl": b'{"names": "Bob"}\n',
+    "rooms29.json": b'{"orientation": "east-west", "rooms": [[29, 3], [3, 3]], "doorway": 0, '
+    b'"charger": [30, 0], "start": [0, 0], "heading": "E"}\n',
     "two_rooms_bad.json": b'{"orientation": "up", "rooms": [[3, 3], [3, 3]], "doorway": 1, '
     b'"charger": [5, 2], "start": [0, 0], "heading": "E"}\n',
 }
@@ -255,6 +257,7 @@ CASES = [
     ((*ROOMS[:5], "{tmp}/run.avi"), ["run.avi", "must end in .mp4"]),
     ((*ROOMS, "--size", "99"), ["--size 99 is out of range", "valid: 2 to 30"]),
     ((*ROOMS, "--seed", "-2"), ["--seed -2 must be 0 or more"]),
+    ((*ROOMS, "--instance", "{tmp}/rooms29.json"), ["side of 29 tiles", "sides up to 28 tiles"]),
     ((*ROOMS, "--width", "100"), ["frame size 100x480", "multiples of 16"]),
     ((*ROOMS, "--instance", "{tmp}/two_rooms_bad.json"), ["two_rooms_bad.json:1", "'up'"]),
     ((*ROOMS, "--instance", "{tmp}/latin1.jsonl"), ["latin1.jsonl", "not UTF-8"]),

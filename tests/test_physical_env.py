@@ -5,7 +5,7 @@ import pytest
 
 from learner.executor import execute
 from learner.reference import reference_policy
-from scenes.errors import PerceptionMismatchError, UnknownSceneError
+from scenes.errors import BeyondSceneError, PerceptionMismatchError, UnknownSceneError
 from scenes.physical_env import PhysicalEnv
 from scenes.registry import make_stage
 from worlds.env import SymbolicEnv
@@ -95,3 +95,18 @@ def test_table_1_1_run_on_physics_reaches_the_charger_in_random_instances():
             == execute(reference_policy(world), SymbolicEnv(), world).physical_actions
         )
     env.close()
+
+
+def test_the_led_beside_the_robot_is_seen_in_rooms_of_any_perceived_size() -> None:
+    # The near clip plane once scaled with the arena and cut this LED away at 11 tiles.
+    rooms = TwoRooms("east-west", ((16, 16), (16, 16)), 0, (31, 15), (0, 0), "E")
+    env = PhysicalEnv("two_rooms")
+    env.reset(rooms)
+    assert env.descriptor() == rooms.descriptor(rooms.start())
+    env.close()
+
+
+def test_rooms_beyond_what_the_cameras_resolve_are_refused_naming_the_limit() -> None:
+    rooms = TwoRooms("east-west", ((29, 3), (3, 3)), 0, (30, 0), (0, 0), "E")
+    with pytest.raises(BeyondSceneError, match=r"side of 29 tiles .* valid: sides up to 28 tiles"):
+        PhysicalEnv("two_rooms").reset(rooms)
