@@ -27,3 +27,10 @@ class PerceptionMismatchError(SceneError):
 
 class NoFocusActionsError(SceneError):
     """A focus action asked of a stage whose world has none."""
+
+
+class BeyondSceneError(SceneError, ValueError):
+    """An instance larger than what the robot can perceive in the world's scene.
+
+    The message names the size, the reason and the largest size that works.
+    """
