@@ -37,7 +37,6 @@ from scenes.ink_board import (
     BoardSpec,
 )
 from scenes.workbench import (
-    ROBOT_POSITION,
     ROBOT_PREFIX,
     TABLE_HEIGHT,
     FreeObject,
@@ -237,15 +236,14 @@ def board() -> dict:
             failures.append({"write": cell, "reason": result.result.reason})
     park(arms, ["right"])
     renderer = CameraRenderer(workbench.model, 640, 480)
-    reader = InkReader(renderer, f"{ROBOT_PREFIX}head_rgbd")
-    corners = [spec.cell_corners(*cell) + ROBOT_POSITION for cell in cells]
-    written = [symbol.value for symbol in reader.read(workbench.data, corners)]
+    reader = InkReader(renderer, f"{ROBOT_PREFIX}head_rgbd", f"{ROBOT_PREFIX}base", spec.form())
+    written = [reading.symbol.value for reading in reader.look(workbench.data).read(cells)]
     for cell in cells:
         result = erase(arms, "left", board_cell(*cell), ERASER_TOOL_LENGTH)
         if not result.done:
             failures.append({"erase": cell, "reason": result.result.reason})
     park(arms, ["left"])
-    erased = [symbol.value for symbol in reader.read(workbench.data, corners)]
+    erased = [reading.symbol.value for reading in reader.look(workbench.data).read(cells)]
     renderer.close()
     return {
         "cells": len(cells),

@@ -89,8 +89,15 @@ class CameraRenderer:
         focal = 0.5 * self.height / np.tan(0.5 * fovy)
         return Intrinsics(focal, (self.width - 1) / 2.0, (self.height - 1) / 2.0)
 
-    def render(self, data: mujoco.MjData, camera: str) -> CameraImages:
-        """Render RGB, depth and segmentation images of ``camera`` in ``data``."""
+    def render(self, data: mujoco.MjData, camera: str, segmentation: bool = True) -> CameraImages:
+        """Render RGB, depth and segmentation images of ``camera`` in ``data``.
+
+        Args:
+            data: The simulation state.
+            camera: Camera name.
+            segmentation: Render the segmentation image too; without it ``geom_ids`` is
+                all ``-1`` (one render pass fewer).
+        """
         camera_id = self.camera_id(camera)
         renderer = self._renderer
         renderer.update_scene(data, camera=camera_id, scene_option=self._options)
@@ -100,12 +107,16 @@ class CameraRenderer:
         renderer.update_scene(data, camera=camera_id, scene_option=self._options)
         depth = renderer.render().astype(np.float32)
         renderer.disable_depth_rendering()
+        if not segmentation:
+            return CameraImages(rgb=rgb, depth=depth, geom_ids=np.full(depth.shape, -1, np.int32))
         renderer.enable_segmentation_rendering()
         renderer.update_scene(data, camera=camera_id, scene_option=self._options)
-        segmentation = renderer.render()
+        segmentation_image = renderer.render()
         renderer.disable_segmentation_rendering()
         geom_ids = np.where(
-            segmentation[..., 1] == int(mujoco.mjtObj.mjOBJ_GEOM), segmentation[..., 0], -1
+            segmentation_image[..., 1] == int(mujoco.mjtObj.mjOBJ_GEOM),
+            segmentation_image[..., 0],
+            -1,
         ).astype(np.int32)
         return CameraImages(rgb=rgb, depth=depth, geom_ids=geom_ids)
 

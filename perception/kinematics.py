@@ -123,3 +123,36 @@ def camera_in_base(
             pose = pose.compose(motion)
     camera_id = model.camera(camera).id
     return pose.compose(_offset(model.cam_pos[camera_id], model.cam_quat[camera_id]))
+
+
+class EncoderChain:
+    """The pose of a camera in the base frame, from the encoders of its kinematic chain.
+
+    Every joint between the base and the camera (torso lift, head pan and tilt) must have
+    a ``<joint>_encoder`` joint-position sensor; the pose is :func:`camera_in_base` of
+    those readings.
+
+    Args:
+        model: The compiled model.
+        camera: Camera name (with the robot's prefix).
+        base_body: Name of the base body.
+
+    Raises:
+        UnknownSensorError: If the camera, the base or a joint's encoder is missing.
+    """
+
+    def __init__(self, model: mujoco.MjModel, camera: str, base_body: str) -> None:
+        self.model = model
+        self.camera = camera
+        self.base_body = base_body
+        self._addresses: dict[str, int] = {}
+        for joint in chain_joints(model, camera, base_body):
+            sensor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, joint + "_encoder")
+            if sensor < 0:
+                raise UnknownSensorError(f"joint {joint!r} of camera {camera!r} has no encoder")
+            self._addresses[joint] = int(model.sensor_adr[sensor])
+
+    def pose(self, data: mujoco.MjData) -> Transform:
+        """Return the camera-to-base transform at the current encoder readings."""
+        joints = {joint: float(data.sensordata[index]) for joint, index in self._addresses.items()}
+        return camera_in_base(self.model, self.camera, self.base_body, joints)

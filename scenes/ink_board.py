@@ -17,6 +17,8 @@ import mujoco
 import numpy as np
 from dm_control import mjcf
 
+from perception.board import BoardForm
+
 BOARD_GEOM: str = "whiteboard"
 """Name of the board geom the tools touch."""
 
@@ -63,6 +65,15 @@ flat and it cannot pivot between them)."""
 
 ERASER_HALF_SIZE: tuple[float, float, float] = (0.02, 0.012, 0.04)
 """Half extents of the eraser block (pad face = x-y face at -z), in metres."""
+
+FIDUCIAL_GAP: float = 0.025
+"""Height of the fiducials' centres above the grid's top edge, in metres."""
+
+FIDUCIAL_HALF_SIZE: float = 0.01
+"""Half the edge of a square fiducial, in metres."""
+
+FIDUCIAL_RGBA: tuple[float, float, float, float] = (0.0, 0.8, 0.8, 1.0)
+"""Colour of the fiducials (``perception.board.FIDUCIAL_COLOUR``, cyan)."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -120,6 +131,18 @@ class BoardSpec:
             ]
         )
 
+    def form(self) -> BoardForm:
+        """Returns the board's printed layout, as the robot's perception knows it."""
+        return BoardForm(self.cell_width, self.cell_height, self.columns, self.rows, FIDUCIAL_GAP)
+
+    def fiducial_centres(self) -> np.ndarray:
+        """Returns the centres of the right and the left fiducial, base frame, (2, 3), metres:
+        on the surface, ``FIDUCIAL_GAP`` above the grid, over the outermost columns."""
+        z = self.top_z + FIDUCIAL_GAP
+        right = self.left_y - (self.columns - 0.5) * self.cell_width
+        left = self.left_y - 0.5 * self.cell_width
+        return np.array([[self.surface_x, right, z], [self.surface_x, left, z]])
+
     def cell_corners(self, column: int, row: int) -> np.ndarray:
         """Returns a cell's corners (top-left, top-right, bottom-right, bottom-left) seen from
         the robot, base frame, shape (4, 3), in metres."""
@@ -130,7 +153,7 @@ class BoardSpec:
 
 
 def add_ink_board(worldbody: mjcf.Element, spec: BoardSpec, origin: np.ndarray) -> None:
-    """Adds the board, standing on the floor, and its ink pixels to a scene.
+    """Adds the board, standing on the floor, its two fiducials and its ink pixels to a scene.
 
     Args:
         worldbody: The scene's worldbody.
@@ -150,6 +173,17 @@ def add_ink_board(worldbody: mjcf.Element, spec: BoardSpec, origin: np.ndarray) 
         rgba=(0.97, 0.97, 0.95, 1),
         friction=(0.1, 0.005, 0.0001),
     )
+    for index, centre in enumerate(spec.fiducial_centres()):
+        worldbody.add(
+            "geom",
+            name=f"board_fiducial_{index}",
+            type="box",
+            pos=origin + centre - np.array([0.0003, 0.0, 0.0]),
+            size=(0.0002, FIDUCIAL_HALF_SIZE, FIDUCIAL_HALF_SIZE),
+            rgba=FIDUCIAL_RGBA,
+            contype=0,
+            conaffinity=0,
+        )
     pixel_rows, pixel_columns = spec.pixel_shape
     for row in range(pixel_rows):
         for column in range(pixel_columns):

@@ -197,18 +197,22 @@ class Workbench:
     Args:
         arena: The MJCF from ``build_workbench_mjcf`` with any fixtures added.
         mechanisms: Builders of the scene mechanisms, called with the compiled model.
+        posture: The scene's nominal arm posture (14,) from the arm model at the workbench's
+            torso lift; the arms start in it at every reset.
     """
 
     def __init__(
         self,
         arena: mjcf.RootElement,
         mechanisms: tuple[Callable[[mujoco.MjModel], SceneMechanism], ...] = (),
+        posture: Callable[[ArmKinematics], np.ndarray] = ready_posture,
     ) -> None:
         self.model = mujoco.MjModel.from_xml_string(arena.to_xml_string(), arena.get_assets())
         self.data = mujoco.MjData(self.model)
         self.mechanisms: tuple[SceneMechanism, ...] = tuple(
             build(self.model) for build in mechanisms
         )
+        self._posture = posture
         self._ready: np.ndarray | None = None
         self.arms: Arms | None = None
         self.reset()
@@ -225,7 +229,7 @@ class Workbench:
         data.qpos[tilt.qposadr[0]] = HEAD_TILT
         data.ctrl[model.actuator(f"{ROBOT_PREFIX}head_tilt").id] = HEAD_TILT
         if self._ready is None:
-            self._ready = ready_posture(ArmKinematics(TORSO_LIFT))
+            self._ready = self._posture(ArmKinematics(TORSO_LIFT))
         for mechanism in self.mechanisms:
             reset = getattr(mechanism, "reset", None)
             if reset is not None:

@@ -12,7 +12,7 @@ import pytest
 from perception.camera import CameraRenderer, Intrinsics
 from perception.ink import CELL_PIXELS, InkReader, InkSymbol, classify_patch, project_points
 from scenes.ink_board import PIXEL_SIZE, BoardSpec, InkBoard
-from scenes.workbench import ROBOT_POSITION, ROBOT_PREFIX, make_workbench
+from scenes.workbench import ROBOT_PREFIX, make_workbench
 
 SHAPES = {
     "0": np.array(
@@ -71,8 +71,12 @@ def test_the_head_camera_reads_every_cell_of_the_board():
         expected[(column, row)] = symbol
     board.set_ink(ink)
     renderer = CameraRenderer(workbench.model, 640, 480)
-    reader = InkReader(renderer, f"{ROBOT_PREFIX}head_rgbd")
-    cells = [spec.cell_corners(*cell) + ROBOT_POSITION for cell in expected]
-    symbols = reader.read(workbench.data, cells)
+    reader = InkReader(renderer, f"{ROBOT_PREFIX}head_rgbd", f"{ROBOT_PREFIX}base", spec.form())
+    view = reader.look(workbench.data)
+    readings = view.read(list(expected))
     renderer.close()
-    assert [symbol.value for symbol in symbols] == list(expected.values())
+    assert [reading.symbol.value for reading in readings] == list(expected.values())
+    assert min(reading.margin for reading in readings) > 0.2
+    np.testing.assert_allclose(
+        view.board.cell_centre(0, 0), spec.cell_centre(0, 0), atol=0.002
+    )  # the board located from its fiducials, in the base frame

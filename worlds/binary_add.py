@@ -223,10 +223,10 @@ class BinaryAdd(World[BinaryAddConfig]):
         """
         hand = config.hand
         written = hand < config.width and config.result[hand] is not None
-        add_info = "Written" if written else config.digits(hand)
+        info = add_info(written, config.digits(hand))
         if self.variant == "compound":
-            return (add_info,)
-        return (add_info, config.carries[hand])
+            return (info,)
+        return (info, config.carries[hand])
 
     def propositional(self, config: BinaryAddConfig) -> tuple[tuple[str, Any], ...]:
         """HandPos, Addend1, Addend2, Sum (5.5.2, Table 5.20), plus Carry marks.
@@ -308,6 +308,20 @@ class BinaryAdd(World[BinaryAddConfig]):
     def optimum(self) -> int:
         """One write per result cell and one ``L`` per column: ``2 * width`` actions."""
         return 2 * len(self.sum_digits)
+
+
+def add_info(written: bool, column_digits: str) -> str:
+    """The ``AddInfo`` feature (5.5.4) from what is seen in the hand's column.
+
+    Args:
+        written: The result cell under the hand holds a symbol.
+        column_digits: The two addend digits seen in the hand's column, upper first
+            (``"01"``), or ``" "`` when no addend digits are seen there (left of the sum).
+
+    Returns:
+        ``"Written"`` or ``column_digits``.
+    """
+    return "Written" if written else column_digits
 
 
 def _pairs_with_sum_at_most(total: int, bits: int) -> int:

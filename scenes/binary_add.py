@@ -1,0 +1,188 @@
+"""The MuJoCo scene of a binary-addition instance (seed 5.5): a whiteboard and a marker.
+
+The robot stands facing a whiteboard (:mod:`scenes.ink_board`) with the problem printed on
+it, right-aligned: one cell column per digit of the sum plus one left of it, four cell rows
+(top to bottom: carry marks, the upper addend, the lower addend, the result). The addends
+are printed at the sum's length; the carry and result rows start blank. Two cyan fiducials
+above the grid let the robot locate the board (:mod:`perception.board`).
+
+The robot holds the marker in its right hand and the eraser in its left. Both tools are
+put between the open fingers at every reset and gripped by really closing the fingers
+(:meth:`scenes.workbench.Workbench.hold_tool`; the GraspAssist then holds them while both
+fingertips touch): the seed's task begins with the marker in the hand, and fetching it is
+not part of the task. A reset starts the scene afresh (``mj_resetData``) and prints a
+fresh sheet: the ink state is written once, like every pose at a reset.
+
+Between actions the right hand *points at* its column: the marker, level and aimed at the
+board, rests ``REST_STANDOFF`` in front of the board and ``REST_DROP`` below the result
+cell's centre, under every line of sight from the head camera to the cells, so it never
+hides a cell.
+
+Symbolic column ``c`` (``0`` the least significant digit, on the right) is board column
+``width - c`` (board columns count from the left).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from robot_model.home import ROBOT_PREFIX
+from scenes.ink_board import (
+    ERASER_GRIP_DEPTH,
+    ERASER_HALF_SIZE,
+    MARKER_GRIP_DEPTH,
+    MARKER_HALF_WIDTH,
+    MARKER_TOOL_LENGTH,
+    PIXEL_SIZE,
+    BoardSpec,
+    InkBoard,
+)
+from scenes.workbench import (
+    ROBOT_POSITION,
+    Workbench,
+    build_workbench_mjcf,
+    ready_posture,
+)
+from skills.arm.ik import SIDES, ArmKinematics, HandTarget, hand_rotation
+from worlds.binary_add import BinaryAddConfig
+
+CELL_WIDTH = 0.04
+"""Width of a board cell, metres."""
+CELL_HEIGHT = 0.05
+"""Height of a board cell, metres."""
+RIGHT_COLUMN_Y = -0.12
+"""Base-frame y of the least significant column's centre at reset, metres: the right hand
+writes from y = -0.12 to +0.16 on this board."""
+CARRY_ROW, ADDEND1_ROW, ADDEND2_ROW, RESULT_ROW = range(4)
+"""The board's rows, top to bottom."""
+REST_STANDOFF = 0.06
+"""Distance of the resting marker tip in front of the board, metres."""
+REST_DROP = 0.07
+"""Height of the resting marker tip below the result cell's centre, metres."""
+BOARD_NORMAL = np.array([1.0, 0.0, 0.0])
+"""The board's normal (into it) in the base frame at reset."""
+MARKER_SIDE, ERASER_SIDE = SIDES[1], SIDES[0]
+"""The marker is in the right hand, the eraser in the left."""
+
+_ZERO = (
+    "........",
+    "..####..",
+    ".##..##.",
+    ".#....#.",
+    ".#....#.",
+    ".#....#.",
+    ".#....#.",
+    ".##..##.",
+    "..####..",
+    "........",
+)
+_ONE = tuple("...#...." if 0 < row < 9 else "........" for row in range(10))
+PRINTED_GLYPHS: dict[str, np.ndarray] = {
+    digit: np.array([[char == "#" for char in row] for row in glyph])
+    for digit, glyph in (("0", _ZERO), ("1", _ONE))
+}
+"""Ink pixels of a printed digit, (10, 8) per 4 x 5 cm cell."""
+
+
+def board_spec(width: int) -> BoardSpec:
+    """Return the board of a sum of ``width`` digits (``width + 1`` columns, 4 rows)."""
+    columns = width + 1
+    return BoardSpec(
+        left_y=RIGHT_COLUMN_Y + (columns - 0.5) * CELL_WIDTH,
+        cell_width=CELL_WIDTH,
+        cell_height=CELL_HEIGHT,
+        columns=columns,
+        rows=4,
+    )
+
+
+def printed_ink(spec: BoardSpec, config: BinaryAddConfig) -> np.ndarray:
+    """Return the ink of a fresh sheet: ``config``'s addends printed, all else blank."""
+    ink = np.zeros(spec.pixel_shape, dtype=bool)
+    height, width = round(spec.cell_height / PIXEL_SIZE), round(spec.cell_width / PIXEL_SIZE)
+    for row, addend in ((ADDEND1_ROW, config.addend1), (ADDEND2_ROW, config.addend2)):
+        for index, digit in enumerate(addend):
+            column = spec.columns - config.width + index  # right-aligned, column 0 left empty
+            ink[row * height : (row + 1) * height, column * width : (column + 1) * width] = (
+                PRINTED_GLYPHS[digit]
+            )
+    return ink
+
+
+def resting_target(cell_centre: np.ndarray, normal: np.ndarray) -> HandTarget:
+    """Return the marker hand's resting pose for the column of a result cell (base frame).
+
+    Args:
+        cell_centre: Centre of the column's result cell on the board, shape (3,), metres.
+        normal: Unit horizontal vector into the board, shape (3,).
+    """
+    right = np.cross(normal, np.array([0.0, 0.0, 1.0]))
+    tip = cell_centre - REST_STANDOFF * normal - np.array([0.0, 0.0, REST_DROP])
+    return HandTarget(tip - MARKER_TOOL_LENGTH * normal, hand_rotation(normal, right))
+
+
+class BinaryAddScene:
+    """The compiled whiteboard scene of sums of one width, with the robot and its tools.
+
+    Args:
+        width: Digits of the sum (result cells).
+    """
+
+    def __init__(self, width: int) -> None:
+        if width < 1:
+            raise ValueError(f"a sum has at least one digit, got width {width}")
+        self.width = width
+        self.spec = board_spec(width)
+        spec = self.spec
+        arena = build_workbench_mjcf(table=False, board=spec)
+        arena.worldbody.add(
+            "camera",
+            name="board_view",
+            pos=ROBOT_POSITION + np.array([-0.9, -0.9, 1.5]),
+            xyaxes=(0.707, -0.707, 0.0, 0.35, 0.35, 0.87),
+            fovy=45,
+        )
+        self.workbench = Workbench(
+            arena, (lambda model: InkBoard(model, spec, ROBOT_POSITION),), self._posture
+        )
+        self.board: InkBoard = self.workbench.mechanism(InkBoard)
+
+    @property
+    def model(self):
+        """The compiled model."""
+        return self.workbench.model
+
+    @property
+    def data(self):
+        """The simulation state."""
+        return self.workbench.data
+
+    def _posture(self, kinematics: ArmKinematics) -> np.ndarray:
+        """The nominal posture: the workbench's ready posture (the eraser hand's), with the
+        marker resting at column 0."""
+        ready = ready_posture(kinematics)
+        column = self.spec.columns - 1
+        rest = resting_target(self.spec.cell_centre(column, RESULT_ROW), BOARD_NORMAL)
+        posture = kinematics.solve({MARKER_SIDE: rest}, ready)
+        eraser_arm = slice(0, 7) if SIDES[0] == ERASER_SIDE else slice(7, 14)
+        posture[eraser_arm] = ready[eraser_arm]
+        return posture
+
+    def reset(self, config: BinaryAddConfig) -> None:
+        """Start afresh: robot at its nominal posture, tools gripped, a fresh sheet printed.
+
+        Raises:
+            ValueError: If ``config`` is not a start of this width.
+        """
+        if config.width != self.width:
+            raise ValueError(f"a scene of width {self.width} cannot hold a sum of {config.width}")
+        workbench = self.workbench
+        workbench.reset()
+        self.board.set_ink(printed_ink(self.spec, config))
+        workbench.hold_tool("marker", MARKER_SIDE, MARKER_GRIP_DEPTH, MARKER_HALF_WIDTH)
+        workbench.hold_tool("eraser", ERASER_SIDE, ERASER_GRIP_DEPTH, ERASER_HALF_SIZE[1])
+
+    @property
+    def base_body(self) -> str:
+        """Name of the robot's base body."""
+        return ROBOT_PREFIX + "base"
