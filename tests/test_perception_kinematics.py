@@ -2,8 +2,11 @@
 
 import mujoco
 import numpy as np
+import pytest
 
+from perception.errors import UnknownSensorError
 from perception.head_views import HeadViews
+from perception.kinematics import EncoderChain
 from robot_model.home import ROBOT_PREFIX
 from scenes.two_rooms import HEAD_CAMERAS, compile_scene
 from worlds.two_rooms import TwoRooms
@@ -28,3 +31,24 @@ def test_the_head_cameras_pose_from_encoders_matches_the_simulated_pose_at_any_p
         )
     np.testing.assert_allclose(views.level(data), base_rotation, atol=1e-6)
     views.close()
+
+
+def test_an_encoder_chain_gives_the_head_cameras_simulated_pose_in_the_base_frame():
+    scene = compile_scene(TwoRooms("east-west", ((2, 2), (2, 2)), 0, (3, 1), (0, 0), "NE"))
+    model, data = scene.model, scene.data
+    for joint, value in (("head_pan", -0.4), ("head_tilt", 0.5), ("torso_lift", 0.1)):
+        data.qpos[model.joint(ROBOT_PREFIX + joint).qposadr[0]] = value
+    mujoco.mj_forward(model, data)
+    camera = ROBOT_PREFIX + "head_rgbd"
+    pose = EncoderChain(model, camera, ROBOT_PREFIX + "base").pose(data)
+    base = model.body(ROBOT_PREFIX + "base").id
+    base_rotation = data.xmat[base].reshape(3, 3)
+    index = model.camera(camera).id
+    truth = base_rotation.T @ (data.cam_xpos[index] - data.xpos[base])
+    np.testing.assert_allclose(pose.translation, truth, atol=1e-6)
+
+
+def test_an_encoder_chain_of_a_missing_camera_is_an_unknown_sensor():
+    scene = compile_scene(TwoRooms("east-west", ((2, 2), (2, 2)), 0, (3, 1), (0, 0), "NE"))
+    with pytest.raises(UnknownSensorError, match="no camera"):
+        EncoderChain(scene.model, ROBOT_PREFIX + "chin_camera", ROBOT_PREFIX + "base")

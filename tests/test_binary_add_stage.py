@@ -1,0 +1,58 @@
+"""BinaryAddStage: the robot adds on the whiteboard as the symbolic world predicts."""
+
+import pytest
+
+from scenes.binary_add_stage import Refusal
+from scenes.physical_env import PhysicalEnv
+from scenes.registry import make_env
+from skills.result import SkillStatus
+from worlds.binary_add import BinaryAdd
+from worlds.env import SymbolicEnv
+
+
+@pytest.fixture(scope="module")
+def env():
+    env = make_env("binary_add")
+    yield env
+    env.close()
+
+
+def test_writing_a_sum_with_carry_marks_and_refusals_agrees_with_the_symbolic_world(env):
+    world = BinaryAdd("1", "1", "carry")  # 1 + 1 = 10
+    symbolic = SymbolicEnv()
+    env.reset(world)
+    symbolic.reset(world)
+    for action in ("R", "W0C", "W0C", "L", "E", "W1", "L", "W1", "L"):
+        assert env.act(action) == symbolic.act(action), action
+        assert env.state() == symbolic.state()
+        assert env.descriptor() == symbolic.descriptor()
+    assert world.is_goal(env.state())
+    assert min(env.stage.margins.values()) > 0.3
+
+
+def test_an_illegal_action_is_refused_with_the_reason_the_robot_saw(env):
+    env.reset(BinaryAdd("1", "0"))
+    assert env.stage.act("R").reason.startswith(Refusal.RIGHT_END.value)
+    env.act("L")
+    refused = env.stage.act("W1")
+    assert refused.status is SkillStatus.REFUSED
+    assert refused.reason.startswith(Refusal.LEFT_OF_SUM.value)
+
+
+def _trajectory(env: PhysicalEnv, world: BinaryAdd, actions: tuple[str, ...]) -> list[bytes]:
+    env.reset(world)
+    states = []
+    for action in actions:
+        env.act(action)
+        data = env.stage.scene.data
+        states.append(data.qpos.tobytes() + data.qvel.tobytes())
+    return states
+
+
+def test_an_episode_run_twice_is_bit_identical_in_the_same_and_in_a_new_stage(env):
+    world, actions = BinaryAdd("1", "0"), ("W1", "L")
+    once = _trajectory(env, world, actions)
+    assert _trajectory(env, world, actions) == once
+    other = make_env("binary_add")
+    assert _trajectory(other, world, actions) == once
+    other.close()
