@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from perception.camera import CameraImages, Intrinsics, camera_points
+from perception.camera import Intrinsics, camera_points
 from perception.colour import find_blobs
 from perception.errors import FeatureNotSeenError
 from perception.kinematics import Transform
@@ -104,26 +104,37 @@ class BoardPose:
 
 
 def fiducial_points(
-    images: CameraImages, intrinsics: Intrinsics, camera_pose: Transform
+    rgb: np.ndarray, depth: np.ndarray, intrinsics: Intrinsics, camera_pose: Transform
 ) -> list[np.ndarray]:
     """Return the base-frame centres of the fiducials seen, shape (3,) each, largest first.
 
     A fiducial's centre is the median of the 3-D points of its pixels.
+
+    Args:
+        rgb: The camera's colour image, (height, width, 3) uint8.
+        depth: Its depth image, (height, width) metres.
+        intrinsics: The camera's intrinsics.
+        camera_pose: Camera-to-base transform (from the head encoders).
     """
-    cloud = camera_points(images.depth, intrinsics)
+    cloud = camera_points(depth, intrinsics)
     return [
         camera_pose.apply(np.median(cloud[blob.mask], axis=0)[None, :].astype(float))[0]
-        for blob in find_blobs(images.rgb, FIDUCIAL_COLOUR, MIN_FIDUCIAL_PIXELS)
+        for blob in find_blobs(rgb, FIDUCIAL_COLOUR, MIN_FIDUCIAL_PIXELS)
     ]
 
 
 def locate_board(
-    images: CameraImages, intrinsics: Intrinsics, camera_pose: Transform, form: BoardForm
+    rgb: np.ndarray,
+    depth: np.ndarray,
+    intrinsics: Intrinsics,
+    camera_pose: Transform,
+    form: BoardForm,
 ) -> BoardPose:
     """Locate a board of ``form`` by its two fiducials in one camera's images.
 
     Args:
-        images: RGB and depth images of the camera.
+        rgb: The camera's colour image, (height, width, 3) uint8.
+        depth: Its depth image, (height, width) metres.
         intrinsics: The camera's intrinsics.
         camera_pose: Camera-to-base transform (from the head encoders).
         form: The board's printed layout.
@@ -132,7 +143,7 @@ def locate_board(
         FeatureNotSeenError: If fewer than two fiducials are seen, or their distance does
             not match the form.
     """
-    points = fiducial_points(images, intrinsics, camera_pose)
+    points = fiducial_points(rgb, depth, intrinsics, camera_pose)
     if len(points) < 2:
         raise FeatureNotSeenError(f"saw {len(points)} board fiducials, need 2")
     right, left = sorted(points[:2], key=lambda point: float(point[1]))

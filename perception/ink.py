@@ -190,7 +190,7 @@ class InkReader:
         Raises:
             perception.errors.FeatureNotSeenError: If the board's fiducials are not seen.
         """
-        images = self.renderer.render(data, self.camera, segmentation=False)
+        rgb, depth = self.renderer.render_rgbd(data, self.camera)
         pose = self._chain.pose(data)
-        board = locate_board(images, self._intrinsics, pose, self.form)
-        return BoardView(images.rgb, pose, self._intrinsics, board)
+        board = locate_board(rgb, depth, self._intrinsics, pose, self.form)
+        return BoardView(rgb, pose, self._intrinsics, board)
