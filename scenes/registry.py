@@ -23,6 +23,7 @@ from worlds.registry import get_world
 STAGES: dict[str, str] = {
     "two_rooms": "scenes.two_rooms_stage:TwoRoomsStage",
     "binary_add": "scenes.binary_add_stage:BinaryAddStage",
+    "name_tags": "scenes.name_tags_stage:NameTagsStage",
 }
 
 

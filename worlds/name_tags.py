@@ -193,19 +193,11 @@ class NameTags(World[NameTagsConfig]):
         one tag in hand it compares that tag with the facing one (``Ok`` when the
         held name comes first alphabetically, ``None`` when facing an empty place).
         """
-        held = [tag for tag in (config.left, config.right) if tag is not None]
+        held = tuple(tag for tag in (config.left, config.right) if tag is not None)
         table, robot = config.table, config.robot
-        if not held:
-            facing = table[robot]
-            pos_right = robot == len(table) - 1
-            left_not_ok = robot > 0 and table[robot - 1] > facing
-            right_not_ok = (not pos_right) and facing > table[robot + 1]
-            return (0, left_not_ok, right_not_ok, None, pos_right)
-        if len(held) == 2:
-            return (2, None, None, None, None)
-        facing = table[robot]
-        compare = "None" if facing is None else ("Ok" if held[0] < facing else "NotOk")
-        return (1, None, None, compare, None)
+        left = table[robot - 1] if robot > 0 else None
+        right = table[robot + 1] if robot < len(table) - 1 else None
+        return tag_features(held, table[robot], left, right, robot == len(table) - 1)
 
     def propositional(self, config: NameTagsConfig) -> tuple[tuple[str, Any], ...]:
         """RobotPos (1-based), LHolding, RHolding, NtagP1..NtagPn (Table 5.2)."""
@@ -280,6 +272,35 @@ class NameTags(World[NameTagsConfig]):
             "configurations": n * (tables + 2 * one_in_hand + both_hands),
             "complete": 1,
         }
+
+
+def tag_features(
+    held: tuple[str, ...],
+    facing: str | None,
+    left: str | None,
+    right: str | None,
+    at_right_end: bool,
+) -> tuple[Any, ...]:
+    """Holding, LeftNotOk, RightNotOk, Compare, PosRight (5.2.4) from sensed names.
+
+    Args:
+        held: The names of the tags in the robot's hands (left hand first).
+        facing: The name on the facing place, ``None`` if it is empty.
+        left: The name on the place left of it (``None``: empty or no place).
+        right: The name on the place right of it (``None``: empty or no place).
+        at_right_end: The facing place is the row's right-most.
+
+    Returns:
+        The descriptor's five features; names compare alphabetically.
+    """
+    if not held:
+        left_not_ok = left is not None and left > facing
+        right_not_ok = (not at_right_end) and right is not None and facing > right
+        return (0, left_not_ok, right_not_ok, None, at_right_end)
+    if len(held) == 2:
+        return (2, None, None, None, None)
+    compare = "None" if facing is None else ("Ok" if held[0] < facing else "NotOk")
+    return (1, None, None, compare, None)
 
 
 def _put(table: tuple[str | None, ...], index: int, tag: str | None) -> tuple[str | None, ...]:

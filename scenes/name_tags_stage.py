@@ -1,0 +1,310 @@
+"""The name-tags world acted out by the robot: tags picked and put by hand (seed 5.2).
+
+A :class:`NameTagsStage` keeps one compiled :class:`~scenes.name_tags.NameTagsScene` per
+set of names and maps the world's actions onto skills:
+
+* ``R`` / ``L``: the base drives to the next station to the right / left (a quarter turn,
+  ``PLACE_SPACING`` straight, a quarter turn back), so the robot's attention and both
+  hands move one place along the row;
+* ``G``: the facing tag is grasped, by the left hand if it is free, else by the right, at
+  the pose the head camera measured, and carried in the carry posture;
+* ``PL`` / ``PR``: the tag in the left / right hand is put on the facing place;
+* ``GL`` / ``GR`` (reversal actions): grasp with the named hand.
+
+Every action first perceives, and an action the world calls illegal is refused from what
+was sensed, with a :class:`Refusal` reason.
+
+Perception (:meth:`NameTagsStage.perceive`), from sensors only:
+
+* the station (the facing place): the base RFID reader over the stations' floor tags;
+* the tags on the table: the project's object detector (:mod:`perception.objects`) on the
+  head RGB-D camera; a tag's name is its printed colour code, and its place follows from
+  its position along the row (the row's offset in the base frame is measured from the
+  tags themselves, so base drift does not matter);
+* the hands: holding from the fingertip touch sensors and the gripper encoder, the name
+  from the hand's RFID reader.
+"""
+
+from __future__ import annotations
+
+import enum
+from collections.abc import Callable
+
+import mujoco
+import numpy as np
+
+from perception.errors import FeatureNotSeenError
+from perception.levelled_camera import LevelledCamera
+from perception.objects import ObjectDetector, SeenObject
+from perception.rfid import RfidReader
+from robot_model.tiles import tile_centre
+from scenes.errors import NoFocusActionsError
+from scenes.name_tags import (
+    FACING_Y,
+    PLACE_SPACING,
+    PLACE_X,
+    STATION_TAG_PREFIX,
+    TAG_HALF_SIZE,
+    TAG_PREFIX,
+    NameTagsScene,
+    work_region,
+)
+from scenes.stage import Percept
+from scenes.workbench import TABLE_HEIGHT
+from skills.arm.grasp import grasp
+from skills.arm.motion import holds
+from skills.arm.park import park
+from skills.arm.put import put
+from skills.base.drive import DriveStraight
+from skills.base.mobile_base import MobileBase, make_mobile_base
+from skills.base.odometry import wrap_angle
+from skills.base.turn import TurnInPlace
+from skills.result import SkillResult, SkillStatus
+from worlds.name_tags import NameTags, NameTagsConfig, tag_features
+
+PERCEPTION_IMAGE_SIZE = (320, 240)
+"""Width and height of the head camera's perception image, pixels."""
+STATION_READ_RANGE = 0.03
+"""Range of the base reader over the stations' floor tags, metres."""
+HAND_READ_RANGE = 0.05
+"""Range of a hand's reader over the tag it holds, metres."""
+PLACE_TOLERANCE = 0.2
+"""Largest offset of a tag from its place, in place spacings."""
+RESTING_GAP = 0.012
+"""Largest gap between a tag's bottom and the table top for the tag to lie on the table, m."""
+PUT_BUDGET = 6.0
+"""Simulated-time budget of putting a tag down, seconds."""
+VIEW_SPAN = 0.45
+"""Farthest place from the facing one, along the row, the head camera sees whole, metres."""
+SIDES = {"L": "left", "R": "right"}
+
+
+class Refusal(enum.Enum):
+    """Why the robot refused an action, from what it sensed."""
+
+    ROW_END = "end of the row"
+    """No place beyond the facing one in that direction."""
+    NO_TAG = "no tag"
+    """The facing place is empty (grasp)."""
+    HANDS_FULL = "hands full"
+    """The hand to grasp with (both, for ``G``) already holds a tag."""
+    HAND_EMPTY = "hand empty"
+    """The hand to put from holds nothing."""
+    PLACE_OCCUPIED = "place occupied"
+    """A tag lies on the facing place (put)."""
+
+
+def _refused(refusal: Refusal, detail: str) -> SkillResult:
+    return SkillResult(SkillStatus.REFUSED, f"{refusal.value}: {detail}", 0.0, 0)
+
+
+class NameTagsStage:
+    """The robot at the table of a name-tags instance."""
+
+    see_through: tuple[str, ...] = ()
+    """Nothing is drawn translucent in videos."""
+    video_cameras: tuple[str, ...] = ("table_view",)
+    """The scene camera behind the robot's left shoulder."""
+
+    def __init__(self) -> None:
+        self._scenes: dict[tuple[str, ...], tuple[NameTagsScene, ObjectDetector]] = {}
+        self._scene: NameTagsScene | None = None
+        self._detector: ObjectDetector | None = None
+        self._base: MobileBase | None = None
+        self._readers: dict[str, RfidReader] = {}
+        self._station = 0
+        self.world: NameTags | None = None
+        self.observer: Callable[[mujoco.MjData], None] | None = None
+        """Called after every control period of a skill (videos record through it)."""
+
+    @property
+    def scene(self) -> NameTagsScene:
+        """The scene of the current instance."""
+        return self._scene
+
+    def close(self) -> None:
+        """Free the renderers."""
+        for _, detector in self._scenes.values():
+            detector.close()
+        self._scenes.clear()
+
+    def reset(self, world: NameTags) -> None:
+        """Set the tags on their start places and the robot at station 0, hands empty."""
+        key = tuple(sorted(world.names))
+        if key not in self._scenes:
+            scene = NameTagsScene(key)
+            camera = LevelledCamera(scene.model, scene.prefix, "head_rgbd", *PERCEPTION_IMAGE_SIZE)
+            region = work_region(scene.places)
+            wide = (region.y_range[0] - 1.0, region.y_range[1] + 1.0)  # the base drives along
+            detector = ObjectDetector(
+                camera, scene.legend, type(region)(region.height, region.x_range, wide)
+            )
+            self._scenes[key] = (scene, detector)
+        self._scene, self._detector = self._scenes[key]
+        scene = self._scene
+        scene.reset(world.names)
+        model, data = scene.model, scene.data
+        self._readers = {
+            "station": RfidReader(
+                model, scene.prefix + "base_rfid_reader", STATION_READ_RANGE, STATION_TAG_PREFIX
+            ),
+            **{
+                side: RfidReader(
+                    model, f"{scene.prefix}{side}_hand_rfid_reader", HAND_READ_RANGE, TAG_PREFIX
+                )
+                for side in SIDES.values()
+            },
+        }
+        self._base = make_mobile_base(model, data, (0, 0), 0.0, 90.0, observer=self._observe)
+        self._station = 0
+        scene.workbench.arms.runner.observer = self._observe
+        self.world = world
+
+    def _observe(self, data: mujoco.MjData) -> None:
+        if self.observer is not None:
+            self.observer(data)
+
+    # ------------------------------------------------------------- perception
+    def _sense(self) -> tuple[NameTagsConfig, dict[int, SeenObject], float]:
+        """Sense the configuration, the tags on the table by place, and the row's offset."""
+        data = self.scene.data
+        station = self._readers["station"].read(data)
+        if station is None:
+            raise FeatureNotSeenError("the base reader reads no station tag")
+        facing = int(station)
+        arms = self.scene.workbench.arms
+        hands = {}
+        for side in SIDES.values():
+            name = self._readers[side].read(data) if holds(arms, side) else None
+            if holds(arms, side) and name is None:
+                raise FeatureNotSeenError(f"the {side} hand holds a tag whose RFID it cannot read")
+            hands[side] = name
+        lying = [
+            seen
+            for seen in self._detector.detect(data)
+            if seen.bottom <= TABLE_HEIGHT + RESTING_GAP and abs(seen.position[0] - PLACE_X) < 0.02
+        ]
+        offsets = [(FACING_Y - seen.position[1]) / PLACE_SPACING for seen in lying]
+        shift = float(np.median([o - round(o) for o in offsets])) if offsets else 0.0
+        places: dict[int, SeenObject] = {}
+        for seen, offset in zip(lying, offsets, strict=True):
+            if abs(offset - shift - round(offset - shift)) > PLACE_TOLERANCE:
+                raise FeatureNotSeenError(f"tag {seen.name} lies between places ({offset:.2f})")
+            place = facing + round(offset - shift)
+            if place in places or not 0 <= place < self.scene.places:
+                raise FeatureNotSeenError(f"tag {seen.name} seen on place {place}")
+            places[place] = seen
+        for place in range(self.scene.places):
+            if abs(place - facing) * PLACE_SPACING > VIEW_SPAN:
+                raise FeatureNotSeenError(f"place {place} is out of the head camera's view")
+        table = tuple(places[p].name if p in places else None for p in range(self.scene.places))
+        config = NameTagsConfig(table, facing, hands["left"], hands["right"])
+        return config, places, shift * PLACE_SPACING
+
+    def perceive(self) -> Percept[NameTagsConfig]:
+        """Return the perceived configuration, quantities and features."""
+        config, _, _ = self._sense()
+        return self._percept(config)
+
+    def expected(self, config: NameTagsConfig) -> Percept[NameTagsConfig]:
+        """Return what the robot should perceive in ``config``, shaped as :meth:`perceive`."""
+        return self._percept(config)
+
+    def _percept(self, config: NameTagsConfig) -> Percept[NameTagsConfig]:
+        table, robot = config.table, config.robot
+        held = tuple(tag for tag in (config.left, config.right) if tag is not None)
+        left = table[robot - 1] if robot > 0 else None
+        right = table[robot + 1] if robot < len(table) - 1 else None
+        at_end = robot == len(table) - 1
+        quantities = {
+            "station": robot,
+            "left hand": config.left,
+            "right hand": config.right,
+            "facing tag": table[robot],
+            "left neighbour": left,
+            "right neighbour": right,
+            "row": " ".join(tag or "-" for tag in table),
+        }
+        features = tag_features(held, table[robot], left, right, at_end)
+        return Percept(config, quantities, features)
+
+    # ---------------------------------------------------------------- actions
+    def focus(self, action: str) -> SkillResult:
+        """name_tags has no focus actions.
+
+        Raises:
+            NoFocusActionsError: Always.
+        """
+        raise NoFocusActionsError(f"name_tags has no focus action {action!r}")
+
+    def act(self, action: str) -> SkillResult:
+        """Sense, then drive, grasp, put or refuse (see the module doc)."""
+        config, places, shift = self._sense()
+        facing = config.robot
+        arms = self.scene.workbench.arms
+        if action in ("R", "L"):
+            step = 1 if action == "R" else -1
+            if not 0 <= facing + step < self.scene.places:
+                return _refused(Refusal.ROW_END, f"no place to the {SIDES[action]}")
+            return self._drive(step)
+        if action in ("G", "GL", "GR"):
+            if facing not in places:
+                return _refused(Refusal.NO_TAG, "nothing on the facing place")
+            free = [side for side in ("left", "right") if getattr(config, side) is None]
+            side = SIDES[action[1]] if action != "G" else (free[0] if free else None)
+            if side not in free:
+                return _refused(Refusal.HANDS_FULL, f"no free hand for {action}")
+            seen = places[facing]
+            closing = seen.yaw + np.pi / 2  # on the ends, along the long axis
+            result = grasp(arms, side, seen.position, closing, seen.half_size[1], seen.half_size[2])
+            return _then(result.result, lambda: park(arms, [side]).result)
+        side = SIDES[action[1]]
+        if getattr(config, side) is None:
+            return _refused(Refusal.HAND_EMPTY, f"the {side} hand holds no tag")
+        if facing in places:
+            return _refused(Refusal.PLACE_OCCUPIED, f"{places[facing].name} is on the place")
+        target = np.array([PLACE_X, FACING_Y + shift, TABLE_HEIGHT + TAG_HALF_SIZE[2]])
+        result = put(arms, side, target, np.pi, PUT_BUDGET)  # the grasp axis along x
+        return _then(result.result, lambda: park(arms, [side]).result)
+
+    def _drive(self, step: int) -> SkillResult:
+        """Drive to the next station: quarter turn, one spacing straight, turn back."""
+        base = self._base
+        odometry = base.odometry
+        origin = self._station_point(self._station)
+        heading = -np.pi / 2 if step > 0 else np.pi / 2
+        target = self._station_point(self._station + step)
+        skills = [
+            lambda: TurnInPlace(
+                base.base_io, odometry, wrap_angle(heading - odometry.heading), origin
+            ),
+            lambda: DriveStraight(base.base_io, odometry, PLACE_SPACING, origin, heading),
+            lambda: TurnInPlace(base.base_io, odometry, wrap_angle(-odometry.heading), target),
+        ]
+        seconds, steps = 0.0, 0
+        for skill in skills:
+            result = base.runner.run(skill())
+            seconds += result.sim_seconds
+            steps += result.steps
+            if not result.done:
+                return SkillResult(SkillStatus.FAILED, result.reason, seconds, steps)
+        self._station += step
+        return SkillResult(SkillStatus.DONE, "", seconds, steps)
+
+    @staticmethod
+    def _station_point(station: int) -> tuple[float, float]:
+        """Station ``station`` in the odometry frame (the robot starts at station 0)."""
+        x, y = tile_centre(0, 0)
+        return (x, y - station * PLACE_SPACING)
+
+
+def _then(first: SkillResult, second: Callable[[], SkillResult]) -> SkillResult:
+    """Run ``second`` after ``first`` if it is done; the sum of both, failed unless both
+    are done."""
+    if not first.done:  # the robot chose to act on what it sensed: a refusal is a failure
+        return SkillResult(SkillStatus.FAILED, first.reason, first.sim_seconds, first.steps)
+    after = second()
+    status = SkillStatus.DONE if after.done else SkillStatus.FAILED
+    return SkillResult(
+        status, after.reason, first.sim_seconds + after.sim_seconds, first.steps + after.steps
+    )
