@@ -2,9 +2,10 @@
 
 The robot faces a long table; the places are spots in a row along the table's near edge,
 ``PLACE_SPACING`` apart, left to right as seen by the robot. Each name tag is a small
-plate (5 x 3 x 2 cm, long across the row) printed in its name's colour of the scene's legend (a colour code of
-the names, :class:`perception.objects.ColourLegend`) with an RFID tag inside (a site
-``rfid_tag_<name>``, read by the hand's reader once the tag is held).
+plate (5 x 3 x 2 cm, long across the row) printed in its name's colour of the scene's
+legend (a colour code of the names, :class:`perception.objects.ColourLegend`) with an
+RFID tag inside (a site ``rfid_tag_<name>``, read by the hand's reader once the tag is
+held).
 
 The robot stands at one *station* per place, facing it: the facing place lies straight in
 front of the base (base y ``FACING_Y``), where both hands reach it. A floor RFID tag

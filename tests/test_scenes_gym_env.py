@@ -11,8 +11,8 @@ from scenes.registry import scene_worlds
 
 def test_importing_scenes_registers_a_mujoco_env_for_every_world_with_a_scene():
     assert worlds and scenes
-    assert scene_worlds() == ["two_rooms", "binary_add"]
-    for identifier in ("TwoRooms", "BinaryAdd", "BinaryAddCarry"):
+    assert scene_worlds() == ["two_rooms", "binary_add", "name_tags"]
+    for identifier in ("TwoRooms", "BinaryAdd", "BinaryAddCarry", "NameTags"):
         assert f"deictic/{identifier}-MuJoCo-v0" in gymnasium.registry
     assert gymnasium.registry["deictic/TwoRooms-MuJoCo-v0"].entry_point == (
         "scenes.gym_env:MuJoCoDeicticEnv"

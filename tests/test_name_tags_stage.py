@@ -1,0 +1,56 @@
+"""NameTagsStage: the robot sorts name tags by hand as the symbolic world predicts."""
+
+import pytest
+
+from scenes.name_tags_stage import Refusal
+from scenes.physical_env import PhysicalEnv
+from scenes.registry import make_env
+from skills.result import SkillStatus
+from worlds.env import SymbolicEnv
+from worlds.name_tags import NameTags
+
+
+@pytest.fixture(scope="module")
+def env():
+    env = make_env("name_tags")
+    yield env
+    env.close()
+
+
+def test_sorting_two_tags_with_refusals_agrees_with_the_symbolic_world(env):
+    world = NameTags(["Bob", "Ann"])
+    symbolic = SymbolicEnv()
+    env.reset(world)
+    symbolic.reset(world)
+    for action in ("L", "G", "PR", "R", "G", "G", "PL", "L", "PR", "R"):
+        assert env.act(action) == symbolic.act(action), action
+        assert env.state() == symbolic.state()
+        assert env.descriptor() == symbolic.descriptor()
+    assert world.is_goal(env.state())
+
+
+def test_an_illegal_action_is_refused_with_the_reason_the_robot_sensed(env):
+    env.reset(NameTags(["Bob", "Ann"]))
+    for action, refusal in (("L", Refusal.ROW_END), ("PL", Refusal.HAND_EMPTY)):
+        result = env.stage.act(action)
+        assert result.status is SkillStatus.REFUSED
+        assert result.reason.startswith(refusal.value)
+
+
+def _trajectory(env: PhysicalEnv, world: NameTags, actions: tuple[str, ...]) -> list[bytes]:
+    env.reset(world)
+    states = []
+    for action in actions:
+        env.act(action)
+        data = env.stage.scene.data
+        states.append(data.qpos.tobytes() + data.qvel.tobytes())
+    return states
+
+
+def test_an_episode_run_twice_is_bit_identical_in_the_same_and_in_a_new_stage(env):
+    world, actions = NameTags(["Bob", "Ann"]), ("R", "G")
+    once = _trajectory(env, world, actions)
+    assert _trajectory(env, world, actions) == once
+    other = make_env("name_tags")
+    assert _trajectory(other, world, actions) == once
+    other.close()
