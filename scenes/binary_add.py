@@ -30,6 +30,7 @@ from robot_model.home import ROBOT_PREFIX
 from scenes.ink_board import (
     ERASER_GRIP_DEPTH,
     ERASER_HALF_SIZE,
+    ERASER_TOOL_LENGTH,
     MARKER_GRIP_DEPTH,
     MARKER_HALF_WIDTH,
     MARKER_TOOL_LENGTH,
@@ -59,6 +60,8 @@ REST_STANDOFF = 0.06
 """Distance of the resting marker tip in front of the board, metres."""
 REST_DROP = 0.07
 """Height of the resting marker tip below the result cell's centre, metres."""
+ERASER_UP_STANDOFF = 0.1
+"""Distance of the raised eraser's pad in front of the board, metres."""
 BOARD_NORMAL = np.array([1.0, 0.0, 0.0])
 """The board's normal (into it) in the base frame at reset."""
 MARKER_SIDE, ERASER_SIDE = SIDES[1], SIDES[0]
@@ -146,6 +149,17 @@ class BinaryAddScene:
             arena, (lambda model: InkBoard(model, spec, ROBOT_POSITION),), self._posture
         )
         self.board: InkBoard = self.workbench.mechanism(InkBoard)
+        middle = 0.5 * (spec.cell_centre(0, RESULT_ROW) + spec.cell_centre(spec.columns - 1, 0))
+        up = middle - (ERASER_UP_STANDOFF + ERASER_TOOL_LENGTH) * BOARD_NORMAL
+        right = np.cross(BOARD_NORMAL, np.array([0.0, 0.0, 1.0]))
+        arms = self.workbench.arms
+        self.eraser_up = arms.solve(
+            {ERASER_SIDE: HandTarget(up, hand_rotation(BOARD_NORMAL, right))},
+            seed=arms.nominal_posture,
+        )
+        """Joint positions (14,) with the eraser raised to face the middle of the board (the
+        wipes' inverse kinematics starts from there; from the low ready posture it misses
+        the board's right end)."""
 
     @property
     def model(self):

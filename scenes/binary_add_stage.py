@@ -25,6 +25,7 @@ import enum
 from collections.abc import Callable
 
 import mujoco
+import numpy as np
 
 from perception.camera import CameraRenderer
 from perception.errors import FeatureNotSeenError
@@ -43,7 +44,7 @@ from scenes.binary_add import (
 from scenes.errors import NoFocusActionsError
 from scenes.ink_board import ERASER_TOOL_LENGTH, MARKER_TOOL_LENGTH
 from scenes.stage import Percept
-from skills.arm.ik import HandTarget, hand_rotation
+from skills.arm.ik import SIDES
 from skills.arm.motion import MovePhase, run_phases
 from skills.arm.park import park
 from skills.arm.result import ArmFailure, ArmResult
@@ -56,10 +57,6 @@ PERCEPTION_IMAGE_SIZE = (480, 360)
 """Width and height of the head camera's perception image, pixels."""
 MOVE_BUDGET = 3.0
 """Simulated-time budget of moving the marker hand to a column, seconds."""
-ERASER_STANDOFF = 0.1
-"""Distance of the raised eraser's pad in front of the board, metres."""
-ERASER_APPROACH = 0.1
-"""How far left of the cell to wipe the eraser is raised, metres."""
 COLUMN_TOLERANCE = 0.3
 """Largest distance of the marker tip from a column's centre line, in cell widths."""
 
@@ -285,25 +282,18 @@ class BinaryAddStage:
         way (resting at column 0, the nominal posture) and back at ``hand`` after."""
         return [
             lambda: park(self._arms, [MARKER_SIDE]),
-            lambda: self._raise_eraser(cell),
+            lambda: self._raise_eraser(),
             lambda: erase(self._arms, ERASER_SIDE, cell, ERASER_TOOL_LENGTH),
             lambda: park(self._arms, [ERASER_SIDE]),
             lambda: self._rest(view, hand),
         ]
 
-    def _raise_eraser(self, cell: BoardCell) -> ArmResult:
-        """Bring the eraser up to face the board ``ERASER_APPROACH`` to the cell's left:
-        from there the wipe's inverse kinematics reaches every cell (from the low ready
-        posture it does not reach the board's right end)."""
-        approach = cell.point(0.0, 0.0, -ERASER_STANDOFF) + ERASER_APPROACH * (-cell.right)
-        target = HandTarget(
-            approach - ERASER_TOOL_LENGTH * cell.normal, hand_rotation(cell.normal, cell.right)
-        )
-        try:
-            q = self._arms.solve({ERASER_SIDE: target})
-        except UnreachableTargetError as error:
-            return ArmResult(SkillResult(SkillStatus.REFUSED, str(error), 0.0, 0))
-        return run_phases(self._arms, [MovePhase(q, holding=(ERASER_SIDE,))], MOVE_BUDGET)
+    def _raise_eraser(self) -> ArmResult:
+        """Raise the eraser to face the middle of the board (``BinaryAddScene.eraser_up``)."""
+        target = np.array(self._arms.reference)
+        arm = slice(0, 7) if SIDES[0] == ERASER_SIDE else slice(7, 14)
+        target[arm] = self.scene.eraser_up[arm]
+        return run_phases(self._arms, [MovePhase(target, holding=(ERASER_SIDE,))], MOVE_BUDGET)
 
     @property
     def _arms(self):

@@ -1,0 +1,137 @@
+"""Shared runs of the physics benchmarks: learning on both backends, held-out instances
+with the learned policy, random actions; wall time per action on a timed PhysicalEnv."""
+
+from __future__ import annotations
+
+import statistics
+import time
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+from learner.executor import execute
+from learner.learn import learn
+from learner.options import LearnOptions
+from scenes.errors import SceneError
+from scenes.physical_env import PhysicalEnv
+from scenes.registry import make_stage
+from worlds.base import World
+from worlds.env import StepResult, SymbolicEnv
+
+
+class TimedEnv(PhysicalEnv):
+    """A PhysicalEnv that records the wall time of each action, perception included.
+
+    Args:
+        world: The registry name of the world.
+    """
+
+    def __init__(self, world: str) -> None:
+        super().__init__(make_stage(world))
+        self.seconds: list[float] = []
+
+    def act(self, action: str) -> StepResult:
+        """Time one action, skills and perception together."""
+        began = time.perf_counter()
+        outcome = super().act(action)
+        self.seconds.append(time.perf_counter() - began)
+        return outcome
+
+
+def wall_line(env: TimedEnv) -> str:
+    """The wall time per action (median, 90th percentile) and simulated time of ``env``."""
+    seconds = sorted(env.seconds)
+    if not seconds:
+        return "no actions"
+    return (
+        f"{len(seconds)} actions, wall per action median {statistics.median(seconds):.2f} s, "
+        f"p90 {seconds[int(0.9 * len(seconds))]:.2f} s, simulated "
+        f"{env.counters.sim_seconds / len(seconds):.2f} s per action"
+    )
+
+
+def learn_on_both(
+    world: type[World[Any]], variant: str | None, make: Callable[[], TimedEnv], report: Callable
+) -> None:
+    """Learn with memory and reversing on both backends; report agreement and times."""
+    for algo in ("memory", "reversing"):
+        options = LearnOptions(algo=algo)
+        symbolic = learn(world, variant, options)
+        env = make()
+        began = time.perf_counter()
+        physics = learn(world, variant, options, env=env)
+        wall = time.perf_counter() - began
+        same = (
+            physics.policy.to_json() == symbolic.policy.to_json()
+            and physics.physical_actions == symbolic.physical_actions
+            and physics.episodes == symbolic.episodes
+        )
+        print(
+            f"learn {world.name} {variant} {algo}: physics {wall:.0f} s wall, "
+            f"{physics.physical_actions} actions, {physics.episodes} episodes; symbolic "
+            f"{symbolic.physical_actions} actions, {symbolic.episodes} episodes; "
+            f"same policy, actions and episodes: {same}",
+            flush=True,
+        )
+        report(env)
+        env.close()
+
+
+def held_out(
+    world: type[World[Any]],
+    variant: str | None,
+    sizes: list[int],
+    rng: np.random.Generator,
+    make: Callable[[], TimedEnv],
+    report: Callable,
+) -> None:
+    """Run the memory-learned policy on random instances of ``sizes`` on physics."""
+    policy = learn(world, variant, LearnOptions(algo="memory")).policy
+    env = make()
+    solved = 0
+    for size in sizes:
+        instance = world.random(rng, size, variant)
+        run = execute(policy, env, instance)
+        twin = execute(policy, SymbolicEnv(), instance)
+        agree = run.solved and run.physical_actions == twin.physical_actions
+        solved += agree
+        print(f"  {instance.to_json()}: solved {run.solved} as symbolic {agree}", flush=True)
+    print(f"held-out {world.name} {variant}: {solved}/{len(sizes)} solved", flush=True)
+    report(env)
+    env.close()
+
+
+def random_actions(
+    world: type[World[Any]],
+    variant: str | None,
+    count: int,
+    sizes: tuple[int, int],
+    rng: np.random.Generator,
+    make: Callable[[], TimedEnv],
+    report: Callable,
+    episode_actions: int = 20,
+) -> None:
+    """``count`` random actions on random instances, every one cross-checked.
+
+    A mismatch (or a failed skill) is counted and the run goes on with a new instance.
+    """
+    env = make()
+    mismatches, done = [], 0
+    while done < count:
+        instance = world.random(rng, int(rng.integers(sizes[0], sizes[1] + 1)), variant)
+        env.reset(instance)
+        names = [action.name for action in instance.actions]
+        for _ in range(min(episode_actions, count - done)):
+            action = names[int(rng.integers(len(names)))]
+            done += 1
+            try:
+                env.act(action)
+            except SceneError as error:
+                mismatches.append(str(error))
+                break
+    print(f"random {world.name} {variant}: {done} actions, {len(mismatches)} mismatches")
+    for mismatch in mismatches[:5]:
+        print(f"  {mismatch}")
+    report(env)
+    env.close()
