@@ -18,10 +18,10 @@ import time
 
 import numpy as np
 
+from benchmarks.physics_runs import TimedEnv
 from deictic.inputs import load_policy
 from learner.executor import execute
-from scenes.physical_env import PhysicalEnv
-from worlds.env import StepResult, SymbolicEnv
+from worlds.env import SymbolicEnv
 from worlds.grid import HEADINGS
 from worlds.two_rooms import TwoRooms
 
@@ -29,21 +29,6 @@ SIZES = (3, 4, 5, 6, 7)
 """Largest room side of each of the five instances."""
 STARTS = 10
 """Random starts per instance."""
-
-
-class TimedEnv(PhysicalEnv):
-    """A PhysicalEnv that records the wall time of each physical action."""
-
-    def __init__(self) -> None:
-        super().__init__("two_rooms")
-        self.seconds: list[float] = []
-
-    def act(self, action: str) -> StepResult:
-        """Time one action, skills and perception together."""
-        began = time.perf_counter()
-        outcome = super().act(action)
-        self.seconds.append(time.perf_counter() - began)
-        return outcome
 
 
 def starts(rng: np.random.Generator) -> list[TwoRooms]:
@@ -67,7 +52,7 @@ def main() -> None:
     args = parser.parse_args()
     instances = starts(np.random.default_rng(args.seed))
     policy = load_policy(args.policy, instances[0])
-    physical = TimedEnv()
+    physical = TimedEnv("two_rooms")
     began = time.perf_counter()
     runs = [execute(policy, physical, instance) for instance in instances]
     physics_wall = time.perf_counter() - began

@@ -50,7 +50,7 @@ from skills.arm.park import park
 from skills.arm.result import ArmFailure, ArmResult
 from skills.arm.write import BoardCell, erase, write
 from skills.errors import UnreachableTargetError
-from skills.result import SkillResult, SkillStatus
+from skills.result import SkillResult, SkillStatus, refused_as
 from worlds.binary_add import BinaryAdd, BinaryAddConfig, add_info
 
 PERCEPTION_IMAGE_SIZE = (480, 360)
@@ -72,10 +72,6 @@ class Refusal(enum.Enum):
     """The hand is at the board's right-most column."""
     ALREADY_WRITTEN = "already written"
     """The digit (and carry mark) the action would write are on the board already."""
-
-
-def _refused(refusal: Refusal, detail: str) -> SkillResult:
-    return SkillResult(SkillStatus.REFUSED, f"{refusal.value}: {detail}", 0.0, 0)
 
 
 class BinaryAddStage:
@@ -246,12 +242,12 @@ class BinaryAddStage:
         hand = config.hand
         if action in ("L", "R"):
             if action == "L" and hand >= config.width:
-                return _refused(Refusal.LEFT_OF_SUM, "no addend digits under the hand")
+                return refused_as(Refusal.LEFT_OF_SUM, "no addend digits under the hand")
             if action == "R" and hand == 0:
-                return _refused(Refusal.RIGHT_END, "no board column right of the hand")
+                return refused_as(Refusal.RIGHT_END, "no board column right of the hand")
             return self._rest(view, hand + (1 if action == "L" else -1)).result
         if hand >= config.width:
-            return _refused(Refusal.LEFT_OF_SUM, "no result cell under the hand")
+            return refused_as(Refusal.LEFT_OF_SUM, "no result cell under the hand")
         result_cell = self._cell(view, hand, RESULT_ROW)
         carry_cell = self._cell(view, hand + 1, CARRY_ROW)
         digit = action[1] if action.startswith("W") else None
@@ -270,7 +266,7 @@ class BinaryAddStage:
         if wanted[1] and not config.carries[hand + 1]:
             steps.append(lambda: self._write(carry_cell, "carry"))
         if not steps:
-            return _refused(Refusal.ALREADY_WRITTEN, f"{action}: the board shows it already")
+            return refused_as(Refusal.ALREADY_WRITTEN, f"{action}: the board shows it already")
         steps.append(lambda: self._rest(view, hand))
         return _in_sequence(steps)
 

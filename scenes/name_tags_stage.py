@@ -59,7 +59,7 @@ from skills.base.drive import DriveStraight
 from skills.base.mobile_base import MobileBase, make_mobile_base
 from skills.base.odometry import wrap_angle
 from skills.base.turn import TurnInPlace
-from skills.result import SkillResult, SkillStatus
+from skills.result import SkillResult, SkillStatus, refused_as
 from worlds.name_tags import NameTags, NameTagsConfig, tag_features
 
 PERCEPTION_IMAGE_SIZE = (320, 240)
@@ -92,10 +92,6 @@ class Refusal(enum.Enum):
     """The hand to put from holds nothing."""
     PLACE_OCCUPIED = "place occupied"
     """A tag lies on the facing place (put)."""
-
-
-def _refused(refusal: Refusal, detail: str) -> SkillResult:
-    return SkillResult(SkillStatus.REFUSED, f"{refusal.value}: {detail}", 0.0, 0)
 
 
 class NameTagsStage:
@@ -245,24 +241,24 @@ class NameTagsStage:
         if action in ("R", "L"):
             step = 1 if action == "R" else -1
             if not 0 <= facing + step < self.scene.places:
-                return _refused(Refusal.ROW_END, f"no place to the {SIDES[action]}")
+                return refused_as(Refusal.ROW_END, f"no place to the {SIDES[action]}")
             return self._drive(step)
         if action in ("G", "GL", "GR"):
             if facing not in places:
-                return _refused(Refusal.NO_TAG, "nothing on the facing place")
+                return refused_as(Refusal.NO_TAG, "nothing on the facing place")
             free = [side for side in ("left", "right") if getattr(config, side) is None]
             side = SIDES[action[1]] if action != "G" else (free[0] if free else None)
             if side not in free:
-                return _refused(Refusal.HANDS_FULL, f"no free hand for {action}")
+                return refused_as(Refusal.HANDS_FULL, f"no free hand for {action}")
             seen = places[facing]
             closing = seen.yaw + np.pi / 2  # on the ends, along the long axis
             result = grasp(arms, side, seen.position, closing, seen.half_size[1], seen.half_size[2])
             return _then(result.result, lambda: park(arms, [side]).result)
         side = SIDES[action[1]]
         if getattr(config, side) is None:
-            return _refused(Refusal.HAND_EMPTY, f"the {side} hand holds no tag")
+            return refused_as(Refusal.HAND_EMPTY, f"the {side} hand holds no tag")
         if facing in places:
-            return _refused(Refusal.PLACE_OCCUPIED, f"{places[facing].name} is on the place")
+            return refused_as(Refusal.PLACE_OCCUPIED, f"{places[facing].name} is on the place")
         target = np.array([PLACE_X, FACING_Y + shift, TABLE_HEIGHT + TAG_HALF_SIZE[2]])
         result = put(arms, side, target, np.pi, PUT_BUDGET)  # the grasp axis along x
         return _then(result.result, lambda: park(arms, [side]).result)

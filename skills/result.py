@@ -48,3 +48,16 @@ class SkillResult:
     def done(self) -> bool:
         """Whether the skill reached its goal."""
         return self.status is SkillStatus.DONE
+
+
+def refused_as(kind: enum.Enum, detail: str) -> SkillResult:
+    """Return the result of an action refused before anything moved, for a typed reason.
+
+    Args:
+        kind: The reason's kind (an enum member whose value is a short phrase).
+        detail: What was sensed.
+
+    Returns:
+        ``REFUSED``, reason ``"<kind value>: <detail>"``, zero time and steps.
+    """
+    return SkillResult(SkillStatus.REFUSED, f"{kind.value}: {detail}", 0.0, 0)

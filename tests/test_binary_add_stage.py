@@ -3,9 +3,9 @@
 import pytest
 
 from scenes.binary_add_stage import Refusal
-from scenes.physical_env import PhysicalEnv
 from scenes.registry import make_env
 from skills.result import SkillStatus
+from tests.physics_checks import trajectory
 from worlds.binary_add import BinaryAdd
 from worlds.env import SymbolicEnv
 
@@ -39,20 +39,10 @@ def test_an_illegal_action_is_refused_with_the_reason_the_robot_saw(env):
     assert refused.reason.startswith(Refusal.LEFT_OF_SUM.value)
 
 
-def _trajectory(env: PhysicalEnv, world: BinaryAdd, actions: tuple[str, ...]) -> list[bytes]:
-    env.reset(world)
-    states = []
-    for action in actions:
-        env.act(action)
-        data = env.stage.scene.data
-        states.append(data.qpos.tobytes() + data.qvel.tobytes())
-    return states
-
-
 def test_an_episode_run_twice_is_bit_identical_in_the_same_and_in_a_new_stage(env):
     world, actions = BinaryAdd("1", "0"), ("W1", "L")
-    once = _trajectory(env, world, actions)
-    assert _trajectory(env, world, actions) == once
+    once = trajectory(env, world, actions)
+    assert trajectory(env, world, actions) == once
     other = make_env("binary_add")
-    assert _trajectory(other, world, actions) == once
+    assert trajectory(other, world, actions) == once
     other.close()

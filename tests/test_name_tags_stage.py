@@ -3,9 +3,9 @@
 import pytest
 
 from scenes.name_tags_stage import Refusal
-from scenes.physical_env import PhysicalEnv
 from scenes.registry import make_env
 from skills.result import SkillStatus
+from tests.physics_checks import trajectory
 from worlds.env import SymbolicEnv
 from worlds.name_tags import NameTags
 
@@ -37,20 +37,10 @@ def test_an_illegal_action_is_refused_with_the_reason_the_robot_sensed(env):
         assert result.reason.startswith(refusal.value)
 
 
-def _trajectory(env: PhysicalEnv, world: NameTags, actions: tuple[str, ...]) -> list[bytes]:
-    env.reset(world)
-    states = []
-    for action in actions:
-        env.act(action)
-        data = env.stage.scene.data
-        states.append(data.qpos.tobytes() + data.qvel.tobytes())
-    return states
-
-
 def test_an_episode_run_twice_is_bit_identical_in_the_same_and_in_a_new_stage(env):
     world, actions = NameTags(["Bob", "Ann"]), ("R", "G")
-    once = _trajectory(env, world, actions)
-    assert _trajectory(env, world, actions) == once
+    once = trajectory(env, world, actions)
+    assert trajectory(env, world, actions) == once
     other = make_env("name_tags")
-    assert _trajectory(other, world, actions) == once
+    assert trajectory(other, world, actions) == once
     other.close()

@@ -10,6 +10,7 @@ from scenes.physical_env import PhysicalEnv
 from scenes.registry import make_env, make_stage
 from scenes.stage import Percept
 from skills.result import SkillResult, SkillStatus
+from tests.physics_checks import trajectory
 from worlds.blocks import Blocks
 from worlds.env import SymbolicEnv
 from worlds.two_rooms import TwoRooms
@@ -36,24 +37,14 @@ def test_physical_env_agrees_with_symbolic_env_on_300_random_actions_in_three_in
     assert physical.counters.sim_seconds > 0
 
 
-def _trajectory(env: PhysicalEnv, world: TwoRooms, actions: str) -> list[bytes]:
-    env.reset(world)
-    states = []
-    for action in actions:
-        env.act(action)
-        data = env.stage.scene.data
-        states.append(data.qpos.tobytes() + data.qvel.tobytes())
-    return states
-
-
 def test_an_episode_run_twice_is_bit_identical_in_the_same_and_in_a_new_scene():
     world = TwoRooms("east-west", ((3, 3), (2, 3)), 1, (4, 2), (0, 0), "SE")
     actions = "FFLFRFF"
     first = make_env("two_rooms")
-    once = _trajectory(first, world, actions)
-    assert _trajectory(first, world, actions) == once
+    once = trajectory(first, world, actions)
+    assert trajectory(first, world, actions) == once
     second = make_env("two_rooms")
-    assert _trajectory(second, world, actions) == once
+    assert trajectory(second, world, actions) == once
     first.close()
     second.close()
 
