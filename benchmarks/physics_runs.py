@@ -130,6 +130,7 @@ def random_actions(
             except SceneError as error:
                 mismatches.append(str(error))
                 break
+        print(f"  {done} random actions, {len(mismatches)} mismatches so far", flush=True)
     print(f"random {world.name} {variant}: {done} actions, {len(mismatches)} mismatches")
     for mismatch in mismatches[:5]:
         print(f"  {mismatch}")

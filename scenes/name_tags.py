@@ -52,8 +52,9 @@ HEAD_TILT = 0.7
 """Head tilt at this table, radians down: the head camera sees the row of places."""
 CARRY_HAND = (0.3, 0.3, 0.55)
 """Left hand position of the carry posture (the right one mirrored), base frame, metres."""
-TABLE_MARGIN = 0.12
-"""Table beyond the outermost places, metres."""
+TABLE_MARGIN = 0.035
+"""Table beyond the outermost places' centres, metres: it ends 2 cm past the end tags, so
+the robot sees where the row ends."""
 
 
 def legend(names: tuple[str, ...]) -> ColourLegend:

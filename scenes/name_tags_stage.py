@@ -34,7 +34,7 @@ import mujoco
 import numpy as np
 
 from perception.errors import FeatureNotSeenError
-from perception.levelled_camera import LevelledCamera
+from perception.levelled_camera import Capture, LevelledCamera
 from perception.objects import ObjectDetector, SeenObject
 from perception.rfid import RfidReader
 from robot_model.tiles import tile_centre
@@ -72,6 +72,12 @@ PLACE_TOLERANCE = 0.2
 """Largest offset of a tag from its place, in place spacings."""
 RESTING_GAP = 0.012
 """Largest gap between a tag's bottom and the table top for the tag to lie on the table, m."""
+PLACE_PROBE = 0.015
+"""Half size of the square probed for table at a place, metres."""
+TABLE_BAND = 0.03
+"""Heights within this of the table top count as the table or a tag on it, metres."""
+MIN_TABLE_PIXELS = 5
+"""Pixels of table a place needs to be seen."""
 PUT_BUDGET = 6.0
 """Simulated-time budget of putting a tag down, seconds."""
 VIEW_SPAN = 0.45
@@ -161,9 +167,11 @@ class NameTagsStage:
             self.observer(data)
 
     # ------------------------------------------------------------- perception
-    def _sense(self) -> tuple[NameTagsConfig, dict[int, SeenObject], float]:
-        """Sense the configuration, the tags on the table by place, and the row's offset."""
+    def _sense(self) -> tuple[NameTagsConfig, dict[int, SeenObject], float, Capture]:
+        """Sense the configuration, the tags on the table by place, the row's offset along
+        the base's y axis (metres) and the head camera's capture."""
         data = self.scene.data
+        capture = self._detector.camera.capture(data)
         station = self._readers["station"].read(data)
         if station is None:
             raise FeatureNotSeenError("the base reader reads no station tag")
@@ -177,7 +185,7 @@ class NameTagsStage:
             hands[side] = name
         lying = [
             seen
-            for seen in self._detector.detect(data)
+            for seen in self._detector.measure(capture)
             if seen.bottom <= TABLE_HEIGHT + RESTING_GAP and abs(seen.position[0] - PLACE_X) < 0.02
         ]
         offsets = [(FACING_Y - seen.position[1]) / PLACE_SPACING for seen in lying]
@@ -195,11 +203,11 @@ class NameTagsStage:
                 raise FeatureNotSeenError(f"place {place} is out of the head camera's view")
         table = tuple(places[p].name if p in places else None for p in range(self.scene.places))
         config = NameTagsConfig(table, facing, hands["left"], hands["right"])
-        return config, places, shift * PLACE_SPACING
+        return config, places, shift * PLACE_SPACING, capture
 
     def perceive(self) -> Percept[NameTagsConfig]:
         """Return the perceived configuration, quantities and features."""
-        config, _, _ = self._sense()
+        config, _, _, _ = self._sense()
         return self._percept(config)
 
     def expected(self, config: NameTagsConfig) -> Percept[NameTagsConfig]:
@@ -235,13 +243,13 @@ class NameTagsStage:
 
     def act(self, action: str) -> SkillResult:
         """Sense, then drive, grasp, put or refuse (see the module doc)."""
-        config, places, shift = self._sense()
+        config, places, shift, capture = self._sense()
         facing = config.robot
         arms = self.scene.workbench.arms
         if action in ("R", "L"):
             step = 1 if action == "R" else -1
-            if not 0 <= facing + step < self.scene.places:
-                return refused_as(Refusal.ROW_END, f"no place to the {SIDES[action]}")
+            if not _table_at(capture, FACING_Y + shift - step * PLACE_SPACING):
+                return refused_as(Refusal.ROW_END, f"the table ends {SIDES[action]} of the place")
             return self._drive(step)
         if action in ("G", "GL", "GR"):
             if facing not in places:
@@ -292,6 +300,19 @@ class NameTagsStage:
         """Station ``station`` in the odometry frame (the robot starts at station 0)."""
         x, y = tile_centre(0, 0)
         return (x, y - station * PLACE_SPACING)
+
+
+def _table_at(capture: Capture, y: float) -> bool:
+    """Whether the head camera sees the table top (or a tag on it) at the place centred at
+    base-frame ``y`` on the row line."""
+    points = capture.points
+    near = (
+        capture.seen
+        & (np.abs(points[..., 0] - PLACE_X) < PLACE_PROBE)
+        & (np.abs(points[..., 1] - y) < PLACE_PROBE)
+        & (np.abs(points[..., 2] - TABLE_HEIGHT) < TABLE_BAND)
+    )
+    return int(near.sum()) >= MIN_TABLE_PIXELS
 
 
 def _then(first: SkillResult, second: Callable[[], SkillResult]) -> SkillResult:
