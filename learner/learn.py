@@ -14,8 +14,10 @@ from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any
 
+from learner.best_first import learn_best_first
 from learner.errors import LearningFailedError
 from learner.extend import Entries, PolicySearch, SearchCounts, used_subpolicies
+from learner.legality import LearnedLegality
 from learner.memory import Explorer
 from learner.metric import metric_minutes
 from learner.options import ALGORITHMS, LearnOptions
@@ -85,8 +87,12 @@ class LearningResult:
         )
 
     def stats(self, backend: str = "symbolic") -> dict[str, Any]:
-        """Return the ``stats.json`` document of ``deictic learn``."""
-        return {
+        """Return the ``stats.json`` document of ``deictic learn``.
+
+        ``fast`` adds its ``legality``, ``anytime``, ``share_physical_parts`` and
+        ``reset_when_cheaper`` options.
+        """
+        document = {
             "world": self.world,
             "variant": self.variant,
             "algo": self.algo,
@@ -103,6 +109,10 @@ class LearningResult:
             "failed_actions": self.failed_actions,
             "max_size": self.max_size,
         }
+        if self.algo == "fast":
+            for name in ("legality", "anytime", "share_physical_parts", "reset_when_cheaper"):
+                document[name] = getattr(self.options, name)
+        return document
 
 
 def coverage_key(entries: Entries) -> tuple[int, int, int, int]:
@@ -162,8 +172,16 @@ def learn_policy(
     """
     if not examples:
         raise LearningFailedError("there are no training examples to learn from")
-    explorer = Explorer(env, options)
     counts = SearchCounts()
+    if options.algo == "fast":
+        legality = LearnedLegality()
+        explorer = Explorer(env, options, legality)
+        successes, sizes = learn_best_first(explorer, examples, options, counts, legality, progress)
+        counts.failed_actions = explorer.failed_actions
+        least = min(cost for cost, _ in successes)
+        size = max(len(entries) for _, entries in successes)
+        return [(c, p) for c, p in successes if c == least], counts, sizes, size
+    explorer = Explorer(env, options)
     fewest = 0 if options.subpolicy_deepening else options.max_subpolicies
     for subpolicies in range(fewest, options.max_subpolicies + 1):
         limited = replace(options, max_subpolicies=subpolicies)

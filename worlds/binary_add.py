@@ -37,10 +37,10 @@ _MOVES = (Action("L", "physical"), Action("R", "physical"))
 _WRITES = (Action("W0", "physical"), Action("W1", "physical"))
 _COMPOUND_ACTIONS = (
     *_WRITES,
-    Action("W0.s", "physical", switch="sub"),
-    Action("W1.s", "physical", switch="sub"),
-    Action("W0.q", "physical", switch="main"),
-    Action("W1.q", "physical", switch="main"),
+    Action("W0.s", "physical", switch="sub", physical_part="W0"),
+    Action("W1.s", "physical", switch="sub", physical_part="W1"),
+    Action("W0.q", "physical", switch="main", physical_part="W0"),
+    Action("W1.q", "physical", switch="main", physical_part="W1"),
     *_MOVES,
 )
 #: A carry write is two physical actions (write, then mark) in one perception cycle,
@@ -259,6 +259,10 @@ class BinaryAdd(World[BinaryAddConfig]):
         check_size(cls, size)
         digits = rng.integers(0, 2, size=(2, size))
         return cls(*("".join(str(int(d)) for d in row) for row in digits), variant)
+
+    def size(self) -> int:
+        """The size parameter: the number of bits of each addend."""
+        return len(self.addend1)
 
     def to_json(self) -> dict[str, Any]:
         """``{"addends": [addend1, addend2]}``."""

@@ -54,7 +54,7 @@ from worlds.keyed_rooms_layouts import (
     place_rooms,
     random_rooms,
 )
-from worlds.keyed_rooms_parts import Room, parse_rooms
+from worlds.keyed_rooms_room_specs import Room, parse_rooms
 from worlds.registry import register
 
 _ACTIONS = (
@@ -370,6 +370,10 @@ class KeyedRooms(World[KeyedRoomsConfig]):
         x = int(rng.integers(1, first.width + 1))
         y = int(rng.integers(1, first.height + 1))
         return cls(rooms, (x, y, FOUR_HEADINGS[int(rng.integers(4))]), variant)
+
+    def size(self) -> int:
+        """The size parameter: the number of rooms."""
+        return len(self.rooms)
 
     def to_json(self) -> dict[str, Any]:
         """The module docstring's document."""

@@ -1,6 +1,6 @@
 """Room layouts of the keyed-rooms world: 2D placement, generation, counts, search.
 
-:func:`place_rooms` lays a sequence of :class:`~worlds.keyed_rooms_parts.Room` out in
+:func:`place_rooms` lays a sequence of :class:`~worlds.keyed_rooms_room_specs.Room` out in
 2D and checks it is physically realisable; :func:`random_rooms` draws one;
 :func:`count_room_layouts` counts one room's partial environments (5.6.1);
 :func:`fewest_actions` finds an instance's optimal solution length and
@@ -11,14 +11,14 @@ from __future__ import annotations
 
 from collections import deque
 from collections.abc import Sequence
-from itertools import combinations_with_replacement
+from math import comb
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from worlds.errors import InvalidInstanceError
 from worlds.grid import HEADINGS, Rect, ahead
-from worlds.keyed_rooms_parts import MAX_SIDE, OPPOSITE, WALLS, Door, Entry, Key, Room
+from worlds.keyed_rooms_room_specs import MAX_SIDE, OPPOSITE, WALLS, Door, Entry, Key, Room
 
 if TYPE_CHECKING:
     from worlds.keyed_rooms import KeyedRooms
@@ -81,7 +81,7 @@ def door_positions(width: int, height: int) -> list[tuple[tuple[int, int], str]]
 
 
 def count_room_layouts(room: Any, colours: Sequence[str]) -> int:
-    """Count one room's partial environments by enumeration (5.6.1).
+    """Count one room's partial environments (5.6.1): doors by enumeration, keys in closed form.
 
     The rule that reproduces the seed's 884,520 for a 3 x 3 room with red, blue and
     green: an exit door at any wall tile of any wall (12 positions: a corner tile has
@@ -106,13 +106,14 @@ def count_room_layouts(room: Any, colours: Sequence[str]) -> int:
     width, height = room
     positions = door_positions(width, height)
     doors = sum(1 for _, exit_wall in positions for _, wall in positions if wall != exit_wall)
-    pairs = [((x, y), c) for x in range(width) for y in range(height) for c in colours]
+    # Multisets of ``number`` (tile, colour) pairs out of ``pairs``, less those without
+    # the exit colour: C(n + k - 1, k) - C(n - tiles + k - 1, k), in closed form.
+    tiles = width * height
+    pairs = tiles * len(colours)
     key_sets = sum(
-        1
-        for colour in colours
+        comb(pairs + number - 1, number) - comb(pairs - tiles + number - 1, number)
+        for _ in colours
         for number in (1, 2, 3)
-        for keys in combinations_with_replacement(pairs, number)
-        if any(c == colour for _, c in keys)
     )
     return doors * key_sets
 

@@ -12,7 +12,9 @@ import argparse
 from pathlib import Path
 from typing import Any
 
-from deictic.baseline_runs import run_baseline
+from deictic.baseline_runs import OUTPUTS, run_baseline
+from deictic.inputs import add_force_argument
+from deictic.outputs import OutputSet
 from learner.baselines import BASELINES
 from learner.baselines.protocol import EPISODE_STEP_LIMIT, Budget
 from learner.baselines.qlearning import QLearningOptions
@@ -54,23 +56,29 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="R-max: attempts before a pair is known",
     )
     parser.add_argument("--quick", action="store_true", help="the reduced start sets")
-    parser.add_argument("--out", required=True, type=Path, help="output directory")
+    parser.add_argument("--out", required=True, help="output directory")
+    add_force_argument(parser)
 
 
 def run(args: argparse.Namespace) -> int:
     """Train, write the files and print one summary line."""
-    stats = run_baseline(
-        get_world(args.world),
-        args.algo,
-        variant=args.variant,
-        seed=args.seed,
-        budget=Budget(args.max_actions, args.max_episodes, args.episode_limit),
-        out_dir=args.out,
-        quick=args.quick,
-        qlearning=QLearningOptions(args.learning_rate, args.discount, args.epsilon),
-        rmax=RMaxOptions(args.known_threshold),
-    )
-    print(summary(stats, args.out))
+    cls = get_world(args.world)
+    budget = Budget(args.max_actions, args.max_episodes, args.episode_limit)
+    qlearning = QLearningOptions(args.learning_rate, args.discount, args.epsilon)
+    rmax = RMaxOptions(args.known_threshold)
+    with OutputSet(args.out, OUTPUTS, force=args.force) as outputs:
+        stats = run_baseline(
+            cls,
+            args.algo,
+            variant=args.variant,
+            seed=args.seed,
+            budget=budget,
+            outputs=outputs,
+            quick=args.quick,
+            qlearning=qlearning,
+            rmax=rmax,
+        )
+    print(summary(stats, Path(args.out)))
     return 0
 
 

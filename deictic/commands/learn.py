@@ -9,28 +9,40 @@ descriptor perceived (:mod:`deictic.backends`).
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 
 from tqdm import tqdm
 
 from deictic.backends import BACKENDS, make_env
+from deictic.baseline_runs import OUTPUTS as BASELINE_OUTPUTS
 from deictic.baseline_runs import run_baseline
-from deictic.inputs import add_world_argument, world_class
+from deictic.inputs import add_force_argument, add_world_argument, world_class
+from deictic.outputs import OutputSet, json_text
 from learner.baselines import BASELINES
 from learner.baselines.protocol import Budget
 from learner.errors import UsageError
 from learner.learn import learn
-from learner.options import ALGORITHMS, CANDIDATE_ORDERS, DEEPENINGS, TIE_RULES, LearnOptions
-from learner.policy import write_atomically
+from learner.options import (
+    ALGORITHMS,
+    ANYTIMES,
+    CANDIDATE_ORDERS,
+    DEEPENINGS,
+    LEGALITIES,
+    TIE_RULES,
+    LearnOptions,
+)
+from worlds.errors import did_you_mean
 from worlds.registry import get_world
 
 NAME = "learn"
 HELP = (
-    "learn a policy: the deictic learners (basic, memory, reversing) from the training "
+    "learn a policy: the deictic learners (basic, memory, reversing, fast) from the training "
     "examples, or the qlearning/rmax baselines by the seed's protocol"
 )
+
+#: The files written into ``--out``.
+OUTPUTS = ("policy.json", "policy.md", "stats.json")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -45,6 +57,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--max-actions", type=int, help="qlearning/rmax: action budget")
     parser.add_argument("--max-episodes", type=int, help="qlearning/rmax: episode budget")
     parser.add_argument("--out", required=True, metavar="DIR", help="directory for the outputs")
+    add_force_argument(parser)
     parser.add_argument(
         "--max-size", type=int, help="maxSize: the entry limit (default: none, every cell)"
     )
@@ -78,6 +91,26 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         action="store_true",
         help="basic: a new episode for every trial policy (no resuming at the gap)",
     )
+    parser.add_argument(
+        "--legality",
+        default=LearnOptions.legality,
+        help=f"fast: what a failed action teaches; one of {', '.join(LEGALITIES)}",
+    )
+    parser.add_argument(
+        "--anytime",
+        default=LearnOptions.anytime,
+        help=f"fast: stop early by an experience-only check; one of {', '.join(ANYTIMES)}",
+    )
+    parser.add_argument(
+        "--no-shared-parts",
+        action="store_true",
+        help="fast: do not share outcomes between actions of one physical part",
+    )
+    parser.add_argument(
+        "--undo-only",
+        action="store_true",
+        help="fast: always back up by undo actions, never reset when cheaper",
+    )
     parser.add_argument("--action-seconds", type=float, default=LearnOptions.action_seconds)
     parser.add_argument("--episode-seconds", type=float, default=LearnOptions.episode_seconds)
 
@@ -94,6 +127,10 @@ def options_from(args: argparse.Namespace) -> LearnOptions:
         deepening=args.deepening,
         tie_rule=args.tie_rule,
         resume_at_gap=not args.literal,
+        legality=args.legality,
+        anytime=args.anytime,
+        share_physical_parts=not args.no_shared_parts,
+        reset_when_cheaper=not args.undo_only,
         action_seconds=args.action_seconds,
         episode_seconds=args.episode_seconds,
     )
@@ -101,30 +138,40 @@ def options_from(args: argparse.Namespace) -> LearnOptions:
 
 def run(args: argparse.Namespace) -> int:
     """Learn, write the three files, print a one-line summary."""
+    if args.algo not in ALGORITHMS + BASELINES:
+        valid = ALGORITHMS + BASELINES
+        raise UsageError(
+            f"unknown --algo {args.algo!r}; valid: {', '.join(valid)}"
+            f"{did_you_mean(args.algo, valid)}"
+        )
     if args.algo in BASELINES:
         return learn_baseline(args)
+    if args.max_actions is not None or args.max_episodes is not None:
+        raise UsageError(
+            f"--max-actions and --max-episodes apply to --algo {', '.join(BASELINES)}, "
+            f"not {args.algo!r}"
+        )
     cls = world_class(args)
-    env = make_env(args.backend, cls.name)
     options = options_from(args)
-    out = Path(args.out)
-    if out.exists() and not out.is_dir():
-        raise UsageError(f"--out {str(out)!r} exists and is not a directory")
-    with tqdm(desc=f"learn {cls.name} ({options.algo})", file=sys.stderr, leave=False) as bar:
+    with OutputSet(args.out, OUTPUTS, force=args.force) as outputs:
+        env = make_env(args.backend, cls.name)
+        with tqdm(desc=f"learn {cls.name} ({options.algo})", file=sys.stderr, leave=False) as bar:
 
-        def progress(index: int, total: int, size: int) -> None:
-            bar.set_postfix_str(f"example {index + 1}/{total}, maxSize {size}")
-            bar.update(1)
+            def progress(index: int, total: int, size: int) -> None:
+                bar.set_postfix_str(f"example {index + 1}/{total}, maxSize {size}")
+                bar.update(1)
 
-        result = learn(cls, args.variant, options, env=env, progress=progress)
-    example = cls.training_examples(result.variant)[0]
-    stats = result.stats(args.backend)
-    write_atomically(out / "policy.json", json.dumps(result.policy.to_json(), indent=2) + "\n")
-    write_atomically(out / "policy.md", result.policy.format_table(example))
-    write_atomically(out / "stats.json", json.dumps(stats, indent=2) + "\n")
+            result = learn(cls, args.variant, options, env=env, progress=progress)
+        example = cls.training_examples(result.variant)[0]
+        stats = result.stats(args.backend)
+        outputs.write_text("policy.json", json_text(result.policy.to_json()))
+        outputs.write_text("policy.md", result.policy.format_table(example))
+        outputs.write_text("stats.json", json_text(stats))
+        outputs.commit()
     print(
         f"{cls.name}/{result.variant} {options.algo}: {stats['physical_actions']} physical "
         f"actions, {stats['episodes']} episodes, {stats['metric_minutes']:.1f} min, "
-        f"{stats['policy_entries']} entries, {stats['tied_policies']} tied; wrote {out}/"
+        f"{stats['policy_entries']} entries, {stats['tied_policies']} tied; wrote {args.out}/"
     )
     return 0
 
@@ -141,14 +188,14 @@ def learn_baseline(args: argparse.Namespace) -> int:
         raise UsageError(
             f"--backend {args.backend} is not available for {args.algo}; valid: symbolic"
         )
-    out = Path(args.out)
-    stats = run_baseline(
-        get_world(args.world),
-        args.algo,
-        variant=args.variant,
-        seed=args.seed,
-        budget=Budget(args.max_actions, args.max_episodes),
-        out_dir=out,
-    )
-    print(summary(stats, out))
+    with OutputSet(args.out, BASELINE_OUTPUTS, force=args.force) as outputs:
+        stats = run_baseline(
+            get_world(args.world),
+            args.algo,
+            variant=args.variant,
+            seed=args.seed,
+            budget=Budget(args.max_actions, args.max_episodes),
+            outputs=outputs,
+        )
+    print(summary(stats, Path(args.out)))
     return 0
