@@ -57,7 +57,6 @@ def test_a_variant_and_a_fixed_max_size_are_passed_on(tmp_path: Path) -> None:
             "unknown --algo 'greedy'; valid: basic, memory, reversing, fast, qlearning, rmax",
         ),
         (["--backend", "unity"], "unknown backend 'unity'; valid: symbolic, mujoco"),
-        (["--backend", "mujoco"], "world 'name_tags' has no MuJoCo scene"),
         (["--max-size", "0"], "--max-size 0 must be 1 or more"),
         (["--variant", "fast"], "unknown variant 'fast' for name_tags"),
     ],
@@ -68,6 +67,15 @@ def test_bad_arguments_are_one_line_errors_with_exit_status_2(
     assert main(["learn", "name_tags", *args, "--out", str(tmp_path / "x")]) == 2
     error = capsys.readouterr().err.strip().splitlines()[-1]
     assert error.startswith("deictic: error: ") and message in error
+    assert not (tmp_path / "x").exists()
+
+
+def test_learning_on_mujoco_a_world_without_a_scene_is_a_one_line_error(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["learn", "hanoi", "--backend", "mujoco", "--out", str(tmp_path / "x")]) == 2
+    error = capsys.readouterr().err.strip().splitlines()[-1]
+    assert error.startswith("deictic: error: ") and "world 'hanoi' has no MuJoCo scene" in error
     assert not (tmp_path / "x").exists()
 
 
