@@ -52,6 +52,8 @@ HEAD_TILT = 0.7
 """Head tilt at this table, radians down: the head camera sees the row of places."""
 CARRY_HAND = (0.3, 0.3, 0.55)
 """Left hand position of the carry posture (the right one mirrored), base frame, metres."""
+OVER_PLACE_HAND = (PLACE_X, FACING_Y, 0.55)
+"""Hand position over the facing place where grasps and puts start, base frame, metres."""
 TABLE_MARGIN = 0.035
 """Table beyond the outermost places' centres, metres: it ends 2 cm past the end tags, so
 the robot sees where the row ends."""
@@ -143,6 +145,17 @@ class NameTagsScene:
             fovy=50,
         )
         self.workbench = Workbench(arena, posture=carry_posture)
+        arms = self.workbench.arms
+        self.over_place = {
+            side: arms.solve(
+                {side: HandTarget(np.array(OVER_PLACE_HAND), top_down_rotation(np.pi / 2))},
+                seed=arms.nominal_posture,
+            )
+            for side in SIDES
+        }
+        """Per hand, joint positions (14,) with that hand pointing down over the facing
+        place: grasps and puts start there (from the carry posture their inverse kinematics
+        does not always converge)."""
 
     @property
     def model(self) -> mujoco.MjModel:

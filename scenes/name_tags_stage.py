@@ -51,14 +51,19 @@ from scenes.name_tags import (
 )
 from scenes.stage import Percept
 from scenes.workbench import TABLE_HEIGHT
-from skills.arm.grasp import grasp
-from skills.arm.motion import holds
+from skills.arm.arms import LINE_SPACING, Arms
+from skills.arm.grasp import APPROACH_HEIGHT, DESCENT_SPEED, grasp
+from skills.arm.grasp_assist import TOUCH_THRESHOLD
+from skills.arm.ik import line_targets
+from skills.arm.motion import CheckPhase, GripperPhase, MovePhase, holds, run_phases
 from skills.arm.park import park
-from skills.arm.put import put
+from skills.arm.put import RELEASE_OPENING, UP, object_to_hand
+from skills.arm.result import ArmFailure, ArmResult, refused
 from skills.base.drive import DriveStraight
 from skills.base.mobile_base import MobileBase, make_mobile_base
 from skills.base.odometry import wrap_angle
 from skills.base.turn import TurnInPlace
+from skills.errors import UnreachableTargetError
 from skills.result import SkillResult, SkillStatus, refused_as
 from worlds.name_tags import NameTags, NameTagsConfig, tag_features
 
@@ -78,6 +83,8 @@ TABLE_BAND = 0.03
 """Heights within this of the table top count as the table or a tag on it, metres."""
 MIN_TABLE_PIXELS = 5
 """Pixels of table a place needs to be seen."""
+RELEASE_HEIGHT = 0.003
+"""Height above its resting pose at which a put tag is let go, metres."""
 PUT_BUDGET = 6.0
 """Simulated-time budget of putting a tag down, seconds."""
 VIEW_SPAN = 0.45
@@ -260,16 +267,34 @@ class NameTagsStage:
                 return refused_as(Refusal.HANDS_FULL, f"no free hand for {action}")
             seen = places[facing]
             closing = seen.yaw + np.pi / 2  # on the ends, along the long axis
-            result = grasp(arms, side, seen.position, closing, seen.half_size[1], seen.half_size[2])
-            return _then(result.result, lambda: park(arms, [side]).result)
+            picked = _then(
+                self._over_place(side),
+                lambda: (
+                    (
+                        grasp(
+                            arms, side, seen.position, closing, seen.half_size[1], seen.half_size[2]
+                        )
+                    ).result
+                ),
+            )
+            return _then(picked, lambda: park(arms, [side]).result)
         side = SIDES[action[1]]
         if getattr(config, side) is None:
             return refused_as(Refusal.HAND_EMPTY, f"the {side} hand holds no tag")
         if facing in places:
             return refused_as(Refusal.PLACE_OCCUPIED, f"{places[facing].name} is on the place")
         target = np.array([PLACE_X, FACING_Y + shift, TABLE_HEIGHT + TAG_HALF_SIZE[2]])
-        result = put(arms, side, target, np.pi, PUT_BUDGET)  # the grasp axis along x
-        return _then(result.result, lambda: park(arms, [side]).result)
+        placed = _then(self._over_place(side), lambda: _place(arms, side, target).result)
+        return _then(placed, lambda: park(arms, [side]).result)
+
+    def _over_place(self, side: str) -> SkillResult:
+        """Bring ``side``'s hand over the facing place (the other arm keeps its reference)."""
+        arms = self.scene.workbench.arms
+        target = np.array(arms.reference)
+        arm = slice(0, 7) if side == "left" else slice(7, 14)
+        target[arm] = self.scene.over_place[side][arm]
+        holding = [side] if holds(arms, side) else []
+        return run_phases(arms, [MovePhase(target, holding=holding)], PUT_BUDGET).result
 
     def _drive(self, step: int) -> SkillResult:
         """Drive to the next station: quarter turn, one spacing straight, turn back."""
@@ -300,6 +325,40 @@ class NameTagsStage:
         """Station ``station`` in the odometry frame (the robot starts at station 0)."""
         x, y = tile_centre(0, 0)
         return (x, y - station * PLACE_SPACING)
+
+
+def _place(arms: Arms, side: str, position: np.ndarray) -> ArmResult:
+    """Put the held tag down with its centre at ``position`` (base frame): carried above
+    the place, lowered to ``RELEASE_HEIGHT`` above its resting pose, released and left.
+
+    ``skills.arm.put`` presses the tag onto the table until the hand lags; a tag held at
+    its two ends pivots under that press and slips out of one finger, so the tag is let go
+    just above the table instead (it drops ``RELEASE_HEIGHT``).
+    """
+    target = object_to_hand(arms, side, position + RELEASE_HEIGHT * UP, np.pi)
+    try:
+        above = target.shifted(APPROACH_HEIGHT * UP)
+        transfer = arms.transfer(side, above)
+        q_above = transfer[-1] if transfer[-1].ndim == 1 else transfer[-1][-1]
+        descent = arms.solve_path(
+            [{side: t} for t in line_targets(above, target, LINE_SPACING)], seed=q_above
+        )
+    except UnreachableTargetError as error:
+        return refused(ArmFailure.UNREACHABLE, str(error))
+    holding = (side,)
+    phases = [
+        *(MovePhase(move, holding=holding) for move in transfer),
+        MovePhase(descent, holding=holding, speed_scale=DESCENT_SPEED),
+        GripperPhase(side, arms.io.gripper_opening(side) + RELEASE_OPENING),
+        MovePhase(lambda arms: arms.line_path(side, APPROACH_HEIGHT * UP)),
+        CheckPhase(
+            lambda arms: max(arms.io.fingertip_forces(side)) < TOUCH_THRESHOLD, ArmFailure.STUCK
+        ),
+    ]
+    result = run_phases(arms, phases, PUT_BUDGET)
+    if result.done:
+        arms.held[side] = None
+    return result
 
 
 def _table_at(capture: Capture, y: float) -> bool:
