@@ -11,8 +11,9 @@ from scenes.registry import scene_worlds
 
 def test_importing_scenes_registers_a_mujoco_env_for_every_world_with_a_scene():
     assert worlds and scenes
-    assert scene_worlds() == ["two_rooms"]
+    assert scene_worlds() == ["two_rooms", "keyed_rooms"]
     assert "deictic/TwoRooms-MuJoCo-v0" in gymnasium.registry
+    assert "deictic/KeyedRooms-MuJoCo-v0" in gymnasium.registry
     assert gymnasium.registry["deictic/TwoRooms-MuJoCo-v0"].entry_point == (
         "scenes.gym_env:MuJoCoDeicticEnv"
     )

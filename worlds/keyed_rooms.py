@@ -87,6 +87,41 @@ _TABLE = DescriptorTable(
 
 FOUR_HEADINGS = ("N", "E", "S", "W")
 
+#: The features once the robot is outside the last room.
+OUTSIDE_FEATURES = (True, None, None, None, None)
+
+
+def room_features(
+    heading: int,
+    door: tuple[tuple[int, int], int, str],
+    held_colours: frozenset[str],
+    focused: tuple[tuple[int, int], str] | None,
+) -> tuple[Any, ...]:
+    """The five features inside a room, from quantities the robot perceives.
+
+    See :meth:`KeyedRooms.features` for their definitions.
+
+    Args:
+        heading: The robot's heading (0 N, 2 E, 4 S, 6 W).
+        door: The exit door: the vector ``(columns east, rows south)`` from the robot's
+            tile to the tile in front of the door, the heading driven through it, and
+            the door's colour.
+        held_colours: The colours of the keys the robot carries.
+        focused: The focused key's vector from the robot's tile and its colour, or
+            ``None`` when no key is on the floor.
+
+    Returns:
+        ``(RobotOutside, HoldingMkey, KeyDir, KeyMatch, ExitDir)``.
+    """
+    vector, through, colour = door
+    exit_dir = approach_side(heading, vector, through)
+    holding = colour in held_colours
+    if focused is None:
+        return (False, holding, None, None, exit_dir)
+    key_vector, key_colour = focused
+    key_dir = "over" if key_vector == (0, 0) else half_plane_side(heading, key_vector)
+    return (False, holding, key_dir, key_colour == colour, exit_dir)
+
 
 @dataclass(frozen=True, slots=True)
 class KeyedRoomsConfig:
@@ -305,17 +340,19 @@ class KeyedRooms(World[KeyedRoomsConfig]):
         step lies on a shortest path onto the door's line and through the door.
         """
         if config.room == len(self.rooms):
-            return (True, None, None, None, None)
+            return OUTSIDE_FEATURES
         room = self.rooms[config.room]
-        holding = room.exit.colour in self.held_colours(config)
         door = offset(room.exit.tile, config.tile)
-        exit_dir = approach_side(config.heading, door, HEADINGS.index(room.exit.heading))
-        if config.focus is None:
-            return (False, holding, None, None, exit_dir)
-        key = self.keys[config.focus][1]
-        vector = offset(key.tile, config.tile)
-        key_dir = "over" if vector == (0, 0) else half_plane_side(config.heading, vector)
-        return (False, holding, key_dir, key.colour == room.exit.colour, exit_dir)
+        focused = None
+        if config.focus is not None:
+            key = self.keys[config.focus][1]
+            focused = (offset(key.tile, config.tile), key.colour)
+        return room_features(
+            config.heading,
+            (door, HEADINGS.index(room.exit.heading), room.exit.colour),
+            self.held_colours(config),
+            focused,
+        )
 
     def propositional(self, config: KeyedRoomsConfig) -> tuple[tuple[str, Any], ...]:
         """Table 5.24's features, plus the focus pointer and the keys carried.

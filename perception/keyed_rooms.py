@@ -1,0 +1,222 @@
+"""Perception of the keyed-rooms quantities from the robot's sensors (seed 5.6).
+
+* tile: the base RFID reader over the floor tags;
+* heading: the IMU yaw, quantised to the 90-degree grid;
+* paints: every head camera's pixels whose saturation and value are high enough are
+  classified by hue to the nearest paint of a palette (within :data:`HUE_TOLERANCE`),
+  back-projected with their depth, carried into the base frame by the head encoders
+  and levelled by the IMU (:class:`perception.head_views.HeadViews`);
+* keys: painted points between :data:`KEY_SPAN` heights, clustered
+  (:data:`KEY_CLUSTER`); a key's tile is its position rounded to whole tiles;
+* doors: painted points above :data:`PLATE_MIN_HEIGHT`, two plates of one colour
+  flanking an opening (:func:`door_from_plates`).
+
+Offsets are in tile units ``(columns east, rows south)`` from the robot's tile centre,
+as :mod:`worlds.grid` counts them.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import cv2
+import mujoco
+import numpy as np
+
+from perception.camera import camera_points
+from perception.errors import FeatureNotSeenError
+from perception.head_views import MIN_RANGE, HeadViews
+from perception.rfid import RfidReader
+
+HEADING_TOLERANCE = 15.0
+"""Largest IMU yaw error from the 90-degree grid that still reads as a heading, degrees."""
+HUE_TOLERANCE = 5
+"""Largest distance (OpenCV hue units, 0..179) from a paint's hue that reads as it."""
+MIN_SATURATION = 128
+"""Least saturation (0..255) of a painted pixel."""
+MIN_VALUE = 40
+"""Least value (0..255) of a painted pixel."""
+KEY_SPAN = (0.15, 0.28)
+"""Heights between which painted points belong to keys, metres."""
+PLATE_MIN_HEIGHT = 0.3
+"""Least height of painted points that belong to door plates, metres."""
+KEY_CLUSTER = 0.12
+"""Largest distance between a key's nearest point and its others, metres."""
+PLATE_CLUSTER = 0.3
+"""Largest distance between a plate's nearest point and its others, metres."""
+MIN_POINTS = 3
+"""Least points of a cluster that count as a key or a plate."""
+
+
+@dataclass(frozen=True)
+class Seen:
+    """One painted thing the cameras see.
+
+    Attributes:
+        colour: Its paint's name.
+        east: Offset of its centre east of the base origin, metres.
+        north: Offset north, metres.
+    """
+
+    colour: str
+    east: float
+    north: float
+
+    def tile_offset(self, tile_size: float) -> tuple[float, float]:
+        """Its offset in tile units ``(columns east, rows south)``."""
+        return (self.east / tile_size, -self.north / tile_size)
+
+
+@dataclass(frozen=True)
+class Look:
+    """What the cameras see at one moment.
+
+    Attributes:
+        keys: The keys on pedestals.
+        plates: The door plates.
+    """
+
+    keys: tuple[Seen, ...]
+    plates: tuple[Seen, ...]
+
+
+def door_from_plates(
+    first: tuple[float, float], second: tuple[float, float]
+) -> tuple[tuple[int, int], int]:
+    """Locate a door from its two plates (tile-unit offsets of their visible faces).
+
+    The plates stand on the room's side of the wall, either side of the opening; the
+    wall runs along the axis on which they differ.
+
+    Returns:
+        The vector to the tile in front of the door and the heading through it
+        (0 N, 2 E, 4 S, 6 W).
+    """
+    middle = (0.5 * (first[0] + second[0]), 0.5 * (first[1] + second[1]))
+    across = 0 if abs(first[0] - second[0]) < abs(first[1] - second[1]) else 1
+    value = middle[across]
+    side = 1.0 if value > 0 else -1.0
+    vector = [0, 0]
+    vector[across] = round(value - 0.5 * side)
+    vector[1 - across] = round(middle[1 - across])
+    through = (2 if side > 0 else 6) if across == 0 else (4 if side > 0 else 0)
+    return (vector[0], vector[1]), through
+
+
+class KeyedRoomsPerception:
+    """Reads the tile tag, the heading and the painted keys and plates.
+
+    Args:
+        model: The compiled scene.
+        prefix: Name prefix of the robot's elements.
+        cameras: Head camera names (without the prefix) that together see all round.
+        paints: OpenCV hue (0..179) of each paint name.
+        tag_prefix: Site-name prefix of the floor tags.
+        image_size: ``(width, height)`` of the camera images, pixels.
+    """
+
+    def __init__(
+        self,
+        model: mujoco.MjModel,
+        prefix: str,
+        cameras: tuple[str, ...],
+        paints: Mapping[str, int],
+        tag_prefix: str,
+        image_size: tuple[int, int],
+    ) -> None:
+        self.views = HeadViews(model, prefix, cameras, *image_size)
+        self.tile_reader = RfidReader(model, prefix + "base_rfid_reader", prefix=tag_prefix)
+        self.names = tuple(paints)
+        self.hues = np.array([paints[name] for name in self.names], dtype=int)
+
+    def close(self) -> None:
+        """Free the rendering context."""
+        self.views.close()
+
+    def tag(self, data: mujoco.MjData) -> str:
+        """Return the floor tag under the robot.
+
+        Raises:
+            FeatureNotSeenError: If no tag is within the reader's range.
+        """
+        tag = self.tile_reader.read(data)
+        if tag is None:
+            raise FeatureNotSeenError("no floor RFID tag within the base reader's range")
+        return tag
+
+    def yaw(self, data: mujoco.MjData) -> float:
+        """Return the IMU yaw, radians counter-clockwise from east."""
+        level = self.views.level(data)
+        return math.atan2(level[1, 0], level[0, 0])
+
+    def heading(self, data: mujoco.MjData) -> int:
+        """Return the heading 0 N, 2 E, 4 S or 6 W from the IMU yaw.
+
+        Raises:
+            FeatureNotSeenError: If the yaw is off the 90-degree grid.
+        """
+        degrees = math.degrees(self.yaw(data))
+        step = round(degrees / 90.0)
+        if abs(degrees - 90.0 * step) > HEADING_TOLERANCE:
+            raise FeatureNotSeenError(f"IMU yaw {degrees:.1f} deg is off the 90-degree grid")
+        return (2 - 2 * step) % 8
+
+    def _paint_labels(self, rgb: np.ndarray) -> np.ndarray:
+        """Per pixel the index of its paint, or -1."""
+        hsv = cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2HSV).astype(int)
+        distance = np.abs(hsv[..., :1] - self.hues)
+        distance = np.minimum(distance, 180 - distance)
+        labels = np.argmin(distance, axis=-1)
+        good = (
+            (np.min(distance, axis=-1) <= HUE_TOLERANCE)
+            & (hsv[..., 1] >= MIN_SATURATION)
+            & (hsv[..., 2] >= MIN_VALUE)
+        )
+        return np.where(good, labels, -1)
+
+    def look(self, data: mujoco.MjData) -> Look:
+        """Render every head camera and return the keys and plates seen."""
+        level = self.views.level(data)
+        clouds: list[np.ndarray] = []
+        labels: list[np.ndarray] = []
+        for camera in self.views.cameras:
+            images = self.views.renderer.render(data, camera)
+            paint = self._paint_labels(images.rgb)
+            mask = paint >= 0
+            if not mask.any():
+                continue
+            intrinsics = self.views.renderer.intrinsics(camera)
+            cloud = camera_points(images.depth, intrinsics)[mask].astype(float)
+            points = self.views.camera_pose(data, camera).apply(cloud) @ level.T
+            clouds.append(points)
+            labels.append(paint[mask])
+        if not clouds:
+            return Look((), ())
+        points, label = np.concatenate(clouds), np.concatenate(labels)
+        far = np.hypot(points[:, 0], points[:, 1]) > MIN_RANGE
+        points, label = points[far], label[far]
+        height = points[:, 2]
+        in_keys = (height >= KEY_SPAN[0]) & (height <= KEY_SPAN[1])
+        keys, plates = [], []
+        for index, name in enumerate(self.names):
+            mine = label == index
+            keys += _clusters(points[mine & in_keys, :2], name, KEY_CLUSTER)
+            plates += _clusters(
+                points[mine & (height >= PLATE_MIN_HEIGHT), :2], name, PLATE_CLUSTER
+            )
+        return Look(tuple(keys), tuple(plates))
+
+
+def _clusters(flat: np.ndarray, colour: str, radius: float) -> list[Seen]:
+    """Group ``(n, 2)`` points into clusters around the nearest point left; medians."""
+    flat = flat[np.argsort(np.hypot(flat[:, 0], flat[:, 1]), kind="stable")]
+    found = []
+    while len(flat):
+        close = np.hypot(*(flat - flat[0]).T) < radius
+        if close.sum() >= MIN_POINTS:
+            middle = np.median(flat[close], axis=0)
+            found.append(Seen(colour, float(middle[0]), float(middle[1])))
+        flat = flat[~close]
+    return found

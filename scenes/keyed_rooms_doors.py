@@ -1,0 +1,61 @@
+"""The keyed doors' mechanism: each lock opens for a key of its colour held in front of it.
+
+Every control period, for each exit door: its lock reader (a site in the door frame)
+senses the RFID tags of the keys within :data:`READ_RANGE`; a tag carries its key's
+colour. When one of them is the door's colour, the door's own actuator slides the panel
+open; otherwise, once the passage beam across the opening is clear, it slides it shut.
+Nothing else moves a door: the panel is a slide joint driven by its position actuator.
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from scenes.keyed_rooms import KEY_TAG_PREFIX
+
+READ_RANGE = 0.3
+"""Largest reader-to-tag distance that reads, metres: a key in the bin of a robot facing
+the door on the tile in front of it (0.21 m), not a key on a pedestal (0.36 m or more),
+nor one in the bin of a robot standing there sideways (0.44 m)."""
+BEAM_CLEAR = 0.8
+"""Passage-beam readings at least this long (metres), or none, mean the opening is clear."""
+OPEN = 1.0
+"""Actuator target of an open door (the panel's slide), metres."""
+
+
+class DoorLocks:
+    """The lock, reader and beam of every door of a compiled keyed-rooms scene.
+
+    Args:
+        model: The compiled scene.
+        colours: Each door's colour, in door (room) order.
+    """
+
+    def __init__(self, model: mujoco.MjModel, colours: tuple[str, ...]) -> None:
+        names = [model.site(i).name for i in range(model.nsite)]
+        tags = [i for i, name in enumerate(names) if name.startswith(KEY_TAG_PREFIX)]
+        self.colours = colours
+        self.tag_sites = np.array(tags, dtype=int)
+        self.tag_colours = [names[i][len(KEY_TAG_PREFIX) :].rsplit("_", 1)[0] for i in tags]
+        self.readers = [model.site(f"door_reader_{i}").id for i in range(len(colours))]
+        self.beams = [
+            int(model.sensor_adr[model.sensor(f"door_beam_{i}").id]) for i in range(len(colours))
+        ]
+        self.actuators = [model.actuator(f"door_{i}").id for i in range(len(colours))]
+
+    def sensed(self, data: mujoco.MjData, door: int) -> list[str]:
+        """Return the colours of the key tags door ``door``'s reader senses."""
+        offsets = data.site_xpos[self.tag_sites] - data.site_xpos[self.readers[door]]
+        near = np.einsum("ij,ij->i", offsets, offsets) <= READ_RANGE**2
+        return [colour for colour, hit in zip(self.tag_colours, near, strict=True) if hit]
+
+    def update(self, data: mujoco.MjData) -> None:
+        """Command each door open or shut from what its reader and beam sense."""
+        for door, colour in enumerate(self.colours):
+            beam = float(data.sensordata[self.beams[door]])
+            clear = beam < 0.0 or beam >= BEAM_CLEAR
+            if colour in self.sensed(data, door):
+                data.ctrl[self.actuators[door]] = OPEN
+            elif clear:
+                data.ctrl[self.actuators[door]] = 0.0

@@ -1,0 +1,419 @@
+"""The keyed-rooms world acted out by the robot: F/L/R by the base, P by an arm, NK mental.
+
+``F`` pauses :data:`DOOR_WAIT` seconds at rest (a door whose reader senses a key of its
+colour slides open meanwhile), then drives one tile unless the front range finder sees
+a wall or a shut door. ``P`` picks up every key the cameras see on the robot's tile:
+for each, a quarter turn first if it stands behind the robot, a one-hand top-down grasp
+on its pedestal (GraspAssist), a drop into the key bin on the base, the arms back to
+their tucked posture and the turn undone. ``NK`` moves the robot's attention to the next
+key on the floor of its room; nothing moves. The reversal actions ``B`` and ``D`` have no
+skills here (reversing learning is not supported on this stage).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from typing import Any
+
+import mujoco
+import numpy as np
+
+from perception.keyed_rooms import KeyedRoomsPerception, Look, door_from_plates
+from robot_model import TILE_SIZE
+from robot_model.home import ROBOT_PREFIX
+from scenes.errors import SceneError
+from scenes.keyed_rooms import (
+    BIN_CENTRE,
+    CORNER_CAMERAS,
+    KEY_HALF,
+    OUTSIDE_TAG,
+    PAINT_HUES,
+    PEDESTAL_HALF,
+    TAG_PREFIX,
+    CompiledScene,
+    compile_scene,
+)
+from scenes.keyed_rooms_doors import DoorLocks
+from scenes.stage import Percept
+from scenes.two_rooms import HEAD_CAMERAS, heading_degrees
+from skills.arm.arms import Arms
+from skills.arm.drop import drop_into
+from skills.arm.grasp import grasp
+from skills.arm.ik import SIDES, HandTarget, top_down_rotation
+from skills.arm.park import park
+from skills.base.mobile_base import MobileBase, make_mobile_base
+from skills.result import SkillOutcome, SkillResult, SkillStatus
+from worlds.grid import HEADINGS
+from worlds.keyed_rooms import OUTSIDE_FEATURES, KeyedRooms, KeyedRoomsConfig, room_features
+
+TURN_STEP = 90.0
+"""Turn of one L or R, degrees."""
+DOOR_WAIT = 0.5
+"""Time F waits at rest before sensing ahead, seconds (a door opens in about 0.3 s)."""
+PERCEPTION_IMAGE_SIZE = (320, 240)
+"""Width and height of the perception images, pixels."""
+DROP_HEIGHT = 0.19
+"""Height of the hand above the bin's floor when it lets a key go, metres."""
+GRASP_BUDGET = 8.0
+"""Simulated-time budget of a key grasp from the tucked posture, seconds."""
+READY_HAND = (0.36, 0.36, 0.3)
+"""Hand position (base frame, y mirrored) of the nominal posture IK retries from, metres."""
+
+
+class Pause:
+    """A skill that holds the base still for a while (scene mechanisms keep running)."""
+
+    def __init__(self, base: MobileBase, seconds: float) -> None:
+        self._base, self._seconds = base, seconds
+
+    def start(self) -> None:
+        """Stop the wheels."""
+        self._base.base_io.command_wheels(0.0, 0.0)
+
+    def control(self, time: float) -> SkillOutcome | None:
+        """Done once the time is up."""
+        return SkillOutcome(SkillStatus.DONE) if time >= self._seconds else None
+
+    def stop(self) -> None:
+        """Stop the wheels."""
+        self._base.base_io.command_wheels(0.0, 0.0)
+
+
+class KeyedRoomsStage:
+    """The robot in the MuJoCo scene of a keyed-rooms instance."""
+
+    see_through: tuple[str, ...] = ()
+    video_cameras: tuple[str, ...] = ()
+
+    def __init__(self) -> None:
+        self.scene: CompiledScene | None = None
+        self.perception: KeyedRoomsPerception | None = None
+        self.world: KeyedRooms | None = None
+        self.locks: DoorLocks | None = None
+        self.observer: Callable[[mujoco.MjData], None] | None = None
+        self._base: MobileBase | None = None
+        self._arms: Arms | None = None
+        self._tucked: np.ndarray | None = None
+        self._ready: np.ndarray | None = None
+        self._held: list[int] = []
+        self._held_colours: list[str] = []
+        self._focus: int | None = None
+        self._room = 0
+        self._look: Look | None = None
+
+    # ----------------------------------------------------------------- life
+    def close(self) -> None:
+        """Free the rendering context."""
+        if self.perception is not None:
+            self.perception.close()
+            self.perception = None
+
+    def reset(self, world: KeyedRooms) -> None:
+        """Set the scene up in ``world``'s start configuration."""
+        x, y, heading = world.start_pose
+        if self.scene is None or _layout(self.scene.world) != _layout(world):
+            self.close()
+            self.scene = compile_scene(world)
+            self.perception = KeyedRoomsPerception(
+                self.scene.model,
+                ROBOT_PREFIX,
+                (*HEAD_CAMERAS, *CORNER_CAMERAS),
+                PAINT_HUES,
+                TAG_PREFIX,
+                PERCEPTION_IMAGE_SIZE,
+            )
+            self.locks = DoorLocks(self.scene.model, tuple(r.exit.colour for r in world.rooms))
+            self._ready = None
+        else:
+            self.scene.reset((x, y), HEADINGS.index(heading))
+        self.world = world
+        scene = self.scene
+        cell = scene.placement.global_tile(0, (x, y))
+        self._base = make_mobile_base(
+            scene.model,
+            scene.data,
+            scene.placement.arena_tile(cell),
+            heading_degrees(HEADINGS.index(heading)),
+            TURN_STEP,
+            observer=self._observe,
+        )
+        self._arms = Arms(scene.model, scene.data, ROBOT_PREFIX, (self,))
+        self._tucked = self._arms.io.joint_positions().copy()
+        if self._ready is None:
+            seed = np.array([-0.5, 0.0, 0.0, -1.2, 0.0, 1.7, 0.0] * 2)
+            hx, hy, hz = READY_HAND
+            targets = {
+                side: HandTarget(np.array([hx, sign * hy, hz]), top_down_rotation(np.pi / 2))
+                for side, sign in zip(SIDES, (1.0, -1.0), strict=True)
+            }
+            self._ready = self._arms.kinematics.solve(targets, seed)
+        self._arms.nominal_posture = self._ready
+        self._held, self._held_colours, self._room = [], [], 0
+        self._look = None
+        floor = self._floor_keys()
+        self._focus = floor[0] if floor else None
+
+    def update(self, data: mujoco.MjData) -> None:
+        """The scene mechanisms of one control period (the arms call it too)."""
+        self.locks.update(data)
+        if self.observer is not None:
+            self.observer(data)
+
+    def _observe(self, data: mujoco.MjData) -> None:
+        self.update(data)
+
+    # -------------------------------------------------------------- actions
+    def act(self, action: str) -> SkillResult:
+        """Run the skill of ``action`` (``F``, ``L``, ``R`` or ``P``).
+
+        Raises:
+            SceneError: For ``B`` or ``D`` (no skills on this stage) or an unknown action.
+        """
+        self._look = None
+        if action in ("L", "R"):
+            return self._base.actions.act(action)
+        if action == "F":
+            return self._forward()
+        if action == "P":
+            return self._pick()
+        raise SceneError(f"keyed_rooms stage has no skill for {action!r}; valid: F, L, R, P")
+
+    def _forward(self) -> SkillResult:
+        waited = self._base.runner.run(Pause(self._base, DOOR_WAIT))
+        result = self._base.actions.act("F")
+        room = self._perceived_room()
+        if result.done and room != self._room:
+            self._room = room
+            floor = self._floor_keys()
+            self._focus = floor[0] if floor else None
+        return _sum(waited, result)
+
+    def _pick(self) -> SkillResult:
+        if self._perceived_room() == len(self.world.rooms):
+            return SkillResult(SkillStatus.REFUSED, "no key outside", 0.0, 0)
+        here = [(index, seen) for index, seen in self._floor_seen() if _offset(seen) == (0, 0)]
+        if not here:
+            return SkillResult(SkillStatus.REFUSED, "no key seen on the robot's tile", 0.0, 0)
+        total = SkillResult(SkillStatus.DONE, "", 0.0, 0)
+        for index, seen in here:
+            result = self._pick_one(seen.east, seen.north)
+            total = _sum(total, result)
+            if not result.done:
+                return total
+            self._held.append(index)
+            self._held_colours.append(seen.colour)
+        self._look = None
+        if self._focus in {index for index, _ in here}:
+            self._focus = self._next_floor_key(self._focus)
+        return total
+
+    def _pick_one(self, east: float, north: float) -> SkillResult:
+        """Turn so the key at (east, north) (levelled, metres) is in front, pick, turn back."""
+        yaw = self.perception.yaw(self.scene.data)
+        x, y = _in_base(east, north, yaw)
+        turn = None
+        if x < 0.0:
+            turn = "L" if y > 0.0 else "R"
+            result = self._base.actions.act(turn)
+            if not result.done:
+                return result
+            x, y = _in_base(east, north, self.perception.yaw(self.scene.data))
+        side = SIDES[0] if y > 0.0 else SIDES[1]
+        height = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]
+        steps = [
+            lambda: (
+                grasp(
+                    self._arms,
+                    side,
+                    np.array([x, y, height]),
+                    math.atan2(y, x),
+                    KEY_HALF[0],
+                    KEY_HALF[2],
+                    GRASP_BUDGET,
+                ).result
+            ),
+            lambda: (
+                drop_into(
+                    self._arms, side, np.array(BIN_CENTRE) + np.array([0.0, 0.0, DROP_HEIGHT])
+                ).result
+            ),
+            lambda: park(self._arms, posture=self._tucked).result,
+        ]
+        if turn is not None:
+            steps.append(lambda: self._base.actions.act("R" if turn == "L" else "L"))
+        total = SkillResult(SkillStatus.DONE, "", 0.0, 0)
+        for step in steps:
+            total = _sum(total, step())
+            if not total.done:
+                return total
+        return total
+
+    def focus(self, action: str) -> SkillResult:
+        """``NK``: attend to the next key on the room's floor (nothing moves).
+
+        Raises:
+            SceneError: For any other action.
+        """
+        if action != "NK":
+            raise SceneError(f"keyed_rooms has no focus action {action!r}; valid: NK")
+        self._focus = self._next_floor_key(self._focus)
+        return SkillResult(SkillStatus.DONE, "", 0.0, 0)
+
+    # ----------------------------------------------------------- perception
+    def _seen(self) -> Look:
+        if self._look is None:
+            self._look = self.perception.look(self.scene.data)
+        return self._look
+
+    def _perceived_room(self) -> int:
+        tag = self.perception.tag(self.scene.data)
+        return len(self.world.rooms) if tag == OUTSIDE_TAG else int(tag[1:].split("_")[0])
+
+    def _tile(self) -> tuple[int, int]:
+        tag = self.perception.tag(self.scene.data)
+        if tag == OUTSIDE_TAG:
+            return (0, 0)
+        _, x, y = tag[1:].split("_")
+        return (int(x), int(y))
+
+    def _floor_seen(self) -> list[tuple[int, Any]]:
+        """The keys seen on the floor of the robot's room, matched to the instance's keys
+        by room, tile and colour (the robot's map of where its keys stood)."""
+        room = self._perceived_room()
+        if room == len(self.world.rooms):
+            return []
+        tile = self._tile()
+        free = [k for k, (r, _) in enumerate(self.world.keys) if r == room and k not in self._held]
+        matched = []
+        for seen in self._seen().keys:
+            dx, dy = _offset(seen)
+            where = (tile[0] + dx, tile[1] + dy)
+            if not self.world.rooms[room].contains(where):
+                continue  # seen through an open door
+            for k in free:
+                key = self.world.keys[k][1]
+                if key.tile == where and key.colour == seen.colour:
+                    matched.append((k, seen))
+                    free.remove(k)
+                    break
+            else:
+                matched.append((-1, seen))
+        return sorted(matched, key=lambda item: item[0])
+
+    def _floor_keys(self) -> list[int]:
+        return [k for k, _ in self._floor_seen() if k >= 0]
+
+    def _next_floor_key(self, after: int | None) -> int | None:
+        floor = self._floor_keys()
+        if not floor:
+            return None
+        later = [k for k in floor if after is not None and k > after]
+        return later[0] if later else floor[0]
+
+    def _door(self) -> tuple[tuple[int, int], int, str] | None:
+        """The exit door of the robot's room: the one pair of plates of its room."""
+        room, tile = self._perceived_room(), self._tile()
+        doors = []
+        plates = self._seen().plates
+        for i, first in enumerate(plates):
+            for second in plates[i + 1 :]:
+                if first.colour != second.colour:
+                    continue
+                a, b = first.tile_offset(TILE_SIZE), second.tile_offset(TILE_SIZE)
+                if math.dist(a, b) > 1.6:
+                    continue
+                vector, through = door_from_plates(a, b)
+                if self.world.rooms[room].contains((tile[0] + vector[0], tile[1] + vector[1])):
+                    doors.append((vector, through, first.colour))
+        if len(doors) != 1:
+            return None
+        return doors[0]
+
+    def perceive(self) -> Percept[KeyedRoomsConfig]:
+        """Return the perceived configuration, quantities and features."""
+        data = self.scene.data
+        room = self._perceived_room()
+        held = tuple(sorted(self._held))
+        colours = frozenset(self._held_colours)
+        if room == len(self.world.rooms):
+            config = KeyedRoomsConfig(room, (0, 0), 0, held, None)
+            quantities = {"tile": OUTSIDE_TAG, "held": tuple(sorted(colours))}
+            return Percept(config, quantities, OUTSIDE_FEATURES)
+        tile, heading = self._tile(), self.perception.heading(data)
+        floor = self._floor_seen()
+        door = self._door()
+        focused = None
+        for k, seen in floor:
+            if k == self._focus:
+                focused = (_offset(seen), seen.colour)
+        config = KeyedRoomsConfig(room, tile, heading, held, self._focus)
+        quantities = {
+            "tile": f"k{room}_{tile[0]}_{tile[1]}",
+            "heading": HEADINGS[heading],
+            "door": door,
+            "floor keys": tuple(sorted((_offset(seen), seen.colour) for _, seen in floor)),
+            "held": tuple(sorted(colours)),
+            "focused": focused,
+        }
+        features = room_features(heading, door, colours, focused) if door else ()
+        return Percept(config, quantities, features)
+
+    def expected(self, config: KeyedRoomsConfig) -> Percept[KeyedRoomsConfig]:
+        """Return what the robot should perceive in ``config``, shaped as :meth:`perceive`."""
+        world = self.world
+        colours = tuple(sorted(world.held_colours(config)))
+        if world.is_goal(config):
+            return Percept(config, {"tile": OUTSIDE_TAG, "held": colours}, OUTSIDE_FEATURES)
+        room = world.rooms[config.room]
+        x, y = config.tile
+        floor = [
+            (world.keys[k][1].tile, world.keys[k][1].colour)
+            for k, (r, _) in enumerate(world.keys)
+            if r == config.room and k not in config.held
+        ]
+        focused = None
+        if config.focus is not None:
+            key = world.keys[config.focus][1]
+            focused = ((key.tile[0] - x, key.tile[1] - y), key.colour)
+        door = (
+            (room.exit.tile[0] - x, room.exit.tile[1] - y),
+            HEADINGS.index(room.exit.heading),
+            room.exit.colour,
+        )
+        quantities = {
+            "tile": f"k{config.room}_{x}_{y}",
+            "heading": HEADINGS[config.heading],
+            "door": door,
+            "floor keys": tuple(sorted(((t[0] - x, t[1] - y), c) for t, c in floor)),
+            "held": colours,
+            "focused": focused,
+        }
+        return Percept(config, quantities, world.features(config))
+
+
+def _layout(world: KeyedRooms) -> list[Any]:
+    """What the scene depends on: the rooms (not the start)."""
+    return world.to_json()["rooms"]
+
+
+def _offset(seen: Any) -> tuple[int, int]:
+    """A seen key's tile, as a whole-tile vector from the robot's tile."""
+    east, south = seen.tile_offset(TILE_SIZE)
+    return (round(east), round(south))
+
+
+def _in_base(east: float, north: float, yaw: float) -> tuple[float, float]:
+    """A levelled offset turned into the base frame (x forward, y left)."""
+    cos, sin = math.cos(yaw), math.sin(yaw)
+    return (cos * east + sin * north, -sin * east + cos * north)
+
+
+def _sum(first: SkillResult, second: SkillResult) -> SkillResult:
+    """The result of two skills run one after the other (the second's status)."""
+    return SkillResult(
+        second.status,
+        second.reason,
+        first.sim_seconds + second.sim_seconds,
+        first.steps + second.steps,
+    )
