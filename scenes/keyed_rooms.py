@@ -12,8 +12,8 @@ symbolic rows growing south as in :mod:`worlds.grid`):
   :mod:`scenes.keyed_rooms_doors`) on the far face of the wall, an RFID lock reader
   (site ``door_reader_<i>``) hanging in the door frame on the near side, and a passage
   beam (a range finder across the far side of the opening); two painted plates of the
-  door's colour flank the opening on the near face only, so a door's colour is seen from the room it leads
-  out of;
+  door's colour flank the opening on the near face only, so a door's colour is seen
+  from the room it leads out of;
 * each key is a small free body of its colour standing on a grey pedestal in a corner of
   its tile (the k-th key of a tile in corner :data:`KEY_CORNERS` ``[k]``), with an RFID tag
   ``rfid_key_<colour>_<index>`` the door readers sense;
