@@ -91,6 +91,21 @@ class CameraRenderer:
 
     def render(self, data: mujoco.MjData, camera: str) -> CameraImages:
         """Render RGB, depth and segmentation images of ``camera`` in ``data``."""
+        rgb, depth = self.rgbd(data, camera)
+        camera_id = self.camera_id(camera)
+        renderer = self._renderer
+        renderer.enable_segmentation_rendering()
+        renderer.update_scene(data, camera=camera_id, scene_option=self._options)
+        segmentation = renderer.render()
+        renderer.disable_segmentation_rendering()
+        geom_ids = np.where(
+            segmentation[..., 1] == int(mujoco.mjtObj.mjOBJ_GEOM), segmentation[..., 0], -1
+        ).astype(np.int32)
+        return CameraImages(rgb=rgb, depth=depth, geom_ids=geom_ids)
+
+    def rgbd(self, data: mujoco.MjData, camera: str) -> tuple[np.ndarray, np.ndarray]:
+        """Render the RGB ``(height, width, 3)`` uint8 and depth ``(height, width)`` float32
+        (metres) images of ``camera`` in ``data``, without segmentation."""
         camera_id = self.camera_id(camera)
         renderer = self._renderer
         renderer.update_scene(data, camera=camera_id, scene_option=self._options)
@@ -100,14 +115,7 @@ class CameraRenderer:
         renderer.update_scene(data, camera=camera_id, scene_option=self._options)
         depth = renderer.render().astype(np.float32)
         renderer.disable_depth_rendering()
-        renderer.enable_segmentation_rendering()
-        renderer.update_scene(data, camera=camera_id, scene_option=self._options)
-        segmentation = renderer.render()
-        renderer.disable_segmentation_rendering()
-        geom_ids = np.where(
-            segmentation[..., 1] == int(mujoco.mjtObj.mjOBJ_GEOM), segmentation[..., 0], -1
-        ).astype(np.int32)
-        return CameraImages(rgb=rgb, depth=depth, geom_ids=geom_ids)
+        return rgb, depth
 
     def _apply_shadows(self) -> None:
         flags = self._renderer.scene.flags

@@ -42,11 +42,13 @@ KEY_SPAN = (0.15, 0.28)
 """Heights between which painted points belong to keys, metres."""
 PLATE_MIN_HEIGHT = 0.3
 """Least height of painted points that belong to door plates, metres."""
+KEY_DEPTH = 0.015
+"""How far a key's centre lies behind the median of its visible faces, metres."""
 KEY_CLUSTER = 0.12
 """Largest distance between a key's nearest point and its others, metres."""
 PLATE_CLUSTER = 0.3
 """Largest distance between a plate's nearest point and its others, metres."""
-MIN_POINTS = 3
+MIN_POINTS = 1
 """Least points of a cluster that count as a key or a plate."""
 
 
@@ -111,29 +113,29 @@ class KeyedRoomsPerception:
     Args:
         model: The compiled scene.
         prefix: Name prefix of the robot's elements.
-        cameras: Head camera names (without the prefix) that together see all round.
+        cameras: Groups of camera names (without the prefix) with the ``(width, height)``
+            of their images, pixels; together they see all round.
         paints: OpenCV hue (0..179) of each paint name.
         tag_prefix: Site-name prefix of the floor tags.
-        image_size: ``(width, height)`` of the camera images, pixels.
     """
 
     def __init__(
         self,
         model: mujoco.MjModel,
         prefix: str,
-        cameras: tuple[str, ...],
+        cameras: tuple[tuple[tuple[str, ...], tuple[int, int]], ...],
         paints: Mapping[str, int],
         tag_prefix: str,
-        image_size: tuple[int, int],
     ) -> None:
-        self.views = HeadViews(model, prefix, cameras, *image_size)
+        self.views = tuple(HeadViews(model, prefix, names, *size) for names, size in cameras)
         self.tile_reader = RfidReader(model, prefix + "base_rfid_reader", prefix=tag_prefix)
         self.names = tuple(paints)
         self.hues = np.array([paints[name] for name in self.names], dtype=int)
 
     def close(self) -> None:
-        """Free the rendering context."""
-        self.views.close()
+        """Free the rendering contexts."""
+        for views in self.views:
+            views.close()
 
     def tag(self, data: mujoco.MjData) -> str:
         """Return the floor tag under the robot.
@@ -148,7 +150,7 @@ class KeyedRoomsPerception:
 
     def yaw(self, data: mujoco.MjData) -> float:
         """Return the IMU yaw, radians counter-clockwise from east."""
-        level = self.views.level(data)
+        level = self.views[0].level(data)
         return math.atan2(level[1, 0], level[0, 0])
 
     def heading(self, data: mujoco.MjData) -> int:
@@ -163,35 +165,31 @@ class KeyedRoomsPerception:
             raise FeatureNotSeenError(f"IMU yaw {degrees:.1f} deg is off the 90-degree grid")
         return (2 - 2 * step) % 8
 
-    def _paint_labels(self, rgb: np.ndarray) -> np.ndarray:
-        """Per pixel the index of its paint, or -1."""
-        hsv = cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2HSV).astype(int)
-        distance = np.abs(hsv[..., :1] - self.hues)
+    def _painted(self, rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The painted pixels of an image: their ``(n,)`` flat indices and paint indices."""
+        hsv = cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2HSV).reshape(-1, 3)
+        strong = np.flatnonzero((hsv[:, 1] >= MIN_SATURATION) & (hsv[:, 2] >= MIN_VALUE))
+        distance = np.abs(hsv[strong, :1].astype(int) - self.hues)
         distance = np.minimum(distance, 180 - distance)
-        labels = np.argmin(distance, axis=-1)
-        good = (
-            (np.min(distance, axis=-1) <= HUE_TOLERANCE)
-            & (hsv[..., 1] >= MIN_SATURATION)
-            & (hsv[..., 2] >= MIN_VALUE)
-        )
-        return np.where(good, labels, -1)
+        labels = np.argmin(distance, axis=1)
+        near = distance[np.arange(len(strong)), labels] <= HUE_TOLERANCE
+        return strong[near], labels[near]
 
     def look(self, data: mujoco.MjData) -> Look:
-        """Render every head camera and return the keys and plates seen."""
-        level = self.views.level(data)
+        """Render every camera and return the keys and plates seen."""
+        level = self.views[0].level(data)
         clouds: list[np.ndarray] = []
         labels: list[np.ndarray] = []
-        for camera in self.views.cameras:
-            images = self.views.renderer.render(data, camera)
-            paint = self._paint_labels(images.rgb)
-            mask = paint >= 0
-            if not mask.any():
-                continue
-            intrinsics = self.views.renderer.intrinsics(camera)
-            cloud = camera_points(images.depth, intrinsics)[mask].astype(float)
-            points = self.views.camera_pose(data, camera).apply(cloud) @ level.T
-            clouds.append(points)
-            labels.append(paint[mask])
+        for views in self.views:
+            for camera in views.cameras:
+                rgb, depth = views.renderer.rgbd(data, camera)
+                pixels, paint = self._painted(rgb)
+                if not len(pixels):
+                    continue
+                cloud = camera_points(depth, views.renderer.intrinsics(camera)).reshape(-1, 3)
+                points = views.camera_pose(data, camera).apply(cloud[pixels].astype(float))
+                clouds.append(points @ level.T)
+                labels.append(paint)
         if not clouds:
             return Look((), ())
         points, label = np.concatenate(clouds), np.concatenate(labels)
@@ -199,24 +197,25 @@ class KeyedRoomsPerception:
         points, label = points[far], label[far]
         height = points[:, 2]
         in_keys = (height >= KEY_SPAN[0]) & (height <= KEY_SPAN[1])
+        in_plates = height >= PLATE_MIN_HEIGHT
         keys, plates = [], []
         for index, name in enumerate(self.names):
             mine = label == index
-            keys += _clusters(points[mine & in_keys, :2], name, KEY_CLUSTER)
-            plates += _clusters(
-                points[mine & (height >= PLATE_MIN_HEIGHT), :2], name, PLATE_CLUSTER
-            )
+            keys += _clusters(points[mine & in_keys, :2], name, KEY_CLUSTER, KEY_DEPTH)
+            plates += _clusters(points[mine & in_plates, :2], name, PLATE_CLUSTER, 0.0)
         return Look(tuple(keys), tuple(plates))
 
 
-def _clusters(flat: np.ndarray, colour: str, radius: float) -> list[Seen]:
-    """Group ``(n, 2)`` points into clusters around the nearest point left; medians."""
+def _clusters(flat: np.ndarray, colour: str, radius: float, depth: float) -> list[Seen]:
+    """Group ``(n, 2)`` points into clusters around the nearest point left: each at its
+    median moved ``depth`` metres away from the robot (the visible faces face it)."""
     flat = flat[np.argsort(np.hypot(flat[:, 0], flat[:, 1]), kind="stable")]
     found = []
     while len(flat):
         close = np.hypot(*(flat - flat[0]).T) < radius
         if close.sum() >= MIN_POINTS:
             middle = np.median(flat[close], axis=0)
+            middle = middle + depth * middle / np.linalg.norm(middle)
             found.append(Seen(colour, float(middle[0]), float(middle[1])))
         flat = flat[~close]
     return found

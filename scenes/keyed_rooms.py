@@ -9,11 +9,11 @@ symbolic rows growing south as in :mod:`worlds.grid`):
 * walls of :data:`WALL_HEIGHT` around every room, one box per tile edge, open where a
   door is;
 * each exit door is a sliding panel (a slide joint with its own position actuator,
-  :mod:`scenes.keyed_rooms_doors`) on the far face of the wall, an RFID lock reader
-  (site ``door_reader_<i>``) hanging in the door frame on the near side, and a passage
-  beam (a range finder across the far side of the opening); two painted plates of the
-  door's colour flank the opening on the near face only, so a door's colour is seen
-  from the room it leads out of;
+  :mod:`scenes.keyed_rooms_doors`) on the far face of the wall, covering an opening of
+  :data:`OPENING` between two jambs, and an RFID lock reader (site ``door_reader_<i>``)
+  in the door frame on the near side; two painted plates of the door's colour on the
+  jambs flank the opening on the near face only, so a door's colour is seen from the
+  room it leads out of;
 * each key is a small free body of its colour standing on a grey pedestal in a corner of
   its tile (the k-th key of a tile in corner :data:`KEY_CORNERS` ``[k]``), with an RFID tag
   ``rfid_key_<colour>_<index>`` the door readers sense;
@@ -72,30 +72,30 @@ KEY_SPOT = 0.36
 """Distance of a key's axis from its tile's centre lines, metres."""
 PEDESTAL_HALF = (0.03, 0.03, 0.1)
 """Half sizes of a key pedestal, metres (0.2 m tall)."""
-KEY_HALF = (0.015, 0.015, 0.02)
+KEY_HALF = (0.02, 0.02, 0.02)
 """Half sizes of a key, metres."""
 KEY_MASS = 0.03
 """Mass of a key, kg."""
 BIN_CENTRE = (0.19, 0.0, 0.235)
 """Centre of the key bin's floor on the robot's base, base frame, metres."""
-BIN_HALF = (0.07, 0.07, 0.03)
+BIN_HALF = (0.07, 0.11, 0.03)
 """Inner half sizes of the key bin, metres."""
 PLATE_SPAN = (0.3, 1.6)
 """Bottom and top heights of a door's colour plates, metres."""
-PLATE_WIDTH = 0.2
+OPENING = 0.7
+"""Width of a door's opening, metres (the robot is 0.56 m across its bumper)."""
+DOOR_TRAVEL = 0.8
+"""Slide of a door panel from shut to open, metres."""
+PLATE_WIDTH = 0.1
 """Width of each colour plate along the wall, metres."""
+PLATE_INSET = 0.075
+"""Distance of a plate's centre from its edge of the opening, metres (on the jamb)."""
 DOOR_HEIGHT = 1.2
 """Height of a door panel, metres."""
 READER_INSET = 0.1
 """Distance of a door's lock reader from the wall face into the room, metres."""
 READER_HEIGHT = BIN_CENTRE[2] + 0.03
 """Height of the lock readers above the floor, metres (that of the keys in the bin)."""
-BEAM_HEIGHT = 0.15
-"""Height of a door's passage beam, metres."""
-BEAM_OFFSET = 0.16
-"""Distance of the passage beam beyond the wall line (on the panel's side), metres: the
-panel shuts only once the robot has cleared it."""
-
 #: OpenCV hues (0..179) the scene paints each colour name with; the cameras classify
 #: a pixel's hue to the nearest of these.
 PAINT_HUES: dict[str, int] = {
@@ -139,12 +139,14 @@ class Placement:
     Attributes:
         offsets: Each room's global ``(column, row)`` offset.
         rows: Rows of the bounding box of the rooms and the outside tile.
+        columns: Its columns.
         column0: Global column of the bounding box's west edge.
         row0: Global row of its north edge.
     """
 
     offsets: tuple[tuple[int, int], ...]
     rows: int
+    columns: int
     column0: int
     row0: int
 
@@ -156,7 +158,8 @@ class Placement:
             cells += [(c, r), (c + room.width - 1, r + room.height - 1)]
         column0, row0 = min(c for c, _ in cells), min(r for _, r in cells)
         rows = max(r for _, r in cells) - row0 + 1
-        return cls(world.offsets, rows, column0, row0)
+        columns = max(c for c, _ in cells) - column0 + 1
+        return cls(world.offsets, rows, columns, column0, row0)
 
     def global_tile(self, room: int, tile: tuple[int, int]) -> tuple[int, int]:
         """Return the global ``(column, row)`` of a room's 1-based tile."""
@@ -198,7 +201,7 @@ def _materials(root: mjcf.RootElement, colours: set[str]) -> None:
         mark="edge",
         markrgb=(0.35, 0.35, 0.35),
     )
-    root.asset.add("material", name="floor", texture="tiles", texrepeat=(1, 1))
+    root.asset.add("material", name="floor", texture="tiles", texrepeat=(0.5, 0.5), texuniform=True)
     root.asset.add("material", name="wall", rgba=(0.62, 0.64, 0.68, 1))
     root.asset.add("material", name="door", rgba=(0.50, 0.48, 0.46, 1))
     root.asset.add("material", name="pedestal", rgba=(0.80, 0.80, 0.80, 1))
@@ -295,29 +298,54 @@ def _room_of(world: KeyedRooms, place: Placement, cell: tuple[int, int]) -> int:
 
 
 def _door(root: mjcf.RootElement, site: DoorSite) -> None:
-    """The sliding panel, its actuator, the plates, the lock reader and the passage beam."""
+    """The jambs, the sliding panel and its actuator, the plates and the lock reader."""
     body = root.worldbody
     (cx, cy), (ix, iy) = site.centre, site.inward
     along = (-iy, ix)  # along the wall
     face = 0.5 * WALL_THICKNESS
-    panel_centre = (cx - ix * (face + 0.025), cy - iy * (face + 0.025))
     horizontal = abs(ix) < 0.5  # the wall runs east-west
-    panel = body.add("body", name=f"door_{site.index}", pos=(*panel_centre, 0.0))
+
+    def flat(half_along: float, half_across: float) -> tuple[float, float]:
+        return (half_along, half_across) if horizontal else (half_across, half_along)
+
+    def at(distance: float, inward: float) -> tuple[float, float]:
+        return (cx + along[0] * distance + ix * inward, cy + along[1] * distance + iy * inward)
+
+    jamb = 0.5 * (TILE_SIZE - OPENING + WALL_THICKNESS)  # each jamb meets the corner walls
+    for number, sign in enumerate((-1.0, 1.0)):
+        body.add(
+            "geom",
+            name=f"door_jamb_{site.index}_{number}",
+            type="box",
+            material="wall",
+            pos=(*at(sign * (0.5 * OPENING + 0.5 * jamb), 0.0), 0.5 * WALL_HEIGHT),
+            size=(*flat(0.5 * jamb, face), 0.5 * WALL_HEIGHT),
+        )
+        body.add(
+            "geom",
+            name=f"door_plate_{site.index}_{number}",
+            type="box",
+            pos=(*at(sign * (0.5 * OPENING + PLATE_INSET), face + 0.005), 0.5 * sum(PLATE_SPAN)),
+            size=(*flat(0.5 * PLATE_WIDTH, 0.005), 0.5 * (PLATE_SPAN[1] - PLATE_SPAN[0])),
+            material=f"paint_{site.colour}",
+            contype=0,
+            conaffinity=0,
+        )
+    panel = body.add("body", name=f"door_{site.index}", pos=(*at(0.0, -face - 0.025), 0.0))
     panel.add(
         "joint",
         name=f"door_{site.index}",
         type="slide",
         axis=(*along, 0.0),
-        range=(0.0, 1.0),
+        range=(0.0, DOOR_TRAVEL),
         damping=50.0,
     )
-    half = (0.5, 0.02) if horizontal else (0.02, 0.5)
     panel.add(
         "geom",
         name=f"door_{site.index}",
         type="box",
         pos=(0, 0, 0.5 * DOOR_HEIGHT + 0.005),
-        size=(*half, 0.5 * DOOR_HEIGHT),
+        size=(*flat(0.5 * OPENING + 0.05, 0.02), 0.5 * DOOR_HEIGHT),
         material="door",
         mass=5.0,
         contype=8,
@@ -329,39 +357,15 @@ def _door(root: mjcf.RootElement, site: DoorSite) -> None:
         joint=f"door_{site.index}",
         kp=4000.0,
         kv=300.0,
-        ctrlrange=(0.0, 1.0),
+        ctrlrange=(0.0, DOOR_TRAVEL),
     )
-    for number, sign in enumerate((-1.0, 1.0)):
-        offset = sign * (0.5 * TILE_SIZE + 0.5 * WALL_THICKNESS + 0.5 * PLATE_WIDTH)
-        px = cx + along[0] * offset + ix * (face + 0.005)
-        py = cy + along[1] * offset + iy * (face + 0.005)
-        plate = (0.5 * PLATE_WIDTH, 0.005) if horizontal else (0.005, 0.5 * PLATE_WIDTH)
-        body.add(
-            "geom",
-            name=f"door_plate_{site.index}_{number}",
-            type="box",
-            pos=(px, py, 0.5 * (PLATE_SPAN[0] + PLATE_SPAN[1])),
-            size=(*plate, 0.5 * (PLATE_SPAN[1] - PLATE_SPAN[0])),
-            material=f"paint_{site.colour}",
-            contype=0,
-            conaffinity=0,
-        )
-    reader = (cx + ix * (face + READER_INSET), cy + iy * (face + READER_INSET), READER_HEIGHT)
-    body.add("site", name=f"door_reader_{site.index}", pos=reader, size=(0.01,), group=4)
-    jamb = 0.5 * TILE_SIZE - 0.5 * WALL_THICKNESS - 0.01
-    out = BEAM_OFFSET
-    beam = (cx - along[0] * jamb - ix * out, cy - along[1] * jamb - iy * out, BEAM_HEIGHT)
-    yaw = math.atan2(along[1], along[0])
-    # a site's z axis is its ray: turn z onto the along-wall direction
     body.add(
         "site",
-        name=f"door_beam_{site.index}",
-        pos=beam,
-        zaxis=(math.cos(yaw), math.sin(yaw), 0.0),
+        name=f"door_reader_{site.index}",
+        pos=(*at(0.0, face + READER_INSET), READER_HEIGHT),
         size=(0.01,),
         group=4,
     )
-    root.sensor.add("rangefinder", name=f"door_beam_{site.index}", site=f"door_beam_{site.index}")
 
 
 def _keys(root: mjcf.RootElement, world: KeyedRooms, place: Placement) -> list[str]:
@@ -385,7 +389,7 @@ def _keys(root: mjcf.RootElement, world: KeyedRooms, place: Placement) -> list[s
         )
         name = f"key_{index}"
         top = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]
-        key_body = body.add("body", name=name, pos=(kx, ky, top))
+        key_body = body.add("body", name=name, pos=(kx, ky, top), euler=(0, 0, 0.25 * math.pi))
         key_body.add("freejoint", name=name)
         key_body.add(
             "geom",
@@ -469,22 +473,16 @@ def build_scene(world: KeyedRooms) -> mjcf.RootElement:
     root.visual.__getattr__("global").offheight = 960
     _materials(root, colours)
     body = root.worldbody
-    cells = [
-        place.global_tile(i, (x, y))
-        for i, room in enumerate(world.rooms)
-        for x in range(1, room.width + 1)
-        for y in range(1, room.height + 1)
-    ]
-    for cell in cells:
-        x, y = place.centre(cell)
-        body.add(
-            "geom",
-            name=f"floor_{cell[0]}_{cell[1]}",
-            type="plane",
-            pos=(x, y, 0),
-            size=(0.5 * TILE_SIZE, 0.5 * TILE_SIZE, 0.1),
-            material="floor",
-        )
+    width, depth = place.columns * TILE_SIZE, place.rows * TILE_SIZE
+    body.add(
+        "geom",
+        name="floor",
+        type="plane",
+        pos=(0.5 * width, 0.5 * depth, 0),
+        size=(0.5 * width, 0.5 * depth, 0.1),
+        material="floor",
+    )
+    body.add("light", pos=(0.5 * width, 0.5 * depth, 6.0), dir=(0, 0, -1), castshadow=False)
     for index, room in enumerate(world.rooms):
         for x in range(1, room.width + 1):
             for y in range(1, room.height + 1):
@@ -499,14 +497,6 @@ def build_scene(world: KeyedRooms) -> mjcf.RootElement:
                 )
     ox, oy = place.centre(_outside(world))
     body.add(
-        "geom",
-        name="floor_outside",
-        type="plane",
-        pos=(ox, oy, 0),
-        size=(0.5 * TILE_SIZE, 0.5 * TILE_SIZE, 0.1),
-        material="floor",
-    )
-    body.add(
         "site",
         name=f"{TAG_PREFIX}{OUTSIDE_TAG}",
         type="cylinder",
@@ -514,9 +504,6 @@ def build_scene(world: KeyedRooms) -> mjcf.RootElement:
         size=(0.03, 0.001),
         group=4,
     )
-    centre_x = 0.5 * (max(p[0] for p in (place.centre(c) for c in cells)) + ox)
-    centre_y = 0.5 * (max(p[1] for p in (place.centre(c) for c in cells)) + oy)
-    body.add("light", pos=(centre_x, centre_y, 6.0), dir=(0, 0, -1), castshadow=False)
     _walls(body, world, place)
     for site in door_sites(world, place):
         _door(root, site)
@@ -547,15 +534,15 @@ class CompiledScene:
     model: mujoco.MjModel
     data: mujoco.MjData
 
-    def reset(self, tile: tuple[int, int], heading: int) -> None:
+    def reset(self, tile: tuple[int, int], heading: int, room: int = 0) -> None:
         """Reset the simulation: keys on their pedestals, doors shut, the robot at rest on
-        room 1's ``tile`` facing ``heading``, torso and head in this world's posture.
+        ``room``'s ``tile`` facing ``heading`` (0 N, 2 E, 4 S, 6 W), torso lifted.
 
         Resetting is the only time poses are written directly (DESIGN.md).
         """
         model, data = self.model, self.data
         mujoco.mj_resetData(model, data)
-        x, y = self.placement.centre(self.placement.global_tile(0, tile))
+        x, y = self.placement.centre(self.placement.global_tile(room, tile))
         half_yaw = 0.5 * math.radians(heading_degrees(heading))
         address = model.jnt_qposadr[_robot_joint(model)]
         data.qpos[address : address + 7] = (x, y, 0.0, math.cos(half_yaw), 0, 0, math.sin(half_yaw))

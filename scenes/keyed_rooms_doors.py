@@ -3,29 +3,30 @@
 Every control period, for each exit door: its lock reader (a site in the door frame)
 senses the RFID tags of the keys within :data:`READ_RANGE`; a tag carries its key's
 colour. When one of them is the door's colour, the door's own actuator slides the panel
-open; otherwise, once the passage beam across the opening is clear, it slides it shut.
-Nothing else moves a door: the panel is a slide joint driven by its position actuator.
+open; :data:`CLOSE_DELAY` seconds after the reader last sensed it, the door slides shut
+(a door closer: a robot driving through has long cleared the opening by then). Nothing
+else moves a door: the panel is a slide joint driven by its position actuator.
 """
 
 from __future__ import annotations
 
+import math
+
 import mujoco
 import numpy as np
 
-from scenes.keyed_rooms import KEY_TAG_PREFIX
+from scenes.keyed_rooms import DOOR_TRAVEL, KEY_TAG_PREFIX
 
 READ_RANGE = 0.3
 """Largest reader-to-tag distance that reads, metres: a key in the bin of a robot facing
 the door on the tile in front of it (0.21 m), not a key on a pedestal (0.36 m or more),
 nor one in the bin of a robot standing there sideways (0.44 m)."""
-BEAM_CLEAR = 0.8
-"""Passage-beam readings at least this long (metres), or none, mean the opening is clear."""
-OPEN = 1.0
-"""Actuator target of an open door (the panel's slide), metres."""
+CLOSE_DELAY = 1.5
+"""Time a door stays open after its reader last sensed a key of its colour, seconds."""
 
 
 class DoorLocks:
-    """The lock, reader and beam of every door of a compiled keyed-rooms scene.
+    """The lock and reader of every door of a compiled keyed-rooms scene.
 
     Args:
         model: The compiled scene.
@@ -39,10 +40,13 @@ class DoorLocks:
         self.tag_sites = np.array(tags, dtype=int)
         self.tag_colours = [names[i][len(KEY_TAG_PREFIX) :].rsplit("_", 1)[0] for i in tags]
         self.readers = [model.site(f"door_reader_{i}").id for i in range(len(colours))]
-        self.beams = [
-            int(model.sensor_adr[model.sensor(f"door_beam_{i}").id]) for i in range(len(colours))
-        ]
         self.actuators = [model.actuator(f"door_{i}").id for i in range(len(colours))]
+        self.last_sensed = [-math.inf] * len(colours)
+        """Simulated time each reader last sensed a key of its door's colour, seconds."""
+
+    def reset(self) -> None:
+        """Forget every sensing (the scene was reset with the doors shut)."""
+        self.last_sensed = [-math.inf] * len(self.colours)
 
     def sensed(self, data: mujoco.MjData, door: int) -> list[str]:
         """Return the colours of the key tags door ``door``'s reader senses."""
@@ -51,11 +55,9 @@ class DoorLocks:
         return [colour for colour, hit in zip(self.tag_colours, near, strict=True) if hit]
 
     def update(self, data: mujoco.MjData) -> None:
-        """Command each door open or shut from what its reader and beam sense."""
+        """Command each door open or shut from what its reader senses."""
         for door, colour in enumerate(self.colours):
-            beam = float(data.sensordata[self.beams[door]])
-            clear = beam < 0.0 or beam >= BEAM_CLEAR
             if colour in self.sensed(data, door):
-                data.ctrl[self.actuators[door]] = OPEN
-            elif clear:
-                data.ctrl[self.actuators[door]] = 0.0
+                self.last_sensed[door] = data.time
+            recent = data.time - self.last_sensed[door] <= CLOSE_DELAY
+            data.ctrl[self.actuators[door]] = DOOR_TRAVEL if recent else 0.0

@@ -1,13 +1,14 @@
 """The keyed-rooms world acted out by the robot: F/L/R by the base, P by an arm, NK mental.
 
-``F`` pauses :data:`DOOR_WAIT` seconds at rest (a door whose reader senses a key of its
-colour slides open meanwhile), then drives one tile unless the front range finder sees
-a wall or a shut door. ``P`` picks up every key the cameras see on the robot's tile:
-for each, a quarter turn first if it stands behind the robot, a one-hand top-down grasp
-on its pedestal (GraspAssist), a drop into the key bin on the base, the arms back to
-their tucked posture and the turn undone. ``NK`` moves the robot's attention to the next
-key on the floor of its room; nothing moves. The reversal actions ``B`` and ``D`` have no
-skills here (reversing learning is not supported on this stage).
+``F`` facing something within a tile pauses :data:`DOOR_WAIT` seconds at rest (a door
+whose reader senses a key of its colour slides open meanwhile), then drives one tile
+unless the front range finder sees a wall or a shut door. ``P`` picks up every key the
+cameras see on the robot's tile: for each, a quarter turn first if it stands behind the
+robot, a one-hand top-down grasp on its pedestal (GraspAssist), a drop into the key bin
+on the base, the arms back to their tucked posture and the turn undone. ``NK`` moves the
+robot's attention to the next key on the floor of its room; nothing moves. The reversal
+actions ``B`` and ``D`` have no skills here (reversing learning is not supported on this
+stage).
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ import numpy as np
 from perception.keyed_rooms import KeyedRoomsPerception, Look, door_from_plates
 from robot_model import TILE_SIZE
 from robot_model.home import ROBOT_PREFIX
+from robot_model.specs import FOOTPRINT_RADIUS, FRONT_RANGEFINDER, RANGEFINDER_RADIUS
 from scenes.errors import SceneError
 from scenes.keyed_rooms import (
     BIN_CENTRE,
@@ -42,6 +44,7 @@ from skills.arm.drop import drop_into
 from skills.arm.grasp import grasp
 from skills.arm.ik import SIDES, HandTarget, top_down_rotation
 from skills.arm.park import park
+from skills.base.actions import CLEARANCE_MARGIN
 from skills.base.mobile_base import MobileBase, make_mobile_base
 from skills.result import SkillOutcome, SkillResult, SkillStatus
 from worlds.grid import HEADINGS
@@ -50,11 +53,17 @@ from worlds.keyed_rooms import OUTSIDE_FEATURES, KeyedRooms, KeyedRoomsConfig, r
 TURN_STEP = 90.0
 """Turn of one L or R, degrees."""
 DOOR_WAIT = 0.5
-"""Time F waits at rest before sensing ahead, seconds (a door opens in about 0.3 s)."""
-PERCEPTION_IMAGE_SIZE = (320, 240)
-"""Width and height of the perception images, pixels."""
+"""Time F waits at rest before sensing ahead when the front range finder sees something
+within a tile, seconds (a door opens in about 0.3 s)."""
+HEAD_IMAGE_SIZE = (480, 360)
+"""Width and height of the head cameras' perception images, pixels: a key 6 m away is
+still a few pixels across in the 112-degree cameras."""
+CORNER_IMAGE_SIZE = (160, 120)
+"""Width and height of the corner cameras' images, pixels (they look 0.3 m away)."""
 DROP_HEIGHT = 0.19
 """Height of the hand above the bin's floor when it lets a key go, metres."""
+DROP_SIDE = 0.05
+"""Distance of a hand's drop point from the bin's centre line, metres (left + y)."""
 GRASP_BUDGET = 8.0
 """Simulated-time budget of a key grasp from the tucked posture, seconds."""
 READY_HAND = (0.36, 0.36, 0.3)
@@ -118,15 +127,15 @@ class KeyedRoomsStage:
             self.perception = KeyedRoomsPerception(
                 self.scene.model,
                 ROBOT_PREFIX,
-                (*HEAD_CAMERAS, *CORNER_CAMERAS),
+                ((HEAD_CAMERAS, HEAD_IMAGE_SIZE), (CORNER_CAMERAS, CORNER_IMAGE_SIZE)),
                 PAINT_HUES,
                 TAG_PREFIX,
-                PERCEPTION_IMAGE_SIZE,
             )
             self.locks = DoorLocks(self.scene.model, tuple(r.exit.colour for r in world.rooms))
             self._ready = None
         else:
             self.scene.reset((x, y), HEADINGS.index(heading))
+        self.locks.reset()
         self.world = world
         scene = self.scene
         cell = scene.placement.global_tile(0, (x, y))
@@ -180,7 +189,11 @@ class KeyedRoomsStage:
         raise SceneError(f"keyed_rooms stage has no skill for {action!r}; valid: F, L, R, P")
 
     def _forward(self) -> SkillResult:
-        waited = self._base.runner.run(Pause(self._base, DOOR_WAIT))
+        waited = SkillResult(SkillStatus.DONE, "", 0.0, 0)
+        reading = self._base.base_io.range(FRONT_RANGEFINDER)
+        blocked = TILE_SIZE + FOOTPRINT_RADIUS + CLEARANCE_MARGIN - RANGEFINDER_RADIUS
+        if 0.0 <= reading < blocked:  # F would refuse: give a door time to open
+            waited = self._base.runner.run(Pause(self._base, DOOR_WAIT))
         result = self._base.actions.act("F")
         room = self._perceived_room()
         if result.done and room != self._room:
@@ -219,7 +232,7 @@ class KeyedRoomsStage:
             if not result.done:
                 return result
             x, y = _in_base(east, north, self.perception.yaw(self.scene.data))
-        side = SIDES[0] if y > 0.0 else SIDES[1]
+        side, sign = (SIDES[0], 1.0) if y > 0.0 else (SIDES[1], -1.0)
         height = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]
         steps = [
             lambda: (
@@ -227,7 +240,7 @@ class KeyedRoomsStage:
                     self._arms,
                     side,
                     np.array([x, y, height]),
-                    math.atan2(y, x),
+                    math.atan2(y, x),  # square to two faces: keys stand turned 45 degrees
                     KEY_HALF[0],
                     KEY_HALF[2],
                     GRASP_BUDGET,
@@ -235,7 +248,9 @@ class KeyedRoomsStage:
             ),
             lambda: (
                 drop_into(
-                    self._arms, side, np.array(BIN_CENTRE) + np.array([0.0, 0.0, DROP_HEIGHT])
+                    self._arms,
+                    side,
+                    np.array(BIN_CENTRE) + np.array([0.0, DROP_SIDE * sign, DROP_HEIGHT]),
                 ).result
             ),
             lambda: park(self._arms, posture=self._tucked).result,

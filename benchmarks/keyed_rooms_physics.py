@@ -1,0 +1,227 @@
+"""Keyed rooms on the MuJoCo backend: doors and keys, random actions, held-out, learning.
+
+Usage: ``MUJOCO_GL=egl python -m benchmarks.keyed_rooms_physics MEASURE [--seed S] ...``
+with MEASURE one of
+
+* ``doors``: every door colour against every key colour of the scene's paints (14 x 14
+  pairs): a one-room scene whose door has the one colour, the robot reset on the tile in
+  front of the door facing it with a key of the other colour in its bin; ``F`` must pass
+  exactly when the colours are the same (and never with an empty bin);
+* ``random [--actions N]``: N random actions (F, L, R, P, NK uniformly) on physics with
+  the cross-check on, over random instances of 1 and 2 rooms and Figure 5.9, a new
+  instance at each goal; prints the mismatches, the wall time per physical action
+  (median, p90, max) per action;
+* ``held-out [--policy P] [--instances N]``: the policy (default ``reference``, Table
+  5.26) on N random instances of 1 and 2 rooms on both backends: solved, same actions;
+* ``learn [--algo A]``: learn keyed_rooms (Figure 5.9) on physics and symbolically and
+  compare policy, physical actions and episodes.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+from collections import defaultdict
+
+import mujoco
+import numpy as np
+
+from deictic.inputs import load_policy
+from learner.executor import execute
+from perception.rfid import RfidReader
+from robot_model.home import ROBOT_PREFIX
+from scenes.errors import PerceptionMismatchError
+from scenes.keyed_rooms import (
+    BIN_CENTRE,
+    OUTSIDE_TAG,
+    PAINT_HUES,
+    TAG_PREFIX,
+    CompiledScene,
+    compile_scene,
+)
+from scenes.keyed_rooms_doors import DoorLocks
+from scenes.keyed_rooms_stage import DOOR_WAIT, TURN_STEP, KeyedRoomsStage, Pause
+from scenes.physical_env import PhysicalEnv
+from scenes.two_rooms import heading_degrees
+from skills.base.mobile_base import make_mobile_base
+from worlds.env import StepResult, SymbolicEnv
+from worlds.grid import HEADINGS
+from worlds.keyed_rooms import KeyedRooms
+
+ACTIONS = ("F", "L", "R", "P", "NK")
+
+
+class TimedEnv(PhysicalEnv):
+    """A PhysicalEnv that records the wall time of each action by name."""
+
+    def __init__(self) -> None:
+        super().__init__(KeyedRoomsStage())
+        self.seconds: dict[str, list[float]] = defaultdict(list)
+
+    def act(self, action: str) -> StepResult:
+        """Time one action, skills and perception together."""
+        began = time.perf_counter()
+        outcome = super().act(action)
+        self.seconds[action].append(time.perf_counter() - began)
+        return outcome
+
+
+def _door_room(door: str, keys: list[str]) -> KeyedRooms:
+    """A 3 x 3 room with its exit east of (3, 2) in ``door``'s colour; a door key at (1, 1)
+    and the other keys at (1, 2), (1, 3)."""
+    spots = [[1, 1, door], *([1, 2 + i, colour] for i, colour in enumerate(keys))]
+    document = {
+        "rooms": [{"size": [3, 3], "exit": [3, 2, "E", door], "entry": None, "keys": spots}],
+        "start": [3, 2, "E"],
+    }
+    return KeyedRooms.from_json(document)
+
+
+def _through(scene: CompiledScene, key: int | None) -> bool:
+    """Reset the robot facing the door with key ``key`` (or none) in its bin; drive F;
+    return whether the base reader then reads the outside tile's tag."""
+    world, model, data = scene.world, scene.model, scene.data
+    scene.reset((3, 2), HEADINGS.index("E"))
+    if key is not None:  # a reset: the key starts in the bin
+        x, y = scene.placement.centre(scene.placement.global_tile(0, (3, 2)))
+        address = model.jnt_qposadr[model.joint(f"key_{key}").id]
+        data.qpos[address : address + 3] = (x + BIN_CENTRE[0], y, BIN_CENTRE[2] + 0.03)
+        mujoco.mj_forward(model, data)
+    locks = DoorLocks(model, (world.rooms[0].exit.colour,))
+    base = make_mobile_base(
+        model,
+        data,
+        scene.placement.arena_tile(scene.placement.global_tile(0, (3, 2))),
+        heading_degrees(HEADINGS.index("E")),
+        TURN_STEP,
+        observer=locks.update,
+    )
+    base.runner.run(Pause(base, DOOR_WAIT))
+    result = base.actions.act("F")
+    reader = RfidReader(model, f"{ROBOT_PREFIX}base_rfid_reader", prefix=TAG_PREFIX)
+    return result.done and reader.read(data) == OUTSIDE_TAG
+
+
+def doors() -> None:
+    """Every door colour against every key colour, and against an empty bin."""
+    colours = list(PAINT_HUES)
+    wrong = []
+    trials = 0
+    for door in colours:
+        others = [c for c in colours if c != door] + [door]
+        for start in range(0, len(others), 2):
+            pair = others[start : start + 2]
+            scene = compile_scene(_door_room(door, pair))
+            for offset, colour in enumerate(pair):
+                passed = _through(scene, 1 + offset)
+                trials += 1
+                if passed != (colour == door):
+                    wrong.append((door, colour, passed))
+        trials += 1
+        if _through(scene, None):
+            wrong.append((door, None, True))
+    print(f"doors: {trials} trials, {len(wrong)} wrong {wrong}")
+
+
+def _instances(rng: np.random.Generator, count: int) -> list[KeyedRooms]:
+    return [KeyedRooms.random(rng, 1 + i % 2) for i in range(count)]
+
+
+def random_actions(rng: np.random.Generator, actions: int) -> None:
+    """Random actions with the cross-check on; count mismatches, time the actions."""
+    env = TimedEnv()
+    worlds = [*_instances(rng, 20), *KeyedRooms.training_examples()]
+    index = 0
+    env.reset(worlds[index])
+    mismatches = []
+    for _ in range(actions):
+        action = ACTIONS[int(rng.integers(len(ACTIONS)))]
+        try:
+            outcome = env.act(action)
+        except PerceptionMismatchError as error:
+            mismatches.append(str(error))
+            outcome = StepResult(cost=0.0, changed=False, complete=True)
+        if outcome.complete:
+            index = (index + 1) % len(worlds)
+            env.reset(worlds[index])
+    env.close()
+    physical = sorted(t for name, times in env.seconds.items() if name != "NK" for t in times)
+    print(
+        f"random: {actions} actions, {len(mismatches)} mismatches, {env.counters.episodes} "
+        f"episodes; physical wall per action median {statistics.median(physical):.3f} s, "
+        f"p90 {physical[int(0.9 * len(physical))]:.3f} s, max {physical[-1]:.3f} s"
+    )
+    for name, times in sorted(env.seconds.items()):
+        print(f"  {name}: {len(times)}, median {statistics.median(times):.3f} s")
+    for mismatch in mismatches[:10]:
+        print("  mismatch:", mismatch)
+
+
+def held_out(rng: np.random.Generator, spec: str, count: int) -> None:
+    """The policy on random held-out instances of 1 and 2 rooms, on both backends."""
+    instances = _instances(rng, count)
+    policy = load_policy(spec, instances[0])
+    env = TimedEnv()
+    began = time.perf_counter()
+    physics = [execute(policy, env, instance) for instance in instances]
+    wall = time.perf_counter() - began
+    env.close()
+    symbolic = [execute(policy, SymbolicEnv(), instance) for instance in instances]
+    same = all(
+        (a.solved, a.physical_actions) == (b.solved, b.physical_actions)
+        for a, b in zip(physics, symbolic, strict=True)
+    )
+    physical = sorted(t for name, times in env.seconds.items() if name != "NK" for t in times)
+    print(
+        f"held-out ({spec}): {sum(r.solved for r in physics)}/{count} solved on physics, "
+        f"{sum(r.solved for r in symbolic)} symbolic, same runs: {same}; {len(physical)} "
+        f"physical actions in {wall:.0f} s, median {statistics.median(physical):.3f} s"
+    )
+
+
+def learn_both(algo: str) -> None:
+    """Learn keyed_rooms on both backends; print times and the comparison."""
+    from learner.learn import learn
+    from learner.options import LearnOptions
+
+    options = LearnOptions(algo=algo)
+    symbolic = learn(KeyedRooms, None, options)
+    env = TimedEnv()
+    began = time.perf_counter()
+    physics = learn(KeyedRooms, None, options, env=env)
+    wall = time.perf_counter() - began
+    env.close()
+    same = symbolic.policy.to_json() == physics.policy.to_json()
+    print(
+        f"learn {algo}: physics {wall:.0f} s ({physics.physical_actions} physical actions, "
+        f"{physics.episodes} episodes), symbolic ({symbolic.physical_actions} physical "
+        f"actions, {symbolic.episodes} episodes); same policy: {same}"
+    )
+
+
+def main() -> None:
+    """Run the chosen measurement and print its figures."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("measure", choices=("doors", "random", "held-out", "learn"))
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--actions", type=int, default=2000)
+    parser.add_argument("--policy", default="reference")
+    parser.add_argument("--instances", type=int, default=20)
+    parser.add_argument("--algo", default="memory")
+    args = parser.parse_args()
+    rng = np.random.default_rng(args.seed)
+    began = time.perf_counter()
+    if args.measure == "doors":
+        doors()
+    elif args.measure == "random":
+        random_actions(rng, args.actions)
+    elif args.measure == "held-out":
+        held_out(rng, args.policy, args.instances)
+    else:
+        learn_both(args.algo)
+    print(f"wall {time.perf_counter() - began:.0f} s")
+
+
+if __name__ == "__main__":
+    main()
