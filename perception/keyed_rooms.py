@@ -165,7 +165,7 @@ class KeyedRoomsPerception:
             raise FeatureNotSeenError(f"IMU yaw {degrees:.1f} deg is off the 90-degree grid")
         return (2 - 2 * step) % 8
 
-    def _painted(self, rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def painted(self, rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The painted pixels of an image: their ``(n,)`` flat indices and paint indices."""
         hsv = cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2HSV).reshape(-1, 3)
         strong = np.flatnonzero((hsv[:, 1] >= MIN_SATURATION) & (hsv[:, 2] >= MIN_VALUE))
@@ -183,7 +183,7 @@ class KeyedRoomsPerception:
         for views in self.views:
             for camera in views.cameras:
                 rgb, depth = views.renderer.rgbd(data, camera)
-                pixels, paint = self._painted(rgb)
+                pixels, paint = self.painted(rgb)
                 if not len(pixels):
                     continue
                 cloud = camera_points(depth, views.renderer.intrinsics(camera)).reshape(-1, 3)

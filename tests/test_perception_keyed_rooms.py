@@ -1,0 +1,61 @@
+"""Keyed-rooms perception: doors located from their plates, paints told apart by hue."""
+
+import numpy as np
+
+from perception.keyed_rooms import KeyedRoomsPerception, door_from_plates
+from scenes.keyed_rooms import PAINT_HUES, TAG_PREFIX, compile_scene, paint_rgb
+from worlds.keyed_rooms import KeyedRooms
+
+ROOM = {
+    "rooms": [
+        {"size": [3, 3], "exit": [3, 2, "E", "red"], "entry": None,
+         "keys": [[2, 2, "blue"], [3, 1, "red"]]}
+    ],
+    "start": [1, 2, "E"],
+}  # fmt: skip
+
+
+def test_two_plates_on_an_east_wall_locate_the_door_tile_and_its_heading() -> None:
+    # plates 0.425 tiles either side of the opening, on the face 0.44 tiles from the robot
+    assert door_from_plates((0.44, -0.425), (0.44, 0.425)) == ((0, 0), 2)
+    assert door_from_plates((2.44, 0.575), (2.44, 1.425)) == ((2, 1), 2)
+
+
+def test_plates_on_north_south_and_west_walls_give_those_headings() -> None:
+    assert door_from_plates((-0.425, -1.44), (0.425, -1.44)) == ((0, -1), 0)
+    assert door_from_plates((0.575, 0.44), (1.425, 0.44)) == ((1, 0), 4)
+    assert door_from_plates((-3.44, -0.425), (-3.44, 0.425)) == ((-3, 0), 6)
+
+
+def test_every_paint_is_classified_as_itself_in_light_and_shade() -> None:
+    scene = compile_scene(KeyedRooms.from_json(ROOM))
+    perception = KeyedRoomsPerception(
+        scene.model, "deictic_robot/", ((("head_rgbd",), (16, 12)),), PAINT_HUES, TAG_PREFIX
+    )
+    for shade in (0.4, 1.0):
+        pixels = np.array(
+            [[np.round(255 * shade * np.array(paint_rgb(name))) for name in PAINT_HUES]],
+            dtype=np.uint8,
+        )
+        _, labels = perception.painted(pixels)
+        assert [perception.names[i] for i in labels] == list(PAINT_HUES)
+    perception.close()
+
+
+def test_the_robot_sees_both_keys_and_the_door_from_its_start() -> None:
+    scene = compile_scene(KeyedRooms.from_json(ROOM))
+    perception = KeyedRoomsPerception(
+        scene.model,
+        "deictic_robot/",
+        ((("head_rgbd", "head_left_rgbd", "head_rear_rgbd", "head_right_rgbd"), (480, 360)),),
+        PAINT_HUES,
+        TAG_PREFIX,
+    )
+    look = perception.look(scene.data)
+    keys = sorted((k.colour, round(k.east), round(-k.north)) for k in look.keys)
+    assert keys == [("blue", 1, 0), ("red", 2, -1)]
+    plates = [p for p in look.plates if p.colour == "red"]
+    assert len(plates) == 2
+    assert perception.tag(scene.data) == "k0_1_2"
+    assert perception.heading(scene.data) == 2
+    perception.close()
