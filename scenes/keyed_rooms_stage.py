@@ -62,8 +62,9 @@ CORNER_IMAGE_SIZE = (160, 120)
 """Width and height of the corner cameras' images, pixels (they look 0.3 m away)."""
 DROP_HEIGHT = 0.19
 """Height of the hand above the bin's floor when it lets a key go, metres."""
-DROP_SIDE = 0.05
-"""Distance of a hand's drop point from the bin's centre line, metres (left + y)."""
+DROP_SPOTS = ((-0.03, 0.07), (0.03, 0.03), (0.03, 0.07), (-0.03, 0.03))
+"""Where a hand lets its keys go in turn, ``(x, |y|)`` from the bin's centre, metres (the
+left hand on the left half, the right hand on the right): the keys spread over the bin."""
 GRASP_BUDGET = 8.0
 """Simulated-time budget of a key grasp from the tucked posture, seconds."""
 READY_HAND = (0.36, 0.36, 0.3)
@@ -107,6 +108,7 @@ class KeyedRoomsStage:
         self._ready: np.ndarray | None = None
         self._held: list[int] = []
         self._held_colours: list[str] = []
+        self._dropped: dict[str, int] = dict.fromkeys(SIDES, 0)
         self._focus: int | None = None
         self._room = 0
         self._look: Look | None = None
@@ -159,6 +161,7 @@ class KeyedRoomsStage:
             self._ready = self._arms.kinematics.solve(targets, seed)
         self._arms.nominal_posture = self._ready
         self._held, self._held_colours, self._room = [], [], 0
+        self._dropped = dict.fromkeys(SIDES, 0)
         self._look = None
         floor = self._floor_keys()
         self._focus = floor[0] if floor else None
@@ -246,13 +249,7 @@ class KeyedRoomsStage:
                     GRASP_BUDGET,
                 ).result
             ),
-            lambda: (
-                drop_into(
-                    self._arms,
-                    side,
-                    np.array(BIN_CENTRE) + np.array([0.0, DROP_SIDE * sign, DROP_HEIGHT]),
-                ).result
-            ),
+            lambda: drop_into(self._arms, side, self._drop_point(side, sign)).result,
             lambda: park(self._arms, posture=self._tucked).result,
         ]
         if turn is not None:
@@ -263,6 +260,12 @@ class KeyedRoomsStage:
             if not total.done:
                 return total
         return total
+
+    def _drop_point(self, side: str, sign: float) -> np.ndarray:
+        """The next drop point of ``side``'s hand in the bin, base frame, metres."""
+        dx, dy = DROP_SPOTS[self._dropped[side] % len(DROP_SPOTS)]
+        self._dropped[side] += 1
+        return np.array(BIN_CENTRE) + np.array([dx, sign * dy, DROP_HEIGHT])
 
     def focus(self, action: str) -> SkillResult:
         """``NK``: attend to the next key on the room's floor (nothing moves).
