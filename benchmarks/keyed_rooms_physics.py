@@ -7,6 +7,8 @@ with MEASURE one of
   pairs): a one-room scene whose door has the one colour, the robot reset on the tile in
   front of the door facing it with a key of the other colour in its bin; ``F`` must pass
   exactly when the colours are the same (and never with an empty bin);
+* ``static``: the robot set down on every tile of Figure 5.9 in every heading; what it
+  perceives against the prediction;
 * ``random [--actions N]``: N random actions (F, L, R, P, NK uniformly) on physics with
   the cross-check on, over random instances of 1 and 2 rooms and Figure 5.9, a new
   instance at each goal; prints the mismatches, the wall time per physical action
@@ -42,12 +44,12 @@ from scenes.keyed_rooms import (
 )
 from scenes.keyed_rooms_doors import DoorLocks
 from scenes.keyed_rooms_stage import DOOR_WAIT, TURN_STEP, KeyedRoomsStage, Pause
-from scenes.physical_env import PhysicalEnv
+from scenes.physical_env import PhysicalEnv, differences
 from scenes.two_rooms import heading_degrees
 from skills.base.mobile_base import make_mobile_base
 from worlds.env import StepResult, SymbolicEnv
 from worlds.grid import HEADINGS
-from worlds.keyed_rooms import KeyedRooms
+from worlds.keyed_rooms import KeyedRooms, KeyedRoomsConfig
 
 ACTIONS = ("F", "L", "R", "P", "NK")
 
@@ -122,6 +124,28 @@ def doors() -> None:
         if _through(scene, None):
             wrong.append((door, None, True))
     print(f"doors: {trials} trials, {len(wrong)} wrong {wrong}")
+
+
+def static() -> None:
+    """Every tile and heading of Figure 5.9: perceived against predicted."""
+    world = KeyedRooms.training_examples()[0]
+    stage = KeyedRoomsStage()
+    stage.reset(world)
+    poses = wrong = 0
+    for room, layout in enumerate(world.rooms):
+        first = min(k for k, (r, _) in enumerate(world.keys) if r == room)
+        for x in range(1, layout.width + 1):
+            for y in range(1, layout.height + 1):
+                for heading in (0, 2, 4, 6):
+                    stage.place(room, (x, y), heading)
+                    config = KeyedRoomsConfig(room, (x, y), heading, (), first)
+                    differing = differences(stage.perceive(), stage.expected(config))
+                    poses += 1
+                    if differing:
+                        wrong += 1
+                        print(f"  {config}: {'; '.join(differing)}")
+    stage.close()
+    print(f"static: {poses} poses of Figure 5.9, {wrong} differ from the prediction")
 
 
 def _instances(rng: np.random.Generator, count: int) -> list[KeyedRooms]:
@@ -203,7 +227,7 @@ def learn_both(algo: str) -> None:
 def main() -> None:
     """Run the chosen measurement and print its figures."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("measure", choices=("doors", "random", "held-out", "learn"))
+    parser.add_argument("measure", choices=("doors", "static", "random", "held-out", "learn"))
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--actions", type=int, default=2000)
     parser.add_argument("--policy", default="reference")
@@ -214,6 +238,8 @@ def main() -> None:
     began = time.perf_counter()
     if args.measure == "doors":
         doors()
+    elif args.measure == "static":
+        static()
     elif args.measure == "random":
         random_actions(rng, args.actions)
     elif args.measure == "held-out":

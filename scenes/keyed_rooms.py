@@ -80,7 +80,7 @@ BIN_CENTRE = (0.19, 0.0, 0.235)
 """Centre of the key bin's floor on the robot's base, base frame, metres."""
 BIN_HALF = (0.07, 0.11, 0.04)
 """Inner half sizes of the key bin, metres."""
-PLATE_SPAN = (0.3, 1.6)
+PLATE_SPAN = (0.4, 1.6)
 """Bottom and top heights of a door's colour plates, metres."""
 OPENING = 0.7
 """Width of a door's opening, metres (the robot is 0.56 m across its bumper)."""

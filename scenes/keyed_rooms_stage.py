@@ -166,6 +166,24 @@ class KeyedRoomsStage:
         floor = self._floor_keys()
         self._focus = floor[0] if floor else None
 
+    def place(self, room: int, tile: tuple[int, int], heading: int) -> None:
+        """Reset the scene of the current instance with the robot at rest on ``room``'s
+        ``tile`` facing ``heading``, holding nothing, attending to the room's first floor
+        key (a diagnostic reset: the static-placement benchmark).
+
+        Args:
+            room: 0-based room.
+            tile: 1-based ``(x, y)`` tile of the room.
+            heading: 0 N, 2 E, 4 S or 6 W.
+        """
+        self.scene.reset(tile, heading, room)
+        self.locks.reset()
+        self._held, self._held_colours, self._room = [], [], room
+        self._dropped = dict.fromkeys(SIDES, 0)
+        self._look = None
+        floor = self._floor_keys()
+        self._focus = floor[0] if floor else None
+
     def update(self, data: mujoco.MjData) -> None:
         """The scene mechanisms of one control period (the arms call it too)."""
         self.locks.update(data)
