@@ -62,10 +62,13 @@ class TimedEnv(PhysicalEnv):
         self.seconds: dict[str, list[float]] = defaultdict(list)
 
     def act(self, action: str) -> StepResult:
-        """Time one action, skills and perception together."""
+        """Time one action, skills and perception together (a progress line every 250)."""
         began = time.perf_counter()
         outcome = super().act(action)
         self.seconds[action].append(time.perf_counter() - began)
+        done = sum(len(times) for times in self.seconds.values())
+        if done % 250 == 0:
+            print(f"  ... {done} actions, {self.counters.episodes} episodes", flush=True)
         return outcome
 
 

@@ -40,7 +40,7 @@ MIN_VALUE = 40
 """Least value (0..255) of a painted pixel."""
 KEY_SPAN = (0.15, 0.28)
 """Heights between which painted points belong to keys, metres."""
-PLATE_MIN_HEIGHT = 0.35
+PLATE_MIN_HEIGHT = 0.3
 """Least height of painted points that belong to door plates, metres."""
 KEY_DEPTH = 0.015
 """How far a key's centre lies behind the median of its visible faces, metres."""

@@ -59,7 +59,7 @@ TORSO_LIFT = 0.1
 CORNER_CAMERAS = tuple(f"base_corner_{name}_rgbd" for name in ("fl", "bl", "br", "fr"))
 """Cameras on the base rim looking out at the four corners of the robot's tile (names
 without the prefix), at bearings 45, 135, 225 and 315 degrees."""
-CORNER_DEPRESSION = 0.35
+CORNER_DEPRESSION = 0.17
 """How far below the horizon the corner cameras look, radians."""
 CORNER_MOUNT = (0.25, 0.3)
 """Distance of the corner cameras from the base axis and their height, metres."""
@@ -80,7 +80,7 @@ BIN_CENTRE = (0.19, 0.0, 0.235)
 """Centre of the key bin's floor on the robot's base, base frame, metres."""
 BIN_HALF = (0.07, 0.11, 0.04)
 """Inner half sizes of the key bin, metres."""
-PLATE_SPAN = (0.4, 1.6)
+PLATE_SPAN = (0.3, 1.6)
 """Bottom and top heights of a door's colour plates, metres."""
 OPENING = 0.7
 """Width of a door's opening, metres (the robot is 0.56 m across its bumper)."""

@@ -121,8 +121,7 @@ class KeyedRoomsStage:
             self.perception = None
 
     def reset(self, world: KeyedRooms) -> None:
-        """Set the scene up in ``world``'s start configuration."""
-        x, y, heading = world.start_pose
+        """Set the scene up in ``world``'s start configuration (rebuilt for new rooms)."""
         if self.scene is None or _layout(self.scene.world) != _layout(world):
             self.close()
             self.scene = compile_scene(world)
@@ -135,19 +134,33 @@ class KeyedRoomsStage:
             )
             self.locks = DoorLocks(self.scene.model, tuple(r.exit.colour for r in world.rooms))
             self._ready = None
-        else:
-            self.scene.reset((x, y), HEADINGS.index(heading))
-        self.locks.reset()
         self.world = world
+        x, y, heading = world.start_pose
+        self.place(0, (x, y), HEADINGS.index(heading))
+
+    def place(self, room: int, tile: tuple[int, int], heading: int) -> None:
+        """Reset the scene with the robot at rest on ``room``'s ``tile`` facing ``heading``,
+        holding nothing, attending to the room's first floor key.
+
+        :meth:`reset` places the robot at the start; the static-placement benchmark
+        places it anywhere.
+
+        Args:
+            room: 0-based room.
+            tile: 1-based ``(x, y)`` tile of the room.
+            heading: 0 N, 2 E, 4 S or 6 W.
+        """
         scene = self.scene
-        cell = scene.placement.global_tile(0, (x, y))
+        scene.reset(tile, heading, room)
+        self.locks.reset()
+        cell = scene.placement.global_tile(room, tile)
         self._base = make_mobile_base(
             scene.model,
             scene.data,
             scene.placement.arena_tile(cell),
-            heading_degrees(HEADINGS.index(heading)),
+            heading_degrees(heading),
             TURN_STEP,
-            observer=self._observe,
+            observer=self.update,
         )
         self._arms = Arms(scene.model, scene.data, ROBOT_PREFIX, (self,))
         self._tucked = self._arms.io.joint_positions().copy()
@@ -160,24 +173,6 @@ class KeyedRoomsStage:
             }
             self._ready = self._arms.kinematics.solve(targets, seed)
         self._arms.nominal_posture = self._ready
-        self._held, self._held_colours, self._room = [], [], 0
-        self._dropped = dict.fromkeys(SIDES, 0)
-        self._look = None
-        floor = self._floor_keys()
-        self._focus = floor[0] if floor else None
-
-    def place(self, room: int, tile: tuple[int, int], heading: int) -> None:
-        """Reset the scene of the current instance with the robot at rest on ``room``'s
-        ``tile`` facing ``heading``, holding nothing, attending to the room's first floor
-        key (a diagnostic reset: the static-placement benchmark).
-
-        Args:
-            room: 0-based room.
-            tile: 1-based ``(x, y)`` tile of the room.
-            heading: 0 N, 2 E, 4 S or 6 W.
-        """
-        self.scene.reset(tile, heading, room)
-        self.locks.reset()
         self._held, self._held_colours, self._room = [], [], room
         self._dropped = dict.fromkeys(SIDES, 0)
         self._look = None
@@ -189,9 +184,6 @@ class KeyedRoomsStage:
         self.locks.update(data)
         if self.observer is not None:
             self.observer(data)
-
-    def _observe(self, data: mujoco.MjData) -> None:
-        self.update(data)
 
     # -------------------------------------------------------------- actions
     def act(self, action: str) -> SkillResult:
