@@ -24,6 +24,7 @@ STAGES: dict[str, str] = {
     "two_rooms": "scenes.two_rooms_stage:TwoRoomsStage",
     "binary_add": "scenes.binary_add_stage:BinaryAddStage",
     "name_tags": "scenes.name_tags_stage:NameTagsStage",
+    "keyed_rooms": "scenes.keyed_rooms_stage:KeyedRoomsStage",
 }
 
 
