@@ -1,7 +1,8 @@
 """Regenerate the seed's learning-cost comparisons from real runs.
 
 Usage: ``PYTHONPATH=. python benchmarks/seed_tables.py [--quick] [--no-deictic]
-[--tables 5.6,5.33] [--seed S] [--max-actions N] [--out DIR]``.
+[--tables 5.6,5.33] [--seed S] [--max-actions N] [--out DIR] [--workers N]
+[--engine process|ray] [--address ADDR]``.
 
 For Tables 5.6, 5.13, 5.18, 5.23, 5.27, 5.33, section 1.1.6's two-room run and
 section 5.8.5 it runs every column (Q-learning, R-max, the deictic learner's basic,
@@ -12,7 +13,9 @@ run says ``n/a`` and why. The seed's own figures come from ``seed_figures.py``; 
 other number comes from a run made here. ``--out`` also writes ``seed_tables.md``,
 ``seed_tables.json`` and ``seed_metric.png`` (the metric per task and algorithm on a
 log scale, after Figures 6.1 and 7.1). ``--quick`` uses the reduced start sets of
-:func:`learner.baselines.starts.start_sets`.
+:func:`learner.baselines.starts.start_sets`. Every cell is an independent job of
+:mod:`deictic.runner` (``--workers``, default the machine's cores; ``--engine ray``);
+the tables do not depend on how the cells were spread.
 """
 
 from __future__ import annotations
@@ -26,6 +29,7 @@ from typing import Any
 
 from benchmarks.seed_figures import MINUTES_PER_DAY, TABLES, Column, Table
 from deictic.baseline_runs import ALGORITHMS, run_baseline
+from deictic.runner import ENGINES, Job, default_workers, run_jobs
 from learner.baselines.protocol import Budget
 from learner.errors import LearnerError
 from worlds.errors import WorldError
@@ -185,6 +189,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--max-actions", type=int, default=DEFAULT_MAX_ACTIONS)
     parser.add_argument("--out", type=Path)
+    parser.add_argument("--workers", type=int, default=default_workers())
+    parser.add_argument("--engine", default="process", choices=ENGINES)
+    parser.add_argument("--address", help="the Ray cluster's address (default: a local Ray)")
     args = parser.parse_args(argv)
     chosen = list(TABLES)
     if args.tables:
@@ -194,14 +201,14 @@ def main(argv: list[str] | None = None) -> int:
             valid = ", ".join(t.name.split()[-1] for t in TABLES)
             parser.error(f"--tables {args.tables!r} names no table; valid: {valid}")
     began = time.perf_counter()
-    cells, text = [], []
-    for table in chosen:
-        row = []
-        for column in table.columns:
-            print(f"{table.name}: {column.title} ...", file=sys.stderr, flush=True)
-            row.append(run_cell(table, column, args))
-        cells.append(row)
-        text.append(format_table(table, row))
+    jobs = [
+        Job(run_cell, (table, column, args), f"{table.name}: {column.title}")
+        for table in chosen
+        for column in table.columns
+    ]
+    done = iter(run_jobs(jobs, args.workers, args.engine, args.address, "seed tables"))
+    cells = [[next(done) for _ in table.columns] for table in chosen]
+    text = [format_table(table, row) for table, row in zip(chosen, cells, strict=True)]
     total = time.perf_counter() - began
     report = "\n".join(text) + f"\nTotal wall time: {total:.0f} s.\n"
     print(report, end="")

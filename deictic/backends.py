@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import os
 
+import numpy as np
+
 from learner.errors import UsageError
 from worlds.env import Env, SymbolicEnv
 
@@ -15,8 +17,14 @@ BACKENDS = ("symbolic", "mujoco")
 """Backend names, the default first."""
 
 
-def make_env(backend: str, world: str) -> Env:
+def make_env(backend: str, world: str, noise: np.random.Generator | None = None) -> Env:
     """Return a fresh Env of ``backend`` for the world named ``world``.
+
+    Args:
+        backend: ``symbolic`` or ``mujoco``.
+        world: Registry name of the world.
+        noise: On ``mujoco``, the generator of the robot's sensor noise (``None``:
+            ideal sensors); the symbolic backend has no sensors.
 
     Raises:
         UsageError: For an unknown backend, or a world without a MuJoCo scene.
@@ -30,6 +38,6 @@ def make_env(backend: str, world: str) -> Env:
     from scenes.registry import make_env as make_physical_env
 
     try:
-        return make_physical_env(world)
+        return make_physical_env(world, noise)
     except SceneError as error:
         raise UsageError(str(error)) from None

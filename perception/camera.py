@@ -2,7 +2,8 @@
 
 Set ``MUJOCO_GL=egl`` for headless rendering (Mesa's software EGL works on CPU-only
 machines). Perception renders skip shadows and reflections, which cost most of a
-software frame; videos keep them.
+software frame; videos keep them. RGB and depth pass through the sensor noise in force
+(:func:`robot_model.noise.active`), if any.
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ import mujoco
 import numpy as np
 
 from perception.errors import UnknownSensorError
+from robot_model import noise
 
 
 @dataclass(frozen=True)
@@ -107,6 +109,9 @@ class CameraRenderer:
         geom_ids = np.where(
             segmentation[..., 1] == int(mujoco.mjtObj.mjOBJ_GEOM), segmentation[..., 0], -1
         ).astype(np.int32)
+        model = noise.active()
+        if model is not None:
+            rgb, depth = model.rgb(rgb), model.depth(depth)
         return CameraImages(rgb=rgb, depth=depth, geom_ids=geom_ids)
 
     def _apply_shadows(self) -> None:

@@ -22,6 +22,8 @@ from perception.camera import CameraRenderer, camera_points
 from perception.colour import colour_mask
 from perception.errors import UnknownSensorError
 from perception.kinematics import Transform, camera_in_base, chain_joints, rotation_matrix
+from robot_model import noise
+from robot_model.noise import yaw_rotation
 
 CLUSTER_RADIUS = 0.6
 """Largest horizontal distance between a marker's nearest point and its others, metres."""
@@ -120,7 +122,9 @@ class HeadViews:
         """Return the ``(3, 3)`` rotation from base axes to (east, north, up), by the IMU
         (its orientation sensor, turned from the IMU site's axes to the base's)."""
         quaternion = data.sensordata[self._orientation : self._orientation + 4]
-        return rotation_matrix(quaternion) @ self._imu_in_base.T
+        drift = noise.active()  # the IMU's heading error, when sensors are noisy
+        turn = np.eye(3) if drift is None else yaw_rotation(drift.imu_heading_error(data.time))
+        return turn @ rotation_matrix(quaternion) @ self._imu_in_base.T
 
     def camera_pose(self, data: mujoco.MjData, camera: str) -> Transform:
         """Return the pose of ``camera`` (full name) in the base frame, from the encoders."""

@@ -5,7 +5,9 @@ a physical action through the stage's skills, or a focus action through its gaze
 ``state`` and ``descriptor`` come from perception. After every reset and every action
 the perceived configuration, quantities and features are compared with the symbolic
 world's prediction; a difference stops the run with a
-:class:`~scenes.errors.PerceptionMismatchError` naming each differing quantity.
+:class:`~scenes.errors.PerceptionMismatchError` naming each differing quantity. Given a
+generator, the env's robot has noisy sensors (:mod:`robot_model.noise`) in everything it
+runs.
 """
 
 from __future__ import annotations
@@ -13,7 +15,10 @@ from __future__ import annotations
 from collections.abc import Hashable
 from typing import Any
 
+import numpy as np
+
 from perception.errors import PerceptionError
+from robot_model.noise import SensorNoise, sensing
 from scenes.errors import PerceptionMismatchError, SkillFailedError
 from scenes.stage import Percept, Stage
 from skills.result import SkillStatus
@@ -26,11 +31,14 @@ class PhysicalEnv:
 
     Args:
         stage: The world's stage (:func:`scenes.registry.make_stage`).
+        noise: The generator of the sensor noise; ``None`` for ideal sensors.
     """
 
-    def __init__(self, stage: Stage[Any]) -> None:
+    def __init__(self, stage: Stage[Any], noise: np.random.Generator | None = None) -> None:
         self.counters = Counters()
         self.stage = stage
+        self.noise = None if noise is None else SensorNoise(noise)
+        """The robot's sensor noise, ``None`` for ideal sensors."""
         self._world: World[Any] | None = None
         self._percept: Percept[Any] | None = None
 
@@ -56,10 +64,13 @@ class PhysicalEnv:
             PerceptionMismatchError: If the robot does not perceive the start, or
                 cannot perceive it at all.
         """
-        self.stage.reset(instance)
-        self._world = instance
-        self.counters.episodes += 1
-        self._check("reset", instance.start())
+        if self.noise is not None:
+            self.noise.restart()
+        with sensing(self.noise):
+            self.stage.reset(instance)
+            self._world = instance
+            self.counters.episodes += 1
+            self._check("reset", instance.start())
 
     def state(self) -> Hashable:
         """Return the perceived configuration."""
@@ -82,6 +93,10 @@ class PhysicalEnv:
             PerceptionMismatchError: If the perceived outcome differs from the
                 prediction, or a feature cannot be perceived.
         """
+        with sensing(self.noise):
+            return self._act(action)
+
+    def _act(self, action: str) -> StepResult:
         world = self.world
         spec = world.action(action)
         before = self._percept.config

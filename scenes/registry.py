@@ -12,6 +12,7 @@ import importlib
 from typing import Any
 
 import gymnasium
+import numpy as np
 
 from scenes.errors import UnknownSceneError
 from scenes.physical_env import PhysicalEnv
@@ -44,14 +45,14 @@ def make_stage(world: str) -> Stage[Any]:
     return getattr(importlib.import_module(module), name)()
 
 
-def make_env(world: str) -> PhysicalEnv:
+def make_env(world: str, noise: np.random.Generator | None = None) -> PhysicalEnv:
     """Return a :class:`~scenes.physical_env.PhysicalEnv` on a new stage for ``world``
-    (the ``--backend mujoco`` factory).
+    (the ``--backend mujoco`` factory), its sensors noisy when ``noise`` is given.
 
     Raises:
         UnknownSceneError: Naming the worlds that have scenes.
     """
-    return PhysicalEnv(make_stage(world))
+    return PhysicalEnv(make_stage(world), noise)
 
 
 def register_gym_envs() -> None:

@@ -1,13 +1,15 @@
 """Sensor and actuator access of the mobile base, by addresses resolved once.
 
 Everything a base controller may know about the world goes through this class: wheel encoders,
-the IMU, range finders and bumper touch sensors. It never reads body or joint poses.
+the IMU, range finders and bumper touch sensors. It never reads body or joint poses. Readings
+pass through the sensor noise in force (:func:`robot_model.noise.active`), if any.
 """
 
 import math
 
 import mujoco
 
+from robot_model import noise
 from robot_model.specs import BUMPER_NAMES, RANGEFINDER_NAMES
 from skills.errors import SkillParameterError
 
@@ -66,12 +68,32 @@ class BaseIO:
     def wheel_angles(self) -> tuple[float, float]:
         """Returns the left and right wheel encoder angles, in radians."""
         sensordata = self.data.sensordata
-        return float(sensordata[self._left_encoder]), float(sensordata[self._right_encoder])
+        left, right = float(sensordata[self._left_encoder]), float(sensordata[self._right_encoder])
+        model = noise.active()
+        if model is None:
+            return left, right
+        return model.encoder(left), model.encoder(right)
 
     def imu_yaw(self) -> float:
-        """Returns the IMU heading (yaw about world z), in radians in ``(-pi, pi]``."""
+        """Returns the IMU heading (yaw about world z), in radians, within one turn of zero."""
         w, x, y, z = self.data.sensordata[self._orientation : self._orientation + 4]
-        return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+        yaw = math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+        model = noise.active()
+        if model is None:
+            return yaw
+        return (yaw + model.imu_heading_error(self.data.time) + math.pi) % (2.0 * math.pi) - math.pi
+
+    def correct_heading(self, error: float) -> None:
+        """Removes a heading error measured against landmarks from the IMU's output.
+
+        An ideal IMU (no noise in force) has no error to remove.
+
+        Args:
+            error: The IMU heading minus the landmarks' heading, in radians.
+        """
+        model = noise.active()
+        if model is not None:
+            model.correct_heading(error)
 
     def imu_uprightness(self) -> float:
         """Returns the cosine of the angle between the IMU's up axis and the world vertical."""
@@ -84,7 +106,9 @@ class BaseIO:
         Args:
             index: Range finder index, counter-clockwise from the front, 45 degrees apart.
         """
-        return float(self.data.sensordata[self._ranges[index]])
+        reading = float(self.data.sensordata[self._ranges[index]])
+        model = noise.active()
+        return reading if model is None else model.range(reading)
 
     def bumper_force(self) -> float:
         """Returns the largest normal force on any bumper segment, in newtons."""

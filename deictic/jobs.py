@@ -1,0 +1,147 @@
+"""The independent jobs of a reproduction, as :class:`~deictic.runner.Job` functions.
+
+Each function builds its own environment, so a job runs the same in this process, in a
+pool worker or on a Ray node. Physics jobs draw their sensor noise from a generator
+seeded by the run's seed and the job's own key (:func:`job_seed`), never from a stream
+shared between jobs: results do not depend on how jobs are spread.
+"""
+
+from __future__ import annotations
+
+import time
+import zlib
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from deictic.backends import make_env
+from learner.evaluate import FAILURES_KEPT, EvaluationReport, evaluate
+from learner.learn import LearningResult, learn
+from learner.options import LearnOptions
+from learner.policy import Policy
+from worlds.base import World
+from worlds.env import Env
+from worlds.registry import get_world
+
+
+def job_seed(seed: int, key: str) -> np.random.SeedSequence:
+    """Return the seed sequence of the job named ``key`` in the run seeded ``seed``."""
+    return np.random.SeedSequence([seed, zlib.crc32(key.encode())])
+
+
+@dataclass
+class LearnedRun:
+    """One learning job's outcome.
+
+    Attributes:
+        result: The learning result.
+        backend: The backend it learned on.
+        sim_seconds: Simulated time of every action (0 on the symbolic backend), seconds.
+        wall_seconds: Wall-clock time of the job, environment set-up included, seconds.
+    """
+
+    result: LearningResult
+    backend: str
+    sim_seconds: float
+    wall_seconds: float
+
+    def stats(self) -> dict[str, Any]:
+        """The ``stats.json`` document of the run with simulated and per-action times."""
+        actions = self.result.physical_actions + self.result.mental_actions
+        return {
+            **self.result.stats(self.backend),
+            "sim_seconds": round(self.sim_seconds, 3),
+            "job_wall_seconds": round(self.wall_seconds, 3),
+            "wall_per_action": round(self.wall_seconds / actions, 5) if actions else 0.0,
+        }
+
+
+def _env(backend: str, world: str, noise: bool, seed: np.random.SeedSequence) -> Env:
+    return make_env(backend, world, noise=np.random.default_rng(seed) if noise else None)
+
+
+def learn_job(
+    world: str,
+    variant: str,
+    algo: str,
+    backend: str = "symbolic",
+    noise: bool = True,
+    seed: int = 0,
+) -> LearnedRun:
+    """Learn ``world``/``variant`` with ``algo`` from its training examples on ``backend``.
+
+    Args:
+        world: Registry name of the world.
+        variant: Its action-set variant.
+        algo: A deictic learner (``basic``, ``memory``, ``reversing``).
+        backend: ``symbolic`` or ``mujoco``.
+        noise: Sensor noise on the physics backend.
+        seed: The run's seed (the noise generator's).
+    """
+    began = time.perf_counter()
+    env = _env(backend, world, noise, job_seed(seed, f"learn {world} {variant} {algo}"))
+    try:
+        result = learn(get_world(world), variant, LearnOptions(algo=algo), env=env)
+    finally:
+        _close(env)
+    return LearnedRun(result, backend, env.counters.sim_seconds, time.perf_counter() - began)
+
+
+def evaluate_job(
+    policy: Policy,
+    instances: list[World[Any]],
+    backend: str = "symbolic",
+    noise: bool = True,
+    seed: int = 0,
+    key: str = "",
+) -> tuple[list[EvaluationReport], float]:
+    """Run ``policy`` on each of ``instances``, one report per instance.
+
+    Args:
+        policy: The policy.
+        instances: A chunk of held-out instances.
+        backend: ``symbolic`` or ``mujoco``.
+        noise: Sensor noise on the physics backend.
+        seed: The run's seed.
+        key: The chunk's name; with ``seed`` it seeds the noise.
+
+    Returns:
+        One single-instance report per instance (merge with :func:`merge_reports`), and
+        the simulated seconds of all the runs.
+    """
+    env = _env(backend, policy.world, noise, job_seed(seed, f"evaluate {key}"))
+    try:
+        reports = [evaluate(policy, [instance], lambda: env) for instance in instances]
+    finally:
+        _close(env)
+    return reports, env.counters.sim_seconds
+
+
+def merge_reports(reports: list[EvaluationReport]) -> EvaluationReport:
+    """Merge single-instance reports, in order, into the report of one evaluation.
+
+    The result equals :func:`learner.evaluate.evaluate` on all the instances at once.
+    """
+    merged = EvaluationReport()
+    total, ratios = 0, []
+    for report in reports:
+        merged.instances += report.instances
+        merged.solved += report.solved
+        if report.solved:
+            total += report.max_actions
+            merged.max_actions = max(merged.max_actions, report.max_actions)
+            if report.optimal_ratio is not None:
+                ratios.append(report.optimal_ratio)
+        merged.failures.extend(report.failures[: FAILURES_KEPT - len(merged.failures)])
+    if merged.solved:
+        merged.mean_actions = total / merged.solved
+    if ratios:
+        merged.optimal_ratio = float(np.mean(ratios))
+    return merged
+
+
+def _close(env: Env) -> None:
+    close = getattr(env, "close", None)
+    if close is not None:
+        close()

@@ -1,0 +1,153 @@
+"""The robot's sensor noise: one seeded model applied where sensors are read.
+
+MuJoCo's sensors are ideal. A :class:`SensorNoise` turns each reading into what a real
+sensor of the stated datasheet magnitudes (:class:`NoiseSpec`, docs/noise.md) would
+report: wheel encoders quantised to their counts, an IMU whose heading drifts with its
+gyro's bias and white noise, range finders with Gaussian error, and RGB and depth
+images with pixel noise. Every draw comes from the model's own
+:class:`numpy.random.Generator`, in reading order, so a run is bit-identical for a given
+seed.
+
+The sensor-read layer (``skills.base.io.BaseIO``, ``perception.camera.CameraRenderer``
+and the head views' IMU levelling) asks :func:`active` for the model in force; the
+physics env makes its model active with :func:`sensing` while it runs a reset, an
+action or a perception, and ``None`` (ideal sensors) is the default everywhere else.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+from contextlib import contextmanager
+from contextvars import ContextVar
+from dataclasses import dataclass
+
+import numpy as np
+
+
+class NoiseError(ValueError):
+    """A noise magnitude out of range."""
+
+
+@dataclass(frozen=True)
+class NoiseSpec:
+    """Noise magnitudes of the robot's sensors (sources in docs/noise.md).
+
+    Attributes:
+        encoder_counts: Wheel encoder counts per revolution.
+        gyro_bias: Standard deviation of the gyro's yaw-rate bias left after start-up
+            calibration, rad/s (drawn once per run).
+        gyro_noise_density: Yaw-rate white noise density, rad/s/sqrt(Hz); integrated
+            it is the heading's angle random walk.
+        range_sigma: Standard deviation of a range finder reading, metres.
+        rgb_sigma: Standard deviation of an RGB pixel value, 8-bit digital numbers.
+        depth_sigma_per_m2: Depth standard deviation per squared metre of depth, 1/m
+            (stereo depth error grows with the square of the distance).
+    """
+
+    encoder_counts: int = 4096
+    gyro_bias: float = math.radians(2.0 / 3600.0)
+    gyro_noise_density: float = math.radians(0.014)
+    range_sigma: float = 0.02
+    rgb_sigma: float = 2.0
+    depth_sigma_per_m2: float = 0.005
+
+    def __post_init__(self) -> None:
+        if self.encoder_counts < 1:
+            raise NoiseError(f"encoder_counts must be positive, got {self.encoder_counts}")
+        for name in ("gyro_bias", "gyro_noise_density", "range_sigma", "rgb_sigma"):
+            if getattr(self, name) < 0:
+                raise NoiseError(f"{name} must not be negative, got {getattr(self, name)}")
+        if self.depth_sigma_per_m2 < 0:
+            raise NoiseError(f"depth_sigma_per_m2 must not be negative: {self.depth_sigma_per_m2}")
+
+
+DATASHEET = NoiseSpec()
+"""The default magnitudes, close to the datasheets cited in docs/noise.md."""
+
+
+class SensorNoise:
+    """The noise of one robot's sensors over one run.
+
+    The IMU's heading error integrates the gyro's yaw-rate error over simulated time:
+    a constant bias (drawn once) plus white noise. :meth:`correct_heading` is the
+    IMU's heading reset, by which the robot's localisation removes an error it has
+    measured against landmarks; :meth:`restart` starts the heading reference afresh
+    when the robot is put down at a known pose (an episode's reset).
+
+    Args:
+        rng: The run's generator.
+        spec: The magnitudes.
+    """
+
+    def __init__(self, rng: np.random.Generator, spec: NoiseSpec = DATASHEET) -> None:
+        self.rng = rng
+        self.spec = spec
+        self.gyro_bias = float(rng.normal(0.0, spec.gyro_bias))
+        self.heading_error = 0.0
+        """The IMU's heading error now, radians (true heading + error is reported)."""
+        self._time: float | None = None
+
+    def restart(self) -> None:
+        """Start the heading reference afresh (the robot was put down at a known pose)."""
+        self.heading_error = 0.0
+        self._time = None
+
+    def encoder(self, angle: float) -> float:
+        """Return an encoder angle quantised to whole counts, radians."""
+        count = 2.0 * math.pi / self.spec.encoder_counts
+        return math.floor(angle / count) * count
+
+    def imu_heading_error(self, time: float) -> float:
+        """Advance the heading error to simulated ``time`` (seconds) and return it, radians."""
+        elapsed = 0.0 if self._time is None else max(0.0, time - self._time)
+        self._time = time
+        if elapsed > 0.0:
+            walk = self.spec.gyro_noise_density * math.sqrt(elapsed)
+            self.heading_error += self.gyro_bias * elapsed + walk * float(self.rng.normal())
+        return self.heading_error
+
+    def correct_heading(self, error: float) -> None:
+        """Remove a measured heading error (radians) from the IMU's output."""
+        self.heading_error -= error
+
+    def range(self, reading: float) -> float:
+        """Return a noisy range finder reading, metres; ``-1`` (no hit) stays ``-1``."""
+        if reading < 0.0:
+            return reading
+        return max(0.0, reading + float(self.rng.normal(0.0, self.spec.range_sigma)))
+
+    def rgb(self, image: np.ndarray) -> np.ndarray:
+        """Return a ``(h, w, 3)`` uint8 image with Gaussian pixel noise, clipped to 0..255."""
+        noise = self.rng.normal(0.0, self.spec.rgb_sigma, image.shape)
+        return np.clip(np.rint(image + noise), 0, 255).astype(np.uint8)
+
+    def depth(self, image: np.ndarray) -> np.ndarray:
+        """Return a ``(h, w)`` float32 depth image (metres) with depth-squared noise."""
+        sigma = self.spec.depth_sigma_per_m2 * np.square(image)
+        noisy = image + sigma * self.rng.standard_normal(image.shape, dtype=np.float32)
+        return np.maximum(noisy, 0.0).astype(np.float32)
+
+
+_ACTIVE: ContextVar[SensorNoise | None] = ContextVar("sensor_noise", default=None)
+
+
+def active() -> SensorNoise | None:
+    """Return the noise model in force (``None``: ideal sensors)."""
+    return _ACTIVE.get()
+
+
+@contextmanager
+def sensing(noise: SensorNoise | None) -> Iterator[None]:
+    """Make ``noise`` the model in force while the block runs."""
+    token = _ACTIVE.set(noise)
+    try:
+        yield
+    finally:
+        _ACTIVE.reset(token)
+
+
+def yaw_rotation(angle: float) -> np.ndarray:
+    """Return the ``(3, 3)`` rotation about the vertical by ``angle`` radians."""
+    cos, sin = math.cos(angle), math.sin(angle)
+    return np.array([[cos, -sin, 0.0], [sin, cos, 0.0], [0.0, 0.0, 1.0]])
