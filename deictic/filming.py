@@ -13,6 +13,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 from tqdm import tqdm
 
 from deictic.backends import make_env
@@ -56,9 +57,15 @@ def labels(policy: Policy, instance: World[Any]) -> list[list[str]]:
 
 
 def film(
-    policy: Policy, instance: World[Any], out: Path, size: tuple[int, int] = (640, 480)
+    policy: Policy,
+    instance: World[Any],
+    out: Path,
+    size: tuple[int, int] = (640, 480),
+    noise: np.random.Generator | None = None,
 ) -> tuple[Execution, int]:
     """Film ``policy`` on ``instance`` on the MuJoCo backend into ``out``.
+
+    ``noise`` is the generator of the robot's sensor noise (``None``: ideal sensors).
 
     Returns:
         The execution record and the number of frames written.
@@ -70,7 +77,7 @@ def film(
     from scenes.errors import SceneError
 
     captions = labels(policy, instance)
-    env = make_env("mujoco", instance.name)
+    env = make_env("mujoco", instance.name, noise)
     with tqdm(total=len(captions), desc=f"render {instance.name}", file=sys.stderr) as bar:
         filming = FilmingEnv(env, captions, out, size, bar)
         try:

@@ -35,19 +35,24 @@ class LearnedRun:
     """One learning job's outcome.
 
     Attributes:
-        result: The learning result.
+        result: The learning result (``None`` when the robot's run stopped).
         backend: The backend it learned on.
         sim_seconds: Simulated time of every action (0 on the symbolic backend), seconds.
         wall_seconds: Wall-clock time of the job, environment set-up included, seconds.
+        error: Why the robot's run stopped (a skill failed or perception disagreed).
     """
 
-    result: LearningResult
+    result: LearningResult | None
     backend: str
     sim_seconds: float
     wall_seconds: float
+    error: str | None = None
 
     def stats(self) -> dict[str, Any]:
-        """The ``stats.json`` document of the run with simulated and per-action times."""
+        """The ``stats.json`` document of the run with simulated and per-action times
+        (``{"backend", "error"}`` when it stopped)."""
+        if self.result is None:
+            return {"backend": self.backend, "error": self.error}
         actions = self.result.physical_actions + self.result.mental_actions
         return {
             **self.result.stats(self.backend),
@@ -81,11 +86,32 @@ def learn_job(
     """
     began = time.perf_counter()
     env = _env(backend, world, noise, job_seed(seed, f"learn {world} {variant} {algo}"))
+    result, error = None, None
     try:
         result = learn(get_world(world), variant, LearnOptions(algo=algo), env=env)
+    except robot_errors() as stopped:
+        error = str(stopped)
     finally:
         _close(env)
-    return LearnedRun(result, backend, env.counters.sim_seconds, time.perf_counter() - began)
+    wall = time.perf_counter() - began
+    return LearnedRun(result, backend, env.counters.sim_seconds, wall, error)
+
+
+@dataclass
+class EvaluatedChunk:
+    """One evaluation job's outcome.
+
+    Attributes:
+        reports: One single-instance report per instance (see :func:`merge_reports`).
+        physical_actions: Physical actions of all the runs, solved or not.
+        sim_seconds: Simulated time of all the runs, seconds.
+        wall_seconds: Wall-clock time of the job, seconds.
+    """
+
+    reports: list[EvaluationReport]
+    physical_actions: int
+    sim_seconds: float
+    wall_seconds: float
 
 
 def evaluate_job(
@@ -95,27 +121,43 @@ def evaluate_job(
     noise: bool = True,
     seed: int = 0,
     key: str = "",
-) -> tuple[list[EvaluationReport], float]:
-    """Run ``policy`` on each of ``instances``, one report per instance.
+) -> EvaluatedChunk:
+    """Run ``policy`` once on each of ``instances`` (a chunk of held-out instances).
 
     Args:
         policy: The policy.
-        instances: A chunk of held-out instances.
+        instances: The chunk.
         backend: ``symbolic`` or ``mujoco``.
         noise: Sensor noise on the physics backend.
         seed: The run's seed.
         key: The chunk's name; with ``seed`` it seeds the noise.
-
-    Returns:
-        One single-instance report per instance (merge with :func:`merge_reports`), and
-        the simulated seconds of all the runs.
     """
+    began = time.perf_counter()
     env = _env(backend, policy.world, noise, job_seed(seed, f"evaluate {key}"))
     try:
-        reports = [evaluate(policy, [instance], lambda: env) for instance in instances]
+        reports = [_evaluate_one(policy, instance, env) for instance in instances]
     finally:
         _close(env)
-    return reports, env.counters.sim_seconds
+    counters = env.counters
+    return EvaluatedChunk(
+        reports, counters.physical_actions, counters.sim_seconds, time.perf_counter() - began
+    )
+
+
+def _evaluate_one(policy: Policy, instance: World[Any], env: Env) -> EvaluationReport:
+    """One instance's report; a run the robot stopped is a failure naming why."""
+    try:
+        return evaluate(policy, [instance], lambda: env)
+    except robot_errors() as stopped:
+        failure = {"instance": instance.to_json(), "reason": str(stopped)}
+        return EvaluationReport(instances=1, failures=[failure])
+
+
+def robot_errors() -> tuple[type[Exception], ...]:
+    """The errors that stop a run on the robot: a failed skill, a perception mismatch."""
+    from scenes.errors import SceneError
+
+    return (SceneError,)
 
 
 def merge_reports(reports: list[EvaluationReport]) -> EvaluationReport:

@@ -41,8 +41,9 @@ class NoiseSpec:
             it is the heading's angle random walk.
         range_sigma: Standard deviation of a range finder reading, metres.
         rgb_sigma: Standard deviation of an RGB pixel value, 8-bit digital numbers.
-        depth_sigma_per_m2: Depth standard deviation per squared metre of depth, 1/m
-            (stereo depth error grows with the square of the distance).
+        depth_sigma: Standard deviation of a depth pixel, metres (a time-of-flight
+            depth camera's random error).
+        depth_sigma_relative: Further standard deviation per metre of depth, a fraction.
     """
 
     encoder_counts: int = 4096
@@ -50,16 +51,22 @@ class NoiseSpec:
     gyro_noise_density: float = math.radians(0.014)
     range_sigma: float = 0.02
     rgb_sigma: float = 2.0
-    depth_sigma_per_m2: float = 0.005
+    depth_sigma: float = 0.017
+    depth_sigma_relative: float = 0.001
 
     def __post_init__(self) -> None:
         if self.encoder_counts < 1:
             raise NoiseError(f"encoder_counts must be positive, got {self.encoder_counts}")
-        for name in ("gyro_bias", "gyro_noise_density", "range_sigma", "rgb_sigma"):
+        for name in (
+            "gyro_bias",
+            "gyro_noise_density",
+            "range_sigma",
+            "rgb_sigma",
+            "depth_sigma",
+            "depth_sigma_relative",
+        ):
             if getattr(self, name) < 0:
                 raise NoiseError(f"{name} must not be negative, got {getattr(self, name)}")
-        if self.depth_sigma_per_m2 < 0:
-            raise NoiseError(f"depth_sigma_per_m2 must not be negative: {self.depth_sigma_per_m2}")
 
 
 DATASHEET = NoiseSpec()
@@ -123,8 +130,8 @@ class SensorNoise:
         return np.clip(np.rint(image + noise), 0, 255).astype(np.uint8)
 
     def depth(self, image: np.ndarray) -> np.ndarray:
-        """Return a ``(h, w)`` float32 depth image (metres) with depth-squared noise."""
-        sigma = self.spec.depth_sigma_per_m2 * np.square(image)
+        """Return a ``(h, w)`` float32 depth image (metres) with pixel noise growing with depth."""
+        sigma = self.spec.depth_sigma + self.spec.depth_sigma_relative * image
         noisy = image + sigma * self.rng.standard_normal(image.shape, dtype=np.float32)
         return np.maximum(noisy, 0.0).astype(np.float32)
 

@@ -37,7 +37,7 @@ def test_the_heading_error_drifts_with_simulated_time_until_corrected_or_restart
     assert noise.imu_heading_error(0.0) == 0.0
 
 
-def test_images_get_pixel_noise_growing_with_depth_squared() -> None:
+def test_images_get_pixel_noise_growing_with_depth() -> None:
     noise = SensorNoise(np.random.default_rng(3))
     grey = np.full((60, 80, 3), 128, np.uint8)
     assert noise.rgb(grey).astype(float).std() == pytest.approx(2.0, rel=0.1)
@@ -46,7 +46,8 @@ def test_images_get_pixel_noise_growing_with_depth_squared() -> None:
         noise.depth(np.full((60, 80), 4.0, np.float32)),
     )
     assert near.dtype == np.float32
-    assert far.std() / near.std() == pytest.approx(16.0, rel=0.15)
+    assert near.std() == pytest.approx(0.018, rel=0.1)
+    assert far.std() == pytest.approx(0.021, rel=0.1)
 
 
 def test_the_same_seed_gives_bit_identical_readings() -> None:

@@ -4,6 +4,14 @@ Learns every registered world (every variant) from the seed's training examples 
 the basic, memory and reversing learners, prints the learned policies in the seed's
 layout and a learning-cost table, then runs the learned and the published policies on
 every world's held-out test set and prints the results.
+
+``--backend mujoco`` runs the reproduction on the robot instead
+(:mod:`deictic.physics_reproduction`): every world with a MuJoCo scene learned by the
+memory and reversing learners on both backends (the tables must agree), each physics
+policy run on held-out instances on physics, one run per world filmed into ``--out``.
+Learning runs and evaluation chunks are independent jobs (:mod:`deictic.runner`):
+``--workers N`` (default: the machine's cores) or ``--engine ray`` spread them with
+identical results.
 """
 
 from __future__ import annotations
@@ -11,14 +19,19 @@ from __future__ import annotations
 import argparse
 import sys
 import time
+from pathlib import Path
 from typing import Any
 
 from tqdm import tqdm
 
+from deictic.backends import BACKENDS
 from deictic.inputs import print_json
+from deictic.jobs import learn_job
+from deictic.runner import ENGINES, Job, check_engine, default_workers, run_jobs
+from learner.errors import UsageError
 from learner.evaluate import evaluate
 from learner.held_out_sets import held_out
-from learner.learn import LearningResult, cost_table, learn_all
+from learner.learn import LearningResult, cost_table
 from learner.policy import Policy
 from learner.reference import reference_path, reference_policy
 from worlds.base import World
@@ -36,18 +49,39 @@ SHOWN_ALGO = "reversing"
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    """``[--published-only] [--full] [--seed S] [--json]``."""
+    """``[--published-only] [--full] [--seed S] [--json] [--backend B] [--workers N]
+    [--engine E] [--address A] [--noise on|off] [--instances N] [--worlds W,...] [--out DIR]``."""
     parser.add_argument(
         "--published-only", action="store_true", help="skip learning; check the seed's policies"
     )
     parser.add_argument("--full", action="store_true", help="the seed's full test-set sizes")
     parser.add_argument("--seed", type=int, default=0, help="random seed of the test sets")
     parser.add_argument("--json", action="store_true", help="print JSON instead of tables")
+    parser.add_argument("--backend", default="symbolic", help=f"one of {', '.join(BACKENDS)}")
+    parser.add_argument(
+        "--workers", type=int, default=default_workers(), help="processes (default: the cores)"
+    )
+    parser.add_argument("--engine", default="process", help=f"one of {', '.join(ENGINES)}")
+    parser.add_argument("--address", help="--engine ray: the cluster's address (default: local)")
+    parser.add_argument("--noise", default="on", help="mujoco: sensor noise, on or off")
+    parser.add_argument(
+        "--instances", type=int, default=8, help="mujoco: held-out instances per world"
+    )
+    parser.add_argument("--worlds", help="mujoco: comma-separated worlds (default: every scene)")
+    parser.add_argument(
+        "--out", type=Path, default=Path("runs/reproduce"), help="mujoco: folder of the films"
+    )
 
 
 def run(args: argparse.Namespace) -> int:
-    """Learn, print, evaluate; exit 1 if any held-out instance is not solved."""
-    results: list[LearningResult] = [] if args.published_only else learn_all(ALGOS)
+    """Learn, print, evaluate; exit 1 if any held-out instance is not solved (or, on
+    ``mujoco``, if the backends disagree)."""
+    check_engine(args.engine, args.workers)
+    if args.backend == "mujoco":
+        return run_on_physics(args)
+    if args.backend != "symbolic":
+        raise UsageError(f"--backend {args.backend!r} is unknown; valid: {', '.join(BACKENDS)}")
+    results = [] if args.published_only else learn_every_world(args)
     learned = [r for r in results if r.algo == SHOWN_ALGO]
     policies = [(get_world(r.world), r.variant, r.policy, f"learned ({r.algo})") for r in learned]
     rows = policy_rows(published_policies() + policies, full=args.full, seed=args.seed)
@@ -64,6 +98,50 @@ def run(args: argparse.Namespace) -> int:
         print("## Held-out test sets\n")
         print(format_rows(rows), end="")
     return 0 if all(row["solved"] == row["instances"] for row in rows) else 1
+
+
+def learn_every_world(args: argparse.Namespace) -> list[LearningResult]:
+    """Learn every registered world and variant with every learner of :data:`ALGOS`."""
+    jobs = [
+        Job(learn_job, (cls.name, variant, algo), f"{cls.name} {variant} {algo}")
+        for cls in all_worlds()
+        for variant in cls.variants
+        for algo in ALGOS
+    ]
+    return [run.result for run in run_jobs(jobs, args.workers, args.engine, args.address, "learn")]
+
+
+def run_on_physics(args: argparse.Namespace) -> int:
+    """``--backend mujoco``: the reproduction on the robot."""
+    from deictic import physics_reproduction as physics
+    from scenes.registry import scene_worlds
+
+    if args.noise not in ("on", "off"):
+        raise UsageError(f"--noise {args.noise!r} is unknown; valid: on, off")
+    if args.instances < 1:
+        raise UsageError(f"--instances {args.instances} must be a positive number")
+    worlds = tuple(scene_worlds()) if args.worlds is None else tuple(args.worlds.split(","))
+    unknown = [world for world in worlds if world not in scene_worlds()]
+    if unknown:
+        raise UsageError(
+            f"--worlds {unknown[0]!r} has no MuJoCo scene; valid: {', '.join(scene_worlds())}"
+        )
+    settings = physics.Settings(
+        worlds,
+        args.instances,
+        args.seed,
+        args.noise == "on",
+        args.out,
+        args.workers,
+        args.engine,
+        args.address,
+    )
+    document = physics.reproduce(settings)
+    if args.json:
+        print_json(document)
+    else:
+        print(physics.format_report(document), end="")
+    return 0 if physics.succeeded(document) else 1
 
 
 def published_policies() -> list[tuple[type[World[Any]], str, Policy, str]]:

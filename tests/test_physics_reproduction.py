@@ -1,0 +1,86 @@
+"""deictic.physics_reproduction: backends side by side, the verdict, the report and its errors."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pytest
+
+from deictic.cli import main
+from deictic.jobs import LearnedRun, learn_job
+from deictic.physics_reproduction import (
+    format_report,
+    held_out_sample,
+    learning_row,
+    succeeded,
+    untimed,
+)
+from worlds.two_rooms import TwoRooms
+
+
+@pytest.fixture(scope="module")
+def symbolic_run() -> LearnedRun:
+    return learn_job("two_rooms", "default", "memory")
+
+
+def test_two_equal_runs_agree_and_a_different_count_or_a_stopped_run_does_not(
+    symbolic_run: LearnedRun,
+) -> None:
+    assert learning_row(symbolic_run, symbolic_run)["agree"]
+    more = dataclasses.replace(symbolic_run.result, episodes=symbolic_run.result.episodes + 1)
+    row = learning_row(symbolic_run, dataclasses.replace(symbolic_run, result=more))
+    assert row["same_policy"] and not row["agree"]
+    stopped = LearnedRun(None, "mujoco", 1.0, 1.0, "after F: LED perceived 'red'")
+    assert not learning_row(symbolic_run, stopped)["agree"]
+
+
+def test_the_report_shows_both_backends_and_the_verdict_needs_every_instance_solved(
+    symbolic_run: LearnedRun,
+) -> None:
+    row = learning_row(symbolic_run, symbolic_run)
+    evaluation = {
+        "world": "two_rooms",
+        "variant": "default",
+        "policy": "learned on physics (memory)",
+        "instances": 4,
+        "solved": 4,
+        "mean_actions": 7.0,
+        "physical_actions": 28,
+        "sim_seconds": 30.0,
+        "job_wall_seconds": 9.0,
+        "wall_per_action": 0.3,
+    }
+    document = {"learning": [row], "evaluation": [evaluation], "films": [], "noise": True}
+    document["wall_seconds"] = 12.0
+    text = format_report(document)
+    assert "| two_rooms | default | memory | 237 | 237 | 12 | 12 |" in text
+    assert "| 4/4 |" in text and "Sensor noise on" in text
+    assert succeeded(document)
+    assert not succeeded({**document, "evaluation": [{**evaluation, "solved": 3}]})
+    assert untimed(document)["evaluation"][0].keys() == evaluation.keys() - {
+        "job_wall_seconds",
+        "wall_per_action",
+    }
+
+
+def test_the_held_out_sample_is_drawn_by_the_seed_without_repeats() -> None:
+    def documents(seed: int) -> list[str]:
+        return [repr(i.to_json()) for i in held_out_sample(TwoRooms, "default", 6, seed)]
+
+    first = documents(0)
+    assert first == documents(0) and len(set(first)) == 6
+    assert first != documents(1)
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["--noise", "maybe"], "--noise 'maybe' is unknown; valid: on, off"),
+        (["--worlds", "hanoi"], "--worlds 'hanoi' has no MuJoCo scene; valid: two_rooms"),
+        (["--engine", "spark"], "--engine 'spark' is unknown; valid: process, ray"),
+        (["--instances", "0"], "--instances 0 must be a positive number"),
+    ],
+)
+def test_bad_physics_arguments_are_one_line_errors(argv, message, capsys) -> None:
+    assert main(["reproduce", "--backend", "mujoco", *argv]) == 2
+    assert capsys.readouterr().err == f"deictic: error: {message}\n"
