@@ -4,7 +4,9 @@ The robot keeps a nominal grid pose: the tile it stands on and a heading that is
 the turn step (45 degrees in an eight-direction world, 90 in a four-direction one). F drives to
 the centre of the next tile in the heading direction (a diagonal tile is ``sqrt(2)`` tiles
 away); L and R turn by one step. Every motion targets the nominal pose in the odometry frame, so
-tracking errors of one action do not add up over the next ones.
+tracking errors of one action do not add up over the next ones; after every action the odometry
+is corrected from the walls the range finders see (:mod:`skills.base.landmarks`), so neither
+does the odometry's own drift.
 """
 
 import math
@@ -13,6 +15,7 @@ from robot_model.specs import FOOTPRINT_RADIUS, FRONT_RANGEFINDER, RANGEFINDER_R
 from robot_model.tiles import tile_centre
 from skills.base.drive import DriveStraight
 from skills.base.io import BaseIO
+from skills.base.landmarks import relocalise
 from skills.base.odometry import Odometry, wrap_angle
 from skills.base.turn import TurnInPlace
 from skills.errors import SkillParameterError
@@ -187,6 +190,8 @@ class BaseActions:
         result = self.runner.run(skill)
         if result.done:
             self.tile, self.heading_deg = tile, heading_deg
+        if result.status is not SkillStatus.FAILED:
+            relocalise(self.runner.base_io, self.odometry)
         return result
 
     def forward(self) -> SkillResult:

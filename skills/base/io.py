@@ -83,17 +83,22 @@ class BaseIO:
             return yaw
         return (yaw + model.imu_heading_error(self.data.time) + math.pi) % (2.0 * math.pi) - math.pi
 
-    def correct_heading(self, error: float) -> None:
+    def correct_heading(self, error: float) -> bool:
         """Removes a heading error measured against landmarks from the IMU's output.
 
         An ideal IMU (no noise in force) has no error to remove.
 
         Args:
             error: The IMU heading minus the landmarks' heading, in radians.
+
+        Returns:
+            Whether the IMU took the correction.
         """
         model = noise.active()
-        if model is not None:
-            model.correct_heading(error)
+        if model is None:
+            return False
+        model.correct_heading(error)
+        return True
 
     def imu_uprightness(self) -> float:
         """Returns the cosine of the angle between the IMU's up axis and the world vertical."""

@@ -25,8 +25,9 @@ BUMPER_FORCE_THRESHOLD: float = 1.0
 SETTLE_TIMEOUT: float = 0.5
 """Longest time allowed after the profile ends for the errors to settle, in seconds."""
 
-STILL_TRAVEL: float = 0.00005
-"""Largest travel per control period for the base to count as still, in metres."""
+STILL_TRAVEL: float = 0.00015
+"""Largest travel per control period for the base to count as still, in metres: just over one
+encoder count of each wheel (a wheel resting on a count's edge toggles it)."""
 
 STILL_ROTATION: float = math.radians(0.005)
 """Largest heading change per control period for the base to count as still, in radians."""
