@@ -111,7 +111,7 @@ class CameraRenderer:
         ).astype(np.int32)
         model = noise.active()
         if model is not None:
-            rgb, depth = model.rgb(rgb), model.depth(depth)
+            rgb, depth = model.frame(rgb, depth)
         return CameraImages(rgb=rgb, depth=depth, geom_ids=geom_ids)
 
     def _apply_shadows(self) -> None:

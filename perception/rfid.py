@@ -3,7 +3,8 @@
 Tags are MuJoCo sites whose names start with a prefix (``rfid_tag_`` by default); the
 tag's value is the rest of the name. A reader is a site too (under the robot's base or
 in a hand). :meth:`RfidReader.read` returns the value of the tag inside the reader's
-read range, as a real short-range reader would report the one tag it can energise.
+read range, as a real short-range reader would report the one tag it can energise. A
+misread fault of the sensor noise in force (:mod:`robot_model.noise`) can change the report.
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ import mujoco
 import numpy as np
 
 from perception.errors import UnknownSensorError
+from robot_model import noise
 
 TAG_PREFIX = "rfid_tag_"
 
@@ -45,6 +47,11 @@ class RfidReader:
 
     def read(self, data: mujoco.MjData) -> str | None:
         """Return the value of the nearest tag within range, or ``None``."""
+        value = self._nearest(data)
+        model = noise.active()
+        return value if model is None else model.rfid(value, self.tag_values)
+
+    def _nearest(self, data: mujoco.MjData) -> str | None:
         if not len(self.tag_sites):
             return None
         offsets = data.site_xpos[self.tag_sites] - data.site_xpos[self.reader]

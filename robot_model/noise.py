@@ -94,6 +94,43 @@ class SensorNoise:
         self.heading_error = 0.0
         """The IMU's heading error now, radians (true heading + error is reported)."""
         self._time: float | None = None
+        self._blind_in: int | None = None
+        self._misread = False
+
+    def blind(self, frames_ahead: int = 0) -> None:
+        """Fault: the camera frame ``frames_ahead`` frames from now comes out black
+        (a covered lens); its depth reads nothing (0 m)."""
+        self._blind_in = frames_ahead
+
+    def misread_next_tag(self) -> None:
+        """Fault: the next RFID read that finds a tag reports another tag of the reader
+        (or no tag, if the reader knows no other)."""
+        self._misread = True
+
+    def fault_pending(self) -> bool:
+        """Whether an armed sensor fault has not struck yet."""
+        return self._blind_in is not None or self._misread
+
+    def clear_faults(self) -> None:
+        """Disarm the sensor faults that have not struck."""
+        self._blind_in, self._misread = None, False
+
+    def rfid(self, value: str | None, values: list[str]) -> str | None:
+        """Return what an RFID reader reports when it reads ``value`` among ``values``."""
+        if value is None or not self._misread:
+            return value
+        self._misread = False
+        others = [v for v in values if v != value]
+        return others[int(self.rng.integers(len(others)))] if others else None
+
+    def frame(self, rgb: np.ndarray, depth: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Return one camera frame's noisy ``(rgb, depth)`` (or a blinded frame)."""
+        if self._blind_in is not None:
+            self._blind_in -= 1
+            if self._blind_in < 0:
+                self._blind_in = None
+                return np.zeros_like(rgb), np.zeros_like(depth)
+        return self.rgb(rgb), self.depth(depth)
 
     def restart(self) -> None:
         """Start the heading reference afresh (the robot was put down at a known pose)."""

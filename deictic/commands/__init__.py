@@ -10,4 +10,5 @@ COMMAND_MODULES: tuple[str, ...] = (
     "deictic.commands.render",
     "deictic.commands.bench",
     "deictic.commands.baseline",
+    "deictic.commands.faults",
 )

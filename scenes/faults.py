@@ -1,0 +1,237 @@
+"""Fault injection on the physics backend: does the cross-check catch what goes wrong?
+
+A trial resets a random instance, performs a few random actions, then one random action
+during which (or right after which) one fault strikes:
+
+* ``push``: a horizontal force of 50 to 400 N on the base for 0.1 s;
+* ``knock``: an impulse on a movable object of the scene (one the robot does not carry
+  as part of itself), which may drop or move it;
+* ``stuck_wheel``: one drive wheel's motor stuck at standstill for the whole action
+  (its velocity command held at 0, whatever the skill commands);
+* ``blind_camera``: one camera frame of the next perception comes out black;
+* ``misread_rfid``: the next RFID read reports another tag.
+
+The trial then goes on for :data:`FOLLOW_UP` more random actions. A fault is
+*detected* when the env raises a typed error (a perception mismatch naming what differs,
+a failed skill, or a skill error such as MuJoCo's instability warning). Whether it
+*changed* the configuration is judged from the simulation state, which the robot never
+reads: the base more than :data:`POSE_TOLERANCE` from a tile centre or
+:data:`HEADING_TOLERANCE` from a grid heading, or a knocked object moved more than
+:data:`OBJECT_TOLERANCE`; a sensor fault changes nothing physical. A *silent* fault
+changed the configuration and was not detected.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import mujoco
+import numpy as np
+
+from robot_model.home import ROBOT_PREFIX
+from robot_model.specs import TILE_SIZE
+from scenes.errors import SceneError
+from scenes.physical_env import PhysicalEnv
+from skills.errors import SkillError
+from worlds.base import World
+
+KINDS = ("push", "knock", "stuck_wheel", "blind_camera", "misread_rfid")
+"""The fault kinds, in the order trials cycle through them."""
+WARM_UP = 3
+"""Most random actions before the faulted one."""
+FOLLOW_UP = 2
+"""Random actions after the faulted one."""
+POSE_TOLERANCE = 0.2
+"""Base distance from a tile centre beyond which its tile is no longer certain, metres
+(the RFID reader's range)."""
+HEADING_TOLERANCE = 15.0
+"""Heading distance from the 45-degree grid beyond which it is lost, degrees."""
+OBJECT_TOLERANCE = 0.05
+"""Displacement of a knocked object beyond which it has left its place, metres."""
+
+
+@dataclass(frozen=True)
+class FaultOutcome:
+    """One trial.
+
+    Attributes:
+        kind: The fault kind.
+        injected: Whether the fault struck (a knock needs a movable object; a push
+            that would come after the action's end, a refused F's three periods,
+            does not strike).
+        detected: Whether the env raised a typed error.
+        changed: Whether the configuration changed physically.
+        error: The error's message, if detected.
+    """
+
+    kind: str
+    injected: bool
+    detected: bool
+    changed: bool
+    error: str | None = None
+
+    @property
+    def silent(self) -> bool:
+        """A change nobody noticed."""
+        return self.injected and self.changed and not self.detected
+
+
+def movable_bodies(model: mujoco.MjModel) -> list[int]:
+    """Bodies on a free joint that are not the robot's (the scene's task objects)."""
+    return [
+        int(model.jnt_bodyid[j])
+        for j in range(model.njnt)
+        if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE
+        and not model.body(int(model.jnt_bodyid[j])).name.startswith(ROBOT_PREFIX)
+    ]
+
+
+def base_pose_error(model: mujoco.MjModel, data: mujoco.MjData) -> tuple[float, float]:
+    """The base's distance from the nearest tile centre (m) and from the nearest
+    45-degree heading (degrees), from the simulation state."""
+    body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, ROBOT_PREFIX + "base")
+    x, y = data.xpos[body][:2]
+    off = [(v / TILE_SIZE - 0.5) - round(v / TILE_SIZE - 0.5) for v in (x, y)]
+    rotation = data.xmat[body].reshape(3, 3)
+    heading = math.degrees(math.atan2(rotation[1, 0], rotation[0, 0]))
+    return TILE_SIZE * math.hypot(*off), abs(heading - 45.0 * round(heading / 45.0))
+
+
+class Injector:
+    """Arms one fault on an env's stage; :meth:`observe` runs every control period.
+
+    Args:
+        env: The physics env (its noise model must be on: sensor faults act there).
+        kind: The fault kind.
+        rng: The trial's generator.
+    """
+
+    def __init__(self, env: PhysicalEnv, kind: str, rng: np.random.Generator) -> None:
+        self.env, self.kind, self.rng = env, kind, rng
+        scene = env.stage.scene
+        self.model, self.data = scene.model, scene.data
+        self.period = 0
+        self.start = int(rng.integers(1, 60))
+        self.struck = False
+        self.force = self._horizontal(float(rng.uniform(50.0, 400.0)))
+        self.base = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, ROBOT_PREFIX + "base")
+        side = ("left", "right")[int(rng.integers(2))]
+        self.wheel = mujoco.mj_name2id(
+            self.model, mujoco.mjtObj.mjOBJ_ACTUATOR, f"{ROBOT_PREFIX}{side}_wheel"
+        )
+        objects = movable_bodies(self.model)
+        self.target = objects[int(rng.integers(len(objects)))] if objects else None
+        self.target_start = None if self.target is None else self.data.xpos[self.target].copy()
+
+    @property
+    def possible(self) -> bool:
+        """Whether the fault can strike in this scene."""
+        return self.kind != "knock" or self.target is not None
+
+    @property
+    def injected(self) -> bool:
+        """Whether the fault has struck."""
+        if self.kind in ("blind_camera", "misread_rfid"):
+            return self.struck and not self.env.noise.fault_pending()
+        return self.struck
+
+    def _horizontal(self, magnitude: float) -> np.ndarray:
+        angle = float(self.rng.uniform(0.0, 2.0 * math.pi))
+        return np.array([magnitude * math.cos(angle), magnitude * math.sin(angle), 0.0])
+
+    def arm(self) -> None:
+        """Arm the sensor faults (they strike at the next perception)."""
+        noise = self.env.noise
+        if self.kind == "blind_camera":
+            noise.blind(int(self.rng.integers(4)))
+        elif self.kind == "misread_rfid":
+            noise.misread_next_tag()
+        self.struck = self.kind in ("blind_camera", "misread_rfid")
+
+    def observe(self, data: mujoco.MjData) -> None:
+        """Apply the physical faults during the faulted action."""
+        self.period += 1
+        active = self.start <= self.period < self.start + 10
+        self.struck = self.struck or active or self.kind == "stuck_wheel"
+        if self.kind == "push":
+            data.xfrc_applied[self.base, :3] = self.force if active else 0.0
+        elif self.kind == "knock" and self.target is not None:
+            data.xfrc_applied[self.target, :3] = self.force * 0.05 if active else 0.0
+        elif self.kind == "stuck_wheel":
+            data.ctrl[self.wheel] = 0.0
+
+    def clear(self) -> None:
+        """Remove every applied force and disarm a sensor fault that did not strike."""
+        self.data.xfrc_applied[:] = 0.0
+        self.env.noise.clear_faults()
+
+    def changed(self) -> bool:
+        """Whether the configuration changed physically (see the module docstring)."""
+        if self.kind in ("blind_camera", "misread_rfid"):
+            return False
+        if self.kind == "knock":
+            moved = np.linalg.norm(self.data.xpos[self.target] - self.target_start)
+            return bool(moved > OBJECT_TOLERANCE)
+        position, heading = base_pose_error(self.model, self.data)
+        return position > POSE_TOLERANCE or heading > HEADING_TOLERANCE
+
+
+def run_trial(
+    env: PhysicalEnv, instance: World[Any], kind: str, rng: np.random.Generator
+) -> FaultOutcome:
+    """Run one fault trial on ``instance`` (see the module docstring)."""
+    names = [a.name for a in instance.actions if a.kind == "physical"]
+
+    def random_action() -> str:
+        return names[int(rng.integers(len(names)))]
+
+    env.reset(instance)
+    for _ in range(int(rng.integers(WARM_UP + 1))):
+        env.act(random_action())
+    injector = Injector(env, kind, rng)
+    if not injector.possible:
+        return FaultOutcome(kind, False, False, False)
+    stage = env.stage
+    previous: Callable[[mujoco.MjData], None] | None = stage.observer
+    stage.observer = injector.observe
+    injector.arm()
+    error = None
+    try:
+        env.act(random_action())
+    except (SceneError, SkillError) as caught:
+        error = str(caught)
+    finally:
+        stage.observer = previous
+    struck = injector.injected
+    injector.clear()
+    if error is not None or not struck:
+        return FaultOutcome(kind, struck, error is not None, injector.changed(), error)
+    try:
+        for _ in range(FOLLOW_UP):
+            env.act(random_action())
+    except (SceneError, SkillError) as error:
+        return FaultOutcome(kind, True, True, injector.changed(), str(error))
+    return FaultOutcome(kind, True, False, injector.changed())
+
+
+def fault_trials_job(world: str, trials: list[int], seed: int) -> list[FaultOutcome]:
+    """Run the trials numbered ``trials`` on a random instance of ``world`` with noise on.
+
+    Trial ``i`` injects ``KINDS[i % len(KINDS)]``; its generator, and the env's sensor
+    noise, are seeded by ``seed`` and the trial numbers, so the outcomes do not depend
+    on how trials are spread over jobs of the same size.
+    """
+    from scenes.registry import make_env
+    from worlds.registry import get_world
+
+    entropy = [seed, *trials[:1]]
+    rng = np.random.default_rng(entropy)
+    env = make_env(world, np.random.default_rng([*entropy, 1]))
+    instance = get_world(world).random(rng, 5)
+    try:
+        return [run_trial(env, instance, KINDS[i % len(KINDS)], rng) for i in trials]
+    finally:
+        env.close()

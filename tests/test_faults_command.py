@@ -1,0 +1,42 @@
+"""deictic faults: counts by kind, and one-line errors for bad arguments."""
+
+from __future__ import annotations
+
+import pytest
+
+from deictic.cli import main
+from deictic.commands.faults import summary
+from scenes.faults import KINDS, FaultOutcome
+
+
+def test_the_summary_counts_detected_silent_harmless_and_unstruck_faults_by_kind() -> None:
+    outcomes = [
+        FaultOutcome("push", True, True, True, "after F: tile perceived"),
+        FaultOutcome("push", True, False, False),
+        FaultOutcome("knock", False, False, False),
+        FaultOutcome("stuck_wheel", True, False, True),
+        FaultOutcome("blind_camera", False, True, False, "spurious"),
+    ]
+    report = summary(outcomes, KINDS)
+    assert (report["injected"], report["detected"], report["silent"], report["harmless"]) == (
+        3,
+        1,
+        1,
+        1,
+    )
+    assert report["by_kind"]["knock"]["not_struck"] == 1
+    assert report["by_kind"]["blind_camera"]["false_alarms"] == 1
+    assert report["first_silent"] == ["stuck_wheel"]
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["two_rooms", "--backend", "symbolic"], "--backend 'symbolic' has no faults to inject"),
+        (["two_rooms", "--trials", "0"], "--trials 0 must be a positive number"),
+        (["hanoi"], "world 'hanoi' has no MuJoCo scene; valid: two_rooms"),
+    ],
+)
+def test_bad_arguments_are_one_line_errors(argv, message, capsys) -> None:
+    assert main(["faults", *argv]) == 2
+    assert capsys.readouterr().err.startswith(f"deictic: error: {message}")
