@@ -39,12 +39,18 @@ def test_an_exact_pose_measures_no_error() -> None:
     assert fix.y_error == pytest.approx(0.0, abs=1e-9)
 
 
-def test_a_heading_and_position_error_are_measured_with_their_signs() -> None:
-    true_x, true_y, true_heading = 0.52, 0.47, 0.0
-    fix = wall_fix(ray_hits(true_x, true_y, true_heading), 0.5, 0.5, math.radians(2.0))
-    assert fix.heading_error == pytest.approx(math.radians(2.0), abs=1e-3)
-    assert fix.x_error == pytest.approx(0.5 - true_x, abs=0.003)
-    assert fix.y_error == pytest.approx(0.5 - true_y, abs=0.003)
+def test_a_heading_error_is_measured_with_its_sign_in_a_corridor() -> None:
+    corridor = (-0.95, 1.95, 0.05, 0.95)
+    fix = wall_fix(ray_hits(0.52, 0.47, 0.0, corridor), 0.5, 0.5, math.radians(2.0))
+    assert fix.heading_error == pytest.approx(math.radians(2.0), abs=1e-6)
+    assert fix.y_error == pytest.approx(0.5 - 0.47, abs=0.001)
+    assert fix.x_error is None  # the corridor's ends are out of square
+
+
+def test_a_position_error_is_measured_across_both_walls_of_a_tile() -> None:
+    fix = wall_fix(ray_hits(0.52, 0.47, 0.0), 0.5, 0.5, 0.0)
+    assert fix.x_error == pytest.approx(0.5 - 0.52, abs=0.001)
+    assert fix.y_error == pytest.approx(0.5 - 0.47, abs=0.001)
 
 
 def test_rays_that_meet_no_wall_correct_nothing() -> None:

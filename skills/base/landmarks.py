@@ -4,7 +4,9 @@ Dead reckoning drifts: the IMU heading with its gyro's bias, the position with w
 slip. In the tile worlds every wall stands on a tile edge, axis-aligned, its face
 :data:`WALL_FACE_OFFSET` from the edge line (``scenes.arena``). At rest after an action
 the robot reads its eight range finders (45 degrees apart); three neighbouring rays
-whose hits lie on one straight line have found a wall. The wall's direction, which must
+whose hits lie on one straight line, the middle one meeting it square (the outer two
+then reach it at equal distances, ``sqrt(2)`` times the middle one's, since the robot's
+heading is on the 45-degree grid), have found a wall. The wall's direction, which must
 be a multiple of 90 degrees, tells the heading error; the perpendicular ray's distance
 to a face that must stand on a tile edge tells the position error across the wall.
 Both corrections are applied with a gain below one, which averages the range finders'
@@ -24,10 +26,16 @@ from skills.base.odometry import Odometry
 WALL_FACE_OFFSET: float = 0.05
 """Distance of a wall face from its tile edge line, metres (half a 0.1 m wall)."""
 
-COLLINEAR_TOLERANCE: float = 0.03
-"""Largest distance of the middle hit from the line through the outer two, metres."""
+COLLINEAR_TOLERANCE: float = 0.01
+"""Largest distance of the middle hit from the line through the outer two, metres: a
+diagonal ray cut short by a door post on a tile corner (0.1 m radius, 0.05 m proud of the
+wall) moves it about 0.015 m."""
 
-MAX_HEADING_ERROR: float = math.radians(8.0)
+SPAN_TOLERANCE: float = 0.05
+"""Allowed difference between the outer rays' distances, and from ``sqrt(2)`` times the
+middle one's, metres, per metre of the middle distance plus one."""
+
+MAX_HEADING_ERROR: float = math.radians(4.0)
 """Largest wall tilt from the axes that is read as heading error, radians."""
 
 MAX_POSITION_ERROR: float = 0.15
@@ -50,8 +58,9 @@ differential drive corrects slowest)."""
 RAY_STEP: float = 2.0 * math.pi / len(RANGEFINDER_NAMES)
 """Angle between neighbouring range finders, radians."""
 
-SCANS: int = 6
-"""Readings of each range finder averaged per fix (0.4 s of a 15 Hz sensor at rest)."""
+SCANS: int = 24
+"""Readings of each range finder averaged per fix, at rest (a 15 Hz scanner would take 1.6 s;
+the simulation does not spend that time)."""
 
 
 @dataclass(frozen=True)
@@ -75,6 +84,15 @@ def _nearest_axis_offset(angle: float) -> float:
     return angle - round(angle / quarter) * quarter
 
 
+def _square_on(before: float, middle: float, after: float) -> bool:
+    """Whether three rays' distances (metres) fit a wall the middle ray meets square."""
+    tolerance = SPAN_TOLERANCE * (1.0 + middle)
+    return (
+        abs(before - after) < tolerance
+        and abs(0.5 * (before + after) / math.sqrt(2.0) - middle) < tolerance
+    )
+
+
 def _median(values: list[float]) -> float | None:
     if not values:
         return None
@@ -96,14 +114,15 @@ def wall_fix(ranges: list[float], x: float, y: float, heading: float) -> WallFix
     Returns:
         The errors measured (medians over every wall seen).
     """
+    distances = [reading + RANGEFINDER_RADIUS for reading in ranges]
     points = [
         None
         if reading < 0.0
         else (
-            x + (reading + RANGEFINDER_RADIUS) * math.cos(heading + i * RAY_STEP),
-            y + (reading + RANGEFINDER_RADIUS) * math.sin(heading + i * RAY_STEP),
+            x + distance * math.cos(heading + i * RAY_STEP),
+            y + distance * math.sin(heading + i * RAY_STEP),
         )
-        for i, reading in enumerate(ranges)
+        for i, (reading, distance) in enumerate(zip(ranges, distances, strict=True))
     ]
     tilts: list[float] = []
     offsets: tuple[list[float], list[float]] = ([], [])
@@ -111,6 +130,8 @@ def wall_fix(ranges: list[float], x: float, y: float, heading: float) -> WallFix
     for i in range(count):
         before, middle, after = points[i - 1], points[i], points[(i + 1) % count]
         if before is None or middle is None or after is None:
+            continue
+        if not _square_on(distances[i - 1], distances[i], distances[(i + 1) % count]):
             continue
         dx, dy = after[0] - before[0], after[1] - before[1]
         length = math.hypot(dx, dy)
