@@ -20,36 +20,22 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 import time
 from typing import Any
 
-import mujoco
 import numpy as np
 from tqdm import tqdm
 
-from robot_model.home import ROBOT_PREFIX
 from robot_model.noise import sensing
-from robot_model.specs import TILE_SIZE
 from scenes.errors import SceneError
+from scenes.faults import base_pose_error
 from scenes.registry import make_env, scene_worlds
 from skills.result import SkillStatus
 from worlds.registry import get_world
 
 #: Room size of the random instances (``World.random``'s size argument).
 SIZE = 6
-
-
-def pose_error(model: mujoco.MjModel, data: mujoco.MjData) -> tuple[float, float]:
-    """Return the base's distance from the nearest tile centre (m) and its heading's
-    distance from the nearest 45-degree heading (degrees)."""
-    body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, ROBOT_PREFIX + "base")
-    x, y = data.xpos[body][:2]
-    off = [(v / TILE_SIZE - 0.5) - round(v / TILE_SIZE - 0.5) for v in (x, y)]
-    rotation = data.xmat[body].reshape(3, 3)
-    heading = math.degrees(math.atan2(rotation[1, 0], rotation[0, 0]))
-    return TILE_SIZE * math.hypot(*off), abs(heading - 45.0 * round(heading / 45.0))
 
 
 def drift_run(world: str, actions: int, seed: int, perceive: bool, noise: bool) -> dict[str, Any]:
@@ -77,7 +63,7 @@ def drift_run(world: str, actions: int, seed: int, perceive: bool, noise: bool) 
         except SceneError as error:
             mismatches.append(f"action {index}: {error}")
             env.reset(instance)  # start afresh: the robot was put down again
-        position, heading = pose_error(scene.model, scene.data)
+        position, heading = base_pose_error(scene.model, scene.data)
         positions.append(position)
         headings.append(heading)
     env.close()
