@@ -12,6 +12,8 @@ import ctypes.util
 import importlib.util
 import os
 
+import numpy as np
+
 from learner.errors import UsageError
 from worlds.env import Env, SymbolicEnv
 from worlds.errors import did_you_mean
@@ -50,8 +52,14 @@ def use_offscreen_gl() -> str:
     return value
 
 
-def make_env(backend: str, world: str) -> Env:
+def make_env(backend: str, world: str, noise: np.random.Generator | None = None) -> Env:
     """Return a fresh Env of ``backend`` for the world named ``world``.
+
+    Args:
+        backend: ``symbolic`` or ``mujoco``.
+        world: Registry name of the world.
+        noise: On ``mujoco``, the generator of the robot's sensor noise (``None``:
+            ideal sensors); the symbolic backend has no sensors.
 
     Raises:
         UsageError: For an unknown backend, or a world without a MuJoCo scene.
@@ -67,7 +75,7 @@ def make_env(backend: str, world: str) -> Env:
     use_offscreen_gl()
     from scenes.registry import make_env as make_physical_env
 
-    return make_physical_env(world)
+    return make_physical_env(world, noise)
 
 
 def require_scene(world: str) -> None:

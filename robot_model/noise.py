@@ -1,0 +1,197 @@
+"""The robot's sensor noise: one seeded model applied where sensors are read.
+
+MuJoCo's sensors are ideal. A :class:`SensorNoise` turns each reading into what a real
+sensor of the stated datasheet magnitudes (:class:`NoiseSpec`, docs/noise.md) would
+report: wheel encoders quantised to their counts, an IMU whose heading drifts with its
+gyro's bias and white noise, range finders with Gaussian error, and RGB and depth
+images with pixel noise. Every draw comes from the model's own
+:class:`numpy.random.Generator`, in reading order, so a run is bit-identical for a given
+seed.
+
+The sensor-read layer (``skills.base.io.BaseIO``, ``perception.camera.CameraRenderer``
+and the head views' IMU levelling) asks :func:`active` for the model in force; the
+physics env makes its model active with :func:`sensing` while it runs a reset, an
+action or a perception, and ``None`` (ideal sensors) is the default everywhere else.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+from contextlib import contextmanager
+from contextvars import ContextVar
+from dataclasses import dataclass
+
+import numpy as np
+
+
+class NoiseError(ValueError):
+    """A noise magnitude out of range."""
+
+
+@dataclass(frozen=True)
+class NoiseSpec:
+    """Noise magnitudes of the robot's sensors (sources in docs/noise.md).
+
+    Attributes:
+        encoder_counts: Wheel encoder counts per revolution.
+        gyro_bias: Standard deviation of the gyro's yaw-rate bias left after start-up
+            calibration, rad/s (drawn once per run).
+        gyro_noise_density: Yaw-rate white noise density, rad/s/sqrt(Hz); integrated
+            it is the heading's angle random walk.
+        range_sigma: Standard deviation of a range finder reading, metres.
+        rgb_sigma: Standard deviation of an RGB pixel value, 8-bit digital numbers.
+        depth_sigma: Standard deviation of a depth pixel, metres (a time-of-flight
+            depth camera's random error).
+        depth_sigma_relative: Further standard deviation per metre of depth, a fraction.
+    """
+
+    encoder_counts: int = 4096
+    gyro_bias: float = math.radians(2.0 / 3600.0)
+    gyro_noise_density: float = math.radians(0.014)
+    range_sigma: float = 0.02
+    rgb_sigma: float = 2.0
+    depth_sigma: float = 0.017
+    depth_sigma_relative: float = 0.001
+
+    def __post_init__(self) -> None:
+        if self.encoder_counts < 1:
+            raise NoiseError(f"encoder_counts must be positive, got {self.encoder_counts}")
+        for name in (
+            "gyro_bias",
+            "gyro_noise_density",
+            "range_sigma",
+            "rgb_sigma",
+            "depth_sigma",
+            "depth_sigma_relative",
+        ):
+            if getattr(self, name) < 0:
+                raise NoiseError(f"{name} must not be negative, got {getattr(self, name)}")
+
+
+DATASHEET = NoiseSpec()
+"""The default magnitudes, close to the datasheets cited in docs/noise.md."""
+
+
+class SensorNoise:
+    """The noise of one robot's sensors over one run.
+
+    The IMU's heading error integrates the gyro's yaw-rate error over simulated time:
+    a constant bias (drawn once) plus white noise. :meth:`correct_heading` is the
+    IMU's heading reset, by which the robot's localisation removes an error it has
+    measured against landmarks; :meth:`restart` starts the heading reference afresh
+    when the robot is put down at a known pose (an episode's reset).
+
+    Args:
+        rng: The run's generator.
+        spec: The magnitudes.
+    """
+
+    def __init__(self, rng: np.random.Generator, spec: NoiseSpec = DATASHEET) -> None:
+        self.rng = rng
+        self.spec = spec
+        self.gyro_bias = float(rng.normal(0.0, spec.gyro_bias))
+        self.heading_error = 0.0
+        """The IMU's heading error now, radians (true heading + error is reported)."""
+        self._time: float | None = None
+        self._blind_in: int | None = None
+        self._misread = False
+
+    def blind(self, frames_ahead: int = 0) -> None:
+        """Fault: the camera frame ``frames_ahead`` frames from now comes out black
+        (a covered lens); its depth reads nothing (0 m)."""
+        self._blind_in = frames_ahead
+
+    def misread_next_tag(self) -> None:
+        """Fault: the next RFID read that finds a tag reports another tag of the reader
+        (or no tag, if the reader knows no other)."""
+        self._misread = True
+
+    def fault_pending(self) -> bool:
+        """Whether an armed sensor fault has not struck yet."""
+        return self._blind_in is not None or self._misread
+
+    def clear_faults(self) -> None:
+        """Disarm the sensor faults that have not struck."""
+        self._blind_in, self._misread = None, False
+
+    def rfid(self, value: str | None, values: list[str]) -> str | None:
+        """Return what an RFID reader reports when it reads ``value`` among ``values``."""
+        if value is None or not self._misread:
+            return value
+        self._misread = False
+        others = [v for v in values if v != value]
+        return others[int(self.rng.integers(len(others)))] if others else None
+
+    def frame(self, rgb: np.ndarray, depth: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Return one camera frame's noisy ``(rgb, depth)`` (or a blinded frame)."""
+        if self._blind_in is not None:
+            self._blind_in -= 1
+            if self._blind_in < 0:
+                self._blind_in = None
+                return np.zeros_like(rgb), np.zeros_like(depth)
+        return self.rgb(rgb), self.depth(depth)
+
+    def restart(self) -> None:
+        """Start the heading reference afresh (the robot was put down at a known pose)."""
+        self.heading_error = 0.0
+        self._time = None
+
+    def encoder(self, angle: float) -> float:
+        """Return an encoder angle quantised to whole counts, radians."""
+        count = 2.0 * math.pi / self.spec.encoder_counts
+        return math.floor(angle / count) * count
+
+    def imu_heading_error(self, time: float) -> float:
+        """Advance the heading error to simulated ``time`` (seconds) and return it, radians."""
+        elapsed = 0.0 if self._time is None else max(0.0, time - self._time)
+        self._time = time
+        if elapsed > 0.0:
+            walk = self.spec.gyro_noise_density * math.sqrt(elapsed)
+            self.heading_error += self.gyro_bias * elapsed + walk * float(self.rng.normal())
+        return self.heading_error
+
+    def correct_heading(self, error: float) -> None:
+        """Remove a measured heading error (radians) from the IMU's output."""
+        self.heading_error -= error
+
+    def range(self, reading: float) -> float:
+        """Return a noisy range finder reading, metres; ``-1`` (no hit) stays ``-1``."""
+        if reading < 0.0:
+            return reading
+        return max(0.0, reading + float(self.rng.normal(0.0, self.spec.range_sigma)))
+
+    def rgb(self, image: np.ndarray) -> np.ndarray:
+        """Return a ``(h, w, 3)`` uint8 image with Gaussian pixel noise, clipped to 0..255."""
+        noise = self.rng.normal(0.0, self.spec.rgb_sigma, image.shape)
+        return np.clip(np.rint(image + noise), 0, 255).astype(np.uint8)
+
+    def depth(self, image: np.ndarray) -> np.ndarray:
+        """Return a ``(h, w)`` float32 depth image (metres) with pixel noise growing with depth."""
+        sigma = self.spec.depth_sigma + self.spec.depth_sigma_relative * image
+        noisy = image + sigma * self.rng.standard_normal(image.shape, dtype=np.float32)
+        return np.maximum(noisy, 0.0).astype(np.float32)
+
+
+_ACTIVE: ContextVar[SensorNoise | None] = ContextVar("sensor_noise", default=None)
+
+
+def active() -> SensorNoise | None:
+    """Return the noise model in force (``None``: ideal sensors)."""
+    return _ACTIVE.get()
+
+
+@contextmanager
+def sensing(noise: SensorNoise | None) -> Iterator[None]:
+    """Make ``noise`` the model in force while the block runs."""
+    token = _ACTIVE.set(noise)
+    try:
+        yield
+    finally:
+        _ACTIVE.reset(token)
+
+
+def yaw_rotation(angle: float) -> np.ndarray:
+    """Return the ``(3, 3)`` rotation about the vertical by ``angle`` radians."""
+    cos, sin = math.cos(angle), math.sin(angle)
+    return np.array([[cos, -sin, 0.0], [sin, cos, 0.0], [0.0, 0.0, 1.0]])
