@@ -177,15 +177,30 @@ class ObjectDetector:
         camera: The levelled camera (the robot's head RGB-D camera).
         legend: The objects' colours.
         region: The work surface.
+        one_per_colour: Each legend colour names one object (its regions are merged);
+            else each connected region of a colour is an object.
     """
 
-    def __init__(self, camera: LevelledCamera, legend: ColourLegend, region: WorkRegion) -> None:
+    def __init__(
+        self,
+        camera: LevelledCamera,
+        legend: ColourLegend,
+        region: WorkRegion,
+        one_per_colour: bool = True,
+    ) -> None:
         self.camera = camera
+        self.one_per_colour = one_per_colour
         self.legend = legend
         self.region = region
         hues = legend.hues
         self._names = list(hues)
-        self._hues = np.array([hues[name][0] for name in self._names])
+        distances = hue_distance(
+            np.arange(180)[:, None], np.array([hues[name][0] for name in self._names])[None]
+        )
+        nearest = np.argmin(distances, axis=1)
+        close = distances[np.arange(180), nearest] <= HUE_TOLERANCE
+        self._hue_labels = np.where(close, nearest, -1)
+        """Legend index of each OpenCV hue 0..179 (``-1``: no legend colour)."""
 
     def close(self) -> None:
         """Free the camera's rendering context."""
@@ -196,25 +211,36 @@ class ObjectDetector:
         return self.measure(self.camera.capture(data))
 
     def measure(self, capture: Capture) -> list[SeenObject]:
-        """Return every legend object in ``capture``, by name order."""
-        labels = self._label_pixels(capture)
-        normals = surface_normals(capture.points)
+        """Return every legend object in ``capture``, by name order.
+
+        Only the bounding box of the foreground is segmented further.
+        """
+        foreground = self._foreground(capture)
+        rows, columns = np.nonzero(foreground.any(axis=1))[0], np.nonzero(foreground.any(axis=0))[0]
+        if not len(rows):
+            return []
+        box = (slice(rows[0], rows[-1] + 2), slice(columns[0], columns[-1] + 2))
+        points = capture.points[box]
+        labels = self._label_pixels(capture.rgb[box], foreground[box])
+        normals = surface_normals(points)
         found = []
         for index, name in enumerate(self._names):
             mask = (labels == index).astype(np.uint8)
+            if not mask.any():
+                continue
             count, regions, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
-            for region in range(1, count):
-                if stats[region, cv2.CC_STAT_AREA] >= MIN_PIXELS:
-                    pixels = regions == region
-                    found.append(
-                        self._measure_object(name, capture.points[pixels], normals[pixels], capture)
-                    )
+            parts = [r for r in range(1, count) if stats[r, cv2.CC_STAT_AREA] >= MIN_PIXELS]
+            if self.one_per_colour and parts:
+                parts = [parts]  # an occluder may cut the one object of a colour in two
+            for part in parts:
+                pixels = np.isin(regions, part)
+                found.append(self._measure_object(name, points[pixels], normals[pixels], capture))
         return found
 
-    def _label_pixels(self, capture: Capture) -> np.ndarray:
+    def _foreground(self, capture: Capture) -> np.ndarray:
         region = self.region
         points = capture.points
-        foreground = (
+        return (
             capture.seen
             & (points[..., 2] > region.height + SURFACE_CLEARANCE)
             & (points[..., 0] >= region.x_range[0])
@@ -222,12 +248,12 @@ class ObjectDetector:
             & (points[..., 1] >= region.y_range[0])
             & (points[..., 1] <= region.y_range[1])
         )
-        hsv = cv2.cvtColor(np.ascontiguousarray(capture.rgb), cv2.COLOR_RGB2HSV)
-        distances = hue_distance(hsv[..., :1], self._hues[None, None, :])
-        nearest = np.argmin(distances, axis=-1)
-        close = np.take_along_axis(distances, nearest[..., None], axis=-1)[..., 0]
-        keep = foreground & (hsv[..., 1] >= MIN_SATURATION) & (close <= HUE_TOLERANCE)
-        return np.where(keep, nearest, -1)
+
+    def _label_pixels(self, rgb: np.ndarray, foreground: np.ndarray) -> np.ndarray:
+        """Legend index of each foreground pixel by its hue (``-1``: none)."""
+        hsv = cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2HSV)
+        keep = foreground & (hsv[..., 1] >= MIN_SATURATION)
+        return np.where(keep, self._hue_labels[hsv[..., 0]], -1)
 
     def _measure_object(
         self, name: str, points: np.ndarray, normals: np.ndarray, capture: Capture

@@ -22,6 +22,7 @@ from worlds.registry import get_world
 #: World name -> ``"module:Class"`` of its stage (scene, skills and perception).
 STAGES: dict[str, str] = {
     "two_rooms": "scenes.two_rooms_stage:TwoRoomsStage",
+    "blocks": "scenes.blocks_stage:BlocksStage",
 }
 
 

@@ -1,0 +1,212 @@
+"""Blocks on the MuJoCo backend: random actions, perception errors, learning, held-out runs.
+
+Usage: ``MUJOCO_GL=egl python -m benchmarks.stacking_physics [--actions N] [--seed S]
+[--replay K] [--learn] [--held-out K]``.
+
+* Random actions: random instances of 2 to 7 blocks (``Blocks.random``), a new one
+  every :data:`EPISODE` actions; each action drawn uniformly from the five (so legal
+  and illegal moves mix) runs on the physics backend with the cross-check on. Prints
+  the perception mismatches, the wall time per physical action (median, 90th
+  percentile; legal and refused apart) and the perceived block poses against the
+  simulator's (ground truth, used only here): position and yaw errors, median and
+  max, blocks with a visible top and covered blocks apart.
+* ``--replay K``: for the first K moves, the ratio of the move's wall time (skills,
+  IK and perception) to a raw ``mj_step`` replay of the same actuator commands.
+* ``--learn``: learns blocks with ``--algo memory`` and ``--algo reversing`` on both
+  backends; prints wall times and whether policy, physical actions and episodes agree.
+* ``--held-out K``: runs the memory-learned policy on K random instances of 5 to 7
+  blocks on physics, every action cross-checked (needs ``--learn``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+
+import mujoco
+import numpy as np
+
+from learner.evaluate import random_instances
+from learner.executor import execute
+from learner.learn import learn
+from learner.options import LearnOptions
+from scenes.blocks_stage import BlocksStage
+from scenes.errors import PerceptionMismatchError, SkillFailedError
+from scenes.physical_env import PhysicalEnv
+from worlds.blocks import Blocks
+from worlds.env import StepResult
+
+EPISODE = 30
+"""Random actions on one instance before the next."""
+SIZES = (2, 7)
+"""Fewest and most blocks of the random instances."""
+
+
+class TimedEnv(PhysicalEnv):
+    """A PhysicalEnv on the blocks stage that times every physical action."""
+
+    def __init__(self) -> None:
+        super().__init__(BlocksStage())
+        self.seconds: dict[bool, list[float]] = {True: [], False: []}
+
+    def act(self, action: str) -> StepResult:
+        """Time one action, skills and perception together (physical ones kept)."""
+        began = time.perf_counter()
+        outcome = super().act(action)
+        if self.world.action(action).kind == "physical":
+            self.seconds[outcome.changed].append(time.perf_counter() - began)
+        return outcome
+
+
+def _yaw_error(first: float, second: float) -> float:
+    """Yaw difference of square footprints (period a quarter turn), radians."""
+    return abs((first - second + np.pi / 4) % (np.pi / 2) - np.pi / 4)
+
+
+def pose_errors(stage: BlocksStage) -> list[tuple[bool, float, float]]:
+    """``(top visible, position error m, yaw error rad)`` of every block last seen."""
+    errors = []
+    for stack in stage.seen.stacks:
+        for item in stack:
+            position, rotation = stage.scene.object_pose(item.name)
+            yaw = float(np.arctan2(rotation[1, 0], rotation[0, 0]))
+            errors.append(
+                (
+                    item.top_visible,
+                    float(np.linalg.norm(item.position - position)),
+                    _yaw_error(item.yaw, yaw),
+                )
+            )
+    return errors
+
+
+def random_actions(count: int, rng: np.random.Generator) -> None:
+    """Run ``count`` random actions and print agreement, wall times and pose errors."""
+    env = TimedEnv()
+    mismatches, errors, done, physical = 0, [], 0, 0
+    while done < count:
+        instance = Blocks.random(rng, int(rng.integers(SIZES[0], SIZES[1] + 1)))
+        env.reset(instance)
+        errors += pose_errors(env.stage)
+        for _ in range(min(EPISODE, count - done)):
+            action = instance.actions[int(rng.integers(len(instance.actions)))]
+            done += 1
+            physical += action.kind == "physical"
+            try:
+                env.act(action.name)
+            except (PerceptionMismatchError, SkillFailedError) as error:
+                mismatches += 1
+                print(f"{type(error).__name__}: {error}")
+                break
+            if action.kind == "physical":
+                errors += pose_errors(env.stage)
+    env.close()
+    legal, refused = sorted(env.seconds[True]), sorted(env.seconds[False])
+    every = sorted(legal + refused)
+    print(
+        f"random actions: {done} ({physical} physical: {len(legal)} moves, "
+        f"{len(refused)} refused), mismatches or failed skills: {mismatches}"
+    )
+    for label, seconds in (("all physical", every), ("moves", legal), ("refused", refused)):
+        if seconds:
+            print(
+                f"wall per action, {label}: median {statistics.median(seconds):.3f} s, "
+                f"p90 {seconds[int(0.9 * len(seconds))]:.3f} s, max {seconds[-1]:.3f} s"
+            )
+    for label, visible in (("top visible", True), ("covered", False)):
+        chosen = [(p, y) for v, p, y in errors if v is visible]
+        if chosen:
+            position, yaw = np.array(chosen).T
+            print(
+                f"pose error, {label} ({len(chosen)} sightings): position median "
+                f"{1000 * np.median(position):.1f} mm, max {1000 * position.max():.1f} mm; "
+                f"yaw median {np.rad2deg(np.median(yaw)):.1f} deg, "
+                f"max {np.rad2deg(yaw.max()):.1f} deg"
+            )
+
+
+def replay_ratio(count: int, rng: np.random.Generator) -> None:
+    """Print the median ratio of a move's wall time to a raw ``mj_step`` replay."""
+    stage = BlocksStage()
+    ratios = []
+    while len(ratios) < count:
+        stage.reset(Blocks.random(rng, 5))
+        stage.perceive()
+        model, data = stage.scene.model, stage.scene.data
+        snapshot = mujoco.MjData(model)
+        mujoco.mj_copyData(snapshot, model, data)
+        commands: list[np.ndarray] = []
+        stage.observer = lambda observed, into=commands: into.append(observed.ctrl.copy())
+        began = time.perf_counter()
+        result = stage.act("MOVT")
+        stage.perceive()
+        wall = time.perf_counter() - began
+        stage.observer = None
+        if not result.done:
+            continue
+        steps = stage.scene.arms.runner.control_steps
+        began = time.perf_counter()
+        for command in commands:
+            snapshot.ctrl[:] = command
+            mujoco.mj_step(model, snapshot, nstep=steps)
+        ratios.append(wall / (time.perf_counter() - began))
+    stage.close()
+    print(
+        f"move wall / raw mj_step replay over {count} MOVT: median "
+        f"{statistics.median(ratios):.2f}, max {max(ratios):.2f}"
+    )
+
+
+def learn_both(held_out: int, rng: np.random.Generator) -> None:
+    """Learn on both backends with memory and reversing; run held-out instances."""
+    for algo in ("memory", "reversing"):
+        options = LearnOptions(algo=algo)
+        began = time.perf_counter()
+        symbolic = learn(Blocks, None, options)
+        symbolic_wall = time.perf_counter() - began
+        env = PhysicalEnv(BlocksStage())
+        began = time.perf_counter()
+        physics = learn(Blocks, None, options, env=env)
+        physics_wall = time.perf_counter() - began
+        same = (
+            symbolic.policy.to_json() == physics.policy.to_json()
+            and symbolic.physical_actions == physics.physical_actions
+            and symbolic.episodes == physics.episodes
+        )
+        print(
+            f"learn {algo}: physics {physics_wall:.0f} s ({physics.physical_actions} physical "
+            f"actions, {physics.episodes} episodes), symbolic {symbolic_wall:.1f} s "
+            f"({symbolic.physical_actions}, {symbolic.episodes}); same policy, actions and "
+            f"episodes: {same}"
+        )
+        if algo == "memory" and held_out:
+            instances = list(random_instances(Blocks, held_out, (5, 7), rng))
+            runs = [execute(physics.policy, env, instance) for instance in instances]
+            print(
+                f"held-out (5-7 blocks) on physics: {sum(r.solved for r in runs)}/{len(runs)} "
+                f"solved, every action cross-checked"
+            )
+        env.close()
+
+
+def main() -> None:
+    """Run and print the figures."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--actions", type=int, default=2000)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--replay", type=int, default=0)
+    parser.add_argument("--learn", action="store_true")
+    parser.add_argument("--held-out", type=int, default=0)
+    args = parser.parse_args()
+    rng = np.random.default_rng(args.seed)
+    if args.actions:
+        random_actions(args.actions, rng)
+    if args.replay:
+        replay_ratio(args.replay, rng)
+    if args.learn:
+        learn_both(args.held_out, rng)
+
+
+if __name__ == "__main__":
+    main()

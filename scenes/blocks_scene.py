@@ -1,0 +1,184 @@
+"""The blocks world's table: the robot before a row of places holding named block stacks.
+
+The robot stands at the workbench table (:mod:`scenes.workbench`); the table carries
+a row of :data:`MAX_BLOCKS` places along the base y axis (enough for every block on
+the table), each stack on one place, and a hand-over place in the middle of the row.
+Each block is a cube printed in its own colour of the scene's legend (its name, as
+the camera reads it) with an RFID tag at its centre (its name, as the hand's reader
+reads it after a grasp).
+
+Bodies at rest sleep (MuJoCo's sleeping islands): blocks nobody touches cost no
+contact solving, and wake when a hand or another body touches them.
+
+The robot looks at the table with its arms spread to the sides (:data:`LOOK_ARM`), so
+the head camera sees every place; the arms come back there after every move.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import mujoco
+import numpy as np
+
+from perception.objects import ColourLegend, WorkRegion, spread_colours
+from perception.rfid import TAG_PREFIX
+from robot_model.home import ROBOT_PREFIX
+from scenes.workbench import (
+    ROBOT_POSITION,
+    TABLE_HEIGHT,
+    TABLE_X,
+    FreeObject,
+    Workbench,
+    build_workbench_mjcf,
+)
+from skills.arm.arms import Arms
+from skills.arm.ik import SIDES
+from skills.arm.motion import MovePhase, run_phases
+from skills.arm.result import ArmResult
+
+BLOCK_EDGE = 0.04
+"""Edge of every block, metres."""
+MAX_BLOCKS = 10
+"""Most blocks a scene holds (the places of a wider row would be out of reach)."""
+PLACE_X = 0.34
+"""Distance of the row of places ahead of the base, metres (the hands' table band)."""
+PLACES_HALF_SPAN = 0.36
+"""The row runs from ``-PLACES_HALF_SPAN`` (right) to ``+PLACES_HALF_SPAN`` (left), m."""
+HEAD_TILT = 0.75
+"""Head tilt of the robot looking at the table, radians (down)."""
+LOOK_ARM = (0.1, 1.5, 0.0, -2.0, 0.0, 1.0, 0.0)
+"""Left arm joints (shoulder pitch, roll, yaw, elbow, forearm roll, wrist pitch, wrist
+roll) of the looking posture, radians; the right arm mirrors them. The hand is out of
+the head camera's view, 0.70 m high, above the tallest stack the hands reach."""
+LOOK_HEIGHT = 0.70
+"""Height a hand rises to, straight up, before swinging to the looking posture, m."""
+LOOK_BUDGET = 4.0
+"""Simulated-time budget of going back to the looking posture, seconds."""
+MIRRORED_JOINTS = (1, 2, 4, 6)
+"""Arm joints whose sign flips from the left arm to the right."""
+IMAGE_SIZE = (320, 240)
+"""Width and height of the head camera's perception images, pixels."""
+BLOCK_MASS = 0.08
+"""Mass of a block, kilograms."""
+
+
+def look_posture() -> np.ndarray:
+    """Return the ``(14,)`` arm joints of the looking posture (left arm, then right)."""
+    right = [(-a if i in MIRRORED_JOINTS else a) for i, a in enumerate(LOOK_ARM)]
+    return np.array([*LOOK_ARM, *right])
+
+
+def places() -> np.ndarray:
+    """Return the ``(MAX_BLOCKS, 2)`` centres ``(x, y)`` of the stack places, metres.
+
+    Half lie left of the base axis (the left hand's), half right (the right hand's),
+    left to right; the middle of the row is the hand-over place (:func:`hand_over`).
+    """
+    ys = np.linspace(PLACES_HALF_SPAN, -PLACES_HALF_SPAN, MAX_BLOCKS + 1)
+    ys = np.delete(ys, MAX_BLOCKS // 2)
+    return np.column_stack([np.full(MAX_BLOCKS, PLACE_X), ys])
+
+
+def hand_over() -> np.ndarray:
+    """Return the ``(2,)`` hand-over place in the middle of the row, which both hands reach."""
+    return np.array([PLACE_X, 0.0])
+
+
+def work_region() -> WorkRegion:
+    """The table top as perception's work region (the arms' looking posture lies outside)."""
+    half_span = PLACES_HALF_SPAN + BLOCK_EDGE
+    return WorkRegion(TABLE_HEIGHT, TABLE_X, (-half_span, half_span))
+
+
+def legend(names: Sequence[str]) -> ColourLegend:
+    """The colour of each block, evenly spread hues in name order."""
+    return ColourLegend(dict(zip(sorted(names), spread_colours(len(names)), strict=True)))
+
+
+class BlocksScene(Workbench):
+    """The compiled table with one block per name, the robot looking at it.
+
+    Args:
+        names: The block names (a scene is built per set of names).
+    """
+
+    def __init__(self, names: Sequence[str]) -> None:
+        self.names = tuple(sorted(names))
+        if len(set(self.names)) != len(self.names) or not self.names:
+            raise ValueError(f"block names must be distinct and not empty, got {names!r}")
+        if len(self.names) > MAX_BLOCKS:
+            raise ValueError(f"at most {MAX_BLOCKS} blocks fit the table, got {len(self.names)}")
+        self.legend = legend(self.names)
+        self.places = places()
+        half = BLOCK_EDGE / 2
+        blocks = tuple(
+            FreeObject(
+                name, (half, half, half), (*place, TABLE_HEIGHT + half), 0.0, BLOCK_MASS, (*rgb, 1)
+            )
+            for place, (name, rgb) in zip(self.places, self.legend.colours.items(), strict=False)
+        )
+        arena = build_workbench_mjcf(blocks)
+        for name in self.names:
+            arena.find("body", name).add("site", name=f"{TAG_PREFIX}{name}", size=(0.004,))
+        super().__init__(arena)
+        self.model.opt.enableflags |= int(mujoco.mjtEnableBit.mjENBL_SLEEP)
+
+    def reset(self) -> None:
+        """Reset the robot to its looking posture; blocks keep their compiled poses.
+
+        The ready posture of the workbench stays the arms' nominal posture (IK retries
+        start from it); the looking posture is where :meth:`look` parks them.
+        """
+        super().reset()
+        model, data = self.model, self.data
+        tilt = model.joint(f"{ROBOT_PREFIX}head_tilt")
+        data.qpos[tilt.qposadr[0]] = HEAD_TILT
+        data.ctrl[model.actuator(f"{ROBOT_PREFIX}head_tilt").id] = HEAD_TILT
+        self._set_arm_joints(look_posture())
+
+    def arrange(self, stacks: Sequence[Sequence[str]]) -> None:
+        """Reset the scene with ``stacks`` on places spread along the table, left first.
+
+        This is the only time block poses are written.
+
+        Raises:
+            ValueError: If the stacks do not hold every block exactly once.
+        """
+        if sorted(b for s in stacks for b in s) != list(self.names):
+            raise ValueError(f"stacks {stacks!r} do not hold the blocks {self.names}")
+        self.reset()
+        model, data = self.model, self.data
+        spread = np.round(np.linspace(0, MAX_BLOCKS - 1, len(stacks) + 2)[1:-1]).astype(int)
+        for place, stack in zip(self.places[spread], stacks, strict=True):
+            for height, name in enumerate(stack):
+                address = model.joint(name).qposadr[0]
+                centre = (*place, TABLE_HEIGHT + BLOCK_EDGE * (height + 0.5))
+                data.qpos[address : address + 3] = ROBOT_POSITION + np.array(centre)
+                data.qpos[address + 3 : address + 7] = (1.0, 0.0, 0.0, 0.0)
+        data.qvel[:] = 0.0
+        mujoco.mj_forward(model, data)
+
+    def look(self, side: str) -> ArmResult:
+        """Bring one arm back to the looking posture: straight up to :data:`LOOK_HEIGHT`
+        (clear of every stack), then a joint move."""
+        arms = self.arms
+        arms.kinematics.set_torso_lift(arms.io.torso_lift())
+        rise = LOOK_HEIGHT - arms.kinematics.hand_pose(side, arms.reference)[0][2]
+        arm = slice(0, 7) if side == SIDES[0] else slice(7, 14)
+
+        def posture(arms: Arms) -> np.ndarray:
+            target = np.array(arms.reference)
+            target[arm] = look_posture()[arm]
+            return target
+
+        phases = [MovePhase(posture)]
+        if rise > 0:
+            phases.insert(0, MovePhase(lambda arms: arms.line_path(side, np.array([0, 0, rise]))))
+        return run_phases(arms, phases, LOOK_BUDGET)
+
+    def hand_reader(self, side: str) -> str:
+        """Name of the RFID reader site in a hand."""
+        if side not in SIDES:
+            raise ValueError(f"no hand {side!r}; hands: {', '.join(SIDES)}")
+        return f"{ROBOT_PREFIX}{side}_hand_rfid_reader"

@@ -1,0 +1,399 @@
+"""The blocks world acted out by the robot: one-hand moves of blocks seen by the head camera.
+
+A :class:`BlocksStage` owns the table scene of one set of blocks
+(:mod:`scenes.blocks_scene`), the object detector (:mod:`perception.objects`) and the
+robot's mental state (the focus pointer and the virtual sticker, 5.3). Every physical
+action starts from what the head camera sees:
+
+* ``MOVT`` moves the focus stack's top block to a free place on the table;
+* ``MOVS`` moves the stickered block onto the focus stack's top block;
+* ``MOV.X.Y`` (the undo moves of reversing learning) moves block X onto Y or the table.
+
+A move is a grasp, a carry and a put by the hand on the block's side of the table,
+then both arms park in the looking posture; when the destination lies on the other
+side, the first hand puts the block on the hand-over place in the middle and the other
+hand carries it on. After each grasp the hand's RFID reader must read the tag of the
+block the camera named. A move the seed calls illegal is refused from what the camera
+sees, before anything moves, with a :class:`Refusal`.
+
+Focus actions are mental: the pointer and the sticker move by the world's own rules
+over the perceived stacks (:meth:`worlds.blocks.Blocks.step`); nothing moves.
+"""
+
+from __future__ import annotations
+
+import enum
+from collections.abc import Callable
+
+import mujoco
+import numpy as np
+
+from perception.errors import FeatureNotSeenError
+from perception.levelled_camera import LevelledCamera
+from perception.objects import ObjectDetector, SeenObject, Stacks, build_stacks, free_places
+from perception.rfid import RfidReader
+from robot_model.home import ROBOT_PREFIX
+from scenes.blocks_scene import BLOCK_EDGE, IMAGE_SIZE, BlocksScene, hand_over, work_region
+from scenes.stage import Percept
+from scenes.workbench import TABLE_HEIGHT
+from skills.arm.grasp import grasp
+from skills.arm.ik import SIDES
+from skills.arm.motion import MovePhase, run_phases
+from skills.arm.put import put
+from skills.arm.result import ArmResult
+from skills.result import SkillResult, SkillStatus
+from worlds.blocks import Blocks, BlocksConfig
+from worlds.blocks_layouts import TABLE, canonical
+
+TAG_RANGE = 0.05
+"""Read range of a hand's RFID reader: only the tag of the block in the hand, metres."""
+
+
+MOVE_BUDGET = 8.0
+"""Simulated-time budget of each grasp and each put, seconds (a transfer from the
+looking posture is long)."""
+
+
+CLOSING_YAW = 0.01
+"""Closing direction of the left hand on a block square to the row, and the yaw the
+left hand puts blocks down with, radians (just above zero: ``grasp.closing_yaw``
+keeps it); the right hand's is its mirror image."""
+SQUARING_YAW = 0.15
+"""Largest yaw below zero the closing fingers square up, radians."""
+
+
+CARRY_CLEARANCE = 0.03
+"""Height a carried block's bottom keeps above the tallest stack, metres."""
+LIFT_BUDGET = 2.0
+"""Simulated-time budget of lifting a grasped block clear, seconds."""
+
+
+FOREARM_REACH = 0.1
+"""How far outward of the hand a forearm reaching down passes over the row, metres."""
+REGRIP_FORCE = 1.2
+"""Least fingertip force of a balanced grip, newtons: a weaker finger means the block
+sits off-centre in the fingers, so it is put back and grasped again."""
+
+
+class Refusal(enum.Enum):
+    """Why a move was refused (nothing moved)."""
+
+    NO_STICKER = "no block carries the sticker"
+    NOT_CLEAR = "the block to move has another block on it"
+    SAME_STACK = "the stickered block is in the focus stack"
+    SINGLE_BLOCK = "the focus stack is a single block on the table"
+    TARGET_NOT_CLEAR = "the target block has another block on it"
+    ONTO_ITSELF = "a block cannot go onto itself"
+
+
+def refused(refusal: Refusal) -> SkillResult:
+    """The result of a move refused before anything moved."""
+    return SkillResult(SkillStatus.REFUSED, f"{refusal.name}: {refusal.value}", 0.0, 0)
+
+
+def hand_for(y: float) -> str:
+    """The hand on the side of the table where ``y`` lies (left for ``y >= 0``)."""
+    return SIDES[0] if y >= 0 else SIDES[1]
+
+
+def grasp_yaw(yaw: float, side: str) -> float:
+    """The closing direction of a hand's fingers on a block of ``yaw``, radians.
+
+    The fingers close along the row's normal (+x), so the open fingers stay clear of
+    the neighbouring places: the block's yaw turned by quarter turns into
+    ``[-pi/4, pi/4)``. The left hand reaches high stacks only with its wrist turned
+    to a closing direction just above zero, the right hand just below a half turn (the
+    mirror image), so a yaw a little on the wrong side of zero (up to
+    :data:`SQUARING_YAW`) is taken as :data:`CLOSING_YAW`: the closing fingers square
+    the block up.
+    """
+    mirror = 1.0 if side == SIDES[0] else -1.0
+    square = float((mirror * yaw + np.pi / 4) % (np.pi / 2) - np.pi / 4)
+    closing = square + np.pi / 2 if square < -SQUARING_YAW else max(square, CLOSING_YAW)
+    return closing if mirror > 0 else np.pi - closing
+
+
+class BlocksStage:
+    """The robot at the table of a blocks-world instance."""
+
+    see_through: tuple[str, ...] = ()
+    """No material needs drawing translucent."""
+    video_cameras: tuple[str, ...] = ()
+    """No fixed scene camera: videos follow the robot's base."""
+
+    def __init__(self) -> None:
+        self.scene: BlocksScene | None = None
+        self.detector: ObjectDetector | None = None
+        self.world: Blocks | None = None
+        self.focus_block = ""
+        self.sticker: str | None = None
+        self._readers: dict[str, RfidReader] = {}
+        self._last_look: Stacks | None = None
+        self._built: dict[tuple[str, ...], tuple[BlocksScene, ObjectDetector, dict]] = {}
+        self.observer: Callable[[mujoco.MjData], None] | None = None
+        """Called after every control period of a skill (videos record through it)."""
+
+    def close(self) -> None:
+        """Free the rendering contexts of every scene built."""
+        for _, detector, _ in self._built.values():
+            detector.close()
+        self._built.clear()
+        self.scene = self.detector = None
+
+    def reset(self, world: Blocks) -> None:
+        """Set the blocks out in ``world``'s start stacks; focus on the left stack's bottom.
+
+        A scene is built once per set of block names and reset afterwards.
+        """
+        names = tuple(sorted(world.blocks))
+        if names not in self._built:
+            scene = BlocksScene(names)
+            camera = LevelledCamera(scene.model, ROBOT_PREFIX, "head_rgbd", *IMAGE_SIZE)
+            readers = {
+                side: RfidReader(scene.model, scene.hand_reader(side), TAG_RANGE) for side in SIDES
+            }
+            self._built[names] = (
+                scene,
+                ObjectDetector(camera, scene.legend, work_region()),
+                readers,
+            )
+        self.scene, self.detector, self._readers = self._built[names]
+        self.scene.arrange(world.stacks)
+        self._last_look = None
+        self.scene.arms.runner.observer = self._observe
+        self.world = world
+        self.focus_block, self.sticker = world.stacks[0][0], None
+
+    def _observe(self, data: mujoco.MjData) -> None:
+        if self.observer is not None:
+            self.observer(data)
+
+    # ------------------------------------------------------------ perception
+    def look(self) -> Stacks:
+        """The stacks the head camera sees now (the last look while nothing has moved).
+
+        Raises:
+            FeatureNotSeenError: If a block is unseen, or seen neither on the table nor
+                on another block.
+        """
+        if self._last_look is not None:
+            return self._last_look
+        stacks = build_stacks(self.detector.detect(self.scene.data), TABLE_HEIGHT)
+        seen = sorted(item.name for stack in stacks.stacks for item in stack)
+        if stacks.loose or seen != list(self.scene.names):
+            missing = sorted(set(self.scene.names) - set(seen))
+            loose = [
+                f"{item.name} (bottom {item.bottom:.3f} m at {np.round(item.position[:2], 3)})"
+                for item in stacks.loose
+            ]
+            raise FeatureNotSeenError(f"blocks unseen {missing}, not standing {loose}")
+        self._last_look = stacks
+        return stacks
+
+    @property
+    def seen(self) -> Stacks:
+        """The stacks of the last look (looking now if anything moved since)."""
+        return self.look()
+
+    def _config(self, stacks: Stacks) -> BlocksConfig:
+        return BlocksConfig(canonical(stacks.names()), self.focus_block, self.sticker)
+
+    def perceive(self) -> Percept[BlocksConfig]:
+        """Return the perceived stacks with the mental state, and the features."""
+        return self._percept(self._config(self.look()))
+
+    def expected(self, config: BlocksConfig) -> Percept[BlocksConfig]:
+        """Return what the robot should perceive in ``config``."""
+        return self._percept(config)
+
+    def _percept(self, config: BlocksConfig) -> Percept[BlocksConfig]:
+        quantities = {
+            "stacks": config.stacks,
+            "focus": config.focus,
+            "sticker": config.sticker,
+        }
+        return Percept(config, quantities, self.world.features(config))
+
+    # ----------------------------------------------------------- the actions
+    def focus(self, action: str) -> SkillResult:
+        """Move the focus pointer or the sticker over the perceived stacks; nothing moves."""
+        config = self.world.step(self._config(self.look()), action)
+        self.focus_block, self.sticker = config.focus, config.sticker
+        return SkillResult(SkillStatus.DONE, "", 0.0, 0)
+
+    def act(self, action: str) -> SkillResult:
+        """Run the move of ``action`` (``MOVT``, ``MOVS`` or ``MOV.X.Y``), or refuse it."""
+        self.world.action(action)  # raises for an unknown action
+        stacks = self.look()
+        before = self._config(stacks)
+        if action == "MOVT":
+            result = self._move_top(stacks)
+        elif action == "MOVS":
+            result = self._move_sticker(stacks)
+        else:
+            _, block, target = action.split(".")
+            result = self._move(stacks, block, None if target == TABLE else target)
+        if result.done:
+            mental = self.world.step(before, action)
+            self.focus_block, self.sticker = mental.focus, mental.sticker
+        return result
+
+    def _move_top(self, stacks: Stacks) -> SkillResult:
+        stack = stacks.stacks[self._find(stacks, self.focus_block)[0]]
+        if len(stack) == 1:
+            return refused(Refusal.SINGLE_BLOCK)
+        return self._carry(stacks, stack[-1], None)
+
+    def _move_sticker(self, stacks: Stacks) -> SkillResult:
+        if self.sticker is None:
+            return refused(Refusal.NO_STICKER)
+        index, height = self._find(stacks, self.sticker)
+        focus_index = self._find(stacks, self.focus_block)[0]
+        if index == focus_index:
+            return refused(Refusal.SAME_STACK)
+        if height != len(stacks.stacks[index]) - 1:
+            return refused(Refusal.NOT_CLEAR)
+        return self._carry(stacks, stacks.stacks[index][-1], stacks.stacks[focus_index][-1])
+
+    def _move(self, stacks: Stacks, block: str, target: str | None) -> SkillResult:
+        index, height = self._find(stacks, block)
+        if height != len(stacks.stacks[index]) - 1:
+            return refused(Refusal.NOT_CLEAR)
+        if target is None:
+            if height == 0:
+                return refused(Refusal.SINGLE_BLOCK)
+            return self._carry(stacks, stacks.stacks[index][-1], None)
+        if target == block:
+            return refused(Refusal.ONTO_ITSELF)
+        target_index, target_height = self._find(stacks, target)
+        if target_height != len(stacks.stacks[target_index]) - 1:
+            return refused(Refusal.TARGET_NOT_CLEAR)
+        return self._carry(stacks, stacks.stacks[index][-1], stacks.stacks[target_index][-1])
+
+    @staticmethod
+    def _find(stacks: Stacks, block: str) -> tuple[int, int]:
+        where = stacks.find(block)
+        if where is None:
+            raise FeatureNotSeenError(f"block {block!r} is not seen")
+        return where
+
+    # ------------------------------------------------------------ the motion
+    def _carry(self, stacks: Stacks, block: SeenObject, onto: SeenObject | None) -> SkillResult:
+        """Carry ``block`` onto ``onto`` (or to a free place on its side of the table)."""
+        objects = [item for stack in stacks.stacks for item in stack]
+        side = hand_for(float(block.position[1]))
+        if onto is None:
+            destination = self._free_place(objects, side)
+            if destination is None:  # no free place on this side: the other side's
+                destination = self._free_place(objects, SIDES[1 - SIDES.index(side)])
+            surface = TABLE_HEIGHT
+        else:
+            destination, surface = onto.position[:2], onto.top
+        self._last_look = None  # the arms move
+        results = []
+        if hand_for(float(destination[1])) != side:
+            results.append(self._pick_and_place(stacks, side, block, hand_over(), TABLE_HEIGHT))
+            if not results[-1].done:
+                return _total(results)
+            block = self._seen(block.name)
+            side = hand_for(float(destination[1]))
+        results.append(self._pick_and_place(stacks, side, block, destination, surface))
+        return _total(results)
+
+    def _free_place(self, objects: list[SeenObject], side: str) -> np.ndarray | None:
+        """The free place on ``side`` whose outward neighbours stand lowest (the hand's
+        forearm reaches in over them), nearest the middle among equals."""
+        places = self.scene.places
+        free = set(free_places(places, objects, BLOCK_EDGE / 2))
+        mine = [i for i in free if hand_for(float(places[i, 1])) == side]
+
+        def outward_top(index: int) -> float:
+            y = abs(float(places[index, 1]))
+            beside = [
+                item.top
+                for item in objects
+                if hand_for(float(item.position[1])) == side
+                and y < abs(float(item.position[1])) <= y + FOREARM_REACH
+            ]
+            return max(beside, default=TABLE_HEIGHT)
+
+        ranked = sorted(mine, key=lambda i: (outward_top(i), abs(float(places[i, 1]))))
+        return places[ranked[0]] if ranked else None
+
+    def _seen(self, name: str) -> SeenObject:
+        for item in self.detector.detect(self.scene.data):
+            if item.name == name:
+                return item
+        raise FeatureNotSeenError(f"block {name!r} is not seen")
+
+    def _lift_clear(self, stacks: Stacks, side: str, block: SeenObject) -> ArmResult:
+        """Lift the held ``block`` straight up until its bottom clears every stack by
+        :data:`CARRY_CLEARANCE` (the transfer of ``put`` then carries it across at
+        that height)."""
+        arms = self.scene.arms
+        others = [[item for item in stack if item.name != block.name] for stack in stacks.stacks]
+        tallest = max((stack[-1].top for stack in others if stack), default=TABLE_HEIGHT)
+        arms.kinematics.set_torso_lift(arms.io.torso_lift())
+        hand = arms.kinematics.hand_pose(side, arms.reference)[0]
+        rise = tallest + 2 * block.half_size[2] + CARRY_CLEARANCE - hand[2]
+        if rise <= 0:
+            return ArmResult(SkillResult(SkillStatus.DONE, "", 0.0, 0))
+        phase = MovePhase(lambda arms: arms.line_path(side, np.array([0.0, 0.0, rise])), (side,))
+        return run_phases(arms, [phase], LIFT_BUDGET)
+
+    def _grasp_balanced(self, side: str, block: SeenObject, yaw: float) -> list[ArmResult]:
+        """Grasp ``block``; if the grip is unbalanced (:data:`REGRIP_FORCE`), put it back
+        where it stood, look again and grasp it once more."""
+        arms = self.scene.arms
+
+        def attempt(item: SeenObject) -> ArmResult:
+            size = item.half_size
+            return grasp(
+                arms, side, item.position, yaw, size[0], size[2], budget_seconds=MOVE_BUDGET
+            )
+
+        steps = [attempt(block)]
+        if steps[-1].done and min(arms.io.fingertip_forces(side)) < REGRIP_FORCE:
+            steps.append(put(arms, side, block.position, yaw, budget_seconds=MOVE_BUDGET))
+            if steps[-1].done:
+                steps.append(self.scene.look(side))
+            if steps[-1].done:
+                steps.append(attempt(self._seen(block.name)))
+        return steps
+
+    def _pick_and_place(
+        self,
+        stacks: Stacks,
+        side: str,
+        block: SeenObject,
+        destination: np.ndarray,
+        surface: float,
+    ) -> SkillResult:
+        """Grasp ``block`` with one hand, check its tag, put it on ``surface`` at
+        ``destination`` and park both arms in the looking posture."""
+        arms = self.scene.arms
+        yaw = grasp_yaw(block.yaw, side)
+        steps = self._grasp_balanced(side, block, yaw)
+        if steps[-1].done:
+            tag = self._readers[side].read(self.scene.data)
+            if tag != block.name:
+                reason = f"the {side} hand reads tag {tag!r}, the camera saw {block.name!r}"
+                return _total([s.result for s in steps], failed=reason)
+            steps.append(self._lift_clear(stacks, side, block))
+        if steps[-1].done:
+            centre = np.array([*destination, surface + block.half_size[2]])
+            steps.append(put(arms, side, centre, grasp_yaw(0.0, side), budget_seconds=MOVE_BUDGET))
+        if steps[-1].done:
+            steps.append(self.scene.look(side))
+        failed = None if steps[-1].done else f"{side} hand: {steps[-1].result.reason}"
+        return _total([s.result for s in steps], failed=failed)
+
+
+def _total(results: list[SkillResult], failed: str | None = None) -> SkillResult:
+    """One result for a sequence of skills: failed if ``failed`` (or a part failed)."""
+    seconds = sum(r.sim_seconds for r in results)
+    steps = sum(r.steps for r in results)
+    if failed is None and all(r.done for r in results):
+        return SkillResult(SkillStatus.DONE, "", seconds, steps)
+    reason = failed or next(r.reason for r in results if not r.done)
+    return SkillResult(SkillStatus.FAILED, reason, seconds, steps)
