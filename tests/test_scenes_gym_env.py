@@ -11,11 +11,9 @@ from scenes.registry import scene_worlds
 
 def test_importing_scenes_registers_a_mujoco_env_for_every_world_with_a_scene():
     assert worlds and scenes
-    assert scene_worlds() == ["two_rooms"]
-    assert "deictic/TwoRooms-MuJoCo-v0" in gymnasium.registry
-    assert gymnasium.registry["deictic/TwoRooms-MuJoCo-v0"].entry_point == (
-        "scenes.gym_env:MuJoCoDeicticEnv"
-    )
+    assert {"two_rooms", "blocks"} <= set(scene_worlds())
+    for identifier in ("deictic/TwoRooms-MuJoCo-v0", "deictic/Blocks-MuJoCo-v0"):
+        assert gymnasium.registry[identifier].entry_point == "scenes.gym_env:MuJoCoDeicticEnv"
 
 
 def test_the_symbolic_two_rooms_env_passes_the_gymnasium_checker():
