@@ -7,8 +7,10 @@ forward kinematics, IMU levelling) is segmented with OpenCV:
   than :data:`SURFACE_CLEARANCE` above the work surface inside the work region;
 * **identity by colour**: each object has a printed colour of the scene's legend (a
   saturated hue, :class:`ColourLegend`); a foreground pixel takes the legend colour
-  of the nearest hue within :data:`HUE_TOLERANCE`; each connected region of one
-  colour is one object (objects of one colour must not touch).
+  of the nearest hue within :data:`HUE_TOLERANCE`; each colour mask is opened
+  morphologically (blended edge pixels drop out); the regions of one colour are one
+  object (``one_per_colour``) or each region is one (objects of one colour must then
+  not touch).
 
 Each object is measured as an upright box: its top is the highest point, its bottom
 the lowest visible point; its footprint (centre, size, yaw) is the minimum-area
@@ -53,6 +55,9 @@ LEVEL_NORMAL = np.deg2rad(15.0)
 """Largest tilt of a surface normal from vertical on a top face, radians."""
 MIN_PIXELS = 6
 """Fewest pixels of a region that make an object."""
+_OPENING = np.ones((3, 3), np.uint8)
+"""Morphological opening of each colour mask: it removes the one-pixel lines where the
+edge between two objects blends their colours into a third legend hue."""
 MIN_TOP_PIXELS = 6
 """Fewest top-face pixels that measure the footprint from the top."""
 
@@ -228,6 +233,7 @@ class ObjectDetector:
             mask = (labels == index).astype(np.uint8)
             if not mask.any():
                 continue
+            mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, _OPENING)  # no blended edge lines
             count, regions, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
             parts = [r for r in range(1, count) if stats[r, cv2.CC_STAT_AREA] >= MIN_PIXELS]
             if self.one_per_colour and parts:

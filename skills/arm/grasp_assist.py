@@ -11,11 +11,12 @@ rule, applied every control period:
     has settled (its finger encoder moved less than ``SETTLED_TRAVEL`` in the last control
     period, so the object is centred between the fingers), both fingertip touch sensors of
     that hand read at least ``TOUCH_THRESHOLD``, and both fingers are in contact with the same
-    body that has a weld with this hand; it is switched OFF as
-    soon as the gripper is commanded open, when a fingertip has reported no contact for
-    ``RELEASE_PERIODS`` control periods in a row (50 ms: the touch reading is debounced), or
-    when the weld carries more than ``BREAK_FORCE`` (the assist is as strong as a firm pinch,
-    no stronger: a hard knock tears the object out of the hand).
+    body that has a weld with this hand; it is switched OFF as soon as the gripper is
+    commanded open, when a fingertip has reported no contact (below ``CONTACT_FORCE``, or
+    neither fingertip firm) for ``RELEASE_PERIODS`` control periods in a row (50 ms: the
+    touch reading is debounced), or when the weld carries more than ``BREAK_FORCE`` (the
+    assist is as strong as a firm pinch, no stronger: a hard knock tears the object out of
+    the hand).
 
 Deciding *which* body to weld reads the contact list, like any scene mechanism; the decision
 to assist is made from the touch sensors, the gripper encoder and its command alone, and the
@@ -34,6 +35,11 @@ from skills.arm.io import ArmIO
 TOUCH_THRESHOLD: float = 0.5
 """Normal force on a fingertip touch sensor above which it reports contact, in newtons."""
 
+CONTACT_FORCE: float = 0.05
+"""Normal force on a fingertip touch sensor above which the fingertip is still in contact at
+all, in newtons: a held object pressed harder against one finger than the other (the weld
+fixes it a fraction of a millimetre off-centre) keeps a light touch on the other."""
+
 SETTLED_TRAVEL: float = 0.0001
 """Largest finger travel in one control period for the gripper to count as settled, in m."""
 
@@ -51,6 +57,16 @@ WELD_PREFIX: str = "grasp_assist"
 def fingertips_touch(arm_io: ArmIO, side: str) -> bool:
     """Returns whether both fingertip touch sensors of a hand report contact."""
     return min(arm_io.fingertip_forces(side)) >= TOUCH_THRESHOLD
+
+
+def fingertips_in_contact(arm_io: ArmIO, side: str) -> bool:
+    """Returns whether both fingertips of a hand still touch something, one of them firmly.
+
+    Both read at least ``CONTACT_FORCE`` and one at least ``TOUCH_THRESHOLD``: a grip whose
+    forces have come apart (one finger pressing, the other barely touching) still holds.
+    """
+    forces = arm_io.fingertip_forces(side)
+    return min(forces) >= CONTACT_FORCE and max(forces) >= TOUCH_THRESHOLD
 
 
 def add_assist_welds(
@@ -125,7 +141,7 @@ class GraspAssist:
                 if settled and self.rule_holds(side):
                     self._engage(side)
                 continue
-            touching = fingertips_touch(self.arm_io, side)
+            touching = fingertips_in_contact(self.arm_io, side)
             self._untouched[side] = 0 if touching else self._untouched[side] + 1
             opened = self.arm_io.gripper_command(side) >= self.arm_io.gripper_opening(side)
             if opened or self._untouched[side] >= RELEASE_PERIODS or self._overloaded(weld):

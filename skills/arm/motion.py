@@ -14,7 +14,7 @@ from typing import Protocol
 import numpy as np
 
 from skills.arm.arms import Arms
-from skills.arm.grasp_assist import TOUCH_THRESHOLD, fingertips_touch
+from skills.arm.grasp_assist import TOUCH_THRESHOLD, fingertips_in_contact, fingertips_touch
 from skills.arm.result import ArmFailure, ArmResult
 from skills.arm.trajectory import JointPath, JointTrajectory
 from skills.errors import SkillParameterError
@@ -66,8 +66,9 @@ class Guard(Protocol):
 
 
 def holds(arms: Arms, side: str) -> bool:
-    """Whether a hand holds something: both fingertips touch and the gripper is not closed."""
-    return fingertips_touch(arms.io, side) and arms.io.gripper_opening(side) > GRIPPER_CLOSED
+    """Whether a hand holds something: both fingertips touch it (one firmly, see
+    ``fingertips_in_contact``) and the gripper is not closed."""
+    return fingertips_in_contact(arms.io, side) and arms.io.gripper_opening(side) > GRIPPER_CLOSED
 
 
 class TouchGuard:
