@@ -1,0 +1,81 @@
+"""The blocks stage: moves from perception, refusals that move nothing, mental focus actions."""
+
+import numpy as np
+import pytest
+
+from scenes.blocks_stage import BlocksStage, Refusal, grasp_yaw
+from scenes.physical_env import PhysicalEnv
+from skills.result import SkillStatus
+from worlds.blocks import Blocks, BlocksConfig
+
+
+@pytest.fixture(scope="module")
+def env():
+    physical = PhysicalEnv(BlocksStage())
+    yield physical
+    physical.close()
+
+
+def _block_poses(stage: BlocksStage) -> np.ndarray:
+    return np.array([stage.scene.object_pose(name)[0] for name in stage.scene.names])
+
+
+def test_the_start_is_perceived_and_the_focus_is_on_the_left_stacks_bottom(env):
+    env.reset(Blocks([["B", "A"], ["C"]]))
+    assert env.state() == BlocksConfig(stacks=(("B", "A"), ("C",)), focus="B")
+
+
+def test_an_illegal_move_is_refused_with_its_reason_and_nothing_moves(env):
+    env.reset(Blocks([["A"], ["B", "C"]]))
+    stage = env.stage
+    before = _block_poses(stage)
+    single = stage.act("MOVT")  # the focus stack is the single block A
+    no_sticker = stage.act("MOVS")
+    assert single.status is SkillStatus.REFUSED and single.reason.startswith(
+        Refusal.SINGLE_BLOCK.name
+    )
+    assert no_sticker.status is SkillStatus.REFUSED
+    assert no_sticker.reason.startswith(Refusal.NO_STICKER.name)
+    assert single.steps == no_sticker.steps == 0
+    np.testing.assert_array_equal(_block_poses(stage), before)
+
+
+def test_focus_actions_are_mental_and_follow_the_perceived_stacks(env):
+    env.reset(Blocks([["A"], ["B", "C"]]))
+    for action in ("NEXT", "UP", "PUT"):
+        env.act(action)
+    assert env.state() == BlocksConfig(stacks=(("A",), ("B", "C")), focus="C", sticker="C")
+    assert env.counters.physical_actions == 0
+
+
+def test_movt_carries_the_top_block_to_the_table_as_the_world_predicts(env):
+    env.reset(Blocks([["A", "B"]]))
+    outcome = env.act("MOVT")  # PhysicalEnv checks perception against the prediction
+    assert outcome.changed
+    assert env.state() == BlocksConfig(stacks=(("A",), ("B",)), focus="A")
+    truth = {name: env.stage.scene.object_pose(name)[0] for name in "AB"}
+    assert truth["B"][2] == pytest.approx(truth["A"][2], abs=0.003)
+
+
+def test_the_same_move_from_the_same_start_gives_bit_identical_trajectories(env):
+    stage = env.stage
+    trajectories = []
+    for _ in range(2):
+        recorded: list[np.ndarray] = []
+        stage.reset(Blocks([["B", "A"]]))
+        stage.observer = lambda data, into=recorded: into.append(data.qpos.copy())
+        stage.perceive()
+        assert stage.act("MOVT").done
+        stage.observer = None
+        trajectories.append(np.array(recorded))
+    assert trajectories[0].shape == trajectories[1].shape
+    np.testing.assert_array_equal(trajectories[0], trajectories[1])
+
+
+def test_the_left_hand_closes_just_above_zero_and_the_right_just_below_a_half_turn():
+    assert grasp_yaw(0.0, "left") == pytest.approx(0.01)
+    assert grasp_yaw(-0.05, "left") == pytest.approx(0.01)  # squared up by the fingers
+    assert grasp_yaw(0.2, "left") == pytest.approx(0.2)
+    assert grasp_yaw(0.0, "right") == pytest.approx(np.pi - 0.01)
+    assert grasp_yaw(0.05, "right") == pytest.approx(np.pi - 0.01)
+    assert grasp_yaw(-0.4, "left") == pytest.approx(-0.4 + np.pi / 2)
