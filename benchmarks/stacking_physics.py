@@ -12,8 +12,9 @@ Usage: ``MUJOCO_GL=egl python -m benchmarks.stacking_physics [--actions N] [--se
   max, blocks with a visible top and covered blocks apart.
 * ``--replay K``: for the first K moves, the ratio of the move's wall time (skills,
   IK and perception) to a raw ``mj_step`` replay of the same actuator commands.
-* ``--learn``: learns blocks with ``--algo memory`` and ``--algo reversing`` on both
-  backends; prints wall times and whether policy, physical actions and episodes agree.
+* ``--learn``: learns blocks with each of ``--algos`` (default ``memory,reversing``) on
+  both backends; prints wall times and whether policy, physical actions and episodes
+  agree.
 * ``--held-out K``: runs the memory-learned policy on K random instances of 5 to 7
   blocks on physics, every action cross-checked (needs ``--learn``).
 """
@@ -158,9 +159,9 @@ def replay_ratio(count: int, rng: np.random.Generator) -> None:
     )
 
 
-def learn_both(held_out: int, rng: np.random.Generator) -> None:
-    """Learn on both backends with memory and reversing; run held-out instances."""
-    for algo in ("memory", "reversing"):
+def learn_both(algos: list[str], held_out: int, rng: np.random.Generator) -> None:
+    """Learn on both backends with each of ``algos``; run held-out instances."""
+    for algo in algos:
         options = LearnOptions(algo=algo)
         began = time.perf_counter()
         symbolic = learn(Blocks, None, options)
@@ -197,6 +198,7 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--replay", type=int, default=0)
     parser.add_argument("--learn", action="store_true")
+    parser.add_argument("--algos", default="memory,reversing")
     parser.add_argument("--held-out", type=int, default=0)
     args = parser.parse_args()
     rng = np.random.default_rng(args.seed)
@@ -205,7 +207,7 @@ def main() -> None:
     if args.replay:
         replay_ratio(args.replay, rng)
     if args.learn:
-        learn_both(args.held_out, rng)
+        learn_both(args.algos.split(","), args.held_out, rng)
 
 
 if __name__ == "__main__":

@@ -70,7 +70,7 @@ LIFT_BUDGET = 2.0
 
 FOREARM_REACH = 0.1
 """How far outward of the hand a forearm reaching down passes over the row, metres."""
-REGRIP_FORCE = 1.2
+REGRIP_FORCE = 2.0
 """Least fingertip force of a balanced grip, newtons: a weaker finger means the block
 sits off-centre in the fingers, so it is put back and grasped again."""
 
