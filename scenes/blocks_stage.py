@@ -23,7 +23,9 @@ over the perceived stacks (:meth:`worlds.blocks.Blocks.step`); nothing moves.
 from __future__ import annotations
 
 import enum
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
+from types import MappingProxyType
+from typing import ClassVar
 
 import mujoco
 import numpy as np
@@ -120,6 +122,11 @@ class BlocksStage:
     """No material needs drawing translucent."""
     video_cameras: tuple[str, ...] = ()
     """No fixed scene camera: videos follow the robot's base."""
+    video_view: ClassVar[Mapping[str, float]] = MappingProxyType(
+        {"distance": 1.5, "elevation": -45.0, "azimuth": 170.0}
+    )
+    """The video camera's distance (m), elevation and azimuth (degrees): from beyond the
+    table, looking down at the blocks with the robot behind them."""
 
     def __init__(self) -> None:
         self.scene: BlocksScene | None = None

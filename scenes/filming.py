@@ -67,7 +67,11 @@ class FilmingEnv:
         self.env.reset(instance)
         scene = self.env.stage.scene
         self.camera = FollowCamera(
-            scene.model, ROBOT_PREFIX + "base", *self.size, see_through=self.env.stage.see_through
+            scene.model,
+            ROBOT_PREFIX + "base",
+            *self.size,
+            see_through=self.env.stage.see_through,
+            **getattr(self.env.stage, "video_view", {}),
         )
         self.env.stage.observer = self._observe
         self.hold(self.caption)
