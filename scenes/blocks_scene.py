@@ -36,6 +36,7 @@ from skills.arm.arms import Arms
 from skills.arm.ik import SIDES
 from skills.arm.motion import MovePhase, run_phases
 from skills.arm.result import ArmResult
+from skills.errors import UnreachableTargetError
 
 BLOCK_EDGE = 0.04
 """Edge of every block, metres."""
@@ -53,6 +54,9 @@ roll) of the looking posture, radians; the right arm mirrors them. The hand is o
 the head camera's view, 0.70 m high, above the tallest stack the hands reach."""
 LOOK_HEIGHT = 0.70
 """Height a hand rises to, straight up, before swinging to the looking posture, m."""
+RISE_STEP = 0.03
+"""Step by which the rise before the swing to the looking posture is lowered when the
+hand cannot reach :data:`LOOK_HEIGHT`, metres."""
 LOOK_BUDGET = 4.0
 """Simulated-time budget of going back to the looking posture, seconds."""
 MIRRORED_JOINTS = (1, 2, 4, 6)
@@ -160,11 +164,12 @@ class BlocksScene(Workbench):
         mujoco.mj_forward(model, data)
 
     def look(self, side: str) -> ArmResult:
-        """Bring one arm back to the looking posture: straight up to :data:`LOOK_HEIGHT`
-        (clear of every stack), then a joint move."""
+        """Bring one arm back to the looking posture: straight up towards
+        :data:`LOOK_HEIGHT` (clear of every stack; as high as the wrist's turn reaches),
+        then a joint move. The rise is planned before the arm moves."""
         arms = self.arms
         arms.kinematics.set_torso_lift(arms.io.torso_lift())
-        rise = LOOK_HEIGHT - arms.kinematics.hand_pose(side, arms.reference)[0][2]
+        height = arms.kinematics.hand_pose(side, arms.reference)[0][2]
         arm = slice(0, 7) if side == SIDES[0] else slice(7, 14)
 
         def posture(arms: Arms) -> np.ndarray:
@@ -173,8 +178,13 @@ class BlocksScene(Workbench):
             return target
 
         phases = [MovePhase(posture)]
-        if rise > 0:
-            phases.insert(0, MovePhase(lambda arms: arms.line_path(side, np.array([0, 0, rise]))))
+        for top in np.arange(LOOK_HEIGHT, height, -RISE_STEP):
+            try:
+                rise = arms.line_path(side, np.array([0.0, 0.0, top - height]))
+            except UnreachableTargetError:
+                continue
+            phases.insert(0, MovePhase(rise))
+            break
         return run_phases(arms, phases, LOOK_BUDGET)
 
     def hand_reader(self, side: str) -> str:

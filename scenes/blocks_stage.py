@@ -42,7 +42,7 @@ from skills.arm.grasp import grasp
 from skills.arm.ik import SIDES
 from skills.arm.motion import MovePhase, run_phases
 from skills.arm.put import put
-from skills.arm.result import ArmResult
+from skills.arm.result import ArmFailure, ArmResult
 from skills.result import SkillResult, SkillStatus
 from worlds.blocks import Blocks, BlocksConfig
 from worlds.blocks_layouts import TABLE, canonical
@@ -113,6 +113,22 @@ def grasp_yaw(yaw: float, side: str) -> float:
     square = float((mirror * yaw + np.pi / 4) % (np.pi / 2) - np.pi / 4)
     closing = square + np.pi / 2 if square < -SQUARING_YAW else max(square, CLOSING_YAW)
     return closing if mirror > 0 else np.pi - closing
+
+
+def wrist_sides(yaw: float) -> tuple[float, float]:
+    """The closing directions to try on a block of ``yaw``, radians: just above zero
+    (the fingers grip most evenly), then just below a half turn (reaches higher with the
+    right hand); see :func:`grasp_yaw`."""
+    return grasp_yaw(yaw, SIDES[0]), grasp_yaw(yaw, SIDES[1])
+
+
+def first_reachable(skill: Callable[[float], ArmResult], yaws: tuple[float, ...]) -> ArmResult:
+    """Run ``skill`` with the first of ``yaws`` it does not refuse as out of reach."""
+    for yaw in yaws[:-1]:
+        result = skill(yaw)
+        if result.failure is not ArmFailure.UNREACHABLE:
+            return result
+    return skill(yaws[-1])
 
 
 class BlocksStage:
@@ -348,25 +364,37 @@ class BlocksStage:
         phase = MovePhase(lambda arms: arms.line_path(side, np.array([0.0, 0.0, rise])), (side,))
         return run_phases(arms, [phase], LIFT_BUDGET)
 
-    def _grasp_balanced(self, side: str, block: SeenObject, yaw: float) -> list[ArmResult]:
-        """Grasp ``block``; if the grip is unbalanced (:data:`REGRIP_FORCE`), put it back
-        where it stood, look again and grasp it once more."""
+    def _grasp_balanced(self, side: str, block: SeenObject) -> list[ArmResult]:
+        """Grasp ``block`` (the wrist's better side first, :func:`wrist_sides`); if the
+        grip is unbalanced (:data:`REGRIP_FORCE`), put it back where it stood, look again
+        and grasp it once more."""
         arms = self.scene.arms
 
         def attempt(item: SeenObject) -> ArmResult:
             size = item.half_size
-            return grasp(
-                arms, side, item.position, yaw, size[0], size[2], budget_seconds=MOVE_BUDGET
+            return first_reachable(
+                lambda yaw: grasp(
+                    arms, side, item.position, yaw, size[0], size[2], budget_seconds=MOVE_BUDGET
+                ),
+                wrist_sides(item.yaw),
             )
 
         steps = [attempt(block)]
         if steps[-1].done and min(arms.io.fingertip_forces(side)) < REGRIP_FORCE:
-            steps.append(put(arms, side, block.position, yaw, budget_seconds=MOVE_BUDGET))
+            steps.append(self._put(side, block.position, block.yaw))
             if steps[-1].done:
                 steps.append(self.scene.look(side))
             if steps[-1].done:
                 steps.append(attempt(self._seen(block.name)))
         return steps
+
+    def _put(self, side: str, centre: np.ndarray, yaw: float) -> ArmResult:
+        """Put the held block with its centre at ``centre`` squared to ``yaw``."""
+        arms = self.scene.arms
+        return first_reachable(
+            lambda closing: put(arms, side, centre, closing, budget_seconds=MOVE_BUDGET),
+            wrist_sides(yaw),
+        )
 
     def _pick_and_place(
         self,
@@ -378,9 +406,7 @@ class BlocksStage:
     ) -> SkillResult:
         """Grasp ``block`` with one hand, check its tag, put it on ``surface`` at
         ``destination`` and park both arms in the looking posture."""
-        arms = self.scene.arms
-        yaw = grasp_yaw(block.yaw, side)
-        steps = self._grasp_balanced(side, block, yaw)
+        steps = self._grasp_balanced(side, block)
         if steps[-1].done:
             tag = self._readers[side].read(self.scene.data)
             if tag != block.name:
@@ -389,7 +415,7 @@ class BlocksStage:
             steps.append(self._lift_clear(stacks, side, block))
         if steps[-1].done:
             centre = np.array([*destination, surface + block.half_size[2]])
-            steps.append(put(arms, side, centre, grasp_yaw(0.0, side), budget_seconds=MOVE_BUDGET))
+            steps.append(self._put(side, centre, 0.0))
         if steps[-1].done:
             steps.append(self.scene.look(side))
         failed = None if steps[-1].done else f"{side} hand: {steps[-1].result.reason}"
