@@ -57,7 +57,7 @@ LOOK_HEIGHT = 0.70
 RISE_STEP = 0.03
 """Step by which the rise before the swing to the looking posture is lowered when the
 hand cannot reach :data:`LOOK_HEIGHT`, metres."""
-LOOK_BUDGET = 4.0
+LOOK_BUDGET = 8.0
 """Simulated-time budget of going back to the looking posture, seconds."""
 MIRRORED_JOINTS = (1, 2, 4, 6)
 """Arm joints whose sign flips from the left arm to the right."""
