@@ -42,6 +42,8 @@ EPISODE = 30
 """Random actions on one instance before the next."""
 SIZES = (2, 7)
 """Fewest and most blocks of the random instances."""
+REPORT_EVERY = 100
+"""Random actions between two printed summaries."""
 
 
 class TimedEnv(PhysicalEnv):
@@ -83,9 +85,10 @@ def pose_errors(stage: BlocksStage) -> list[tuple[bool, float, float]]:
 
 
 def random_actions(count: int, rng: np.random.Generator) -> None:
-    """Run ``count`` random actions and print agreement, wall times and pose errors."""
+    """Run ``count`` random actions; print agreement, wall times and pose errors every
+    :data:`REPORT_EVERY` actions and at the end."""
     env = TimedEnv()
-    mismatches, errors, done, physical = 0, [], 0, 0
+    failures, errors, done, physical = 0, [], 0, 0
     while done < count:
         instance = Blocks.random(rng, int(rng.integers(SIZES[0], SIZES[1] + 1)))
         env.reset(instance)
@@ -97,22 +100,31 @@ def random_actions(count: int, rng: np.random.Generator) -> None:
             try:
                 env.act(action.name)
             except (PerceptionMismatchError, SkillFailedError) as error:
-                mismatches += 1
-                print(f"{type(error).__name__}: {error}")
+                failures += 1
+                print(f"{type(error).__name__}: {error}", flush=True)
                 break
+            finally:
+                if done % REPORT_EVERY == 0 or done == count:
+                    summary(env, done, physical, failures, errors)
             if action.kind == "physical":
                 errors += pose_errors(env.stage)
     env.close()
+
+
+def summary(
+    env: TimedEnv, done: int, physical: int, failures: int, errors: list[tuple[bool, float, float]]
+) -> None:
+    """Print the figures so far."""
     legal, refused = sorted(env.seconds[True]), sorted(env.seconds[False])
     every = sorted(legal + refused)
     print(
         f"random actions: {done} ({physical} physical: {len(legal)} moves, "
-        f"{len(refused)} refused), mismatches or failed skills: {mismatches}"
+        f"{len(refused)} refused), mismatches or failed skills: {failures}"
     )
     for label, seconds in (("all physical", every), ("moves", legal), ("refused", refused)):
         if seconds:
             print(
-                f"wall per action, {label}: median {statistics.median(seconds):.3f} s, "
+                f"  wall per action, {label}: median {statistics.median(seconds):.3f} s, "
                 f"p90 {seconds[int(0.9 * len(seconds))]:.3f} s, max {seconds[-1]:.3f} s"
             )
     for label, visible in (("top visible", True), ("covered", False)):
@@ -120,10 +132,11 @@ def random_actions(count: int, rng: np.random.Generator) -> None:
         if chosen:
             position, yaw = np.array(chosen).T
             print(
-                f"pose error, {label} ({len(chosen)} sightings): position median "
+                f"  pose error, {label} ({len(chosen)} sightings): position median "
                 f"{1000 * np.median(position):.1f} mm, max {1000 * position.max():.1f} mm; "
                 f"yaw median {np.rad2deg(np.median(yaw)):.1f} deg, "
-                f"max {np.rad2deg(yaw.max()):.1f} deg"
+                f"max {np.rad2deg(yaw.max()):.1f} deg",
+                flush=True,
             )
 
 
@@ -155,7 +168,8 @@ def replay_ratio(count: int, rng: np.random.Generator) -> None:
     stage.close()
     print(
         f"move wall / raw mj_step replay over {count} MOVT: median "
-        f"{statistics.median(ratios):.2f}, max {max(ratios):.2f}"
+        f"{statistics.median(ratios):.2f}, max {max(ratios):.2f}",
+        flush=True,
     )
 
 
