@@ -26,6 +26,7 @@ STAGES: dict[str, str] = {
     "binary_add": "scenes.binary_add_stage:BinaryAddStage",
     "name_tags": "scenes.name_tags_stage:NameTagsStage",
     "keyed_rooms": "scenes.keyed_rooms_stage:KeyedRoomsStage",
+    "blocks": "scenes.blocks_stage:BlocksStage",
 }
 
 

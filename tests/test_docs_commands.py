@@ -53,12 +53,15 @@ INPUT_FILES = {
 
 
 def documented_commands() -> list[tuple[str, str]]:
-    """``(document name, command line)`` of every code-block line, comments dropped."""
+    """``(document name, command line)`` of every code-block line, comments and leading
+    environment assignments (``MUJOCO_GL=egl``, the default anyway) dropped."""
     commands = []
     for document in DOCUMENTS:
         for block in FENCE.findall(document.read_text()):
             for line in block.splitlines():
                 words = shlex.split(line, comments=True)
+                while words and re.fullmatch(r"[A-Z_]+=\S*", words[0]):
+                    words = words[1:]
                 if words:
                     commands.append((document.name, shlex.join(words)))
     return commands

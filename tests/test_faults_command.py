@@ -7,6 +7,7 @@ import pytest
 from deictic.cli import main
 from deictic.commands.faults import summary
 from scenes.faults import KINDS, FaultOutcome
+from scenes.registry import scene_worlds
 
 
 def test_the_summary_counts_detected_silent_harmless_and_unstruck_faults_by_kind() -> None:
@@ -34,7 +35,10 @@ def test_the_summary_counts_detected_silent_harmless_and_unstruck_faults_by_kind
     [
         (["two_rooms", "--backend", "symbolic"], "--backend 'symbolic' has no faults to inject"),
         (["two_rooms", "--trials", "0"], "--trials 0 must be a positive number"),
-        (["hanoi"], "world 'hanoi' has no MuJoCo scene; valid: two_rooms, binary_add, name_tags, keyed_rooms"),
+        (
+            ["hanoi"],
+            f"world 'hanoi' has no MuJoCo scene; valid: {', '.join(scene_worlds())}",
+        ),
     ],
 )
 def test_bad_arguments_are_one_line_errors(argv, message, capsys) -> None:

@@ -15,6 +15,7 @@ from deictic.physics_reproduction import (
     succeeded,
     untimed,
 )
+from scenes.registry import scene_worlds
 from worlds.two_rooms import TwoRooms
 
 
@@ -76,7 +77,10 @@ def test_the_held_out_sample_is_drawn_by_the_seed_without_repeats() -> None:
     ("argv", "message"),
     [
         (["--noise", "maybe"], "--noise 'maybe' is unknown; valid: on, off"),
-        (["--worlds", "hanoi"], "--worlds 'hanoi' has no MuJoCo scene; valid: two_rooms, binary_add, name_tags, keyed_rooms"),
+        (
+            ["--worlds", "hanoi"],
+            f"--worlds 'hanoi' has no MuJoCo scene; valid: {', '.join(scene_worlds())}",
+        ),
         (["--engine", "spark"], "--engine 'spark' is unknown; valid: process, ray"),
         (["--instances", "0"], "--instances 0 must be a positive number"),
     ],
