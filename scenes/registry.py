@@ -27,6 +27,7 @@ STAGES: dict[str, str] = {
     "name_tags": "scenes.name_tags_stage:NameTagsStage",
     "keyed_rooms": "scenes.keyed_rooms_stage:KeyedRoomsStage",
     "blocks": "scenes.blocks_stage:BlocksStage",
+    "green_box": "scenes.green_box_stage:GreenBoxStage",
 }
 
 

@@ -20,7 +20,7 @@ hands empty.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, replace
 from itertools import combinations, product
 from math import comb
@@ -263,18 +263,11 @@ class GreenBox(World[GreenBoxConfig]):
           ``"notGreen"``, or ``"None"`` with empty hands.
         * OneStack: the robot sees boxes on exactly one pallet of the row.
         """
-        stack = config.pallets[config.robot]
-        focus = config.focus
-        if focus == -1:
-            focused = _colour_class(config.holding)
-        elif focus == 0:
-            focused = "Pallet"
-        elif focus > len(stack):
-            focused = "AboveStack"
-        else:
-            focused = _colour_class(stack[focus - 1])
-        holding = "None" if config.holding is None else _colour_class(config.holding)
-        return (focused, holding, sum(1 for p in config.pallets if p) == 1)
+        return (
+            focus_object(config.focus, config.pallets[config.robot], config.holding),
+            holding_class(config.holding),
+            one_stack([len(p) for p in config.pallets]),
+        )
 
     def propositional(self, config: GreenBoxConfig) -> tuple[tuple[str, Any], ...]:
         """RobotPos (1-based), HoldingBox, Pallet1..PalletN, FocusPos (Table 5.15)."""
@@ -370,6 +363,33 @@ def _check_colours(colours: Any) -> int:
     if not low <= colours <= high:
         raise SizeOutOfRangeError(GreenBox.name, "colours", colours, low, high)
     return colours
+
+
+def focus_object(focus: int, stack: str, holding: str | None) -> str:
+    """FocusObj from the focus place, the faced stack's colours and the held colour.
+
+    Args:
+        focus: ``-1`` on the held box, ``0`` on the pallet, ``i`` on box ``i`` (1 = bottom).
+        stack: The faced stack's colour codes, bottom first (as the camera sees them).
+        holding: The held box's colour code, or ``None``.
+    """
+    if focus == -1:
+        return _colour_class(holding)
+    if focus == 0:
+        return "Pallet"
+    if focus > len(stack):
+        return "AboveStack"
+    return _colour_class(stack[focus - 1])
+
+
+def holding_class(holding: str | None) -> str:
+    """Holding from the held box's colour code (``None``: empty hands)."""
+    return "None" if holding is None else _colour_class(holding)
+
+
+def one_stack(boxes_per_pallet: Sequence[int]) -> bool:
+    """OneStack from the number of boxes on each pallet (as weighed or counted)."""
+    return sum(1 for boxes in boxes_per_pallet if boxes) == 1
 
 
 def _colour_class(colour: str | None) -> str:

@@ -1,0 +1,309 @@
+"""The warehouse aisle of the green-box world: a row of pallets with coloured boxes on them.
+
+The robot drives along the aisle (world +x) with the row of pallets on its left: pallet
+``i`` stands on a stand beside stop ``i`` of the aisle, :data:`PALLET_AHEAD` ahead of and
+:data:`PALLET_SIDE` left of the base when the robot is at that stop. Each stop has an
+RFID tag on the floor (``place_<i>``, read by the base's reader); each pallet deck has a
+load cell (a touch sensor) that weighs what stands on it. Every box is a cube of
+:data:`BOX_EDGE` printed in its colour (:data:`LEGEND`, read by the head camera) with an
+RFID tag at its centre carrying its colour code (read by the hand's reader after a grasp).
+
+The left arm does the work, one-handed (the boxes are small); the right arm stays spread
+out of the way. Between actions the left arm waits in one of two postures: *looking*
+(spread to the side, above the stacks, out of the head camera's view of the faced pallet)
+with empty hands, *carrying* (the box above the aisle, in front of the robot, inside the
+line of the stands) with a box in hand. The robot drives only in those postures.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import mujoco
+import numpy as np
+from dm_control import mjcf
+
+from perception.objects import ColourLegend, WorkRegion
+from perception.rfid import TAG_PREFIX
+from robot_model.home import ROBOT_PREFIX, reset_to_home
+from scenes.arena import build_arena
+from skills.arm.arms import Arms
+from skills.arm.grasp_assist import add_assist_welds
+from scenes.workbench import ready_posture
+from skills.arm.ik import SIDES, HandTarget
+from skills.arm.motion import MovePhase, run_phases
+from skills.arm.result import ArmResult
+from skills.base.io import BaseIO
+from skills.base.odometry import Odometry
+from skills.runner import SkillRunner
+
+PALLET_SPACING = 0.30
+"""Distance between neighbouring pallets (and aisle stops) along the aisle, metres."""
+PALLET_AHEAD = 0.34
+"""Pallet centre ahead of the base at its stop, metres."""
+PALLET_SIDE = 0.34
+"""Pallet centre left of the base at its stop, metres."""
+STAND_HEIGHT = 0.40
+"""Height of a pallet stand's top, metres."""
+DECK_THICKNESS = 0.02
+"""Thickness of a pallet deck, metres."""
+DECK_TOP = STAND_HEIGHT + DECK_THICKNESS
+"""Height of a pallet's deck, where the bottom box stands, metres."""
+DECK_HALF = 0.07
+"""Half the side of a (square) pallet deck, metres."""
+BOX_EDGE = 0.03
+"""Edge of every box, metres."""
+BOX_MASS = 0.05
+"""Mass of a box, kilograms."""
+AISLE_Y = 0.5
+"""World y of the aisle line the base drives on, metres."""
+FIRST_STOP_X = 0.5
+"""World x of stop 0, metres."""
+PLACE_TAG_PREFIX = "place_"
+"""Name prefix of the floor tags at the aisle stops (the value is the pallet index)."""
+TORSO_LIFT = 0.2
+"""Torso lift in the aisle, metres."""
+HEAD_PAN = math.atan2(PALLET_SIDE, PALLET_AHEAD)
+"""Head pan towards the faced pallet, radians (left)."""
+HEAD_TILT = 0.6
+"""Head tilt down onto the faced pallet, radians."""
+IMAGE_SIZE = (320, 240)
+"""Width and height of the head camera's perception images, pixels."""
+WORK_SIDE = SIDES[0]
+"""The hand that moves boxes (the left, on the pallets' side)."""
+LOOK_ARM = (0.1, 1.5, 0.0, -2.0, 0.0, 1.0, 0.0)
+"""Left arm joints of the looking posture (shoulder pitch, roll, yaw, elbow, forearm roll,
+wrist pitch, wrist roll), radians; the right arm mirrors them."""
+MIRRORED_JOINTS = (1, 2, 4, 6)
+"""Arm joints whose sign flips from the left arm to the right."""
+CARRY_HAND = (0.34, 0.08, 0.74)
+"""Left hand position of the carrying posture, base frame, metres."""
+CLEAR_HEIGHT = 0.74
+"""Height a hand rises to before swinging between postures (above every stack), metres."""
+POSTURE_BUDGET = 5.0
+"""Simulated-time budget of a change of posture, seconds."""
+SETTLE_SECONDS = 0.3
+"""Simulated time the scene settles at reset before anything is sensed, seconds."""
+
+#: The printed colour of each colour code the scene supports (saturated, distinct hues).
+LEGEND = ColourLegend(
+    {
+        "G": (0.10, 0.80, 0.10),
+        "R": (0.90, 0.08, 0.08),
+        "B": (0.10, 0.25, 0.95),
+        "Y": (0.90, 0.80, 0.05),
+        "P": (0.75, 0.10, 0.90),
+        "O": (0.05, 0.85, 0.85),
+    }
+)
+MAX_PALLETS = 9
+"""Most pallets an aisle holds (the floor is three tiles long)."""
+
+
+def look_posture() -> np.ndarray:
+    """Return the ``(14,)`` arm joints with both arms in the looking posture."""
+    right = [(-a if i in MIRRORED_JOINTS else a) for i, a in enumerate(LOOK_ARM)]
+    return np.array([*LOOK_ARM, *right])
+
+
+def stop_xy(index: int) -> tuple[float, float]:
+    """World ``(x, y)`` of aisle stop ``index``, metres (also the odometry frame)."""
+    return (FIRST_STOP_X + PALLET_SPACING * index, AISLE_Y)
+
+
+def pallet_xy(index: int) -> tuple[float, float]:
+    """World ``(x, y)`` of pallet ``index``'s centre, metres."""
+    x, y = stop_xy(index)
+    return (x + PALLET_AHEAD, y + PALLET_SIDE)
+
+
+def faced_region() -> WorkRegion:
+    """The faced pallet's deck as perception's work region, levelled base frame."""
+    margin = DECK_HALF + BOX_EDGE
+    return WorkRegion(
+        DECK_TOP,
+        (PALLET_AHEAD - margin, PALLET_AHEAD + margin),
+        (PALLET_SIDE - margin, PALLET_SIDE + margin),
+    )
+
+
+def box_name(index: int) -> str:
+    """Body name of box ``index``."""
+    return f"box{index}"
+
+
+def _build(pallets: Sequence[str]) -> mjcf.RootElement:
+    arena = build_arena(3, 1, robot_tile=(0, 0), outer_walls=False)
+    arena.size.nconmax = 400
+    world = arena.worldbody
+    boxes = []
+    for index, stack in enumerate(pallets):
+        x, y = pallet_xy(index)
+        world.add(
+            "geom",
+            name=f"stand{index}",
+            type="box",
+            pos=(x, y, STAND_HEIGHT / 2),
+            size=(DECK_HALF - 0.01, DECK_HALF - 0.01, STAND_HEIGHT / 2),
+            rgba=(0.35, 0.35, 0.38, 1),
+        )
+        deck = world.add("body", name=f"pallet{index}", pos=(x, y, STAND_HEIGHT))
+        deck.add(
+            "geom",
+            name=f"deck{index}",
+            type="box",
+            pos=(0, 0, DECK_THICKNESS / 2),
+            size=(DECK_HALF, DECK_HALF, DECK_THICKNESS / 2),
+            rgba=(0.62, 0.48, 0.30, 1),
+        )
+        deck.add(
+            "site",
+            name=f"load{index}",
+            type="box",
+            pos=(0, 0, DECK_THICKNESS),
+            size=(DECK_HALF, DECK_HALF, 0.004),
+            rgba=(0, 0, 0, 0),
+        )
+        arena.sensor.add("touch", name=f"load{index}", site=f"load{index}")
+        world.add(
+            "site",
+            name=f"{PLACE_TAG_PREFIX}{index}",
+            type="cylinder",
+            pos=(*stop_xy(index), 0.001),
+            size=(0.03, 0.001),
+            rgba=(0.9, 0.9, 0.9, 1),
+        )
+        for colour in stack:
+            boxes.append(colour)
+    half = BOX_EDGE / 2
+    for index, colour in enumerate(boxes):
+        body = world.add("body", name=box_name(index), pos=(0, 0, half + 2.0 + index))
+        body.add("freejoint", name=box_name(index))
+        body.add(
+            "geom",
+            name=box_name(index),
+            type="box",
+            size=(half, half, half),
+            mass=BOX_MASS,
+            rgba=(*LEGEND.colours[colour], 1),
+            friction=(1.0, 0.01, 0.001),
+            condim=4,
+        )
+        body.add("site", name=f"{TAG_PREFIX}{box_name(index)}:{colour}", size=(0.004,))
+    robot = arena.find("attachment_frame", ROBOT_PREFIX.rstrip("/")).find_all("body")[0].root
+    add_assist_welds(arena, robot, [box_name(i) for i in range(len(boxes))])
+    return arena
+
+
+class GreenBoxScene:
+    """The compiled aisle of one instance's pallets, with the robot's skill stacks.
+
+    Args:
+        pallets: The start stacks, one string of colour codes per pallet, bottom first.
+
+    Raises:
+        ValueError: If a colour is not in :data:`LEGEND` or there are too many pallets.
+    """
+
+    def __init__(self, pallets: Sequence[str]) -> None:
+        unknown = sorted({c for stack in pallets for c in stack} - set(LEGEND.colours))
+        if unknown:
+            raise ValueError(
+                f"colour {unknown[0]!r} has no printed colour; the aisle prints "
+                f"{', '.join(LEGEND.colours)}"
+            )
+        if len(pallets) > MAX_PALLETS:
+            raise ValueError(f"at most {MAX_PALLETS} pallets fit the aisle, got {len(pallets)}")
+        self.pallets = tuple(pallets)
+        arena = _build(self.pallets)
+        self.model = mujoco.MjModel.from_xml_string(arena.to_xml_string(), arena.get_assets())
+        self.data = mujoco.MjData(self.model)
+        self._free = mujoco.mjtJoint.mjJNT_FREE
+        self._ready: np.ndarray | None = None
+        self.arms: Arms | None = None
+        self.odometry: Odometry | None = None
+        self.runner: SkillRunner | None = None
+
+    def reset(self, robot_at: int) -> None:
+        """Reset: boxes on their pallets, the robot at stop ``robot_at`` looking, settled.
+
+        This is the only time poses are written.
+        """
+        model, data = self.model, self.data
+        mujoco.mj_resetData(model, data)
+        x, y = stop_xy(robot_at)
+        address = model.jnt_qposadr[list(model.jnt_type).index(self._free)]
+        data.qpos[address : address + 7] = (x, y, 0.0, 1.0, 0.0, 0.0, 0.0)
+        reset_to_home(model, data, ROBOT_PREFIX)
+        for joint, value in (("torso_lift", TORSO_LIFT), ("head_pan", HEAD_PAN), ("head_tilt", HEAD_TILT)):
+            data.qpos[model.joint(ROBOT_PREFIX + joint).qposadr[0]] = value
+            data.ctrl[model.actuator(ROBOT_PREFIX + joint).id] = value
+        box = 0
+        for index, stack in enumerate(self.pallets):
+            px, py = pallet_xy(index)
+            for height in range(len(stack)):
+                adr = model.joint(box_name(box)).qposadr[0]
+                data.qpos[adr : adr + 7] = (px, py, DECK_TOP + BOX_EDGE * (height + 0.5), 1, 0, 0, 0)
+                box += 1
+        mujoco.mj_forward(model, data)
+        self.arms = Arms(model, data, ROBOT_PREFIX)
+        names = self.arms.kinematics.model
+        for index, angle in enumerate(look_posture()):
+            data.qpos[model.joint(ROBOT_PREFIX + names.joint(index).name).qposadr[0]] = angle
+        mujoco.mj_forward(model, data)
+        self.arms.reference = self.arms.io.joint_positions()
+        if self._ready is None:
+            self._ready = ready_posture(self.arms.kinematics)
+        self.arms.nominal_posture = self._ready
+        self.arms.hold()
+        for _ in range(round(SETTLE_SECONDS / model.opt.timestep)):
+            mujoco.mj_step(model, data)
+        base_io = BaseIO(model, data, ROBOT_PREFIX)
+        self.odometry = Odometry(base_io, x, y)
+        self.runner = SkillRunner(model, data, base_io)
+
+    def load_cells(self) -> list[str]:
+        """Names of the pallets' load cell sensors, first pallet first."""
+        return [f"load{i}" for i in range(len(self.pallets))]
+
+    def box_weight(self) -> float:
+        """Weight of one box, newtons."""
+        return BOX_MASS * float(-self.model.opt.gravity[2])
+
+    def pallet_in_base(self, index: int) -> np.ndarray:
+        """Pallet ``index``'s deck centre ``(x, y, z)`` in the base frame, by odometry, m."""
+        odometry = self.odometry
+        dx, dy = np.subtract(pallet_xy(index), (odometry.x, odometry.y))
+        cos, sin = math.cos(odometry.heading), math.sin(odometry.heading)
+        return np.array([cos * dx + sin * dy, -sin * dx + cos * dy, DECK_TOP])
+
+    def look(self) -> ArmResult:
+        """Bring the working arm to the looking posture (rising clear of the stacks first)."""
+        return self._to_posture(lambda arms: _with_arm(arms.reference, look_posture()))
+
+    def carry(self) -> ArmResult:
+        """Bring the working arm, holding its box, to the carrying posture."""
+
+        def posture(arms: Arms) -> np.ndarray:
+            rotation = arms.kinematics.hand_pose(WORK_SIDE, arms.reference)[1]
+            return arms.solve({WORK_SIDE: HandTarget(np.array(CARRY_HAND), rotation)})
+
+        return self._to_posture(posture, holding=(WORK_SIDE,))
+
+    def _to_posture(self, posture, holding: tuple[str, ...] = ()) -> ArmResult:
+        arms = self.arms
+        arms.kinematics.set_torso_lift(arms.io.torso_lift())
+        rise = CLEAR_HEIGHT - arms.kinematics.hand_pose(WORK_SIDE, arms.reference)[0][2]
+        phases = [MovePhase(posture, holding=holding)]
+        if rise > 0:
+            up = np.array([0.0, 0.0, rise])
+            phases.insert(0, MovePhase(lambda a: a.line_path(WORK_SIDE, up), holding=holding))
+        return run_phases(arms, phases, POSTURE_BUDGET)
+
+
+def _with_arm(reference: np.ndarray, posture: np.ndarray) -> np.ndarray:
+    """``reference`` with the working arm's joints from ``posture``."""
+    target = np.array(reference)
+    target[0:7] = posture[0:7]
+    return target
