@@ -37,12 +37,15 @@ class AisleSighting:
         stack: The faced stack's colour codes, bottom first.
         loads: Boxes weighed on each pallet.
         held: The colour code read from the tag in the working hand, or ``None``.
+        regions: The colour regions the camera saw on the faced deck (none when
+            predicted, not sensed).
     """
 
     place: int | None
     stack: str
     loads: tuple[int, ...]
     held: str | None
+    regions: tuple[SeenObject, ...] = ()
 
 
 def stack_colours(objects: Sequence[SeenObject], deck_top: float, edge: float) -> str:
@@ -110,7 +113,8 @@ class AislePerception:
 
     def sight(self, data: mujoco.MjData) -> AisleSighting:
         """Read every sensor of the aisle."""
-        return AisleSighting(self.place(data), self.faced(data)[0], self.loads(data), self.held(data))
+        stack, regions = self.faced(data)
+        return AisleSighting(self.place(data), stack, self.loads(data), self.held(data), regions)
 
     def loads(self, data: mujoco.MjData) -> tuple[int, ...]:
         """Boxes weighed on each pallet (the load over one box's weight, rounded)."""
@@ -120,9 +124,9 @@ class AislePerception:
         """Free the camera's rendering context."""
         self.detector.close()
 
-    def faced(self, data: mujoco.MjData) -> tuple[str, list[SeenObject]]:
+    def faced(self, data: mujoco.MjData) -> tuple[str, tuple[SeenObject, ...]]:
         """The faced stack's colours, bottom first, and the regions seen."""
-        objects = self.detector.detect(data)
+        objects = tuple(self.detector.detect(data))
         return stack_colours(objects, self.deck_top, self.edge), objects
 
     def held(self, data: mujoco.MjData) -> str | None:

@@ -28,9 +28,9 @@ from perception.objects import ColourLegend, WorkRegion
 from perception.rfid import TAG_PREFIX
 from robot_model.home import ROBOT_PREFIX, reset_to_home
 from scenes.arena import build_arena
+from scenes.workbench import ready_posture
 from skills.arm.arms import Arms
 from skills.arm.grasp_assist import add_assist_welds
-from scenes.workbench import ready_posture
 from skills.arm.ik import SIDES, HandTarget
 from skills.arm.motion import MovePhase, run_phases
 from skills.arm.result import ArmResult
@@ -236,7 +236,8 @@ class GreenBoxScene:
         address = model.jnt_qposadr[list(model.jnt_type).index(self._free)]
         data.qpos[address : address + 7] = (x, y, 0.0, 1.0, 0.0, 0.0, 0.0)
         reset_to_home(model, data, ROBOT_PREFIX)
-        for joint, value in (("torso_lift", TORSO_LIFT), ("head_pan", HEAD_PAN), ("head_tilt", HEAD_TILT)):
+        posture = (("torso_lift", TORSO_LIFT), ("head_pan", HEAD_PAN), ("head_tilt", HEAD_TILT))
+        for joint, value in posture:
             data.qpos[model.joint(ROBOT_PREFIX + joint).qposadr[0]] = value
             data.ctrl[model.actuator(ROBOT_PREFIX + joint).id] = value
         box = 0
@@ -244,7 +245,8 @@ class GreenBoxScene:
             px, py = pallet_xy(index)
             for height in range(len(stack)):
                 adr = model.joint(box_name(box)).qposadr[0]
-                data.qpos[adr : adr + 7] = (px, py, DECK_TOP + BOX_EDGE * (height + 0.5), 1, 0, 0, 0)
+                z = DECK_TOP + BOX_EDGE * (height + 0.5)
+                data.qpos[adr : adr + 7] = (px, py, z, 1.0, 0.0, 0.0, 0.0)
                 box += 1
         mujoco.mj_forward(model, data)
         self.arms = Arms(model, data, ROBOT_PREFIX)

@@ -120,20 +120,21 @@ class GreenBoxStage:
         """
         if world.pallets not in self._built:
             scene = GreenBoxScene(world.pallets)
-            camera = LevelledCamera(scene.model, ROBOT_PREFIX, "head_rgbd", *IMAGE_SIZE)
-            self._built[world.pallets] = (
-                scene,
-                AislePerception(
-                    scene.model,
-                    ObjectDetector(camera, LEGEND, faced_region()),
-                    RfidReader(scene.model, f"{ROBOT_PREFIX}base_rfid_reader", PLACE_TAG_RANGE, PLACE_TAG_PREFIX),
-                    RfidReader(scene.model, f"{ROBOT_PREFIX}{WORK_SIDE}_hand_rfid_reader", HAND_TAG_RANGE),
-                    scene.load_cells(),
-                    scene.box_weight(),
-                    DECK_TOP,
-                    BOX_EDGE,
-                ),
+            model = scene.model
+            camera = LevelledCamera(model, ROBOT_PREFIX, "head_rgbd", *IMAGE_SIZE)
+            base_reader = f"{ROBOT_PREFIX}base_rfid_reader"
+            hand_reader = f"{ROBOT_PREFIX}{WORK_SIDE}_hand_rfid_reader"
+            perception = AislePerception(
+                model,
+                ObjectDetector(camera, LEGEND, faced_region()),
+                RfidReader(model, base_reader, PLACE_TAG_RANGE, PLACE_TAG_PREFIX),
+                RfidReader(model, hand_reader, HAND_TAG_RANGE),
+                scene.load_cells(),
+                scene.box_weight(),
+                DECK_TOP,
+                BOX_EDGE,
             )
+            self._built[world.pallets] = (scene, perception)
         self.scene, self.perception = self._built[world.pallets]
         start = world.start()
         self.scene.reset(start.robot)
@@ -243,7 +244,7 @@ class GreenBoxStage:
         if not seen.stack:
             return refused(Refusal.EMPTY_PALLET)
         colour = seen.stack[-1]
-        top = max(self.perception.faced(self.scene.data)[1], key=lambda item: item.top)
+        top = max(seen.regions, key=lambda item: item.top)
         arms = self.scene.arms
         centre = np.array([*top.position[:2], top.top - BOX_EDGE / 2])
         half = BOX_EDGE / 2
@@ -262,7 +263,7 @@ class GreenBoxStage:
             return refused(Refusal.NOT_HOLDING)
         if not seen.stack:
             return refused(Refusal.EMPTY_PALLET)
-        top = max(self.perception.faced(self.scene.data)[1], key=lambda item: item.top)
+        top = max(seen.regions, key=lambda item: item.top)
         return self._put_at(np.array([*top.position[:2], top.top + BOX_EDGE / 2]), [])
 
     def _put_on_pallet(self, seen: AisleSighting) -> SkillResult:
@@ -297,4 +298,3 @@ def _total(results: list[SkillResult], failed: str | None = None) -> SkillResult
         return SkillResult(SkillStatus.DONE, "", seconds, steps)
     reason = failed or next(r.reason for r in results if not r.done)
     return SkillResult(SkillStatus.FAILED, reason, seconds, steps)
-

@@ -1,0 +1,112 @@
+"""green_box on the MuJoCo backend: random actions cross-checked, wall time, perception error.
+
+Usage: ``MUJOCO_GL=egl python -m benchmarks.green_box_physics [--actions 2000] [--seed 0]
+[--max-size 8]``. Draws random instances (2 to ``--max-size`` boxes, 5 colours) and
+performs uniformly random actions of the world (``NXT``, ``U``, ``G``, ``PP``, ``PS``:
+legal and illegal mixed) on the physics backend, every one cross-checked by
+:class:`~scenes.physical_env.PhysicalEnv`, until ``--actions`` physical actions are done;
+an instance is replaced after 25 actions or when its green box is held. Prints the number
+of physical actions (legal, refused), mismatches, wall time per physical action
+(perception included: median, 90th percentile) and the error of the camera's top box of
+the faced stack against the simulator's pose (ground truth, read here only): horizontal
+position, height of the top, yaw (median and max).
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+
+import numpy as np
+
+from robot_model.home import ROBOT_PREFIX
+from scenes.errors import PerceptionMismatchError
+from scenes.green_box_scene import BOX_EDGE, box_name
+from scenes.green_box_stage import GreenBoxStage
+from scenes.physical_env import PhysicalEnv
+from worlds.green_box import GreenBox
+
+ACTIONS_PER_INSTANCE = 25
+"""Random actions in one instance before the next is drawn."""
+
+
+def top_box_errors(stage: GreenBoxStage) -> tuple[float, float, float] | None:
+    """Errors of the camera's top box of the faced stack against the simulator's pose:
+    horizontal distance (m), height of the top (m), yaw (rad, modulo a quarter turn)."""
+    seen = stage.sight()
+    if not seen.regions:
+        return None
+    top = max(seen.regions, key=lambda item: item.top)
+    data = stage.scene.data
+    base = data.body(f"{ROBOT_PREFIX}base")
+    rotation = base.xmat.reshape(3, 3)
+    heading = np.arctan2(rotation[1, 0], rotation[0, 0])
+    cos, sin = np.cos(heading), np.sin(heading)
+    unturn = np.array([[cos, sin, 0.0], [-sin, cos, 0.0], [0.0, 0.0, 1.0]])
+    boxes = [data.body(box_name(i)) for i in range(len(stage.scene.pallets))]
+    truths = [(unturn @ (body.xpos - base.xpos), body.xmat.reshape(3, 3)) for body in boxes]
+    on_faced = [t for t in truths if np.linalg.norm(t[0][:2] - top.position[:2]) < 0.05]
+    position, matrix = max(on_faced, key=lambda t: t[0][2])
+    yaw = np.arctan2(matrix[1, 0], matrix[0, 0]) - heading - top.yaw
+    return (
+        float(np.linalg.norm(position[:2] - top.position[:2])),
+        float(abs(position[2] + BOX_EDGE / 2 - top.top)),
+        float(abs((yaw + np.pi / 4) % (np.pi / 2) - np.pi / 4)),
+    )
+
+
+def main() -> None:
+    """Run and print the figures."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--actions", type=int, default=2000)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--max-size", type=int, default=8)
+    args = parser.parse_args()
+    rng = np.random.default_rng(args.seed)
+    env = PhysicalEnv(GreenBoxStage())
+    seconds: list[float] = []
+    refused = mismatches = 0
+    errors: list[tuple[float, float, float]] = []
+    began = time.perf_counter()
+    while len(seconds) < args.actions:
+        world = GreenBox.random(rng, int(rng.integers(2, args.max_size + 1)))
+        env.reset(world)
+        for _ in range(ACTIONS_PER_INSTANCE):
+            action = world.actions[int(rng.integers(len(world.actions)))]
+            start = time.perf_counter()
+            try:
+                outcome = env.act(action.name)
+            except PerceptionMismatchError as error:
+                mismatches += 1
+                print(f"mismatch in {world.to_json()}: {error}")
+                break
+            if action.kind == "physical":
+                seconds.append(time.perf_counter() - start)
+                refused += not outcome.changed
+                measured = top_box_errors(env.stage)
+                if measured is not None:
+                    errors.append(measured)
+            if outcome.complete or len(seconds) >= args.actions:
+                break
+    wall = time.perf_counter() - began
+    env.close()
+    ordered = sorted(seconds)
+    print(
+        f"{len(seconds)} physical actions ({len(seconds) - refused} changed the world, "
+        f"{refused} did not), {mismatches} mismatches, {wall:.0f} s wall"
+    )
+    print(
+        f"wall per physical action: median {statistics.median(ordered):.3f} s, "
+        f"p90 {ordered[int(0.9 * len(ordered))]:.3f} s, max {ordered[-1]:.3f} s"
+    )
+    for index, (name, unit) in enumerate((("position", "m"), ("top", "m"), ("yaw", "rad"))):
+        values = [e[index] for e in errors]
+        print(
+            f"top box {name} error: median {statistics.median(values):.4f} {unit}, "
+            f"max {max(values):.4f} {unit} ({len(values)} sightings)"
+        )
+
+
+if __name__ == "__main__":
+    main()

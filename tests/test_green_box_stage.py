@@ -1,0 +1,80 @@
+"""The green-box stage: the aisle perceived, refusals that move nothing, mental focus,
+drives and one-handed moves as the world predicts, bit-identical trajectories."""
+
+import numpy as np
+import pytest
+
+from scenes.green_box_scene import BOX_EDGE, DECK_TOP, box_name, pallet_xy
+from scenes.green_box_stage import GreenBoxStage, Refusal, closing_yaw
+from scenes.physical_env import PhysicalEnv
+from skills.result import SkillStatus
+from worlds.green_box import GreenBox, GreenBoxConfig
+
+
+@pytest.fixture(scope="module")
+def env():
+    physical = PhysicalEnv(GreenBoxStage())
+    yield physical
+    physical.close()
+
+
+def _box_positions(stage: GreenBoxStage) -> np.ndarray:
+    data = stage.scene.data
+    return np.array([data.body(box_name(i)).xpos for i in range(len("".join(stage.world.pallets)))])
+
+
+def test_the_start_is_perceived_with_the_robot_at_the_first_stack(env):
+    env.reset(GreenBox(["", "GR"], 3))
+    assert env.state() == GreenBoxConfig(("", "GR"), robot=1)
+
+
+def test_illegal_actions_are_refused_with_their_reason_and_nothing_moves(env):
+    env.reset(GreenBox(["RG", ""], 3))
+    stage = env.stage
+    before = _box_positions(stage)
+    results = {action: stage.act(action) for action in ("PS", "PP", "NXT")}
+    assert results["PS"].reason.startswith(Refusal.NOT_HOLDING.name)
+    assert results["PP"].reason.startswith(Refusal.NOT_HOLDING.name)
+    assert results["NXT"].reason.startswith(Refusal.NO_OTHER_STACK.name)
+    assert all(r.status is SkillStatus.REFUSED and r.steps == 0 for r in results.values())
+    np.testing.assert_array_equal(_box_positions(stage), before)
+
+
+def test_focus_actions_are_mental(env):
+    env.reset(GreenBox(["RG", ""], 3))
+    for _ in range(3):
+        env.act("U")
+    assert env.state().focus == 3
+    assert env.counters.physical_actions == 0
+
+
+def test_g_and_pp_carry_the_top_box_to_the_empty_pallet_as_predicted(env):
+    env.reset(GreenBox(["GR", ""], 3))
+    env.act("G")  # PhysicalEnv checks every action against the prediction
+    assert env.act("G").changed is False  # holding: refused from the hand's tag
+    env.act("PP")
+    assert env.state() == GreenBoxConfig(("G", "R"), robot=1, focus=1)
+    red = env.stage.scene.data.body(box_name(1)).xpos
+    np.testing.assert_allclose(red, [*pallet_xy(1), DECK_TOP + BOX_EDGE / 2], atol=0.01)
+
+
+def test_the_same_actions_from_the_same_start_give_bit_identical_trajectories(env):
+    stage = env.stage
+    trajectories = []
+    for _ in range(2):
+        recorded: list[np.ndarray] = []
+        stage.reset(GreenBox(["GR", ""], 3))
+        stage.observer = lambda data, into=recorded: into.append(data.qpos.copy())
+        assert stage.act("G").done
+        assert stage.act("RIGHT").done
+        stage.observer = None
+        trajectories.append(np.array(recorded))
+    assert trajectories[0].shape == trajectories[1].shape
+    np.testing.assert_array_equal(trajectories[0], trajectories[1])
+
+
+def test_the_left_hand_closes_just_above_zero_on_a_square_box():
+    assert closing_yaw(0.0) == pytest.approx(0.01)
+    assert closing_yaw(-0.05) == pytest.approx(0.01)
+    assert closing_yaw(0.2) == pytest.approx(0.2)
+    assert closing_yaw(-0.4) == pytest.approx(-0.4 + np.pi / 2)
