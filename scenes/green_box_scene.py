@@ -9,10 +9,10 @@ load cell (a touch sensor) that weighs what stands on it. Every box is a cube of
 RFID tag at its centre carrying its colour code (read by the hand's reader after a grasp).
 
 The left arm does the work, one-handed (the boxes are small); the right arm stays spread
-out of the way. Between actions the left arm waits in one of two postures: *looking*
-(spread to the side, above the stacks, out of the head camera's view of the faced pallet)
-with empty hands, *carrying* (the box above the aisle, in front of the robot, inside the
-line of the stands) with a box in hand. The robot drives only in those postures.
+out of the way. Between actions the left arm waits in the *looking* posture: spread to
+the side, the hand 0.70 m up just beyond the pallets' far edge, out of the head camera's
+view of the faced pallet; a held box hangs there above every stack while the robot
+drives.
 """
 
 from __future__ import annotations
@@ -31,14 +31,14 @@ from scenes.arena import build_arena
 from scenes.workbench import ready_posture
 from skills.arm.arms import Arms
 from skills.arm.grasp_assist import add_assist_welds
-from skills.arm.ik import SIDES, HandTarget
+from skills.arm.ik import SIDES
 from skills.arm.motion import MovePhase, run_phases
 from skills.arm.result import ArmResult
 from skills.base.io import BaseIO
 from skills.base.odometry import Odometry
 from skills.runner import SkillRunner
 
-PALLET_SPACING = 0.30
+PALLET_SPACING = 0.45
 """Distance between neighbouring pallets (and aisle stops) along the aisle, metres."""
 PALLET_AHEAD = 0.34
 """Pallet centre ahead of the base at its stop, metres."""
@@ -68,6 +68,9 @@ HEAD_PAN = math.atan2(PALLET_SIDE, PALLET_AHEAD)
 """Head pan towards the faced pallet, radians (left)."""
 HEAD_TILT = 0.6
 """Head tilt down onto the faced pallet, radians."""
+REGION_MARGIN = 0.01
+"""How far beyond the deck's edge the faced region reaches, metres (a box held in the
+looking posture hangs just beyond)."""
 IMAGE_SIZE = (320, 240)
 """Width and height of the head camera's perception images, pixels."""
 WORK_SIDE = SIDES[0]
@@ -77,8 +80,6 @@ LOOK_ARM = (0.1, 1.5, 0.0, -2.0, 0.0, 1.0, 0.0)
 wrist pitch, wrist roll), radians; the right arm mirrors them."""
 MIRRORED_JOINTS = (1, 2, 4, 6)
 """Arm joints whose sign flips from the left arm to the right."""
-CARRY_HAND = (0.34, 0.08, 0.74)
-"""Left hand position of the carrying posture, base frame, metres."""
 CLEAR_HEIGHT = 0.74
 """Height a hand rises to before swinging between postures (above every stack), metres."""
 POSTURE_BUDGET = 5.0
@@ -97,8 +98,8 @@ LEGEND = ColourLegend(
         "O": (0.05, 0.85, 0.85),
     }
 )
-MAX_PALLETS = 9
-"""Most pallets an aisle holds (the floor is three tiles long)."""
+MAX_PALLETS = 8
+"""Most pallets an aisle holds (the floor is four tiles long)."""
 
 
 def look_posture() -> np.ndarray:
@@ -120,7 +121,7 @@ def pallet_xy(index: int) -> tuple[float, float]:
 
 def faced_region() -> WorkRegion:
     """The faced pallet's deck as perception's work region, levelled base frame."""
-    margin = DECK_HALF + BOX_EDGE
+    margin = DECK_HALF + REGION_MARGIN
     return WorkRegion(
         DECK_TOP,
         (PALLET_AHEAD - margin, PALLET_AHEAD + margin),
@@ -134,7 +135,7 @@ def box_name(index: int) -> str:
 
 
 def _build(pallets: Sequence[str]) -> mjcf.RootElement:
-    arena = build_arena(3, 1, robot_tile=(0, 0), outer_walls=False)
+    arena = build_arena(4, 1, robot_tile=(0, 0), outer_walls=False)
     arena.size.nconmax = 400
     world = arena.worldbody
     boxes = []
@@ -281,23 +282,14 @@ class GreenBoxScene:
         return np.array([cos * dx + sin * dy, -sin * dx + cos * dy, DECK_TOP])
 
     def look(self) -> ArmResult:
-        """Bring the working arm to the looking posture (rising clear of the stacks first)."""
-        return self._to_posture(lambda arms: _with_arm(arms.reference, look_posture()))
-
-    def carry(self) -> ArmResult:
-        """Bring the working arm, holding its box, to the carrying posture."""
-
-        def posture(arms: Arms) -> np.ndarray:
-            rotation = arms.kinematics.hand_pose(WORK_SIDE, arms.reference)[1]
-            return arms.solve({WORK_SIDE: HandTarget(np.array(CARRY_HAND), rotation)})
-
-        return self._to_posture(posture, holding=(WORK_SIDE,))
-
-    def _to_posture(self, posture, holding: tuple[str, ...] = ()) -> ArmResult:
+        """Bring the working arm to the looking posture, rising clear of the stacks first
+        (a held box hangs beside the head camera's view of the faced pallet, above the
+        stacks, and must stay held)."""
+        holding = (WORK_SIDE,) if self.arms.held[WORK_SIDE] is not None else ()
         arms = self.arms
         arms.kinematics.set_torso_lift(arms.io.torso_lift())
         rise = CLEAR_HEIGHT - arms.kinematics.hand_pose(WORK_SIDE, arms.reference)[0][2]
-        phases = [MovePhase(posture, holding=holding)]
+        phases = [MovePhase(lambda a: _with_arm(a.reference, look_posture()), holding=holding)]
         if rise > 0:
             up = np.array([0.0, 0.0, rise])
             phases.insert(0, MovePhase(lambda a: a.line_path(WORK_SIDE, up), holding=holding))

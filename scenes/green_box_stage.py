@@ -10,7 +10,8 @@ after every action). The physical actions, each from what the sensors say:
   on (cyclic: from the last, back to the first); ``LEFT``/``RIGHT`` (reversing
   learning's undo moves) drive one pallet;
 * ``G`` grasps the top box of the faced stack (as the head camera sees it) with the
-  left hand, checks the tag it reads is the colour the camera saw, and carries it;
+  left hand, checks the tag it reads is the colour the camera saw, and lifts it to the
+  looking posture;
 * ``PS`` puts the held box on the faced stack's top box;
 * ``PP`` drives to the first pallet at or right of the robot the load cells weigh empty,
   checks with the camera that it is empty, and puts the box on its deck.
@@ -255,7 +256,7 @@ class GreenBoxStage:
             held = self.perception.held(self.scene.data)
             if held != colour:
                 return _total(steps, f"the hand reads tag {held!r}, the camera saw {colour!r}")
-            steps.append(self.scene.carry().result)
+            steps.append(self.scene.look().result)
         return _total(steps)
 
     def _put_on_stack(self, seen: AisleSighting) -> SkillResult:
