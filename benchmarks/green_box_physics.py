@@ -7,7 +7,8 @@ legal and illegal mixed) on the physics backend, every one cross-checked by
 :class:`~scenes.physical_env.PhysicalEnv`, until ``--actions`` physical actions are done;
 an instance is replaced after 25 actions or when its green box is held. Prints the number
 of physical actions (legal, refused), mismatches, wall time per physical action
-(perception included: median, 90th percentile) and the error of the camera's top box of
+(perception included: median, 90th percentile; of all and of those that changed the
+world, as a refused action moves nothing) and the error of the camera's top box of
 the faced stack against the simulator's pose (ground truth, read here only): horizontal
 position, height of the top, yaw (median and max).
 """
@@ -66,6 +67,7 @@ def main() -> None:
     rng = np.random.default_rng(args.seed)
     env = PhysicalEnv(GreenBoxStage())
     seconds: list[float] = []
+    moved: list[float] = []
     refused = mismatches = 0
     errors: list[tuple[float, float, float]] = []
     began = time.perf_counter()
@@ -84,6 +86,8 @@ def main() -> None:
             if action.kind == "physical":
                 seconds.append(time.perf_counter() - start)
                 refused += not outcome.changed
+                if outcome.changed:
+                    moved.append(seconds[-1])
                 measured = top_box_errors(env.stage)
                 if measured is not None:
                     errors.append(measured)
@@ -91,15 +95,16 @@ def main() -> None:
                 break
     wall = time.perf_counter() - began
     env.close()
-    ordered = sorted(seconds)
     print(
-        f"{len(seconds)} physical actions ({len(seconds) - refused} changed the world, "
+        f"{len(seconds)} physical actions ({len(moved)} changed the world, "
         f"{refused} did not), {mismatches} mismatches, {wall:.0f} s wall"
     )
-    print(
-        f"wall per physical action: median {statistics.median(ordered):.3f} s, "
-        f"p90 {ordered[int(0.9 * len(ordered))]:.3f} s, max {ordered[-1]:.3f} s"
-    )
+    for name, values in (("physical action", seconds), ("action that changed the world", moved)):
+        ordered = sorted(values)
+        print(
+            f"wall per {name}: median {statistics.median(ordered):.3f} s, "
+            f"p90 {ordered[int(0.9 * len(ordered))]:.3f} s, max {ordered[-1]:.3f} s"
+        )
     for index, (name, unit) in enumerate((("position", "m"), ("top", "m"), ("yaw", "rad"))):
         values = [e[index] for e in errors]
         print(
