@@ -24,7 +24,9 @@ own rules over the perceived configuration; nothing moves.
 from __future__ import annotations
 
 import enum
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
+from types import MappingProxyType
+from typing import ClassVar
 
 import mujoco
 import numpy as np
@@ -95,6 +97,11 @@ class GreenBoxStage:
     """No material needs drawing translucent."""
     video_cameras: tuple[str, ...] = ()
     """No fixed scene camera: videos follow the robot's base."""
+    video_view: ClassVar[Mapping[str, float]] = MappingProxyType(
+        {"distance": 2.0, "elevation": -40.0, "azimuth": -120.0}
+    )
+    """The video camera's distance (m), elevation and azimuth (degrees): from beyond the
+    pallets, looking down at the faced stack with the robot behind it."""
 
     def __init__(self) -> None:
         self.scene: GreenBoxScene | None = None
