@@ -11,7 +11,14 @@ from scenes.registry import scene_worlds
 
 def test_importing_scenes_registers_a_mujoco_env_for_every_world_with_a_scene():
     assert worlds and scenes
-    assert scene_worlds() == ["two_rooms", "binary_add", "name_tags", "keyed_rooms", "blocks", "green_box"]
+    assert scene_worlds() == [
+        "two_rooms",
+        "binary_add",
+        "name_tags",
+        "keyed_rooms",
+        "blocks",
+        "green_box",
+    ]
     for identifier in (
         "TwoRooms",
         "BinaryAdd",
