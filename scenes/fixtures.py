@@ -55,27 +55,31 @@ class LidBoxSpec:
         return self.hinge - np.array([2 * self.half_size[0] + self.lip, 0.0, 0.0])
 
 
-def add_button(worldbody: mjcf.Element, position: np.ndarray, origin: np.ndarray) -> None:
+def add_button(
+    worldbody: mjcf.Element, position: np.ndarray, origin: np.ndarray, name: str = "button"
+) -> None:
     """Adds a push button whose housing stands on the table, cap top at ``position``.
 
     Args:
         worldbody: The scene's worldbody.
         position: Centre of the cap's top face at rest, base frame, shape (3,), metres.
         origin: World position of the base frame origin, shape (3,), metres.
+        name: Name of the cap's body and slide joint (``<name>_housing``, ``<name>_cap``
+            for the geoms).
     """
     top = origin + np.asarray(position, dtype=float)
     worldbody.add(
         "geom",
-        name="button_housing",
+        name=f"{name}_housing",
         type="cylinder",
         pos=top - np.array([0.0, 0.0, 0.02]),
         size=(0.03, 0.01),
         rgba=(0.3, 0.3, 0.3, 1),
     )
-    cap = worldbody.add("body", name="button", pos=top - np.array([0.0, 0.0, 0.005]))
+    cap = worldbody.add("body", name=name, pos=top - np.array([0.0, 0.0, 0.005]))
     cap.add(
         "joint",
-        name="button",
+        name=name,
         type="slide",
         axis=(0, 0, 1),
         range=(-BUTTON_TRAVEL, 0.0),
@@ -86,7 +90,7 @@ def add_button(worldbody: mjcf.Element, position: np.ndarray, origin: np.ndarray
     )
     cap.add(
         "geom",
-        name="button_cap",
+        name=f"{name}_cap",
         type="cylinder",
         size=(BUTTON_RADIUS, 0.005),
         mass=0.01,
