@@ -31,18 +31,25 @@ import mujoco
 import numpy as np
 from dm_control import mjcf
 
+from perception.box_inspection import CellLook
 from perception.objects import ColourLegend, WorkRegion
 from robot_model.home import ROBOT_PREFIX
 from scenes.fixtures import LID_HINGE_FRICTION, add_button
 from scenes.workbench import ROBOT_POSITION, Workbench, build_workbench_mjcf
+from skills.arm.arms import Arms
+from skills.arm.ik import HandTarget, hand_rotation
+from skills.arm.lid import HAND_PITCH
+from skills.arm.motion import MovePhase, run_phases
+from skills.arm.result import ArmFailure, ArmResult, refused
+from skills.errors import UnreachableTargetError
 
-BELT_TOP = 0.50
+BELT_TOP = 0.40
 """Height of the rollers' tops above the floor, metres."""
 PICK_X = 0.42
 """Base x of the inspection position and of the outgoing belts' position 0, metres."""
 PITCH = 0.22
 """Distance between neighbouring box positions along a belt, metres."""
-BELT_Y = {"in": 0.0, "ok": 0.22, "nok": -0.22}
+BELT_Y = {"in": 0.0, "ok": 0.16, "nok": -0.16}
 """Base y of each belt's axis, metres."""
 BELT_END = PICK_X + 5.5 * PITCH
 """Far end of every belt, base x, metres (room for six boxes)."""
@@ -50,7 +57,7 @@ ROLLER_RADIUS = 0.015
 """Radius of a roller, metres."""
 ROLLER_SPACING = 0.04
 """Distance between neighbouring rollers, metres."""
-ROLLER_HALF_LENGTH = 0.09
+ROLLER_HALF_LENGTH = 0.06
 """Half the length of a roller, metres."""
 BELT_SPEED = 0.15
 """Surface speed of a running belt, metres per second."""
@@ -59,7 +66,7 @@ ROLLER_ARMATURE = 0.002
 actuator's gain: a stop launched the boxes)."""
 ROLLER_GAIN = 2.0
 """Velocity gain of a roller's actuator, N m s / rad."""
-BOX_HALF = (0.06, 0.07, 0.04)
+BOX_HALF = (0.06, 0.05, 0.04)
 """Half extents of a box's body, metres."""
 LID_LIP = 0.03
 """Overhang of the lid beyond the box's near wall, metres."""
@@ -84,7 +91,7 @@ CONTROL_STEPS = 5
 """Physics steps per control period (10 ms), as the skills' runner."""
 BUTTONS = {"next": (0.32, -0.40), "rewind_ok": (0.32, 0.40), "rewind_nok": (0.24, -0.40)}
 """Base ``(x, y)`` of each button of the panel, metres."""
-BUTTON_TOP = 0.52
+BUTTON_TOP = 0.42
 """Height of the buttons' caps above the floor, metres."""
 HEAD_TILT = 0.85
 """Head tilt of the robot looking at the belts, radians (down)."""
@@ -104,8 +111,17 @@ RGB = {
 """The printed colours the camera names things by."""
 LEGEND = ColourLegend(RGB)
 """The colour legend of the object detector."""
-REGION = WorkRegion(BELT_TOP, (PICK_X - 0.1, PICK_X + PITCH + 0.1), (-0.34, 0.34))
-"""The belts' near ends as the detector's work region (position 0 and 1 of each)."""
+REGION = WorkRegion(BELT_TOP, (PICK_X - 0.1, PICK_X + 0.12), (-0.26, 0.26))
+"""The belts' near ends as the detector's work region: position 0 of each belt, short
+of the queue (a queued box's lid would touch an open lid in the image)."""
+
+
+CELL_LOOK = CellLook(
+    inspection=(PICK_X, BELT_Y["in"]),
+    outgoing=((PICK_X, BELT_Y["ok"]), (PICK_X, BELT_Y["nok"])),
+    closed_top=BELT_TOP + 2 * BOX_HALF[2] + 2 * LID_HALF_THICKNESS,
+)
+"""Where perception finds the cell's places (:func:`perception.box_inspection.read_cell`)."""
 
 
 def look_posture() -> np.ndarray:
@@ -131,6 +147,33 @@ def hinge_and_lip(centre: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     half_x, _, half_z = BOX_HALF
     hinge = np.asarray(centre, dtype=float) + np.array([half_x, 0.0, half_z])
     return hinge, hinge - np.array([2 * half_x + LID_LIP, 0.0, 0.0])
+
+
+LID_APPROACH = (-0.08, 0.12)
+"""Offset ``(x, z)`` from the lip of the hand's pose before a lid skill, metres: in
+front of and above the box, so the lid skill's approach comes down in front of it
+instead of sweeping through it."""
+APPROACH_BUDGET = 3.0
+"""Simulated-time budget of the move before a lid skill, seconds."""
+
+
+def approach_lid(arms: Arms, lip: np.ndarray, side: str) -> ArmResult:
+    """Bring ``side``'s hand in front of and above a lid's lip, pointing as the lid
+    skills (:mod:`skills.arm.lid`) point it; refused ``UNREACHABLE`` before moving.
+
+    Args:
+        arms: The arm controller.
+        lip: ``(3,)`` the lid's lip midpoint (underside, closed), base frame, metres.
+        side: The hand.
+    """
+    approach = np.array([np.cos(HAND_PITCH), 0.0, -np.sin(HAND_PITCH)])
+    rotation = hand_rotation(approach, np.array([0.0, 1.0, 0.0]))
+    offset = np.array([LID_APPROACH[0], 0.0, LID_APPROACH[1]])
+    try:
+        target = arms.solve({side: HandTarget(np.asarray(lip, dtype=float) + offset, rotation)})
+    except UnreachableTargetError as error:
+        return refused(ArmFailure.UNREACHABLE, str(error))
+    return run_phases(arms, [MovePhase(target)], APPROACH_BUDGET)
 
 
 def _materials(root: mjcf.RootElement) -> None:
@@ -262,9 +305,9 @@ def build_inspect_mjcf(boxes: int) -> mjcf.RootElement:
     for belt in BELT_Y:
         _add_belt(body, arena, belt)
     beam_x = PICK_X - BOX_HALF[0] + BEAM_LEAD
-    _add_beam(body, arena, "in", beam_x, -0.11, 1.0)
-    _add_beam(body, arena, "ok_0", PICK_X, 0.11, 1.0)
-    _add_beam(body, arena, "nok_0", PICK_X, -0.11, -1.0)
+    _add_beam(body, arena, "in", beam_x, -0.08, 1.0)
+    _add_beam(body, arena, "ok_0", PICK_X, 0.08, 1.0)
+    _add_beam(body, arena, "nok_0", PICK_X, -0.08, -1.0)
     for name, (x, y) in BUTTONS.items():
         add_button(body, np.array([x, y, BUTTON_TOP]), ROBOT_POSITION, name=name)
     for index in range(boxes):

@@ -2,23 +2,37 @@ import mujoco
 import numpy as np
 import pytest
 
+from perception.box_inspection import read_cell
 from perception.levelled_camera import LevelledCamera
 from perception.objects import ObjectDetector
 from robot_model.home import ROBOT_PREFIX
 from scenes.inspect_scene import (
     ARRIVAL_TOLERANCE,
+    CELL_LOOK,
     IMAGE_SIZE,
     LEGEND,
     REGION,
     ROBOT_POSITION,
     InspectScene,
+    approach_lid,
+    hinge_and_lip,
+    look_posture,
     slot,
 )
+from skills.arm.lid import close_lid, open_lid
+from skills.arm.park import park
 
 
 @pytest.fixture(scope="module")
 def scene():
     return InspectScene(2)
+
+
+@pytest.fixture(scope="module")
+def detector(scene):
+    camera = LevelledCamera(scene.model, ROBOT_PREFIX, "head_rgbd", *IMAGE_SIZE)
+    yield ObjectDetector(camera, LEGEND, REGION)
+    camera.close()
 
 
 def _position(scene, body):
@@ -59,13 +73,32 @@ def test_the_belts_run_bit_identically_from_the_same_reset(scene):
     assert np.array_equal(runs[0], runs[1])
 
 
-def test_the_head_camera_sees_the_box_at_the_pick_pose_but_not_its_closed_contents(scene):
+def test_a_closed_box_at_the_pick_pose_is_seen_without_its_contents(scene, detector):
     scene.arrange(("ok", "nok"))
-    camera = LevelledCamera(scene.model, ROBOT_PREFIX, "head_rgbd", *IMAGE_SIZE)
-    try:
-        seen = ObjectDetector(camera, LEGEND, REGION).detect(scene.data)
-    finally:
-        camera.close()
+    seen = detector.detect(scene.data)
     boxes = [item for item in seen if item.name == "box"]
     assert any(np.linalg.norm(item.position[:2] - slot("in", 0)[:2]) < 0.02 for item in boxes)
     assert not [item for item in seen if item.name in ("ok", "nok")]
+    assert read_cell(seen, CELL_LOOK).features == (False, False, False, "unknown")
+
+
+@pytest.mark.parametrize("contents", ["ok", "nok"])
+def test_the_lid_skills_open_a_box_on_the_belt_to_show_its_contents_and_close_it(
+    scene, detector, contents
+):
+    scene.arrange((contents, "ok"))
+    arms = scene.arms
+    hinge, lip = hinge_and_lip(slot("in", 0))
+    assert park(arms).done
+    assert approach_lid(arms, lip, "right").done
+    assert open_lid(arms, "right", hinge, lip, 1.2).done
+    assert park(arms, posture=look_posture()).done
+    opened = read_cell(detector.detect(scene.data), CELL_LOOK)
+    assert opened.features == (False, False, True, contents)
+    angle = float(scene.data.joint("box_0_lid").qpos[0])
+    assert park(arms).done
+    assert approach_lid(arms, lip, "right").done
+    assert close_lid(arms, "right", hinge, lip, min(angle, np.pi / 2)).done
+    assert park(arms, posture=look_posture()).done
+    closed = read_cell(detector.detect(scene.data), CELL_LOOK)
+    assert closed.features == (False, False, False, "unknown")

@@ -223,11 +223,11 @@ class Inspect(World[InspectConfig]):
           closed box are never read (see :func:`_seen_contents`).
         """
         box_open = config.inspection is not None and config.lid_open
-        return (
-            config.inspection is None,
+        return inspect_features(
+            config.inspection is not None,
             config.ok_belt[0] is not None or config.nok_belt[0] is not None,
             box_open,
-            _seen_contents(config) if box_open else UNKNOWN,
+            _seen_contents(config) if box_open else None,
         )
 
     def propositional(self, config: InspectConfig) -> tuple[tuple[str, Any], ...]:
@@ -320,6 +320,27 @@ class Inspect(World[InspectConfig]):
         n = check_size(cls, size)
         per_assignment = 2 * (2**n - 1) + (2 ** (n + 1) - 2) + 2**n
         return {"initial": 2**n, "configurations": 2**n * per_assignment, "complete": 2**n}
+
+
+def inspect_features(
+    box_at_inspection: bool, box_at_outgoing: bool, lid_seen_open: bool, contents_seen: str | None
+) -> tuple[bool, bool, bool, str]:
+    """InEmpty, OutBox, BoxOpen, ContentOk from what the cameras see (5.8.3).
+
+    Args:
+        box_at_inspection: A box is seen at the inspection position.
+        box_at_outgoing: A box is seen at position 0 of either outgoing belt.
+        lid_seen_open: The lid of the box at the inspection position is seen open.
+        contents_seen: The contents seen through that open lid (``"ok"``/``"nok"``), or
+            ``None`` when none are seen.
+
+    Returns:
+        The four feature values; ``ContentOk`` is ``"unknown"`` unless an open box's
+        contents are seen.
+    """
+    box_open = box_at_inspection and lid_seen_open
+    seen = contents_seen if box_open and contents_seen is not None else UNKNOWN
+    return (not box_at_inspection, box_at_outgoing, box_open, seen)
 
 
 def _seen_contents(config: InspectConfig) -> str:

@@ -1,0 +1,88 @@
+"""What the head camera sees of the inspection cell, from the object detector's objects.
+
+The detector (:mod:`perception.objects`) names each object by its printed colour:
+boxes (``box``), lids (``lid``) and contents (``ok``, ``nok``). :func:`read_cell`
+places them: a box is *at* a place when its centre lies within
+:attr:`CellLook.match_radius` of it; the lid of the box at the inspection position is
+*open* when its top stands :attr:`CellLook.open_rise` above a closed lid's top
+(:attr:`CellLook.closed_top`: a closed lid lies flat on its box); contents are *seen*
+when a contents object lies inside that box's footprint, which only an open lid
+allows. The features come from the world's own feature function,
+:func:`worlds.box_inspection.inspect_features`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from perception.objects import SeenObject
+from worlds.box_inspection import CONTENTS, inspect_features
+
+
+@dataclass(frozen=True)
+class CellLook:
+    """Where the cell's places are and how its objects look.
+
+    Attributes:
+        inspection: ``(x, y)`` of the inspection position, levelled base frame, metres.
+        outgoing: ``(x, y)`` of each outgoing belt's position 0, metres.
+        closed_top: Height of a closed lid's top, metres.
+        match_radius: Largest distance of a box's centre from a place it is at, metres.
+        open_rise: Least height of an open lid's top above its box's top, metres.
+    """
+
+    inspection: tuple[float, float]
+    outgoing: tuple[tuple[float, float], ...]
+    closed_top: float
+    match_radius: float = 0.03
+    open_rise: float = 0.04
+
+
+@dataclass(frozen=True)
+class CellView:
+    """The cell as seen: the four feature inputs.
+
+    Attributes:
+        box_at_inspection: A box is seen at the inspection position.
+        box_at_outgoing: A box is seen at some outgoing position 0.
+        lid_open: The inspection box's lid is seen open.
+        contents: The contents seen inside the inspection box, or ``None``.
+        inspection_box: The box seen at the inspection position, or ``None``.
+    """
+
+    box_at_inspection: bool
+    box_at_outgoing: bool
+    lid_open: bool
+    contents: str | None
+    inspection_box: SeenObject | None
+
+    @property
+    def features(self) -> tuple[bool, bool, bool, str]:
+        """InEmpty, OutBox, BoxOpen, ContentOk by the world's feature function."""
+        return inspect_features(
+            self.box_at_inspection, self.box_at_outgoing, self.lid_open, self.contents
+        )
+
+
+def _near(item: SeenObject, place: Sequence[float], radius: float) -> bool:
+    return bool(np.linalg.norm(item.position[:2] - np.asarray(place, dtype=float)) <= radius)
+
+
+def read_cell(objects: Sequence[SeenObject], look: CellLook) -> CellView:
+    """Place the detector's objects in the cell (see module doc)."""
+    boxes = [item for item in objects if item.name == "box"]
+    at_inspection = [b for b in boxes if _near(b, look.inspection, look.match_radius)]
+    box = at_inspection[0] if at_inspection else None
+    outgoing = any(_near(b, place, look.match_radius) for b in boxes for place in look.outgoing)
+    lid_open, contents = False, None
+    if box is not None:
+        lids = [item for item in objects if item.name == "lid" and box.covers(item.position)]
+        lid_open = any(lid.top >= look.closed_top + look.open_rise for lid in lids)
+        inside = [
+            item.name for item in objects if item.name in CONTENTS and box.covers(item.position)
+        ]
+        contents = inside[0] if len(inside) == 1 else None
+    return CellView(box is not None, outgoing, lid_open, contents, box)
