@@ -51,6 +51,7 @@ class CellView:
         lid_open: The inspection box's lid is seen open.
         contents: The contents seen inside the inspection box, or ``None``.
         inspection_box: The box seen at the inspection position, or ``None``.
+        lid: That box's lid as seen (the highest lid over it), or ``None``.
     """
 
     box_at_inspection: bool
@@ -58,6 +59,12 @@ class CellView:
     lid_open: bool
     contents: str | None
     inspection_box: SeenObject | None
+    lid: SeenObject | None
+
+    @property
+    def lid_top(self) -> float | None:
+        """Height of the top of the inspection box's lid, metres, or ``None``."""
+        return None if self.lid is None else self.lid.top
 
     @property
     def features(self) -> tuple[bool, bool, bool, str]:
@@ -77,12 +84,13 @@ def read_cell(objects: Sequence[SeenObject], look: CellLook) -> CellView:
     at_inspection = [b for b in boxes if _near(b, look.inspection, look.match_radius)]
     box = at_inspection[0] if at_inspection else None
     outgoing = any(_near(b, place, look.match_radius) for b in boxes for place in look.outgoing)
-    lid_open, contents = False, None
+    lid, contents = None, None
     if box is not None:
         lids = [item for item in objects if item.name == "lid" and box.covers(item.position)]
-        lid_open = any(lid.top >= look.closed_top + look.open_rise for lid in lids)
+        lid = max(lids, key=lambda item: item.top) if lids else None
         inside = [
             item.name for item in objects if item.name in CONTENTS and box.covers(item.position)
         ]
         contents = inside[0] if len(inside) == 1 else None
-    return CellView(box is not None, outgoing, lid_open, contents, box)
+    lid_open = lid is not None and lid.top >= look.closed_top + look.open_rise
+    return CellView(box is not None, outgoing, lid_open, contents, box, lid)

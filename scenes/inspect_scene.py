@@ -31,7 +31,8 @@ import mujoco
 import numpy as np
 from dm_control import mjcf
 
-from perception.box_inspection import CellLook
+from perception.box_inspection import CellLook, CellView
+from perception.errors import FeatureNotSeenError
 from perception.objects import ColourLegend, WorkRegion
 from robot_model.home import ROBOT_PREFIX
 from scenes.fixtures import LID_HINGE_FRICTION, add_button
@@ -122,6 +123,40 @@ CELL_LOOK = CellLook(
     closed_top=BELT_TOP + 2 * BOX_HALF[2] + 2 * LID_HALF_THICKNESS,
 )
 """Where perception finds the cell's places (:func:`perception.box_inspection.read_cell`)."""
+
+
+def box_centre(view: CellView) -> np.ndarray:
+    """The ``(3,)`` centre of the inspection box, base frame, metres, as seen.
+
+    A closed lid hides the walls' top edges, so the box is measured by its lid (which
+    overhangs the near wall by :data:`LID_LIP`); an open box by its walls.
+
+    Raises:
+        FeatureNotSeenError: If no box is seen at the inspection position.
+    """
+    box, lid = view.inspection_box, view.lid
+    if box is None:
+        raise FeatureNotSeenError("no box is seen at the inspection position")
+    if view.lid_open or lid is None:
+        return np.array(box.position)
+    top = lid.top - 2 * LID_HALF_THICKNESS
+    return np.array([lid.position[0] + LID_LIP / 2, lid.position[1], top - BOX_HALF[2]])
+
+
+def lid_angle(lid_top: float) -> float:
+    """The opening angle of a lid whose top is seen at ``lid_top`` metres, radians.
+
+    The lid turns about its hinge at the top of the walls; its far end rises to
+    ``hinge + L sin(angle) + 2 t cos(angle)`` (``L`` its length, ``t`` half its
+    thickness), solved here by a few fixed-point steps.
+    """
+    length = 2 * BOX_HALF[0] + LID_LIP
+    rise = lid_top - (BELT_TOP + 2 * BOX_HALF[2])
+    angle = 0.0
+    for _ in range(4):
+        sine = (rise - 2 * LID_HALF_THICKNESS * np.cos(angle)) / length
+        angle = float(np.arcsin(np.clip(sine, 0.0, 1.0)))
+    return angle
 
 
 def look_posture() -> np.ndarray:

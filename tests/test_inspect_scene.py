@@ -16,6 +16,7 @@ from scenes.inspect_scene import (
     InspectScene,
     approach_lid,
     hinge_and_lip,
+    lid_angle,
     look_posture,
     slot,
 )
@@ -95,7 +96,8 @@ def test_the_lid_skills_open_a_box_on_the_belt_to_show_its_contents_and_close_it
     assert park(arms, posture=look_posture()).done
     opened = read_cell(detector.detect(scene.data), CELL_LOOK)
     assert opened.features == (False, False, True, contents)
-    angle = float(scene.data.joint("box_0_lid").qpos[0])
+    angle = lid_angle(opened.lid_top)
+    assert abs(angle - float(scene.data.joint("box_0_lid").qpos[0])) < 0.05
     assert park(arms).done
     assert approach_lid(arms, lip, "right").done
     assert close_lid(arms, "right", hinge, lip, min(angle, np.pi / 2)).done

@@ -1,0 +1,149 @@
+"""The inspection cell on physics: belt arrival at the pick pose, lid skills seen by the camera.
+
+Usage: ``MUJOCO_GL=egl python -m benchmarks.inspect_physics [--arrivals N] [--lids N]
+[--seed S]``.
+
+* **Arrivals** (default 200): a cell of two boxes; the first is off the belts (as a
+  carry leaves it), the queued one starts a random distance (uniform, up to
+  :data:`START_JITTER` either way) from its nominal queue place and a little aside;
+  pressing ``next`` (the conveyor's button event) runs the incoming belt until the box
+  breaks the inspection light barrier. Measured: the distance of the arrived box's
+  centre from its pick pose (ground truth, for the benchmark only), against
+  :data:`scenes.inspect_scene.ARRIVAL_TOLERANCE`; and, from the same start, a second
+  run is bit-identical.
+* **Lids** (default 10, alternating contents): the right hand opens the inspection
+  box's lid (hinge and lip from the head camera's box), the camera reads the cell,
+  the hand closes it and the camera reads it again. Counted: perceived features equal
+  to the truth (open with the contents seen, closed with them unseen); wall time of each
+  lid action, perception included.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+
+import mujoco
+import numpy as np
+
+from perception.box_inspection import CellView, read_cell
+from perception.levelled_camera import LevelledCamera
+from perception.objects import ObjectDetector
+from robot_model.home import ROBOT_PREFIX
+from scenes.inspect_scene import (
+    ARRIVAL_TOLERANCE,
+    CELL_LOOK,
+    IMAGE_SIZE,
+    LEGEND,
+    REGION,
+    ROBOT_POSITION,
+    InspectScene,
+    approach_lid,
+    box_centre,
+    hinge_and_lip,
+    lid_angle,
+    look_posture,
+    slot,
+)
+from skills.arm.lid import close_lid, open_lid
+from skills.arm.park import park
+
+START_JITTER = 0.04
+"""Largest offset of the queued box from its nominal place along the belt, metres."""
+SIDE_JITTER = 0.002
+"""Largest offset of the queued box across the belt, metres."""
+OPEN_ANGLE = 1.2
+"""Angle the lid skill opens a lid by, radians."""
+
+
+def _place(scene: InspectScene, body: str, position: np.ndarray) -> None:
+    address = scene.model.joint(body).qposadr[0]
+    scene.data.qpos[address : address + 3] = ROBOT_POSITION + position
+
+
+def arrival(scene: InspectScene, offset: np.ndarray) -> tuple[float, np.ndarray]:
+    """One arrival from a queued box ``offset`` (3,) from its place; returns the error
+    (metres) and the final ``qpos``."""
+    scene.arrange(("ok", "nok"))
+    _place(scene, "box_0", np.array([0.0, 1.0, 0.1]))
+    _place(scene, "box_1", slot("in", 1) + offset)
+    mujoco.mj_forward(scene.model, scene.data)
+    scene.run_conveyor("next")
+    position = np.array(scene.data.body("box_1").xpos) - ROBOT_POSITION
+    return float(np.linalg.norm(position - slot("in", 0))), np.array(scene.data.qpos)
+
+
+def arrivals(runs: int, rng: np.random.Generator) -> None:
+    """Print the arrival errors of ``runs`` random starts and the determinism check."""
+    scene = InspectScene(2)
+    errors, identical = [], 0
+    for _ in range(runs):
+        offset = np.array(
+            [rng.uniform(-START_JITTER, START_JITTER), rng.uniform(-SIDE_JITTER, SIDE_JITTER), 0]
+        )
+        error, qpos = arrival(scene, offset)
+        errors.append(error)
+        identical += int(np.array_equal(qpos, arrival(scene, offset)[1]))
+    within = sum(error <= ARRIVAL_TOLERANCE for error in errors)
+    print(
+        f"arrivals: {within}/{runs} within {ARRIVAL_TOLERANCE * 1000:.1f} mm of the pick pose; "
+        f"error median {statistics.median(errors) * 1000:.2f} mm, "
+        f"max {max(errors) * 1000:.2f} mm; bit-identical reruns {identical}/{runs}"
+    )
+
+
+def lids(runs: int) -> None:
+    """Print how often the camera reads the lid skills' outcome right, and their wall time."""
+    scene = InspectScene(2)
+    camera = LevelledCamera(scene.model, ROBOT_PREFIX, "head_rgbd", *IMAGE_SIZE)
+    detector = ObjectDetector(camera, LEGEND, REGION)
+
+    def look() -> CellView:
+        return read_cell(detector.detect(scene.data), CELL_LOOK)
+
+    right, seconds = 0, []
+    for run in range(runs):
+        contents = ("ok", "nok")[run % 2]
+        scene.arrange((contents, "ok"))
+        arms = scene.arms
+        for opening in (True, False):
+            began = time.perf_counter()
+            before = look()
+            hinge, lip = hinge_and_lip(box_centre(before))
+            park(arms)
+            approach_lid(arms, lip, "right")
+            if opening:
+                open_lid(arms, "right", hinge, lip, OPEN_ANGLE)
+            else:
+                angle = min(lid_angle(before.lid_top), np.pi / 2)
+                close_lid(arms, "right", hinge, lip, angle)
+            park(arms, posture=look_posture())
+            seen = look()
+            seconds.append(time.perf_counter() - began)
+            truth = (False, False, True, contents) if opening else (False, False, False, "unknown")
+            right += int(seen.features == truth)
+    camera.close()
+    print(
+        f"lids: {right}/{2 * runs} open/close outcomes perceived right; wall per lid action "
+        f"(skills + perception) median {statistics.median(seconds):.2f} s, "
+        f"max {max(seconds):.2f} s"
+    )
+
+
+def main() -> None:
+    """Run the measurements the options ask for."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--arrivals", type=int, default=200)
+    parser.add_argument("--lids", type=int, default=10)
+    parser.add_argument("--seed", type=int, default=0)
+    options = parser.parse_args()
+    rng = np.random.default_rng(options.seed)
+    if options.arrivals:
+        arrivals(options.arrivals, rng)
+    if options.lids:
+        lids(options.lids)
+
+
+if __name__ == "__main__":
+    main()
