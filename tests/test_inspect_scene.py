@@ -57,6 +57,20 @@ def test_next_brings_the_queued_box_to_the_pick_pose_by_the_light_barrier(scene)
     assert error < ARRIVAL_TOLERANCE
 
 
+def test_next_sends_a_box_at_an_outgoing_position_0_one_pitch_down_the_line(scene):
+    scene.arrange(("ok", "nok"))
+    model, data = scene.model, scene.data
+    address = model.joint("box_0").qposadr[0]
+    data.qpos[address : address + 3] = ROBOT_POSITION + slot("nok", 0)
+    mujoco.mj_forward(model, data)
+    assert scene.conveyor.broken(data, "nok_0")
+    scene.run_conveyor("next")
+    assert not scene.conveyor.broken(data, "nok_0")
+    error = np.linalg.norm(_position(scene, "box_0") - slot("nok", 1))
+    assert error < ARRIVAL_TOLERANCE
+    assert np.linalg.norm(_position(scene, "box_1") - slot("in", 0)) < ARRIVAL_TOLERANCE
+
+
 def test_next_with_a_box_at_the_inspection_position_moves_nothing(scene):
     scene.arrange(("ok", "nok"))
     before = _position(scene, "box_1")
