@@ -18,7 +18,7 @@ pitch (encoder), and the incoming belt, when its inspection barrier is clear, un
 box breaks it. The ``rewind_ok`` / ``rewind_nok`` buttons run that belt, and the
 incoming belt when its barrier is broken, one pitch backwards.
 
-A box is five blue walls and a floor with a yellow lid hinged along its far top edge
+A box is four blue walls and a floor with a yellow lid hinged along its far top edge
 (a stiff hinge holds it at any angle); inside stands its contents, a green (ok) or red
 (nok) block, which only an open lid shows.
 """
@@ -352,7 +352,15 @@ def build_inspect_mjcf(boxes: int) -> mjcf.RootElement:
 
 @dataclass
 class _Run:
-    """One belt's current run: the direction and when it ends."""
+    """One belt's current run: the direction and when it ends.
+
+    Attributes:
+        direction: +1 carries boxes away from the robot, -1 towards it.
+        until_travel: Belt travel that ends the run, metres (by the encoder), or ``None``.
+        until_beam: Light barrier whose breaking ends the run, or ``None``.
+        start_angle: The encoder's angle when the run began, radians.
+        limit: Belt travel that ends the run in any case, metres.
+    """
 
     direction: float
     until_travel: float | None = None

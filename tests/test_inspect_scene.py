@@ -71,6 +71,17 @@ def test_next_sends_a_box_at_an_outgoing_position_0_one_pitch_down_the_line(scen
     assert np.linalg.norm(_position(scene, "box_1") - slot("in", 0)) < ARRIVAL_TOLERANCE
 
 
+def test_rewind_runs_an_outgoing_belt_and_the_held_incoming_belt_one_pitch_back(scene):
+    scene.arrange(("ok", "nok"))
+    model, data = scene.model, scene.data
+    address = model.joint("box_1").qposadr[0]
+    data.qpos[address : address + 3] = ROBOT_POSITION + slot("ok", 1)
+    mujoco.mj_forward(model, data)
+    scene.run_conveyor("rewind_ok")
+    assert np.linalg.norm(_position(scene, "box_1") - slot("ok", 0)) < ARRIVAL_TOLERANCE
+    assert np.linalg.norm(_position(scene, "box_0") - slot("in", 1)) < ARRIVAL_TOLERANCE
+
+
 def test_next_with_a_box_at_the_inspection_position_moves_nothing(scene):
     scene.arrange(("ok", "nok"))
     before = _position(scene, "box_1")

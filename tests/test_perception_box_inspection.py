@@ -1,0 +1,39 @@
+import numpy as np
+
+from perception.box_inspection import CellLook, read_cell
+from perception.objects import SeenObject
+
+LOOK = CellLook(inspection=(0.42, 0.0), outgoing=((0.42, 0.16), (0.42, -0.16)), closed_top=0.49)
+
+
+def seen(name, x, y, top, half=0.05):
+    return SeenObject(
+        name, np.array([x, y, top - 0.02]), np.array([half, half, 0.02]), 0.0, True, 100
+    )
+
+
+def test_a_closed_box_shows_no_contents_and_reads_closed():
+    view = read_cell([seen("box", 0.42, 0.0, 0.48), seen("lid", 0.405, 0.0, 0.49)], LOOK)
+    assert view.features == (False, False, False, "unknown")
+    assert view.lid_top == 0.49
+
+
+def test_an_open_box_reads_open_with_the_contents_inside_its_footprint():
+    objects = [
+        seen("box", 0.42, 0.0, 0.48),
+        seen("lid", 0.45, 0.0, 0.60),
+        seen("nok", 0.45, 0.0, 0.445, half=0.02),
+    ]
+    assert read_cell(objects, LOOK).features == (False, False, True, "nok")
+
+
+def test_contents_outside_the_inspection_box_are_not_its_contents():
+    objects = [seen("box", 0.42, 0.0, 0.48), seen("lid", 0.45, 0.0, 0.60)]
+    objects.append(seen("ok", 0.42, 0.16, 0.445, half=0.02))
+    assert read_cell(objects, LOOK).features == (False, False, True, "unknown")
+
+
+def test_a_box_only_at_an_outgoing_position_reads_in_empty_and_out_box():
+    view = read_cell([seen("box", 0.43, -0.165, 0.48)], LOOK)
+    assert view.features == (True, True, False, "unknown")
+    assert view.inspection_box is None and view.lid is None
