@@ -40,12 +40,15 @@ def _position(scene, body):
     return np.array(scene.data.body(body).xpos) - ROBOT_POSITION
 
 
+def _place(scene, body, position):
+    """Test set-up at reset time: a box put at ``position`` (base frame), as a carry would."""
+    address = scene.model.joint(body).qposadr[0]
+    scene.data.qpos[address : address + 3] = ROBOT_POSITION + position
+    mujoco.mj_forward(scene.model, scene.data)
+
+
 def _clear_inspection(scene):
-    """Test set-up at reset time: the first box taken off the belts (as a carry would)."""
-    model, data = scene.model, scene.data
-    address = model.joint("box_0").qposadr[0]
-    data.qpos[address : address + 3] = ROBOT_POSITION + np.array([0.0, 1.0, 0.1])
-    mujoco.mj_forward(model, data)
+    _place(scene, "box_0", np.array([0.0, 1.0, 0.1]))
 
 
 def test_next_brings_the_queued_box_to_the_pick_pose_by_the_light_barrier(scene):
@@ -59,13 +62,10 @@ def test_next_brings_the_queued_box_to_the_pick_pose_by_the_light_barrier(scene)
 
 def test_next_sends_a_box_at_an_outgoing_position_0_one_pitch_down_the_line(scene):
     scene.arrange(("ok", "nok"))
-    model, data = scene.model, scene.data
-    address = model.joint("box_0").qposadr[0]
-    data.qpos[address : address + 3] = ROBOT_POSITION + slot("nok", 0)
-    mujoco.mj_forward(model, data)
-    assert scene.conveyor.broken(data, "nok_0")
+    _place(scene, "box_0", slot("nok", 0))
+    assert scene.conveyor.broken(scene.data, "nok_0")
     scene.run_conveyor("next")
-    assert not scene.conveyor.broken(data, "nok_0")
+    assert not scene.conveyor.broken(scene.data, "nok_0")
     error = np.linalg.norm(_position(scene, "box_0") - slot("nok", 1))
     assert error < ARRIVAL_TOLERANCE
     assert np.linalg.norm(_position(scene, "box_1") - slot("in", 0)) < ARRIVAL_TOLERANCE
@@ -73,10 +73,7 @@ def test_next_sends_a_box_at_an_outgoing_position_0_one_pitch_down_the_line(scen
 
 def test_rewind_runs_an_outgoing_belt_and_the_held_incoming_belt_one_pitch_back(scene):
     scene.arrange(("ok", "nok"))
-    model, data = scene.model, scene.data
-    address = model.joint("box_1").qposadr[0]
-    data.qpos[address : address + 3] = ROBOT_POSITION + slot("ok", 1)
-    mujoco.mj_forward(model, data)
+    _place(scene, "box_1", slot("ok", 1))
     scene.run_conveyor("rewind_ok")
     assert np.linalg.norm(_position(scene, "box_1") - slot("ok", 0)) < ARRIVAL_TOLERANCE
     assert np.linalg.norm(_position(scene, "box_0") - slot("in", 1)) < ARRIVAL_TOLERANCE
