@@ -43,7 +43,7 @@ from skills.arm.ik import SIDES
 from skills.arm.motion import MovePhase, run_phases
 from skills.arm.put import put
 from skills.arm.result import ArmFailure, ArmResult
-from skills.result import SkillResult, SkillStatus
+from skills.result import SkillResult, SkillStatus, refused_for
 from worlds.blocks import Blocks, BlocksConfig
 from worlds.blocks_layouts import TABLE, canonical
 
@@ -86,11 +86,6 @@ class Refusal(enum.Enum):
     SINGLE_BLOCK = "the focus stack is a single block on the table"
     TARGET_NOT_CLEAR = "the target block has another block on it"
     ONTO_ITSELF = "a block cannot go onto itself"
-
-
-def refused(refusal: Refusal) -> SkillResult:
-    """The result of a move refused before anything moved."""
-    return SkillResult(SkillStatus.REFUSED, f"{refusal.name}: {refusal.value}", 0.0, 0)
 
 
 def hand_for(y: float) -> str:
@@ -264,33 +259,33 @@ class BlocksStage:
     def _move_top(self, stacks: Stacks) -> SkillResult:
         stack = stacks.stacks[self._find(stacks, self.focus_block)[0]]
         if len(stack) == 1:
-            return refused(Refusal.SINGLE_BLOCK)
+            return refused_for(Refusal.SINGLE_BLOCK)
         return self._carry(stacks, stack[-1], None)
 
     def _move_sticker(self, stacks: Stacks) -> SkillResult:
         if self.sticker is None:
-            return refused(Refusal.NO_STICKER)
+            return refused_for(Refusal.NO_STICKER)
         index, height = self._find(stacks, self.sticker)
         focus_index = self._find(stacks, self.focus_block)[0]
         if index == focus_index:
-            return refused(Refusal.SAME_STACK)
+            return refused_for(Refusal.SAME_STACK)
         if height != len(stacks.stacks[index]) - 1:
-            return refused(Refusal.NOT_CLEAR)
+            return refused_for(Refusal.NOT_CLEAR)
         return self._carry(stacks, stacks.stacks[index][-1], stacks.stacks[focus_index][-1])
 
     def _move(self, stacks: Stacks, block: str, target: str | None) -> SkillResult:
         index, height = self._find(stacks, block)
         if height != len(stacks.stacks[index]) - 1:
-            return refused(Refusal.NOT_CLEAR)
+            return refused_for(Refusal.NOT_CLEAR)
         if target is None:
             if height == 0:
-                return refused(Refusal.SINGLE_BLOCK)
+                return refused_for(Refusal.SINGLE_BLOCK)
             return self._carry(stacks, stacks.stacks[index][-1], None)
         if target == block:
-            return refused(Refusal.ONTO_ITSELF)
+            return refused_for(Refusal.ONTO_ITSELF)
         target_index, target_height = self._find(stacks, target)
         if target_height != len(stacks.stacks[target_index]) - 1:
-            return refused(Refusal.TARGET_NOT_CLEAR)
+            return refused_for(Refusal.TARGET_NOT_CLEAR)
         return self._carry(stacks, stacks.stacks[index][-1], stacks.stacks[target_index][-1])
 
     @staticmethod

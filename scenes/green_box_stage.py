@@ -52,7 +52,7 @@ from scenes.stage import Percept
 from skills.arm.grasp import grasp
 from skills.arm.put import put
 from skills.base.drive import DriveStraight
-from skills.result import SkillResult, SkillStatus
+from skills.result import SkillResult, SkillStatus, refused_for
 from worlds.green_box import GreenBox, GreenBoxConfig
 
 HAND_TAG_RANGE = 0.05
@@ -75,11 +75,6 @@ class Refusal(enum.Enum):
     NOT_HOLDING = "the hand holds no box"
     EMPTY_PALLET = "the faced pallet holds no box"
     NO_OTHER_STACK = "no other pallet holds boxes"
-
-
-def refused(refusal: Refusal) -> SkillResult:
-    """The result of an action refused before anything moved."""
-    return SkillResult(SkillStatus.REFUSED, f"{refusal.name}: {refusal.value}", 0.0, 0)
 
 
 def closing_yaw(yaw: float) -> float:
@@ -227,7 +222,7 @@ class GreenBoxStage:
         ahead = [(seen.place + k) % count for k in range(1, count)]
         target = next((i for i in ahead if seen.loads[i]), None)
         if target is None:
-            return refused(Refusal.NO_OTHER_STACK)
+            return refused_for(Refusal.NO_OTHER_STACK)
         return self._drive(seen.place, target)
 
     def _drive(self, place: int, target: int) -> SkillResult:
@@ -248,9 +243,9 @@ class GreenBoxStage:
 
     def _grasp(self, seen: AisleSighting) -> SkillResult:
         if seen.held is not None:
-            return refused(Refusal.HOLDING)
+            return refused_for(Refusal.HOLDING)
         if not seen.stack:
-            return refused(Refusal.EMPTY_PALLET)
+            return refused_for(Refusal.EMPTY_PALLET)
         colour = seen.stack[-1]
         top = max(seen.regions, key=lambda item: item.top)
         arms = self.scene.arms
@@ -268,15 +263,15 @@ class GreenBoxStage:
 
     def _put_on_stack(self, seen: AisleSighting) -> SkillResult:
         if seen.held is None:
-            return refused(Refusal.NOT_HOLDING)
+            return refused_for(Refusal.NOT_HOLDING)
         if not seen.stack:
-            return refused(Refusal.EMPTY_PALLET)
+            return refused_for(Refusal.EMPTY_PALLET)
         top = max(seen.regions, key=lambda item: item.top)
         return self._put_at(np.array([*top.position[:2], top.top + BOX_EDGE / 2]), [])
 
     def _put_on_pallet(self, seen: AisleSighting) -> SkillResult:
         if seen.held is None:
-            return refused(Refusal.NOT_HOLDING)
+            return refused_for(Refusal.NOT_HOLDING)
         count = len(seen.loads)
         ahead = [(seen.place + k) % count for k in range(count)]
         target = next(i for i in ahead if not seen.loads[i])  # N - 1 boxes stand on N pallets

@@ -61,3 +61,15 @@ def refused_as(kind: enum.Enum, detail: str) -> SkillResult:
         ``REFUSED``, reason ``"<kind value>: <detail>"``, zero time and steps.
     """
     return SkillResult(SkillStatus.REFUSED, f"{kind.value}: {detail}", 0.0, 0)
+
+
+def refused_for(kind: enum.Enum) -> SkillResult:
+    """Return the result of an action refused before anything moved, named by its kind.
+
+    Args:
+        kind: The reason (an enum member whose value is a short phrase).
+
+    Returns:
+        ``REFUSED``, reason ``"<KIND NAME>: <kind value>"``, zero time and steps.
+    """
+    return SkillResult(SkillStatus.REFUSED, f"{kind.name}: {kind.value}", 0.0, 0)
