@@ -160,12 +160,7 @@ class TwoRoomsPerception:
         """``"under"`` by the pad's tag, else the lamp's tile when it is in the robot's room."""
         if self.charger_reader.read(data) is not None:
             return "under"
-        lamps = [
-            t for t in self._tiles(markers, self.look.charger_lamp.colour) if in_robot_room(wall, t)
-        ]
-        if len(lamps) > 1:
-            raise FeatureNotSeenError(f"{len(lamps)} charger lamps seen in the robot's room")
-        return _tile(lamps[0]) if lamps else "other room"
+        return lamp_tile(self._tiles(markers, self.look.charger_lamp.colour), wall)
 
     def _led(self, markers: list[Marker], wall: WallLine) -> str:
         """The colour of the one LED in the robot's room."""
@@ -183,6 +178,29 @@ class TwoRoomsPerception:
         """Marker axes of one colour in tile units ``(columns east, rows south)``."""
         size = self.look.tile_size
         return [(m.east / size, -m.north / size) for m in markers if m.colour == colour]
+
+
+def lamp_tile(sightings: list[tuple[float, float]], wall: WallLine) -> ChargerSighting:
+    """The tile of the charger lamp in the robot's room, or ``"other room"``.
+
+    Sightings that fall on one tile are one lamp: a few edge pixels of the lamp, coloured
+    like it but with the depth of the wall behind (more often with RGB noise), form a
+    cluster of their own.
+
+    Args:
+        sightings: Lamp axes seen, tile units ``(columns east, rows south)``.
+        wall: The wall line through the door posts.
+
+    Raises:
+        FeatureNotSeenError: If lamps are seen on two tiles of the robot's room, or over
+            the robot's own tile.
+    """
+    lamps = {_tile(t) for t in sightings if in_robot_room(wall, t)}
+    if len(lamps) > 1:
+        raise FeatureNotSeenError(
+            f"charger lamps seen on {len(lamps)} tiles of the robot's room: {sorted(lamps)}"
+        )
+    return lamps.pop() if lamps else "other room"
 
 
 def _tile(offset: tuple[float, float]) -> tuple[int, int]:

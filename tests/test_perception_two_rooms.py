@@ -4,10 +4,17 @@ import numpy as np
 import pytest
 
 from perception.errors import FeatureNotSeenError
-from perception.two_rooms import TwoRoomsPerception, door_posts
+from perception.two_rooms import TwoRoomsPerception, door_posts, lamp_tile
 from robot_model.home import ROBOT_PREFIX
 from scenes.two_rooms import HEAD_CAMERAS, LOOK, PERCEPTION_IMAGE_SIZE, compile_scene
-from worlds.two_rooms import TwoRooms, TwoRoomsConfig, doorway_tile, in_robot_room, wall_line
+from worlds.two_rooms import (
+    TwoRooms,
+    TwoRoomsConfig,
+    WallLine,
+    doorway_tile,
+    in_robot_room,
+    wall_line,
+)
 
 # Two 3 x 3 rooms; the robot stands in the first room's centre tile facing east (side
 # by side) or south (stacked), i.e. facing the second room.
@@ -161,3 +168,12 @@ def test_door_posts_that_cannot_be_two_seen_posts_are_an_error():
         door_posts([])
     with pytest.raises(FeatureNotSeenError, match="saw 3"):
         door_posts([(0.5, 0.5), (0.5, 1.5), (0.5, 2.5)])
+
+
+def test_two_lamp_sightings_on_one_tile_are_one_lamp_and_two_tiles_are_refused():
+    wall = WallLine(0, 3, 0)  # the wall one and a half tiles east of the robot
+    # The lamp, and two edge pixels of it read with the depth of the wall behind.
+    assert lamp_tile([(-1.04, -0.04), (-1.47, 0.03)], wall) == (-1, 0)
+    assert lamp_tile([(3.0, 0.0)], wall) == "other room"
+    with pytest.raises(FeatureNotSeenError, match=r"lamps seen on 2 tiles"):
+        lamp_tile([(-1.0, 0.0), (-3.0, 1.0)], wall)
