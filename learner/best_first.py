@@ -16,7 +16,8 @@ within a level, by the cost so far:
   ``grow`` order of :attr:`LearnOptions.deepening`, without its ``maxSize``);
 * a candidate entry that would try an action presumed illegal under its descriptor
   (:mod:`learner.legality`) in an unknown transition is deferred; it comes back when
-  the action is seen legal under that descriptor, or when its level is exhausted
+  the presumption is lifted (the action seen legal under that descriptor, or a
+  feature it was carried over seen to matter), or when its level is exhausted
   without a success (``"defer"``), or only when the search would otherwise fail
   (``"defer-until-failure"``).
 
@@ -195,8 +196,8 @@ class BestFirstSearch(PolicySearch):
         for item in self._parked.pop(need):
             self._parked_levels[item.level] -= 1
             heapq.heappush(self._runnable, item)
-        for pair in self.legality.take_newly_legal():
-            for item in self._deferred.pop(pair, []):
+        for pair in [p for p in self._deferred if not self.legality.presumed_illegal(*p)]:
+            for item in self._deferred.pop(pair):
                 self._deferred_levels[item.level] -= 1
                 heapq.heappush(self._runnable, item)
 

@@ -20,7 +20,7 @@ from learner.extend import Entries, PolicySearch, SearchCounts, used_subpolicies
 from learner.legality import LearnedLegality
 from learner.memory import Explorer
 from learner.metric import metric_minutes
-from learner.options import ALGORITHMS, LearnOptions
+from learner.options import ALGORITHMS, FAST_OPTIONS, LearnOptions
 from learner.policy import RETURN, Policy, switch_target
 from worlds.base import World
 from worlds.env import Env, SymbolicEnv
@@ -89,8 +89,7 @@ class LearningResult:
     def stats(self, backend: str = "symbolic") -> dict[str, Any]:
         """Return the ``stats.json`` document of ``deictic learn``.
 
-        ``fast`` adds its ``legality``, ``anytime``, ``share_physical_parts`` and
-        ``reset_when_cheaper`` options.
+        ``fast`` adds the options only it reads (:data:`~learner.options.FAST_OPTIONS`).
         """
         document = {
             "world": self.world,
@@ -110,7 +109,7 @@ class LearningResult:
             "max_size": self.max_size,
         }
         if self.algo == "fast":
-            for name in ("legality", "anytime", "share_physical_parts", "reset_when_cheaper"):
+            for name in FAST_OPTIONS:
                 document[name] = getattr(self.options, name)
         return document
 
@@ -174,7 +173,8 @@ def learn_policy(
         raise LearningFailedError("there are no training examples to learn from")
     counts = SearchCounts()
     if options.algo == "fast":
-        legality = LearnedLegality()
+        rows = examples[0].descriptor_table.rows if options.feature_legality else ()
+        legality = LearnedLegality(rows)
         explorer = Explorer(env, options, legality)
         successes, sizes = learn_best_first(explorer, examples, options, counts, legality, progress)
         counts.failed_actions = explorer.failed_actions

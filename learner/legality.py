@@ -10,13 +10,27 @@ that descriptor (name tags' ``L``/``R`` are legal in some configurations of a
 descriptor and not in others), and the scheduler releases deferred trials before
 it concludes that larger policies are needed (:attr:`LearnOptions.legality`).
 
-Only experience enters here: the descriptor perceived before an action, the action,
-and whether the perceived state changed.
+With the descriptors' feature values (``rows``; :attr:`LearnOptions.feature_legality`)
+a presumption also carries over a feature that experience showed not to matter:
+
+* a feature is *irrelevant* once some action had the same legality (only failed, or
+  only succeeded) under two descriptors that differ in that feature alone, and no
+  action ever had opposite legality under two such descriptors (one seen
+  contradiction makes it relevant for good);
+* an action is then presumed illegal under a descriptor where it was never seen
+  legal if it only failed under a descriptor that differs from it in irrelevant
+  features alone (hanoi: ``IsEven`` is the only difference between a 3-box and a
+  4-box warehouse's descriptors, and it never decides which moves are legal).
+
+Only experience enters here: the descriptor perceived before an action (with its
+feature values), the action, and whether the perceived state changed.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 #: A ``(descriptor, action)`` pair.
 Pair = tuple[int, str]
@@ -27,15 +41,19 @@ class LearnedLegality:
     """What the robot's own attempts taught about legality under each descriptor.
 
     Attributes:
+        rows: The feature values of descriptor ``n`` at ``rows[n - 1]`` (the
+            descriptor table's rows); empty: presumptions stay with their descriptor.
         failed: Pairs tried at least once without changing anything.
         succeeded: Pairs seen to change the configuration at least once.
-        newly_legal: Pairs that were presumed illegal and have since been seen
-            legal, not yet collected by :meth:`take_newly_legal`.
+        irrelevant: Feature indices shown not to matter (module docstring).
+        relevant: Feature indices shown to matter (never irrelevant again).
     """
 
+    rows: Sequence[tuple[Any, ...]] = ()
     failed: set[Pair] = field(default_factory=set)
     succeeded: set[Pair] = field(default_factory=set)
-    newly_legal: list[Pair] = field(default_factory=list)
+    irrelevant: set[tuple[str, int]] = field(default_factory=set)
+    relevant: set[tuple[str, int]] = field(default_factory=set)
 
     def observe(self, descriptor: int, action: str, changed: bool) -> None:
         """Record one performed transition.
@@ -46,19 +64,56 @@ class LearnedLegality:
             changed: Whether the perceived state changed.
         """
         pair = (descriptor, action)
-        if not changed:
-            self.failed.add(pair)
-        elif pair not in self.succeeded:
-            self.succeeded.add(pair)
-            if pair in self.failed:
-                self.newly_legal.append(pair)
+        known = self._status(pair)
+        (self.succeeded if changed else self.failed).add(pair)
+        if self.rows and self._status(pair) != known:
+            self._compare(descriptor, action)
 
     def presumed_illegal(self, descriptor: int, action: str) -> bool:
-        """Whether ``action`` has only ever failed under ``descriptor``."""
+        """Whether ``action`` is presumed illegal under ``descriptor``: it only ever
+        failed there, or (never tried there) it only failed under a descriptor that
+        differs in irrelevant features alone."""
         pair = (descriptor, action)
-        return pair in self.failed and pair not in self.succeeded
+        if pair in self.succeeded:
+            return False
+        ignored = {f for a, f in self.irrelevant if a == action}
+        if pair in self.failed or not ignored:
+            return pair in self.failed
+        return any(
+            self._status((other, action)) == "illegal"
+            and self._differing(descriptor, other) <= ignored
+            for other in range(1, len(self.rows) + 1)
+            if other != descriptor
+        )
 
-    def take_newly_legal(self) -> list[Pair]:
-        """Return and forget the pairs whose presumption was lifted since the last call."""
-        taken, self.newly_legal = self.newly_legal, []
-        return taken
+    # ------------------------------------------------------------ internals
+    def _status(self, pair: Pair) -> str | None:
+        """``"illegal"`` (only failed), ``"legal"`` (only succeeded), ``"mixed"`` or ``None``."""
+        failed, succeeded = pair in self.failed, pair in self.succeeded
+        if failed and succeeded:
+            return "mixed"
+        return "illegal" if failed else "legal" if succeeded else None
+
+    def _differing(self, first: int, second: int) -> set[int]:
+        """The indices of the features in which two descriptors' rows differ."""
+        rows = self.rows
+        return {
+            index
+            for index, (a, b) in enumerate(zip(rows[first - 1], rows[second - 1], strict=True))
+            if a != b
+        }
+
+    def _compare(self, descriptor: int, action: str) -> None:
+        """Update the feature verdicts from ``action`` under descriptors one feature apart."""
+        status = self._status((descriptor, action))
+        for other in range(1, len(self.rows) + 1):
+            other_status = self._status((other, action))
+            differing = self._differing(descriptor, other)
+            if len(differing) != 1 or other_status in (None, "mixed") or status == "mixed":
+                continue
+            verdict = {(action, index) for index in differing}
+            if other_status == status:
+                self.irrelevant |= verdict - self.relevant
+            else:
+                self.relevant |= verdict
+                self.irrelevant -= verdict

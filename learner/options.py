@@ -33,6 +33,16 @@ TieRule = Literal["coverage", "smallest", "first-found"]
 TIE_RULES: tuple[TieRule, ...] = ("coverage", "smallest", "first-found")
 
 
+#: The options that only ``fast`` reads (``stats.json`` records them for ``fast``).
+FAST_OPTIONS = (
+    "legality",
+    "feature_legality",
+    "anytime",
+    "share_physical_parts",
+    "reset_when_cheaper",
+)
+
+
 @dataclass(frozen=True)
 class LearnOptions:
     """The learner's open choices.
@@ -120,6 +130,10 @@ class LearnOptions:
             descriptor, or until the trials of their size are exhausted without a
             success; ``"defer-until-failure"``: deferred until the search would
             otherwise fail; ``"trust"``: every candidate is tried.
+        feature_legality: ``fast`` only: carry a presumption of illegality over
+            the descriptor features that experience showed not to matter for
+            legality (:mod:`learner.legality`; default ``True``). ``False``: a
+            presumption stays with the descriptor it was learned under.
         share_physical_parts: ``fast`` only: one performed outcome of an action
             tells the outcome of every action declaring the same physical part
             (:attr:`worlds.base.Action.physical_part`; default ``True``).
@@ -149,6 +163,7 @@ class LearnOptions:
     action_seconds: float = 1.0
     episode_seconds: float = 10.0
     legality: Legality = "defer-until-failure"
+    feature_legality: bool = True
     share_physical_parts: bool = True
     reset_when_cheaper: bool = True
     anytime: Anytime = "off"

@@ -44,15 +44,23 @@ HELP = (
 #: The files written into ``--out``.
 OUTPUTS = ("policy.json", "policy.md", "stats.json")
 
+#: The learner ``deictic learn`` runs without ``--algo``.
+DEFAULT_ALGO = "fast"
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """``WORLD --algo A [--variant V] [--max-size N] [--seed S] --out DIR`` and options.
 
-    Every :class:`LearnOptions` choice has a flag; the defaults are the options'.
+    Every :class:`LearnOptions` choice has a flag; the defaults are the options',
+    except ``--algo``: :data:`DEFAULT_ALGO`, the cheapest learner whose policies solve
+    every held-out set (``docs/learner.md``), where the library's default stays the
+    seed's ``memory``.
     """
     add_world_argument(parser)
     parser.add_argument(
-        "--algo", default="memory", help=f"one of {', '.join(ALGORITHMS + BASELINES)}"
+        "--algo",
+        default=DEFAULT_ALGO,
+        help=f"one of {', '.join(ALGORITHMS + BASELINES)} (default: {DEFAULT_ALGO})",
     )
     parser.add_argument("--max-actions", type=int, help="qlearning/rmax: action budget")
     parser.add_argument("--max-episodes", type=int, help="qlearning/rmax: episode budget")
@@ -97,6 +105,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help=f"fast: what a failed action teaches; one of {', '.join(LEGALITIES)}",
     )
     parser.add_argument(
+        "--descriptor-legality",
+        action="store_true",
+        help="fast: keep each presumption of illegality with its own descriptor",
+    )
+    parser.add_argument(
         "--anytime",
         default=LearnOptions.anytime,
         help=f"fast: stop early by an experience-only check; one of {', '.join(ANYTIMES)}",
@@ -128,6 +141,7 @@ def options_from(args: argparse.Namespace) -> LearnOptions:
         tie_rule=args.tie_rule,
         resume_at_gap=not args.literal,
         legality=args.legality,
+        feature_legality=not args.descriptor_legality,
         anytime=args.anytime,
         share_physical_parts=not args.no_shared_parts,
         reset_when_cheaper=not args.undo_only,
