@@ -12,11 +12,13 @@ one episode per example (no learner can spend less than performing the task once
 set and says whether they behave the same (same world actions on every instance).
 
 ``--summary`` prints one row per task instead: the seed's best minutes (Table 6.5),
-our best exact-mode algorithm (the cheapest of ``--algos``), its ratio to the seed's
-best and to the floor (the lower bound above), and whether its policy solved the
-whole held-out set; then ``fast --anytime replay`` beside it, with the same checks
-(the held-out sets only judge, they never choose an algorithm), and whether
-``fast`` chose the same policy as ``reversing``.
+our best algorithm with its default options (the cheapest of ``--algos``; ``fast``
+with its default ``--anytime calibrated``), its ratio to the seed's best and to the
+floor (the lower bound above), and whether its policy solved the whole held-out
+set; then ``fast --anytime off`` (the exact search of its level) and ``fast
+--anytime replay`` beside it, with the same checks (the held-out sets only judge,
+they never choose an algorithm), and whether ``fast`` (default) chose the same
+policy as ``reversing`` and as ``fast --anytime off``.
 
 The seed's figures are typed in from the dissertation and labelled as the seed's;
 they never enter our columns.
@@ -31,6 +33,7 @@ from dataclasses import dataclass
 from learner.behaviour import same_behaviour
 from learner.evaluate import evaluate
 from learner.executor import execute
+from learner.extend import Entries
 from learner.held_out_sets import held_out
 from learner.learn import LearningResult, learn
 from learner.metric import metric_minutes
@@ -139,9 +142,10 @@ def summary(worlds: list[type], algos: list[str]) -> None:
     """Print our best against the seed's best and the floor, one row per task."""
     print(
         "| task | seed best min | our best | min | / seed | floor min | / floor | held-out | "
-        "anytime min | / seed | held-out | fast = reversing |"
+        "fast --anytime off min | / seed | held-out | --anytime replay min | / seed | "
+        "held-out | fast = reversing | fast = off |"
     )
-    print("|" + " --- |" * 12)
+    print("|" + " --- |" * 16)
     at_most = {1.0: 0, 0.5: 0}
     universal = True
     for world in worlds:
@@ -149,10 +153,12 @@ def summary(worlds: list[type], algos: list[str]) -> None:
             seed = min(f.minutes for f in SEED[(world.name, variant)].values())
             runs = [learn(world, variant, LearnOptions(algo=algo)) for algo in algos]
             best = min(runs, key=lambda r: r.metric_minutes)
-            anytime = learn(world, variant, LearnOptions(algo="fast", anytime="replay"))
+            modes = [
+                learn(world, variant, LearnOptions(algo="fast", anytime=mode))
+                for mode in ("off", "replay")
+            ]
             floor = lower_bound_minutes(best, world)
             verdict = held_out_verdict(best, world)
-            anytime_verdict = held_out_verdict(anytime, world)
             solved, total = verdict.split("/")
             universal = universal and solved == total
             for limit in at_most:
@@ -166,11 +172,14 @@ def summary(worlds: list[type], algos: list[str]) -> None:
                 f"{floor:.2f}",
                 f"{best.metric_minutes / floor:.2f}",
                 verdict,
-                f"{anytime.metric_minutes:.2f}",
-                f"{anytime.metric_minutes / seed:.2f}",
-                anytime_verdict,
-                _same_policy(runs),
             ]
+            for mode in modes:
+                cells += [
+                    f"{mode.metric_minutes:.2f}",
+                    f"{mode.metric_minutes / seed:.2f}",
+                    held_out_verdict(mode, world),
+                ]
+            cells += [_same_policy(runs, "reversing"), _same_policy([*runs, modes[0]], "off")]
             print("| " + " | ".join(cells) + " |", flush=True)
     rows = sum(len(w.variants) for w in worlds)
     print(
@@ -179,12 +188,16 @@ def summary(worlds: list[type], algos: list[str]) -> None:
     )
 
 
-def _same_policy(runs: list[LearningResult]) -> str:
-    """Whether ``fast`` chose the very policy ``reversing`` chose (``n/a`` if not both ran)."""
-    chosen = {r.algo: r.policy.entries for r in runs}
-    if "fast" not in chosen or "reversing" not in chosen:
+def _same_policy(runs: list[LearningResult], other: str) -> str:
+    """Whether ``fast`` (default options) chose the very policy that ``other`` chose:
+    an algorithm, or ``"off"`` for ``fast --anytime off`` (``n/a`` if not both ran)."""
+    chosen: dict[str, Entries] = {}
+    for r in runs:
+        key = "off" if r.algo == "fast" and r.options.anytime == "off" else r.algo
+        chosen.setdefault(key, r.policy.entries)
+    if "fast" not in chosen or other not in chosen:
         return "n/a"
-    return "yes" if chosen["fast"] == chosen["reversing"] else "no"
+    return "yes" if chosen["fast"] == chosen[other] else "no"
 
 
 def main() -> int:

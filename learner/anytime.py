@@ -1,8 +1,19 @@
-"""The anytime stop of ``--algo fast --anytime replay``: accept a policy early.
+"""The anytime stops of ``--algo fast``: accept a policy early.
 
 In an exact search most of the cost on some tasks is the proof that no cheaper
-policy exists (hanoi finds its optimal policy long before its search ends). The
-anytime mode stops early by two experience-only rules:
+policy exists (hanoi finds its optimal policy long before its search ends).
+
+``--anytime calibrated`` (the default, :class:`Calibration`) stops acting in the
+last example at its first success, but only when the robot's own record says its
+search order finds a cheapest policy first: in every level of every earlier
+example (at least one), searched to the end, the first success found was a
+cheapest success of that level. The trials the memory can still run without
+acting are finished, and the tie rule chooses among the successes found. Where
+the record shows a dearer first success once (blocks, green box, binary carry),
+or there is no earlier example (keyed rooms), the last example is searched
+exactly.
+
+``--anytime replay`` stops early by two experience-only rules:
 
 * in an example before the last, the search ends at the first success that,
   followed offline from the experience memory, solves every later training example
@@ -13,15 +24,16 @@ anytime mode stops early by two experience-only rules:
   memory can still run without acting are finished, and the tie rule chooses among
   the successes found (``offline_finish`` of :class:`~learner.best_first.BestFirstSearch`).
 
-Both use only what the robot has perceived; neither acts nor looks at a world
-model. They can be wrong: the accepted policy is neither proven cheapest nor known
-to generalise. ``benchmarks/learning_cost.py`` reports, per task, whether the
-anytime policy solved its held-out set.
+All use only what the robot has perceived or its own search did; none acts or
+looks at a world model. They can be wrong: the accepted policy is neither proven
+cheapest nor known to generalise. ``benchmarks/learning_cost.py`` reports, per task,
+whether each mode's policy solved its held-out set.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass, field
 from typing import Any
 
 from learner.extend import Entries, PolicySearch, SearchCounts
@@ -74,3 +86,26 @@ class ReplayCheck:
         finally:
             self.explorer.begin_example(index, self.examples[index])
         return total, policy
+
+
+@dataclass
+class Calibration:
+    """The ``calibrated`` criterion: has the search's first success always been a cheapest one?
+
+    Attributes:
+        verdicts: One per level searched to the end in an example before the last
+            that found successes: whether the first success found (in time) cost no
+            more than every other success of that level.
+    """
+
+    verdicts: list[bool] = field(default_factory=list)
+
+    def record(self, first_was_cheapest: bool | None) -> None:
+        """Record one finished level (``None``: it found no success, no verdict)."""
+        if first_was_cheapest is not None:
+            self.verdicts.append(first_was_cheapest)
+
+    @property
+    def holds(self) -> bool:
+        """Whether there is at least one verdict and every verdict was yes."""
+        return bool(self.verdicts) and all(self.verdicts)

@@ -35,7 +35,7 @@ from dataclasses import dataclass, field
 from functools import partial
 from typing import Any
 
-from learner.anytime import ReplayCheck
+from learner.anytime import Calibration, ReplayCheck
 from learner.errors import LearningFailedError
 from learner.extend import (
     Blocked,
@@ -121,6 +121,9 @@ class BestFirstSearch(PolicySearch):
         self.offline_finish = offline_finish
         #: Whether the anytime check accepted a policy (then the only success).
         self.accepted = False
+        #: After :meth:`next_level`: whether the first success it found (in time)
+        #: was a cheapest of the level's successes; ``None`` if it found none.
+        self.first_was_cheapest: bool | None = None
         for index, (cost, seed) in enumerate(seeds):
             self._queue(Queued(self._level(seed), cost, (index,), seed, None))
 
@@ -136,6 +139,10 @@ class BestFirstSearch(PolicySearch):
         """
         while self._step():
             pass
+        first = self._found[0][1] if self._found else None
+        self.first_was_cheapest = None
+        if first is not None:
+            self.first_was_cheapest = all(first <= cost for _, cost, _ in self._found)
         found = sorted(self._found, key=lambda item: item[0])
         self._found, self._found_level = [], None
         return [(cost, entries) for _, cost, entries in found]
@@ -289,6 +296,7 @@ def learn_best_first(
     """
     successes: list[tuple[float, Entries]] = [(0.0, {})]
     searches: list[BestFirstSearch] = []
+    calibration = Calibration()
     sizes: list[int] = []
     check = ReplayCheck(explorer, examples, options) if options.anytime == "replay" else None
     index = 0
@@ -297,12 +305,15 @@ def learn_best_first(
         if len(searches) == index:
             last = index == len(examples) - 1
             accept = None if check is None or last else partial(check.passes, index=index)
-            offline = check is not None and last
+            calibrated = options.anytime == "calibrated" and calibration.holds
+            offline = last and (check is not None or calibrated)
             search = BestFirstSearch(
                 explorer, start, options, counts, legality, successes, last, accept, offline
             )
             searches.append(search)
         successes = searches[index].next_level()
+        if index < len(examples) - 1:
+            calibration.record(searches[index].first_was_cheapest)
         if progress is not None:
             progress(index, len(examples), max((len(e) for _, e in successes), default=0))
         if searches[index].accepted:

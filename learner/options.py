@@ -20,8 +20,8 @@ ALGORITHMS: tuple[Algorithm, ...] = ("basic", "memory", "reversing", "fast")
 Legality = Literal["trust", "defer", "defer-until-failure"]
 LEGALITIES: tuple[Legality, ...] = ("trust", "defer", "defer-until-failure")
 
-Anytime = Literal["off", "replay"]
-ANYTIMES: tuple[Anytime, ...] = ("off", "replay")
+Anytime = Literal["off", "replay", "calibrated"]
+ANYTIMES: tuple[Anytime, ...] = ("off", "replay", "calibrated")
 
 CandidateOrder = Literal["actions-first", "switches-first"]
 CANDIDATE_ORDERS: tuple[CandidateOrder, ...] = ("actions-first", "switches-first")
@@ -140,9 +140,12 @@ class LearnOptions:
         reset_when_cheaper: ``fast`` only: to reach a state, a reset plus the known
             route from the start is taken when it is cheaper than the undo route
             (default ``True``; ``reversing`` always backs up by undo actions).
-        anytime: ``fast`` only: ``"off"`` (default) searches the last example's
-            size level to the end; ``"replay"`` stops at the first policy that
-            also passes the experience-only check of :mod:`learner.anytime`.
+        anytime: ``fast`` only: ``"calibrated"`` (default) stops acting at the
+            last example's first success when, in every level searched in the
+            earlier examples, the first success found was a cheapest one;
+            ``"off"`` searches the last example's level to the end; ``"replay"``
+            stops at the first policy that also passes the replay check
+            (:mod:`learner.anytime`).
     """
 
     algo: Algorithm = "memory"
@@ -166,7 +169,7 @@ class LearnOptions:
     feature_legality: bool = True
     share_physical_parts: bool = True
     reset_when_cheaper: bool = True
-    anytime: Anytime = "off"
+    anytime: Anytime = "calibrated"
 
     def __post_init__(self) -> None:
         if self.algo not in ALGORITHMS:

@@ -81,7 +81,12 @@ class RecordingEnv:
 
 @pytest.mark.parametrize(
     ("world", "variant", "anytime"),
-    [(BinaryAdd, "compound", "off"), (NameTags, "default", "off"), (Hanoi, "default", "replay")],
+    [
+        (BinaryAdd, "compound", "off"),
+        (NameTags, "default", "off"),
+        (Hanoi, "default", "replay"),
+        (Hanoi, "default", "calibrated"),
+    ],
 )
 def test_the_learner_uses_only_the_env_protocol_the_action_set_and_undo(
     world: type[World[Any]], variant: str, anytime: str
@@ -133,6 +138,7 @@ def test_stats_record_the_fast_options() -> None:
     assert (stats["algo"], stats["legality"], stats["anytime"]) == (
         "fast",
         "defer-until-failure",
-        "off",
+        "calibrated",
     )
+    assert stats["feature_legality"] is True
     assert "legality" not in learn(Corridor, "reach", LearnOptions()).stats()

@@ -47,7 +47,8 @@ def test_a_bad_option_is_refused_with_a_message_naming_it(
 
 def test_the_fast_options_have_their_documented_defaults_and_act_only_with_fast() -> None:
     options = LearnOptions()
-    assert (options.legality, options.anytime) == ("defer-until-failure", "off")
+    assert (options.legality, options.anytime) == ("defer-until-failure", "calibrated")
+    assert options.feature_legality
     assert options.share_physical_parts and options.reset_when_cheaper
     assert not options.shares_physical_parts and options.resets_when_cheaper
     assert not LearnOptions(algo="reversing").resets_when_cheaper

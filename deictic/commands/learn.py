@@ -112,7 +112,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--anytime",
         default=LearnOptions.anytime,
-        help=f"fast: stop early by an experience-only check; one of {', '.join(ANYTIMES)}",
+        help=(
+            f"fast: stop early by an experience-only check; one of {', '.join(ANYTIMES)} "
+            f"(default: {LearnOptions.anytime})"
+        ),
     )
     parser.add_argument(
         "--no-shared-parts",
