@@ -11,16 +11,17 @@ descriptor and not in others), and the scheduler releases deferred trials before
 it concludes that larger policies are needed (:attr:`LearnOptions.legality`).
 
 With the descriptors' feature values (``rows``; :attr:`LearnOptions.feature_legality`)
-a presumption also carries over a feature that experience showed not to matter:
+a presumption also carries over a feature that experience showed not to matter for
+the action:
 
-* a feature is *irrelevant* once some action had the same legality (only failed, or
-  only succeeded) under two descriptors that differ in that feature alone, and no
-  action ever had opposite legality under two such descriptors (one seen
-  contradiction makes it relevant for good);
-* an action is then presumed illegal under a descriptor where it was never seen
-  legal if it only failed under a descriptor that differs from it in irrelevant
-  features alone (hanoi: ``IsEven`` is the only difference between a 3-box and a
-  4-box warehouse's descriptors, and it never decides which moves are legal).
+* a feature is *irrelevant to* an action once the action had the same legality
+  (only failed, or only succeeded) under two descriptors that differ in that
+  feature alone, and never opposite legality under two such descriptors (one seen
+  contradiction makes the feature relevant to the action for good);
+* the action is then presumed illegal under a descriptor where it was never seen
+  legal if it only failed under a descriptor that differs from it in features
+  irrelevant to it alone (hanoi: ``IsEven`` is the only difference between a 3-box
+  and a 4-box warehouse's descriptors, and it never decides which moves are legal).
 
 Only experience enters here: the descriptor perceived before an action (with its
 feature values), the action, and whether the perceived state changed.
@@ -45,8 +46,10 @@ class LearnedLegality:
             descriptor table's rows); empty: presumptions stay with their descriptor.
         failed: Pairs tried at least once without changing anything.
         succeeded: Pairs seen to change the configuration at least once.
-        irrelevant: Feature indices shown not to matter (module docstring).
-        relevant: Feature indices shown to matter (never irrelevant again).
+        irrelevant: ``(action, feature index)`` pairs: the feature was shown not to
+            matter for the action's legality (module docstring).
+        relevant: ``(action, feature index)`` pairs shown to matter (never
+            irrelevant again).
     """
 
     rows: Sequence[tuple[Any, ...]] = ()
