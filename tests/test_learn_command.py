@@ -42,6 +42,23 @@ def test_learn_writes_the_policy_its_table_and_the_stats(tmp_path: Path) -> None
     )
 
 
+def test_without_algo_learn_runs_fast_with_its_default_options(tmp_path: Path) -> None:
+    assert main(["learn", "hanoi", "--out", str(tmp_path)]) == 0
+    stats = json.loads((tmp_path / "stats.json").read_text())
+    assert (stats["algo"], stats["anytime"], stats["feature_legality"]) == (
+        "fast",
+        "calibrated",
+        True,
+    )
+    exact = tmp_path / "exact"
+    args = ["learn", "hanoi", "--anytime", "off", "--descriptor-legality", "--out", str(exact)]
+    assert main(args) == 0
+    by_descriptor = json.loads((exact / "stats.json").read_text())
+    assert (by_descriptor["anytime"], by_descriptor["feature_legality"]) == ("off", False)
+    assert by_descriptor["physical_actions"] > stats["physical_actions"]
+    assert (exact / "policy.json").read_text() == (tmp_path / "policy.json").read_text()
+
+
 def test_a_variant_and_a_fixed_max_size_are_passed_on(tmp_path: Path) -> None:
     args = ["learn", "binary_add", "--variant", "carry", "--max-size", "11", "--no-deepen"]
     assert main([*args, "--out", str(tmp_path)]) == 0
