@@ -284,8 +284,11 @@ def learn_best_first(
     Each example's search yields the successes of its smallest level. If a later
     example has no extension of them, the earlier example's search resumes for its
     next level (backtracking); so an example is searched again only when a later
-    one forces it. ``progress`` is called after each example's level with
-    ``(example index, number of examples, entries of the largest success)``.
+    one forces it. The anytime modes (:mod:`learner.anytime`) may end the search
+    early: ``replay`` at an accepted success, ``calibrated`` by finishing the last
+    example offline after its first success when every level searched before had
+    found a cheapest success first. ``progress`` is called after each example's
+    level with ``(example index, number of examples, entries of the largest success)``.
 
     Returns:
         The successes of the last example (all at its smallest level) in
