@@ -1,6 +1,7 @@
 """Interrupted runs on every world (issue 16, part 3; seed 7.3.3).
 
-Run: ``python -m benchmarks.interruptions [--runs 1000] [--physics 10] [--physics-only]``.
+Run: ``python -m benchmarks.interruptions [--runs 1000] [--changes] [--physics 10]
+[--physics-only]``.
 
 For every registered world and K = 1, 2, 3 it runs the published policy on ``--runs``
 random instances, each interrupted at K random moments (:mod:`learner.interrupt`: an
@@ -9,7 +10,9 @@ and prints the task success, the interruptions and the extra actions against the
 runs uninterrupted; two_rooms also with the go-to-charger errand (its published
 policy). ``--physics N`` runs two_rooms, the staged world, on the MuJoCo backend the
 same way with N runs per K on rooms of 3 to 7 tiles a side (``MUJOCO_GL=egl`` is set
-when missing); ``--physics-only`` skips the symbolic table.
+when missing); ``--physics-only`` skips the symbolic table. ``--changes`` makes an
+event of the world move an object during every interruption where the world declares
+one (:meth:`worlds.base.World.event`; symbolic backend only).
 """
 
 from __future__ import annotations
@@ -44,6 +47,7 @@ def measure(
     charger: bool,
     seed: int,
     sizes: tuple[int, int] | None = None,
+    changes: bool = False,
 ) -> str:
     """Return one table row: ``runs`` interrupted runs of world ``name`` with K = ``count``."""
     cls = next(c for c in all_worlds() if c.name == name)
@@ -52,15 +56,16 @@ def measure(
     instances = list(random_instances(cls, runs, sizes, rng))
     policy = reference_policy(instances[0])
     errand: Errand = PolicyErrand(policy) if charger else RandomErrand()
-    wrapper = InterruptingEnv(env_factory(), policy, count, np.random.default_rng(seed + 1), errand)
+    moments = np.random.default_rng(seed + 1)
+    wrapper = InterruptingEnv(env_factory(), policy, count, moments, errand, changes)
     began = time.perf_counter()
     report = evaluate(policy, instances, lambda: wrapper)
     tally = wrapper.finish()
     per = tally.extra_actions / max(tally.interruptions, 1)
     return (
         f"| {name}{' (charger errand)' if charger else ''} | {count} | "
-        f"{report.solved}/{report.instances} | {tally.interruptions} | {tally.extra_actions} | "
-        f"{per:.1f} | {time.perf_counter() - began:.0f} |"
+        f"{report.solved}/{report.instances} | {tally.interruptions} | {tally.world_changes} | "
+        f"{tally.extra_actions} | {per:.1f} | {time.perf_counter() - began:.0f} |"
     )
 
 
@@ -70,15 +75,22 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--runs", type=int, default=1000, help="symbolic runs per world and K")
     parser.add_argument("--physics", type=int, default=0, help="two_rooms MuJoCo runs per K")
     parser.add_argument("--physics-only", action="store_true", help="skip the symbolic table")
+    parser.add_argument("--changes", action="store_true", help="events move objects")
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args(argv)
-    print("| world | K | solved | interruptions | extra actions | per interruption | s |")
-    print("| --- | --- | --- | --- | --- | --- | --- |")
+    print(
+        "| world | K | solved | interruptions | world changes | extra actions "
+        "| per interruption | s |"
+    )
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
     for cls in [] if args.physics_only else all_worlds():
         for count in (1, 2, 3):
-            print(measure(cls.name, args.runs, count, SymbolicEnv, False, args.seed), flush=True)
+            changes = args.changes
+            row = measure(cls.name, args.runs, count, SymbolicEnv, False, args.seed, None, changes)
+            print(row, flush=True)
     for count in () if args.physics_only else (1, 2, 3):
-        print(measure("two_rooms", args.runs, count, SymbolicEnv, True, args.seed), flush=True)
+        row = measure("two_rooms", args.runs, count, SymbolicEnv, True, args.seed)
+        print(row, flush=True)
     if args.physics:
         print("\nMuJoCo backend:\n")
         for count in (1, 2, 3):

@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 
 from deictic.inputs import load_policy
+from learner.errors import UsageError
 from learner.interrupt import Errand, InterruptingEnv, PolicyErrand, RandomErrand
 from learner.policy import Policy
 from worlds.base import World
@@ -15,7 +16,7 @@ from worlds.env import Env
 
 
 def add_interrupt_arguments(parser: argparse.ArgumentParser) -> None:
-    """``--interrupt K [--errand random|reference|PATH]``."""
+    """``--interrupt K [--errand random|reference|PATH] [--world-changes]``."""
     parser.add_argument(
         "--interrupt",
         type=int,
@@ -29,6 +30,12 @@ def add_interrupt_arguments(parser: argparse.ArgumentParser) -> None:
         help="what an interruption does: 1-4 random actions (default), or another policy "
         "of the world run to its Q (two_rooms reference: go to the charger)",
     )
+    parser.add_argument(
+        "--world-changes",
+        action="store_true",
+        help="during each interruption an event of the world moves an object (blocks, "
+        "green_box, name_tags; symbolic backend); the run resumes from the new configuration",
+    )
 
 
 def interrupting_env(
@@ -38,10 +45,13 @@ def interrupting_env(
     ``--interrupt``.
 
     Raises:
-        UsageError: On a non-positive ``K``.
+        UsageError: On a non-positive ``K``, ``--world-changes`` without
+            ``--interrupt`` or on a backend an event cannot change.
         PolicyFormatError: On an errand policy file that cannot be read.
     """
     if args.interrupt is None:
+        if args.world_changes:
+            raise UsageError("--world-changes needs --interrupt K")
         return None
     errand: Errand = (
         RandomErrand()
@@ -49,4 +59,4 @@ def interrupting_env(
         else PolicyErrand(load_policy(args.errand, instance))
     )
     rng = np.random.default_rng([args.seed, 7_3_3])
-    return InterruptingEnv(env, policy, args.interrupt, rng, errand)
+    return InterruptingEnv(env, policy, args.interrupt, rng, errand, args.world_changes)

@@ -70,6 +70,11 @@ def execute(
     (configuration, sub-policy) pair (the policy loops), a recursive switch, ``Q``
     outside a task-complete configuration, or more actions than the run's cap.
 
+    When an event changed the world during the run (``env.counters.restarts``
+    grew), the run goes on from the perceived configuration as from a new start:
+    the loop check forgets the configurations seen before the change (they may
+    rightly come again); the active sub-policy is kept (docs/beyond-the-seed.md).
+
     Args:
         policy: The policy to run.
         env: Any Env-protocol environment.
@@ -88,8 +93,12 @@ def execute(
     result = Execution()
     subpolicy = MAIN
     seen: set[tuple[Hashable, int]] = set()
+    restarts = env.counters.restarts
     while True:
         state, descriptor = env.state(), env.descriptor()
+        if env.counters.restarts != restarts:  # the world changed: forget what was seen
+            restarts = env.counters.restarts
+            seen.clear()
         if (state, subpolicy) in seen:
             result.reason = "loop: a configuration repeated under the same sub-policy"
             return result
@@ -112,7 +121,7 @@ def execute(
             return result
         if action == QUIT:
             _record_mental(result, env, taken, action)
-            complete = world.is_goal(env.state())
+            complete = world.is_goal(state)  # Q is declared on this cycle's perception
             result.solved = complete
             result.reason = "complete" if complete else "Q declared before the task was complete"
             return result

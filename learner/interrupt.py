@@ -27,7 +27,7 @@ from learner.errors import UsageError
 from learner.executor import execute
 from learner.policy import MAIN, QUIT, Policy
 from worlds.base import World
-from worlds.env import Counters, Env, StepResult
+from worlds.env import ChangeableEnv, Counters, Env, StepResult
 
 #: One performed transition: (state before, action, state after).
 Transition = tuple[Hashable, str, Hashable]
@@ -109,13 +109,17 @@ class InterruptionTally:
         interruptions: Interruptions performed.
         extra_actions: Physical and mental actions beyond the uninterrupted runs.
         extra_physical_actions: The physical ones among them.
-        changed_returns: Interruptions after which the robot found the world changed.
+        changed_returns: Interruptions after which the robot, back by undo, found a
+            configuration other than the one it saved (before any world event).
+        world_changes: Interruptions during which an event of the world moved an
+            object (:meth:`~worlds.base.World.event`).
     """
 
     interruptions: int = 0
     extra_actions: int = 0
     extra_physical_actions: int = 0
     changed_returns: int = 0
+    world_changes: int = 0
 
     def to_json(self) -> dict[str, int]:
         """The tally as the JSON keys ``deictic evaluate --interrupt`` adds."""
@@ -124,6 +128,7 @@ class InterruptionTally:
             "extra_actions": self.extra_actions,
             "extra_physical_actions": self.extra_physical_actions,
             "changed_returns": self.changed_returns,
+            "world_changes": self.world_changes,
         }
 
 
@@ -137,6 +142,9 @@ class InterruptingEnv:
         count: Interruptions per run, ``K``.
         rng: Draws the moments and the errands.
         errand: What an interruption makes the robot do.
+        changes: Whether an event of the world moves an object during each
+            interruption (where the world declares one); the run then starts anew
+            from the changed configuration, its focus as at a start.
         tally: The sums so far.
     """
 
@@ -145,11 +153,14 @@ class InterruptingEnv:
     count: int
     rng: np.random.Generator
     errand: Errand = field(default_factory=RandomErrand)
+    changes: bool = False
     tally: InterruptionTally = field(default_factory=InterruptionTally)
 
     def __post_init__(self) -> None:
         if self.count < 1:
             raise UsageError(f"--interrupt {self.count} must be a positive number of moments")
+        if self.changes and not isinstance(self.env, ChangeableEnv):
+            raise UsageError("world changes need an env an event can change (the symbolic backend)")
         self._moments: list[int] = []
         self._cycle = 0
         self._baseline = (0, 0)
@@ -183,8 +194,7 @@ class InterruptingEnv:
         finally:
             self._in_baseline = False
         self._baseline = (baseline.physical_actions, baseline.mental_actions)
-        # A solved run's last state() call is the executor's goal check after Q.
-        cycles = max(self._cycle - baseline.solved, 1)
+        cycles = max(self._cycle, 1)
         self._moments = sorted(int(m) for m in self.rng.integers(0, cycles, size=self.count))
         self._cycle = 0
         self._start = self._snapshot()
@@ -219,8 +229,13 @@ class InterruptingEnv:
             for reverse in world.undo(before, action, after):
                 self.env.act(reverse)
         self.tally.interruptions += 1
-        if self.env.state() != saved:
+        back = self.env.state()
+        if back != saved:
             self.tally.changed_returns += 1
+        changed = world.event(back, self.rng) if self.changes else None
+        if changed is not None and isinstance(self.env, ChangeableEnv):
+            self.env.change(world.refocused(changed))
+            self.tally.world_changes += 1
 
     def _snapshot(self) -> tuple[int, int]:
         return self.env.counters.physical_actions, self.env.counters.mental_actions

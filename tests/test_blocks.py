@@ -299,3 +299,21 @@ def test_the_published_policy_solves_2000_random_worlds_of_2_to_25_blocks_optima
 def test_the_optimum_formula_matches_breadth_first_search(size: int) -> None:
     for world in Blocks.all_starts(size):
         assert world.optimum() == shortest_solution(world), world.stacks
+
+
+def test_an_event_moves_one_clear_block_and_keeps_the_focus_and_the_sticker() -> None:
+    world = Blocks([["A", "C"], ["B"]])
+    config = BlocksConfig(world.start().stacks, "C", "B")
+    seen = set()
+    for seed in range(40):
+        changed = world.event(config, np.random.default_rng(seed))
+        assert changed is not None and (changed.focus, changed.sticker) == ("C", "B")
+        seen.add(changed.stacks)
+    # C to the table, C onto B, B onto C: the three legal moves of a clear block
+    assert seen == {(("A",), ("B",), ("C",)), (("A",), ("B", "C")), (("A", "C", "B"),)}
+
+
+def test_refocusing_puts_the_focus_on_the_left_most_bottom_block_without_a_sticker() -> None:
+    world = Blocks([["C", "A"], ["B"]])
+    config = BlocksConfig(world.start().stacks, "A", "B")
+    assert world.refocused(config) == BlocksConfig(config.stacks, "B", None)

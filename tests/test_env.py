@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import pytest
 
 from worlds.env import SymbolicEnv
@@ -30,3 +32,12 @@ def test_the_state_and_descriptor_follow_the_world() -> None:
 def test_using_the_env_before_reset_is_an_error() -> None:
     with pytest.raises(RuntimeError, match="reset must be called"):
         SymbolicEnv().state()
+
+
+def test_an_event_changes_the_configuration_and_counts_a_restart() -> None:
+    world = NameTags(["Bob", "Cal", "Ann"])
+    env = SymbolicEnv()
+    env.reset(world)
+    changed = replace(world.start(), table=("Ann", "Cal", "Bob"))
+    env.change(changed)
+    assert (env.state(), env.counters.restarts, env.counters.episodes) == (changed, 1, 1)

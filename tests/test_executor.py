@@ -6,7 +6,7 @@ from learner.executor import execute
 from learner.policy import Policy
 from learner.reference import reference_policy
 from worlds.base import MAX_ACTION_CAP, MIN_ACTION_CAP
-from worlds.env import SymbolicEnv
+from worlds.env import StepResult, SymbolicEnv
 from worlds.hanoi import Hanoi
 from worlds.name_tags import NameTags
 
@@ -82,3 +82,27 @@ def test_the_action_cap_grows_with_the_instance_and_is_bounded() -> None:
     assert Hanoi(12).action_cap() == 4 * 2**12
     assert Hanoi(30).action_cap() == MAX_ACTION_CAP
     assert NameTags(["Bob", "Ann"]).action_cap() == max(MIN_ACTION_CAP, 100 * 9)
+
+
+class ChangedBackOnce(SymbolicEnv):
+    """After the first action an event puts the world back in its start configuration."""
+
+    def act(self, action: str) -> StepResult:
+        outcome = super().act(action)
+        if self.counters.restarts == 0:
+            self.change(self.world.start())
+        return outcome
+
+
+def test_after_a_world_change_the_loop_check_forgets_the_configurations_seen_before() -> None:
+    run = execute(policy(main_D1="R", main_D5="Q"), ChangedBackOnce(), WORLD)
+    assert run.solved and run.physical_actions == 2  # the start seen again is not a loop
+    plain = execute(policy(main_D1="L"), ChangedBackOnce(), WORLD)
+    assert plain.reason.startswith("loop") and plain.physical_actions == 2
+
+
+def test_after_a_world_change_the_active_sub_policy_carries_on() -> None:
+    table = policy(main_D1="x1", x1_D1="R", x1_D5="q", main_D5="Q")
+    run = execute(table, ChangedBackOnce(), WORLD, trace=True)
+    assert run.solved
+    assert [c.actions for c in run.trace] == [("x1", "R"), ("R",), ("q", "Q")]

@@ -286,3 +286,20 @@ def test_the_published_policy_is_not_cost_optimal_on_every_five_box_start() -> N
     # the box to the empty first pallet (PP) right before the green stack costs 6.
     world = GreenBox(["", "GR", "R", "R", "R"])
     assert (run(world).cost, cheapest_solution(world)) == (7.0, 6.0)
+
+
+def test_an_event_moves_a_top_box_between_pallets_the_robot_does_not_face() -> None:
+    world = GreenBox(["GR", "B", "Y", ""])
+    config = GreenBoxConfig(("GR", "B", "Y", ""), robot=1, holding=None, focus=2)
+    for seed in range(30):
+        changed = world.event(config, np.random.default_rng(seed))
+        assert changed is not None
+        assert (changed.robot, changed.holding, changed.focus) == (1, None, 2)
+        assert changed.pallets[1] == "B" and sorted("".join(changed.pallets)) == sorted("GRBY")
+        assert sum(a != b for a, b in zip(changed.pallets, config.pallets, strict=True)) == 2
+
+
+def test_no_event_can_happen_when_every_box_is_on_the_faced_pallet() -> None:
+    world = GreenBox(["GR", ""])
+    assert world.event(world.start(), np.random.default_rng(0)) is None
+    assert world.refocused(GreenBoxConfig(("GR", ""), 0, None, 2)).focus == 0

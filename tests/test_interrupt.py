@@ -74,3 +74,30 @@ def test_bad_interruption_settings_are_usage_errors() -> None:
         RandomErrand((3, 2))
     with pytest.raises(UsageError, match="main policy only"):
         PolicyErrand(Policy("two_rooms", "default", {(1, 1): "F"}))
+
+
+@pytest.mark.parametrize("cls", all_worlds(), ids=lambda c: c.name)
+def test_every_world_solves_every_run_when_events_move_objects_during_interruptions(cls) -> None:
+    rng = np.random.default_rng(12)
+    low = cls.size_limits[0]
+    instances = list(random_instances(cls, 40, SIZES.get(cls.name, (low, low + 6)), rng))
+    policy = reference_policy(instances[0])
+    inner = SymbolicEnv()
+    wrapper = InterruptingEnv(inner, policy, 3, np.random.default_rng(2), changes=True)
+    report = evaluate(policy, instances, lambda: wrapper)
+    tally = wrapper.finish()
+    assert report.solved == 40 and tally.interruptions > 0
+    assert tally.world_changes == inner.counters.restarts
+    assert (tally.world_changes > 0) == (cls.name in ("blocks", "green_box", "name_tags"))
+
+
+def test_world_changes_need_an_env_an_event_can_change() -> None:
+    policy = reference_policy(TwoRooms.default())
+    with pytest.raises(UsageError, match="world changes need"):
+        InterruptingEnv(UnchangeableEnv(), policy, 1, np.random.default_rng(0), changes=True)
+
+
+class UnchangeableEnv:
+    """An Env without ``change`` (as the MuJoCo backend)."""
+
+    counters = SymbolicEnv().counters

@@ -27,3 +27,16 @@ def test_a_bad_interrupt_count_is_a_one_line_error(capsys) -> None:
     argv = ("evaluate", "hanoi", "--policy", "reference", "--random", "2", "--interrupt", "0")
     status, _, err = run(capsys, *argv)
     assert status == 2 and err.startswith("deictic: error: --interrupt 0")
+
+
+def test_world_changes_are_reported_and_every_run_still_succeeds(capsys) -> None:
+    argv = ("evaluate", "green_box", "--policy", "reference", "--random", "20", "--size", "3:9")
+    status, out, _ = run(capsys, *argv, "--interrupt", "2", "--world-changes", "--json")
+    report = json.loads(out)
+    assert status == 0 and report["solved"] == 20 and report["world_changes"] > 0
+
+
+def test_world_changes_without_interruptions_are_a_one_line_error(capsys) -> None:
+    argv = ("evaluate", "blocks", "--policy", "reference", "--random", "2", "--world-changes")
+    status, _, err = run(capsys, *argv)
+    assert status == 2 and err.startswith("deictic: error: --world-changes needs --interrupt")

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -140,3 +142,12 @@ def test_the_published_policy_sorts_random_orders_of_up_to_fifteen_tags() -> Non
     for size in range(2, 16):
         world = NameTags.random(rng, size)
         assert execute(reference_policy(world), SymbolicEnv(), world).solved, world.names
+
+
+def test_an_event_swaps_two_tags_beyond_the_robots_right_neighbour() -> None:
+    world = NameTags(["Eve", "Dan", "Cal", "Bob", "Ann"])
+    config = NameTagsConfig(("Eve", "Dan", "Cal", None, "Ann"), robot=0, left="Bob")
+    changed = world.event(config, np.random.default_rng(0))
+    assert changed == NameTagsConfig(("Eve", "Dan", "Ann", None, "Cal"), robot=0, left="Bob")
+    assert world.event(replace(config, robot=1), np.random.default_rng(0)) is None
+    assert world.refocused(config) == config  # no focus pointer

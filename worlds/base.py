@@ -224,6 +224,34 @@ class World(ABC, Generic[Config]):
             changed nothing.
         """
 
+    # ---------------------------------------------------------------- events
+    def event(self, config: Config, rng: np.random.Generator) -> Config | None:
+        """Return the configuration after an event of the world moved an object.
+
+        An event happens while the robot is away on an errand (seed 7.3.3): someone
+        else moves one object, and the result is a legal configuration of the
+        instance. The robot's own state (where it stands, what it holds) and its
+        mental state stay as they were. Worlds declare their events by overriding
+        this; the default is a world in which nothing but the robot moves.
+
+        Args:
+            config: The configuration the robot left.
+            rng: Draws the event among those possible in ``config``.
+
+        Returns:
+            The changed configuration, or ``None`` when no event can happen here.
+        """
+        return None
+
+    def refocused(self, config: Config) -> Config:
+        """Return ``config`` with its mental part (focus pointer, sticker) as at a start.
+
+        After an event changed the world the robot starts anew from what it sees: the
+        physical part of ``config`` is kept, the focus goes where a start puts it. The
+        default is ``config`` itself (a world without a focus pointer).
+        """
+        return config
+
     # ------------------------------------------------------------ perception
     @property
     @abstractmethod
@@ -371,6 +399,11 @@ class World(ABC, Generic[Config]):
     def describe(self) -> str:
         """Return a one-line human description of the instance."""
         return f"{self.name} {self.to_json()}"
+
+
+def draw(rng: np.random.Generator, options: Sequence[Any]) -> Any:
+    """Return one of ``options`` drawn uniformly, or ``None`` when there are none."""
+    return options[int(rng.integers(len(options)))] if options else None
 
 
 def bounded_cap(actions: int) -> int:

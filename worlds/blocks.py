@@ -24,7 +24,7 @@ from typing import Any, Self
 
 import numpy as np
 
-from worlds.base import Action, DescriptorTable, World, as_names, check_size, require
+from worlds.base import Action, DescriptorTable, World, as_names, check_size, draw, require
 from worlds.blocks_layouts import (
     TABLE,
     Layout,
@@ -273,6 +273,22 @@ class Blocks(World[BlocksConfig]):
             )
         block = action.split(".")[1]
         return (f"MOV.{block}.{support(before.stacks, block)}",)
+
+    def event(self, config: BlocksConfig, rng: np.random.Generator) -> BlocksConfig | None:
+        """Someone moves one clear block onto another clear block or onto the table
+        (the propositional ``MOV.X.Y``, drawn uniformly among the legal ones)."""
+        tops = [stack[-1] for stack in config.stacks]
+        moves = [
+            f"MOV.{block}.{target}"
+            for block, stack in zip(tops, config.stacks, strict=True)
+            for target in (*tops, TABLE)
+            if target != block and (target != TABLE or len(stack) > 1)
+        ]
+        return None if not moves else self.step(config, draw(rng, moves))
+
+    def refocused(self, config: BlocksConfig) -> BlocksConfig:
+        """The focus on the left-most stack's bottom block, no sticker (5.3.5)."""
+        return BlocksConfig(config.stacks, config.stacks[0][0])
 
     # ------------------------------------------------------------ perception
     @property

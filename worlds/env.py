@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Hashable
 from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import Any, Protocol, runtime_checkable
 
 from worlds.base import World
 
@@ -24,6 +24,9 @@ class Counters:
         episodes: Calls to ``reset`` (the seed's ``Env.Init``).
         cost: Energy debited, in the world's cost units.
         sim_seconds: Simulated time spent (0 on the symbolic backend).
+        restarts: Events that changed the world in the middle of a run, after which
+            the run starts anew from the perceived configuration (the executor then
+            forgets the configurations it saw and resets its mental state).
     """
 
     physical_actions: int = 0
@@ -31,6 +34,7 @@ class Counters:
     episodes: int = 0
     cost: float = 0.0
     sim_seconds: float = 0.0
+    restarts: int = 0
 
 
 @dataclass(frozen=True, slots=True)
@@ -79,6 +83,15 @@ class Env(Protocol):
         ...
 
 
+@runtime_checkable
+class ChangeableEnv(Protocol):
+    """An Env on which a world-declared event can change the configuration."""
+
+    def change(self, config: Hashable) -> None:
+        """Make ``config`` the current configuration; count one ``counters.restarts``."""
+        ...
+
+
 class SymbolicEnv:
     """The Env protocol on a world's exact transition model."""
 
@@ -108,6 +121,17 @@ class SymbolicEnv:
         """Return the current configuration (it is the full Markov state)."""
         self.world  # noqa: B018 - raises before reset
         return self._config
+
+    def change(self, config: Hashable) -> None:
+        """An event of the world changed it: the configuration becomes ``config``.
+
+        ``config`` comes from :meth:`~worlds.base.World.event` (then
+        :meth:`~worlds.base.World.refocused`); the run starts anew from it, so
+        ``counters.restarts`` counts one.
+        """
+        self.world  # noqa: B018 - raises before reset
+        self._config = config
+        self.counters.restarts += 1
 
     def descriptor(self) -> int:
         """Return the descriptor number of the current configuration."""

@@ -28,7 +28,7 @@ from typing import Any, Self
 
 import numpy as np
 
-from worlds.base import DONT_CARE, Action, DescriptorTable, World, check_size, require
+from worlds.base import DONT_CARE, Action, DescriptorTable, World, check_size, draw, require
 from worlds.errors import InvalidInstanceError, SizeOutOfRangeError
 from worlds.registry import register
 
@@ -245,6 +245,28 @@ class GreenBox(World[GreenBoxConfig]):
             return ("G", *_refocus(-1, before))
         back = ("LEFT",) * ((after.robot - before.robot) % count)
         return ("G", *back, *_refocus(0 if back else -1, before))
+
+    def event(self, config: GreenBoxConfig, rng: np.random.Generator) -> GreenBoxConfig | None:
+        """Someone moves the top box of a stack the robot does not face onto another
+        pallet it does not face (onto that stack, or onto an empty pallet); drawn
+        uniformly among the (box, pallet) pairs. The held box stays in the hand."""
+        pallets, robot = config.pallets, config.robot
+        moves = [
+            (origin, target)
+            for origin in range(len(pallets))
+            for target in range(len(pallets))
+            if pallets[origin] and robot not in (origin, target) and target != origin
+        ]
+        if not moves:
+            return None
+        origin, target = draw(rng, moves)
+        box = pallets[origin][-1]
+        moved = _put(_put(pallets, origin, pallets[origin][:-1]), target, pallets[target] + box)
+        return replace(config, pallets=moved)
+
+    def refocused(self, config: GreenBoxConfig) -> GreenBoxConfig:
+        """The focus on the faced pallet, as at a start."""
+        return replace(config, focus=0)
 
     # ------------------------------------------------------------ perception
     @property

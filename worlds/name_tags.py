@@ -19,7 +19,7 @@ from typing import Any, Self
 
 import numpy as np
 
-from worlds.base import Action, DescriptorTable, World, as_names, check_size, require
+from worlds.base import Action, DescriptorTable, World, as_names, check_size, draw, require
 from worlds.errors import InvalidInstanceError
 from worlds.registry import register
 
@@ -179,6 +179,22 @@ class NameTags(World[NameTagsConfig]):
         if action in ("G", "GL", "GR"):
             return ("PL",) if before.left is None and after.left is not None else ("PR",)
         return ("GL",) if action == "PL" else ("GR",)
+
+    def event(self, config: NameTagsConfig, rng: np.random.Generator) -> NameTagsConfig | None:
+        """Someone swaps two tags the robot has not reached yet: both lie on the table
+        beyond its right neighbour (a pair drawn uniformly).
+
+        The published policy sorts from the left; a swap among the tags it has
+        already passed would leave a configuration no run from a start reaches.
+        """
+        beyond = config.robot + 1
+        lying = [i for i, tag in enumerate(config.table) if tag is not None and i > beyond]
+        pairs = [(i, j) for i in lying for j in lying if i < j]
+        if not pairs:
+            return None
+        i, j = draw(rng, pairs)
+        table = _put(_put(config.table, i, config.table[j]), j, config.table[i])
+        return replace(config, table=table)
 
     # ------------------------------------------------------------ perception
     @property
