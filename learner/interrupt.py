@@ -27,7 +27,7 @@ from learner.errors import UsageError
 from learner.executor import execute
 from learner.policy import MAIN, QUIT, Policy
 from worlds.base import World
-from worlds.env import ChangeableEnv, Counters, Env, StepResult
+from worlds.env import ChangeableEnv, Env, ForwardingEnv, StepResult
 
 #: One performed transition: (state before, action, state after).
 Transition = tuple[Hashable, str, Hashable]
@@ -133,7 +133,7 @@ class InterruptionTally:
 
 
 @dataclass
-class InterruptingEnv:
+class InterruptingEnv(ForwardingEnv):
     """An Env wrapper that interrupts every run of ``policy`` at ``count`` random moments.
 
     Attributes:
@@ -167,16 +167,6 @@ class InterruptingEnv:
         self._start: tuple[int, int] | None = None
         self._in_baseline = False
 
-    @property
-    def counters(self) -> Counters:
-        """The wrapped environment's counters (errands and baselines included)."""
-        return self.env.counters
-
-    @property
-    def world(self) -> World[Any]:
-        """The instance environment currently set up."""
-        return self.env.world
-
     def reset(self, instance: World[Any]) -> None:
         """Run the baseline, draw the moments, then set ``instance`` up for the real run.
 
@@ -207,14 +197,6 @@ class InterruptingEnv:
             self._interrupt()
         self._cycle += 1
         return self.env.state()
-
-    def descriptor(self) -> int:
-        """The descriptor the robot perceives now."""
-        return self.env.descriptor()
-
-    def act(self, action: str) -> StepResult:
-        """Perform one action of the policy."""
-        return self.env.act(action)
 
     def finish(self) -> InterruptionTally:
         """Close the last run's sums and return the tally."""

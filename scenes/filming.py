@@ -9,14 +9,13 @@ cross-check holds equal to the physical one).
 
 from __future__ import annotations
 
-from collections.abc import Hashable
 from pathlib import Path
 from typing import Any
 
 from tqdm import tqdm
 
 from worlds.base import World
-from worlds.env import Counters, StepResult
+from worlds.env import ForwardingEnv, StepResult
 
 #: Control periods (10 ms of simulated time) between two frames: real time at 20 fps.
 PERIODS_PER_FRAME = 5
@@ -24,7 +23,7 @@ PERIODS_PER_FRAME = 5
 HOLD_FRAMES = 20
 
 
-class FilmingEnv:
+class FilmingEnv(ForwardingEnv):
     """An Env that runs a physical env and films every skill it performs.
 
     Args:
@@ -40,7 +39,7 @@ class FilmingEnv:
     ) -> None:
         from scenes.video import Mp4Writer
 
-        self.env = env
+        super().__init__(env)
         self.captions = captions
         self.size = size
         self.progress = progress
@@ -48,16 +47,6 @@ class FilmingEnv:
         self.camera: Any = None
         self.caption: list[str] = captions[0] if captions else []
         self._index = self._periods = 0
-
-    @property
-    def counters(self) -> Counters:
-        """The physical env's counters."""
-        return self.env.counters
-
-    @property
-    def world(self) -> World[Any]:
-        """The instance being run."""
-        return self.env.world
 
     def reset(self, instance: World[Any]) -> None:
         """Reset the physical env, point the camera at the robot, hold the first frame."""
@@ -75,14 +64,6 @@ class FilmingEnv:
         )
         self.env.stage.observer = self._observe
         self.hold(self.caption)
-
-    def state(self) -> Hashable:
-        """The perceived configuration."""
-        return self.env.state()
-
-    def descriptor(self) -> int:
-        """The perceived descriptor."""
-        return self.env.descriptor()
 
     def act(self, action: str) -> StepResult:
         """Perform ``action`` physically while filming it."""

@@ -6,7 +6,7 @@ from dataclasses import replace
 
 import pytest
 
-from worlds.env import SymbolicEnv
+from worlds.env import ForwardingEnv, SymbolicEnv
 from worlds.name_tags import NameTags
 
 
@@ -41,3 +41,13 @@ def test_an_event_changes_the_configuration_and_counts_a_restart() -> None:
     changed = replace(world.start(), table=("Ann", "Cal", "Bob"))
     env.change(changed)
     assert (env.state(), env.counters.restarts, env.counters.episodes) == (changed, 1, 1)
+
+
+def test_a_forwarding_env_hands_every_call_to_the_env_it_wraps() -> None:
+    world = NameTags(["Bob", "Ann"])
+    inner = SymbolicEnv()
+    wrapper = ForwardingEnv(inner)
+    wrapper.reset(world)
+    assert wrapper.act("R").changed and wrapper.world is world
+    assert (wrapper.state(), wrapper.descriptor()) == (inner.state(), inner.descriptor())
+    assert wrapper.counters is inner.counters and inner.counters.physical_actions == 1

@@ -83,6 +83,45 @@ class Env(Protocol):
         ...
 
 
+class ForwardingEnv:
+    """An Env wrapper that hands every call of the protocol to the env it wraps.
+
+    Wrappers (interruptions, filming) subclass it and override only what they add.
+
+    Args:
+        env: The wrapped environment.
+    """
+
+    def __init__(self, env: Env) -> None:
+        self.env = env
+
+    @property
+    def counters(self) -> Counters:
+        """The wrapped environment's counters."""
+        return self.env.counters
+
+    @property
+    def world(self) -> World[Any]:
+        """The instance environment currently set up."""
+        return self.env.world
+
+    def reset(self, instance: World[Any]) -> None:
+        """Set ``instance`` up in the wrapped environment."""
+        self.env.reset(instance)
+
+    def state(self) -> Hashable:
+        """The wrapped environment's (perceived) configuration."""
+        return self.env.state()
+
+    def descriptor(self) -> int:
+        """The descriptor the robot perceives now."""
+        return self.env.descriptor()
+
+    def act(self, action: str) -> StepResult:
+        """Perform ``action`` in the wrapped environment."""
+        return self.env.act(action)
+
+
 @runtime_checkable
 class ChangeableEnv(Protocol):
     """An Env on which a world-declared event can change the configuration."""
