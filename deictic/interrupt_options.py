@@ -16,7 +16,7 @@ from worlds.env import Env
 
 
 def add_interrupt_arguments(parser: argparse.ArgumentParser) -> None:
-    """``--interrupt K [--errand random|reference|PATH] [--world-changes]``."""
+    """``--interrupt K [--errand random|excursion|reference|PATH] [--world-changes]``."""
     parser.add_argument(
         "--interrupt",
         type=int,
@@ -26,9 +26,10 @@ def add_interrupt_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--errand",
         default="random",
-        metavar="random|reference|PATH",
-        help="what an interruption does: 1-4 random actions (default), or another policy "
-        "of the world run to its Q (two_rooms reference: go to the charger)",
+        metavar="random|excursion|reference|PATH",
+        help="what an interruption does: 1-4 random actions (default); excursion: 1-4 "
+        "random legal actions; or another policy of the world run to its Q "
+        "(two_rooms reference: go to the charger)",
     )
     parser.add_argument(
         "--world-changes",
@@ -53,10 +54,10 @@ def interrupting_env(
         if args.world_changes:
             raise UsageError("--world-changes needs --interrupt K")
         return None
-    errand: Errand = (
-        RandomErrand()
-        if args.errand == "random"
-        else PolicyErrand(load_policy(args.errand, instance))
-    )
+    errand: Errand
+    if args.errand in ("random", "excursion"):
+        errand = RandomErrand(excursion=args.errand == "excursion")
+    else:
+        errand = PolicyErrand(load_policy(args.errand, instance))
     rng = np.random.default_rng([args.seed, 7_3_3])
     return InterruptingEnv(env, policy, args.interrupt, rng, errand, args.world_changes)

@@ -26,7 +26,7 @@ import numpy as np
 from learner.errors import UsageError
 from learner.executor import execute
 from learner.policy import MAIN, QUIT, Policy
-from worlds.base import World
+from worlds.base import World, draw
 from worlds.env import ChangeableEnv, Env, ForwardingEnv, StepResult
 
 #: One performed transition: (state before, action, state after).
@@ -56,9 +56,14 @@ class RandomErrand:
 
     Attributes:
         lengths: Inclusive range of the number of actions (drawn uniformly).
+        excursion: Draw only actions that are legal where the robot is (by the
+            world's model of the perceived configuration): a short excursion in
+            which every action changes something. Otherwise any task action, illegal
+            ones included (an illegal one is attempted and refused).
     """
 
     lengths: tuple[int, int] = (1, 4)
+    excursion: bool = False
 
     def __post_init__(self) -> None:
         low, high = self.lengths
@@ -67,10 +72,18 @@ class RandomErrand:
 
     def run(self, env: Env, rng: np.random.Generator) -> list[Transition]:
         """Perform the random actions; return the transitions that changed the world."""
-        names = [action.name for action in env.world.actions]
+        world = env.world
+        names = [action.name for action in world.actions]
         done: list[Transition] = []
         for _ in range(int(rng.integers(self.lengths[0], self.lengths[1] + 1))):
-            perform(env, names[int(rng.integers(len(names)))], done)
+            if self.excursion:
+                state = env.state()
+                legal = [name for name in names if world.step(state, name) != state]
+                if not legal:
+                    break
+                perform(env, draw(rng, legal), done)
+            else:
+                perform(env, names[int(rng.integers(len(names)))], done)
         return done
 
 

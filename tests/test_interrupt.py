@@ -11,6 +11,7 @@ from learner.executor import execute
 from learner.interrupt import InterruptingEnv, PolicyErrand, RandomErrand
 from learner.policy import Policy
 from learner.reference import reference_policy
+from worlds.blocks import Blocks
 from worlds.env import SymbolicEnv
 from worlds.registry import all_worlds
 from worlds.two_rooms import TwoRooms
@@ -101,3 +102,14 @@ class UnchangeableEnv:
     """An Env without ``change`` (as the MuJoCo backend)."""
 
     counters = SymbolicEnv().counters
+
+
+def test_an_excursion_errand_performs_only_actions_that_change_the_world() -> None:
+    world = Blocks([["C", "A"], ["B"], ["D"]])
+    env = SymbolicEnv()
+    env.reset(world)
+    for seed in range(20):
+        before = env.counters.physical_actions + env.counters.mental_actions
+        done = RandomErrand((3, 3), excursion=True).run(env, np.random.default_rng(seed))
+        after = env.counters.physical_actions + env.counters.mental_actions
+        assert len(done) == 3 == after - before  # three attempts, three changes

@@ -40,3 +40,11 @@ def test_world_changes_without_interruptions_are_a_one_line_error(capsys) -> Non
     argv = ("evaluate", "blocks", "--policy", "reference", "--random", "2", "--world-changes")
     status, _, err = run(capsys, *argv)
     assert status == 2 and err.startswith("deictic: error: --world-changes needs --interrupt")
+
+
+def test_an_excursion_errand_interrupts_every_run_and_every_run_succeeds(capsys) -> None:
+    argv = ("evaluate", "name_tags", "--policy", "reference", "--random", "10", "--size", "3:6")
+    status, out, _ = run(capsys, *argv, "--interrupt", "1", "--errand", "excursion", "--json")
+    report = json.loads(out)
+    assert status == 0 and report["solved"] == 10 and report["interruptions"] == 10
+    assert report["extra_physical_actions"] > 0
