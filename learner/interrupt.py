@@ -13,6 +13,11 @@ once uninterrupted (the baseline), draws the ``K`` interruption moments uniforml
 real run at the start of those cycles. It sums the interruptions and the *extra
 actions*: the actions of the interrupted run (errands, returns and the policy's own)
 minus those of the same run uninterrupted.
+
+With ``changes``, an event of the world (:meth:`World.event`) moves an object while
+the robot is away; back, the robot finds the changed configuration with its focus as
+at a start (:meth:`World.refocused`), and the executor goes on from it as from a new
+start (``counters.restarts``).
 """
 
 from __future__ import annotations

@@ -48,3 +48,25 @@ def test_an_excursion_errand_interrupts_every_run_and_every_run_succeeds(capsys)
     report = json.loads(out)
     assert status == 0 and report["solved"] == 10 and report["interruptions"] == 10
     assert report["extra_physical_actions"] > 0
+
+
+def test_on_mujoco_an_interrupted_run_counts_as_on_the_symbolic_model(capsys, tmp_path) -> None:
+    rooms = {"orientation": "east-west", "rooms": [[2, 2], [2, 2]], "doorway": 1,
+             "charger": [3, 1], "start": [0, 0], "heading": "S"}  # fmt: skip
+    path = tmp_path / "rooms.jsonl"
+    path.write_text(json.dumps(rooms) + "\n")
+    argv = ("evaluate", "two_rooms", "--policy", "reference", "--instances", str(path))
+    options = ("--interrupt", "2", "--errand", "excursion", "--json")
+    status, out, _ = run(capsys, *argv, *options)
+    symbolic = json.loads(out)
+    status_physics, out, _ = run(capsys, *argv, *options, "--backend", "mujoco")
+    physics = json.loads(out)
+    assert (status, status_physics) == (0, 0) and physics["interruptions"] == 2
+    assert {k: physics[k] for k in symbolic} == symbolic and symbolic["extra_actions"] > 0
+
+
+def test_world_changes_on_mujoco_are_a_one_line_error(capsys) -> None:
+    argv = ("evaluate", "two_rooms", "--policy", "reference", "--random", "1", "--size", "2:3")
+    options = ("--backend", "mujoco", "--interrupt", "1", "--world-changes")
+    status, _, err = run(capsys, *argv, *options)
+    assert status == 2 and err.startswith("deictic: error: world changes need")

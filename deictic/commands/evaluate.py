@@ -77,10 +77,10 @@ def run(args: argparse.Namespace) -> int:
         first, instances = learned.wrap(first), [learned.wrap(i) for i in instances]
     policy = load_policy(args.policy, first)
     env = make_env(args.backend, cls.name)
-    interrupting = interrupting_env(args, policy, first, env)
-    runner = env if interrupting is None else interrupting
     started = time.perf_counter()
     try:
+        interrupting = interrupting_env(args, policy, first, env)
+        runner = env if interrupting is None else interrupting
         with tqdm(total=total, desc=f"evaluate {cls.name}", file=sys.stderr, leave=False) as bar:
             report = evaluate(
                 policy, instances, lambda: runner, progress=lambda done: bar.update(1)
