@@ -2,7 +2,8 @@
 
 Run: ``python -m benchmarks.imitation [--full] [--out benchmarks/results/imitation.md]``.
 
-For each world with percepts (two_rooms, blocks, green_box, hanoi, binary_add carry)
+For each world with percepts (two_rooms, blocks, green_box, hanoi, binary_add carry,
+keyed_rooms)
 it makes a stream of demonstrations (the published policy on random small instances,
 :data:`learner.demonstrations.DEMO_SIZES`), learns from the first N of them for
 N = 1, 2, 4, ..., 256 (:func:`learner.imitate.imitate`: descriptor features and
@@ -33,6 +34,7 @@ WORLDS = (
     ("green_box", None),
     ("hanoi", None),
     ("binary_add", "carry"),
+    ("keyed_rooms", None),
 )
 COUNTS = (1, 2, 4, 8, 16, 32, 64, 128, 256)
 

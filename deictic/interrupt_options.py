@@ -16,7 +16,7 @@ from worlds.env import Env
 
 
 def add_interrupt_arguments(parser: argparse.ArgumentParser) -> None:
-    """``--interrupt K [--errand random|excursion|reference|PATH] [--world-changes]``."""
+    """``--interrupt K [--errand random|excursion|glance|reference|PATH] [--world-changes]``."""
     parser.add_argument(
         "--interrupt",
         type=int,
@@ -26,10 +26,11 @@ def add_interrupt_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--errand",
         default="random",
-        metavar="random|excursion|reference|PATH",
+        metavar="random|excursion|glance|reference|PATH",
         help="what an interruption does: 1-4 random actions (default); excursion: 1-4 "
-        "random legal actions; or another policy of the world run to its Q "
-        "(two_rooms reference: go to the charger)",
+        "random legal actions; glance: 1-4 random legal actions that task actions undo "
+        "(for a stage without reversal skills); or another policy of the world run to "
+        "its Q (two_rooms reference: go to the charger)",
     )
     parser.add_argument(
         "--world-changes",
@@ -55,8 +56,10 @@ def interrupting_env(
             raise UsageError("--world-changes needs --interrupt K")
         return None
     errand: Errand
-    if args.errand in ("random", "excursion"):
-        errand = RandomErrand(excursion=args.errand == "excursion")
+    if args.errand in ("random", "excursion", "glance"):
+        errand = RandomErrand(
+            excursion=args.errand != "random", task_undone=args.errand == "glance"
+        )
     else:
         errand = PolicyErrand(load_policy(args.errand, instance))
     rng = np.random.default_rng([args.seed, 7_3_3])

@@ -65,10 +65,14 @@ class RandomErrand:
             world's model of the perceived configuration): a short excursion in
             which every action changes something. Otherwise any task action, illegal
             ones included (an illegal one is attempted and refused).
+        task_undone: With ``excursion``, draw only actions that task actions undo
+            (no reversal action on the way back), for a stage that has no skills
+            for the reversal actions (keyed_rooms: turns and the focus move).
     """
 
     lengths: tuple[int, int] = (1, 4)
     excursion: bool = False
+    task_undone: bool = False
 
     def __post_init__(self) -> None:
         low, high = self.lengths
@@ -83,13 +87,20 @@ class RandomErrand:
         for _ in range(int(rng.integers(self.lengths[0], self.lengths[1] + 1))):
             if self.excursion:
                 state = env.state()
-                legal = [name for name in names if world.step(state, name) != state]
+                legal = [name for name in names if self._undoable(world, state, name)]
                 if not legal:
                     break
                 perform(env, draw(rng, legal), done)
             else:
                 perform(env, names[int(rng.integers(len(names)))], done)
         return done
+
+    def _undoable(self, world: World[Any], state: Hashable, name: str) -> bool:
+        after = world.step(state, name)
+        if after == state:
+            return False
+        task = {action.name for action in world.actions}
+        return not self.task_undone or set(world.undo(state, name, after)) <= task
 
 
 @dataclass(frozen=True)

@@ -5,10 +5,14 @@ from __future__ import annotations
 import pytest
 
 from learner.errors import PolicyFormatError
+from learner.executor import execute
 from learner.feature_grammar import candidates, named, percepts_of
+from learner.reference import reference_policy
 from worlds.blocks import Blocks, BlocksConfig
 from worlds.blocks_layouts import canonical
+from worlds.env import SymbolicEnv
 from worlds.keyed_rooms import KeyedRooms
+from worlds.name_tags import NameTags
 from worlds.two_rooms import TwoRooms
 
 
@@ -43,6 +47,22 @@ def test_unknown_names_and_worlds_without_percepts_are_errors() -> None:
     assert [c.name for c in named(world, ["focus == 'B'"])] == ["focus == 'B'"]
     with pytest.raises(PolicyFormatError, match="unknown grammar feature 'nope'"):
         named(world, ["nope"])
-    keyed = KeyedRooms.training_examples()[0]
     with pytest.raises(PolicyFormatError, match="offers no percepts"):
-        candidates(keyed)
+        candidates(NameTags(["Bob", "Ann"]))
+
+
+def test_keyed_rooms_candidates_give_the_seeds_features_on_every_step_of_a_run() -> None:
+    world = KeyedRooms.training_examples()[0]
+    grammar = {c.name: c for c in candidates(world)}
+    names = ("half(key)", "door_colour in held", "key_colour == door_colour", "approach(exit)")
+    run = execute(reference_policy(world), SymbolicEnv(), world, trace=True)
+    assert run.solved
+    for cycle in run.trace:
+        outside, holding, key_dir, match, exit_dir = world.features(cycle.state)
+        seen = percepts_of(world, cycle.state)
+        half, held, same, approach = (grammar[name].value(seen) for name in names)
+        assert grammar["outside"].value(seen) == outside and (approach == "None") == outside
+        if not outside:
+            assert (held, approach) == (holding, exit_dir)
+            assert half == {"over": "Zero", None: "None"}.get(key_dir, key_dir)
+            assert key_dir is None or same == match

@@ -9,10 +9,11 @@ import pytest
 
 from learner.demonstrations import make_demonstrations
 from learner.errors import LearningFailedError, PolicyFormatError
-from learner.evaluate import evaluate
+from learner.evaluate import evaluate, random_instances
 from learner.imitate import LearnedDescriptor, imitate, read_learned_descriptor
 from learner.reference import reference_policy
 from worlds.hanoi import Hanoi
+from worlds.keyed_rooms import KeyedRooms
 from worlds.two_rooms import TwoRooms
 
 
@@ -67,3 +68,17 @@ def test_the_learned_descriptor_is_read_back_from_the_policy_file(tmp_path) -> N
         LearnedDescriptor.from_json(
             "two_rooms", {"grammar": "percepts", "features": ["a"], "rows": [[]]}
         )
+
+
+def test_keyed_rooms_from_sixteen_runs_finds_the_seeds_four_room_features_and_solves() -> None:
+    result = imitate(demos_of(KeyedRooms, 16, (1, 4)))
+    found = set(result.descriptor.features)
+    assert found == {
+        "half(key)",
+        "approach(exit)",
+        "door_colour in held",
+        "key_colour == door_colour",
+    }
+    instances = random_instances(KeyedRooms, 40, (1, 3), np.random.default_rng(5))
+    wrapped = [result.descriptor.wrap(instance) for instance in instances]
+    assert evaluate(result.policy, wrapped).solved == 40

@@ -13,6 +13,7 @@ from learner.policy import Policy
 from learner.reference import reference_policy
 from worlds.blocks import Blocks
 from worlds.env import SymbolicEnv
+from worlds.keyed_rooms import KeyedRooms
 from worlds.registry import all_worlds
 from worlds.two_rooms import TwoRooms
 
@@ -113,3 +114,14 @@ def test_an_excursion_errand_performs_only_actions_that_change_the_world() -> No
         done = RandomErrand((3, 3), excursion=True).run(env, np.random.default_rng(seed))
         after = env.counters.physical_actions + env.counters.mental_actions
         assert len(done) == 3 == after - before  # three attempts, three changes
+
+
+def test_a_glance_needs_no_reversal_action_to_be_undone() -> None:
+    world = KeyedRooms.training_examples()[0]
+    env = SymbolicEnv()
+    env.reset(world)
+    task = {action.name for action in world.actions}
+    for seed in range(20):
+        errand = RandomErrand((1, 4), excursion=True, task_undone=True)
+        for before, action, after in errand.run(env, np.random.default_rng(seed)):
+            assert action in ("L", "R", "NK") and set(world.undo(before, action, after)) <= task

@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from worlds.binary_add import BinaryAdd
 from worlds.blocks import Blocks, BlocksConfig
 from worlds.blocks_layouts import canonical
 from worlds.green_box import GreenBox
 from worlds.hanoi import Hanoi
+from worlds.keyed_rooms import KeyedRooms
 from worlds.percepts import EMPTY_TOP, PERCEPTS
 from worlds.two_rooms import TwoRooms
 
@@ -60,3 +63,14 @@ def test_binary_add_sees_no_digits_left_of_the_sum() -> None:
     left = world.step(world.step(world.step(config, "L"), "L"), "L")
     seen = PERCEPTS["binary_add"](world, left)
     assert seen["left_of_sum"] == ("flag", True) and seen["upper"] == ("entity", None)
+
+
+def test_keyed_rooms_sees_the_exit_and_the_focused_key_only_inside_a_room() -> None:
+    world = KeyedRooms.training_examples()[0]
+    inside = PERCEPTS["keyed_rooms"](world, world.start())
+    assert inside["outside"] == ("flag", False) and inside["exit"][1] is not None
+    assert inside["held"] == ("set", frozenset())
+    outside = replace(world.start(), room=len(world.rooms), tile=(0, 0), focus=None)
+    seen = PERCEPTS["keyed_rooms"](world, outside)
+    assert seen["outside"] == ("flag", True)
+    assert seen["exit"][1] is None and seen["key"][1] is None and seen["door_colour"][1] is None

@@ -12,7 +12,11 @@ robot's sensors give in a configuration, each typed so that a stated grammar
 * ``NUMBER``: a count or a size (the focus height, the top box's size), compared
   with other numbers, with 0 and 1, and by parity;
 * ``VECTOR``: where a target lies relative to the robot, as ``(heading, offset)``
-  (the robot's 0..7 heading and the target's tile offset), ``None`` when unseen.
+  (the robot's 0..7 heading and the target's tile offset), ``None`` when unseen;
+* ``PORTAL``: a door to leave through, as ``(heading, offset, through)``: the vector
+  to the tile in front of it and the heading that drives through it;
+* ``SET``: the identities of several things at once (the colours of the keys in the
+  robot's hands), compared with an entity by membership.
 
 A world offers percepts by an entry of :data:`PERCEPTS`.
 """
@@ -27,15 +31,18 @@ from worlds.binary_add import BinaryAddConfig
 from worlds.blocks import BlocksConfig
 from worlds.blocks_layouts import locate
 from worlds.green_box import GreenBoxConfig
-from worlds.grid import offset
+from worlds.grid import HEADINGS, offset
 from worlds.hanoi import HanoiConfig
+from worlds.keyed_rooms import KeyedRoomsConfig
 from worlds.two_rooms import TwoRoomsConfig
 
-Kind = Literal["flag", "entity", "number", "vector"]
+Kind = Literal["flag", "entity", "number", "vector", "portal", "set"]
 FLAG: Kind = "flag"
 ENTITY: Kind = "entity"
 NUMBER: Kind = "number"
 VECTOR: Kind = "vector"
+PORTAL: Kind = "portal"
+SET: Kind = "set"
 
 #: The size a grammar sees for an empty pallet's top box: larger than any box.
 EMPTY_TOP = 10**9
@@ -116,6 +123,23 @@ def _binary_add(world: Any, config: BinaryAddConfig) -> Percepts:
     }
 
 
+def _keyed_rooms(world: Any, config: KeyedRoomsConfig) -> Percepts:
+    """Outside or not; the focused key on the floor; the exit door; the keys in hand."""
+    outside = config.room == len(world.rooms)
+    door = None if outside else world.rooms[config.room].exit
+    key = None if outside or config.focus is None else world.keys[config.focus][1]
+    heading, tile = config.heading, config.tile
+    through = None if door is None else HEADINGS.index(door.heading)
+    return {
+        "outside": (FLAG, outside),
+        "key": (VECTOR, None if key is None else (heading, offset(key.tile, tile))),
+        "key_colour": (ENTITY, None if key is None else key.colour),
+        "door_colour": (ENTITY, None if door is None else door.colour),
+        "exit": (PORTAL, None if door is None else (heading, offset(door.tile, tile), through)),
+        "held": (SET, world.held_colours(config)),
+    }
+
+
 #: World name -> the function giving a configuration's percepts.
 PERCEPTS: dict[str, Callable[[World[Any], Any], Percepts]] = {
     "two_rooms": _two_rooms,
@@ -123,6 +147,7 @@ PERCEPTS: dict[str, Callable[[World[Any], Any], Percepts]] = {
     "green_box": _green_box,
     "hanoi": _hanoi,
     "binary_add": _binary_add,
+    "keyed_rooms": _keyed_rooms,
 }
 
 #: World name -> the task's named constants an entity may be compared with: the
