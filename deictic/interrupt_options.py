@@ -28,9 +28,9 @@ def add_interrupt_arguments(parser: argparse.ArgumentParser) -> None:
         default="random",
         metavar="random|excursion|glance|reference|PATH",
         help="what an interruption does: 1-4 random actions (default); excursion: 1-4 "
-        "random legal actions; glance: 1-4 random legal actions that task actions undo "
-        "(for a stage without reversal skills); or another policy of the world run to "
-        "its Q (two_rooms reference: go to the charger)",
+        "random legal actions; glance: 1-4 random legal actions undone without physical "
+        "reversal actions (for a stage without their skills); or another policy of the "
+        "world run to its Q (two_rooms reference: go to the charger)",
     )
     parser.add_argument(
         "--world-changes",
@@ -58,7 +58,7 @@ def interrupting_env(
     errand: Errand
     if args.errand in ("random", "excursion", "glance"):
         errand = RandomErrand(
-            excursion=args.errand != "random", task_undone=args.errand == "glance"
+            excursion=args.errand != "random", without_reversal_skills=args.errand == "glance"
         )
     else:
         errand = PolicyErrand(load_policy(args.errand, instance))

@@ -65,14 +65,15 @@ class RandomErrand:
             world's model of the perceived configuration): a short excursion in
             which every action changes something. Otherwise any task action, illegal
             ones included (an illegal one is attempted and refused).
-        task_undone: With ``excursion``, draw only actions that task actions undo
-            (no reversal action on the way back), for a stage that has no skills
-            for the reversal actions (keyed_rooms: turns and the focus move).
+        without_reversal_skills: With ``excursion``, draw only actions whose undo
+            needs no physical reversal action, for a stage that has no skills for
+            them or fails in them (keyed_rooms: turns and the focus move; blocks:
+            focus moves).
     """
 
     lengths: tuple[int, int] = (1, 4)
     excursion: bool = False
-    task_undone: bool = False
+    without_reversal_skills: bool = False
 
     def __post_init__(self) -> None:
         low, high = self.lengths
@@ -99,8 +100,11 @@ class RandomErrand:
         after = world.step(state, name)
         if after == state:
             return False
-        task = {action.name for action in world.actions}
-        return not self.task_undone or set(world.undo(state, name, after)) <= task
+        if not self.without_reversal_skills:
+            return True
+        undo = world.undo(state, name, after)
+        reversals = {action.name for action in world.reversal_actions if action.kind == "physical"}
+        return not reversals.intersection(undo)
 
 
 @dataclass(frozen=True)

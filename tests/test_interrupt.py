@@ -116,12 +116,14 @@ def test_an_excursion_errand_performs_only_actions_that_change_the_world() -> No
         assert len(done) == 3 == after - before  # three attempts, three changes
 
 
-def test_a_glance_needs_no_reversal_action_to_be_undone() -> None:
+def test_a_glance_needs_no_physical_reversal_action_to_be_undone() -> None:
     world = KeyedRooms.training_examples()[0]
     env = SymbolicEnv()
     env.reset(world)
-    task = {action.name for action in world.actions}
+    drawn = set()
     for seed in range(20):
-        errand = RandomErrand((1, 4), excursion=True, task_undone=True)
+        errand = RandomErrand((1, 4), excursion=True, without_reversal_skills=True)
         for before, action, after in errand.run(env, np.random.default_rng(seed)):
-            assert action in ("L", "R", "NK") and set(world.undo(before, action, after)) <= task
+            assert not {"B", "D"}.intersection(world.undo(before, action, after))
+            drawn.add(action)
+    assert drawn == {"L", "R"} or drawn == {"L", "R", "NK"}  # never F (B) or P (D)
