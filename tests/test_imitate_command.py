@@ -34,5 +34,14 @@ def test_bad_imitation_input_is_a_one_line_error(capsys, tmp_path) -> None:
     out = str(tmp_path / "x")
     status, _, err = run(capsys, "imitate", "hanoi", "--demos", "0", "--out", out)
     assert status == 2 and err.startswith("deictic: error: --demos 0")
-    status, _, err = run(capsys, "imitate", "keyed_rooms", "--demos", "1", "--out", out)
+    demo = tmp_path / "tags.jsonl"  # a run without sub-policies: R, then Q
+    steps = [
+        {"config": {"table": ["Ann", "Bob"], "robot": robot, "left": None, "right": None},
+         "action": action}
+        for robot, action in ((0, "R"), (1, "Q"))
+    ]  # fmt: skip
+    line = {"world": "name_tags", "variant": "default", "instance": {"names": ["Ann", "Bob"]}}
+    demo.write_text(json.dumps({**line, "steps": steps}) + "\n")
+    argv = ("imitate", "name_tags", "--demos", "1", "--from", str(demo), "--out", out)
+    status, _, err = run(capsys, *argv)
     assert status == 2 and "offers no percepts" in err
