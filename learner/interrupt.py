@@ -13,6 +13,11 @@ once uninterrupted (the baseline), draws the ``K`` interruption moments uniforml
 real run at the start of those cycles. It sums the interruptions and the *extra
 actions*: the actions of the interrupted run (errands, returns and the policy's own)
 minus those of the same run uninterrupted.
+
+With ``changes``, an event of the world (:meth:`World.event`) moves an object while
+the robot is away; back, the robot finds the changed configuration with its focus as
+at a start (:meth:`World.refocused`), and the executor goes on from it as from a new
+start (``counters.restarts``).
 """
 
 from __future__ import annotations
@@ -26,8 +31,8 @@ import numpy as np
 from learner.errors import UsageError
 from learner.executor import execute
 from learner.policy import MAIN, QUIT, Policy
-from worlds.base import World
-from worlds.env import Counters, Env, StepResult
+from worlds.base import World, draw
+from worlds.env import ChangeableEnv, Env, ForwardingEnv, StepResult
 
 #: One performed transition: (state before, action, state after).
 Transition = tuple[Hashable, str, Hashable]
@@ -56,9 +61,19 @@ class RandomErrand:
 
     Attributes:
         lengths: Inclusive range of the number of actions (drawn uniformly).
+        excursion: Draw only actions that are legal where the robot is (by the
+            world's model of the perceived configuration): a short excursion in
+            which every action changes something. Otherwise any task action, illegal
+            ones included (an illegal one is attempted and refused).
+        without_reversal_skills: With ``excursion``, draw only actions whose undo
+            needs no physical reversal action, for a stage that has no skills for
+            them or fails in them (keyed_rooms: turns and the focus move; blocks:
+            focus moves).
     """
 
     lengths: tuple[int, int] = (1, 4)
+    excursion: bool = False
+    without_reversal_skills: bool = False
 
     def __post_init__(self) -> None:
         low, high = self.lengths
@@ -67,11 +82,29 @@ class RandomErrand:
 
     def run(self, env: Env, rng: np.random.Generator) -> list[Transition]:
         """Perform the random actions; return the transitions that changed the world."""
-        names = [action.name for action in env.world.actions]
+        world = env.world
+        names = [action.name for action in world.actions]
         done: list[Transition] = []
         for _ in range(int(rng.integers(self.lengths[0], self.lengths[1] + 1))):
-            perform(env, names[int(rng.integers(len(names)))], done)
+            if self.excursion:
+                state = env.state()
+                legal = [name for name in names if self._undoable(world, state, name)]
+                if not legal:
+                    break
+                perform(env, draw(rng, legal), done)
+            else:
+                perform(env, names[int(rng.integers(len(names)))], done)
         return done
+
+    def _undoable(self, world: World[Any], state: Hashable, name: str) -> bool:
+        after = world.step(state, name)
+        if after == state:
+            return False
+        if not self.without_reversal_skills:
+            return True
+        undo = world.undo(state, name, after)
+        reversals = {action.name for action in world.reversal_actions if action.kind == "physical"}
+        return not reversals.intersection(undo)
 
 
 @dataclass(frozen=True)
@@ -109,13 +142,17 @@ class InterruptionTally:
         interruptions: Interruptions performed.
         extra_actions: Physical and mental actions beyond the uninterrupted runs.
         extra_physical_actions: The physical ones among them.
-        changed_returns: Interruptions after which the robot found the world changed.
+        changed_returns: Interruptions after which the robot, back by undo, found a
+            configuration other than the one it saved (before any world event).
+        world_changes: Interruptions during which an event of the world moved an
+            object (:meth:`~worlds.base.World.event`).
     """
 
     interruptions: int = 0
     extra_actions: int = 0
     extra_physical_actions: int = 0
     changed_returns: int = 0
+    world_changes: int = 0
 
     def to_json(self) -> dict[str, int]:
         """The tally as the JSON keys ``deictic evaluate --interrupt`` adds."""
@@ -124,11 +161,12 @@ class InterruptionTally:
             "extra_actions": self.extra_actions,
             "extra_physical_actions": self.extra_physical_actions,
             "changed_returns": self.changed_returns,
+            "world_changes": self.world_changes,
         }
 
 
 @dataclass
-class InterruptingEnv:
+class InterruptingEnv(ForwardingEnv):
     """An Env wrapper that interrupts every run of ``policy`` at ``count`` random moments.
 
     Attributes:
@@ -137,6 +175,9 @@ class InterruptingEnv:
         count: Interruptions per run, ``K``.
         rng: Draws the moments and the errands.
         errand: What an interruption makes the robot do.
+        changes: Whether an event of the world moves an object during each
+            interruption (where the world declares one); the run then starts anew
+            from the changed configuration, its focus as at a start.
         tally: The sums so far.
     """
 
@@ -145,26 +186,19 @@ class InterruptingEnv:
     count: int
     rng: np.random.Generator
     errand: Errand = field(default_factory=RandomErrand)
+    changes: bool = False
     tally: InterruptionTally = field(default_factory=InterruptionTally)
 
     def __post_init__(self) -> None:
         if self.count < 1:
             raise UsageError(f"--interrupt {self.count} must be a positive number of moments")
+        if self.changes and not isinstance(self.env, ChangeableEnv):
+            raise UsageError("world changes need an env an event can change (the symbolic backend)")
         self._moments: list[int] = []
         self._cycle = 0
         self._baseline = (0, 0)
         self._start: tuple[int, int] | None = None
         self._in_baseline = False
-
-    @property
-    def counters(self) -> Counters:
-        """The wrapped environment's counters (errands and baselines included)."""
-        return self.env.counters
-
-    @property
-    def world(self) -> World[Any]:
-        """The instance environment currently set up."""
-        return self.env.world
 
     def reset(self, instance: World[Any]) -> None:
         """Run the baseline, draw the moments, then set ``instance`` up for the real run.
@@ -183,8 +217,7 @@ class InterruptingEnv:
         finally:
             self._in_baseline = False
         self._baseline = (baseline.physical_actions, baseline.mental_actions)
-        # A solved run's last state() call is the executor's goal check after Q.
-        cycles = max(self._cycle - baseline.solved, 1)
+        cycles = max(self._cycle, 1)
         self._moments = sorted(int(m) for m in self.rng.integers(0, cycles, size=self.count))
         self._cycle = 0
         self._start = self._snapshot()
@@ -197,14 +230,6 @@ class InterruptingEnv:
             self._interrupt()
         self._cycle += 1
         return self.env.state()
-
-    def descriptor(self) -> int:
-        """The descriptor the robot perceives now."""
-        return self.env.descriptor()
-
-    def act(self, action: str) -> StepResult:
-        """Perform one action of the policy."""
-        return self.env.act(action)
 
     def finish(self) -> InterruptionTally:
         """Close the last run's sums and return the tally."""
@@ -219,8 +244,13 @@ class InterruptingEnv:
             for reverse in world.undo(before, action, after):
                 self.env.act(reverse)
         self.tally.interruptions += 1
-        if self.env.state() != saved:
+        back = self.env.state()
+        if back != saved:
             self.tally.changed_returns += 1
+        changed = world.event(back, self.rng) if self.changes else None
+        if changed is not None and isinstance(self.env, ChangeableEnv):
+            self.env.change(world.refocused(changed))
+            self.tally.world_changes += 1
 
     def _snapshot(self) -> tuple[int, int]:
         return self.env.counters.physical_actions, self.env.counters.mental_actions

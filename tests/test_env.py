@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import pytest
 
-from worlds.env import SymbolicEnv
+from worlds.env import ForwardingEnv, SymbolicEnv
 from worlds.name_tags import NameTags
 
 
@@ -30,3 +32,22 @@ def test_the_state_and_descriptor_follow_the_world() -> None:
 def test_using_the_env_before_reset_is_an_error() -> None:
     with pytest.raises(RuntimeError, match="reset must be called"):
         SymbolicEnv().state()
+
+
+def test_an_event_changes_the_configuration_and_counts_a_restart() -> None:
+    world = NameTags(["Bob", "Cal", "Ann"])
+    env = SymbolicEnv()
+    env.reset(world)
+    changed = replace(world.start(), table=("Ann", "Cal", "Bob"))
+    env.change(changed)
+    assert (env.state(), env.counters.restarts, env.counters.episodes) == (changed, 1, 1)
+
+
+def test_a_forwarding_env_hands_every_call_to_the_env_it_wraps() -> None:
+    world = NameTags(["Bob", "Ann"])
+    inner = SymbolicEnv()
+    wrapper = ForwardingEnv(inner)
+    wrapper.reset(world)
+    assert wrapper.act("R").changed and wrapper.world is world
+    assert (wrapper.state(), wrapper.descriptor()) == (inner.state(), inner.descriptor())
+    assert wrapper.counters is inner.counters and inner.counters.physical_actions == 1

@@ -11,7 +11,9 @@ from learner.executor import execute
 from learner.interrupt import InterruptingEnv, PolicyErrand, RandomErrand
 from learner.policy import Policy
 from learner.reference import reference_policy
+from worlds.blocks import Blocks
 from worlds.env import SymbolicEnv
+from worlds.keyed_rooms import KeyedRooms
 from worlds.registry import all_worlds
 from worlds.two_rooms import TwoRooms
 
@@ -74,3 +76,54 @@ def test_bad_interruption_settings_are_usage_errors() -> None:
         RandomErrand((3, 2))
     with pytest.raises(UsageError, match="main policy only"):
         PolicyErrand(Policy("two_rooms", "default", {(1, 1): "F"}))
+
+
+@pytest.mark.parametrize("cls", all_worlds(), ids=lambda c: c.name)
+def test_every_world_solves_every_run_when_events_move_objects_during_interruptions(cls) -> None:
+    rng = np.random.default_rng(12)
+    low = cls.size_limits[0]
+    instances = list(random_instances(cls, 40, SIZES.get(cls.name, (low, low + 6)), rng))
+    policy = reference_policy(instances[0])
+    inner = SymbolicEnv()
+    wrapper = InterruptingEnv(inner, policy, 3, np.random.default_rng(2), changes=True)
+    report = evaluate(policy, instances, lambda: wrapper)
+    tally = wrapper.finish()
+    assert report.solved == 40 and tally.interruptions > 0
+    assert tally.world_changes == inner.counters.restarts
+    assert (tally.world_changes > 0) == (cls.name in ("blocks", "green_box", "name_tags"))
+
+
+def test_world_changes_need_an_env_an_event_can_change() -> None:
+    policy = reference_policy(TwoRooms.default())
+    with pytest.raises(UsageError, match="world changes need"):
+        InterruptingEnv(UnchangeableEnv(), policy, 1, np.random.default_rng(0), changes=True)
+
+
+class UnchangeableEnv:
+    """An Env without ``change`` (as the MuJoCo backend)."""
+
+    counters = SymbolicEnv().counters
+
+
+def test_an_excursion_errand_performs_only_actions_that_change_the_world() -> None:
+    world = Blocks([["C", "A"], ["B"], ["D"]])
+    env = SymbolicEnv()
+    env.reset(world)
+    for seed in range(20):
+        before = env.counters.physical_actions + env.counters.mental_actions
+        done = RandomErrand((3, 3), excursion=True).run(env, np.random.default_rng(seed))
+        after = env.counters.physical_actions + env.counters.mental_actions
+        assert len(done) == 3 == after - before  # three attempts, three changes
+
+
+def test_a_glance_needs_no_physical_reversal_action_to_be_undone() -> None:
+    world = KeyedRooms.training_examples()[0]
+    env = SymbolicEnv()
+    env.reset(world)
+    drawn = set()
+    for seed in range(20):
+        errand = RandomErrand((1, 4), excursion=True, without_reversal_skills=True)
+        for before, action, after in errand.run(env, np.random.default_rng(seed)):
+            assert not {"B", "D"}.intersection(world.undo(before, action, after))
+            drawn.add(action)
+    assert drawn == {"L", "R"} or drawn == {"L", "R", "NK"}  # never F (B) or P (D)
