@@ -6,11 +6,13 @@ Each sub-command lives in its own module of :mod:`deictic.commands` (listed in
 any :class:`~learner.errors.LearnerError` or :class:`~worlds.errors.WorldError`, and
 any ``OSError``, ``UnicodeDecodeError`` or ``RecursionError`` on the way in or out,
 becomes a one-line ``deictic: error: ...`` on stderr and exit status 2, with no
-traceback; argparse's own errors get a "did you mean" for a mistyped choice; the
-option values no command can use are refused before any work
-(:func:`deictic.inputs.check_arguments`); and SIGINT or SIGTERM ends the run with
-``deictic: interrupted; DIR unchanged`` and exit status 130 or 143
-(:mod:`deictic.interrupts`, :mod:`deictic.outputs`). The signal handlers are in
+traceback; a run the robot stops (a failed skill or a perception mismatch on
+``--backend mujoco``) becomes ``deictic: error: the robot stopped: ...`` and exit status
+1, except in ``evaluate``, which counts that instance as failed and goes on; argparse's
+own errors get a "did you mean" for a mistyped choice; the option values no command can
+use are refused before any work (:func:`deictic.inputs.check_arguments`); and SIGINT or
+SIGTERM ends the run with ``deictic: interrupted; DIR unchanged`` and exit status 130 or
+143 (:mod:`deictic.interrupts`, :mod:`deictic.outputs`). The signal handlers are in
 place before the commands (NumPy, Gymnasium, the worlds) are imported, so a Ctrl-C
 during start-up ends the same way.
 """
@@ -89,11 +91,15 @@ def _run(argv: Sequence[str] | None) -> int:
             return interrupted(stop)
         return 0 if isinstance(error, BrokenPipeError) else fail(one_line(error))
     except Exception as error:
+        from deictic.jobs import robot_errors
         from worlds.errors import WorldError
 
         stop = interrupts.interruption(error)
         if stop is not None:
             return interrupted(stop)
+        if isinstance(error, robot_errors()):
+            print(f"deictic: error: the robot stopped: {one_line(error)}", file=sys.stderr)
+            return 1
         if not isinstance(error, WorldError):
             raise
         return fail(one_line(error))

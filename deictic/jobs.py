@@ -135,7 +135,7 @@ def evaluate_job(
     began = time.perf_counter()
     env = _env(backend, policy.world, noise, job_seed(seed, f"evaluate {key}"))
     try:
-        reports = [_evaluate_one(policy, instance, env) for instance in instances]
+        reports = [evaluate_stopping(policy, instance, env) for instance in instances]
     finally:
         _close(env)
     counters = env.counters
@@ -144,8 +144,12 @@ def evaluate_job(
     )
 
 
-def _evaluate_one(policy: Policy, instance: World[Any], env: Env) -> EvaluationReport:
-    """One instance's report; a run the robot stopped is a failure naming why."""
+def evaluate_stopping(policy: Policy, instance: World[Any], env: Env) -> EvaluationReport:
+    """One instance's report; a run the robot stopped is a failure naming why.
+
+    A failed skill or a perception mismatch (:func:`robot_errors`) ends that run only: it
+    is counted as a failure with the error's message as its reason.
+    """
     try:
         return evaluate(policy, [instance], lambda: env)
     except robot_errors() as stopped:

@@ -6,6 +6,10 @@ import json
 from pathlib import Path
 
 from deictic.cli import main
+from deictic.commands import evaluate as evaluate_command
+from deictic.commands import learn as learn_command
+from scenes.errors import PerceptionMismatchError
+from worlds.env import StepResult, SymbolicEnv
 
 SMALL_ROOMS = [
     {"orientation": "east-west", "rooms": [[2, 2], [2, 3]], "doorway": 1,
@@ -46,3 +50,37 @@ def test_a_world_without_a_scene_is_refused_in_one_line(capsys) -> None:
     error = capsys.readouterr().err
     assert status == 2 and len(error.splitlines()) == 1
     assert error.startswith("deictic: error: world 'hanoi' has no MuJoCo scene")
+
+
+class StoppingEnv(SymbolicEnv):
+    """A symbolic Env whose robot stops (a perception mismatch) on its fifth action."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.actions = 0
+
+    def act(self, action: str) -> StepResult:
+        self.actions += 1
+        if self.actions == 5:
+            raise PerceptionMismatchError("after F: RobotTile perceived (1, 0), predicted (0, 0)")
+        return super().act(action)
+
+
+def test_a_run_the_robot_stops_is_a_failure_naming_why_and_the_next_runs_go_on(
+    capsys, monkeypatch
+) -> None:
+    monkeypatch.setattr(evaluate_command, "make_env", lambda backend, world: StoppingEnv())
+    status, report = evaluate(capsys, "--random", "3", "--size", "3:7")
+    assert status == 1 and report["instances"] == 3 and report["solved"] == 2
+    assert "RobotTile perceived (1, 0)" in report["failures"][0]["reason"]
+
+
+def test_a_learning_run_the_robot_stops_ends_in_one_line_with_exit_status_1(
+    capsys, monkeypatch, tmp_path: Path
+) -> None:
+    monkeypatch.setattr(learn_command, "make_env", lambda backend, world: StoppingEnv())
+    status = main(["learn", "two_rooms", "--out", str(tmp_path / "run")])
+    error = capsys.readouterr().err.rsplit("\r", 1)[-1]  # after the progress bar
+    assert status == 1 and error.count("\n") == 1
+    assert error.startswith("deictic: error: the robot stopped: after F: RobotTile perceived")
+    assert not (tmp_path / "run").exists()

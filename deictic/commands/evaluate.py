@@ -26,8 +26,9 @@ from deictic.inputs import (
     world_class,
 )
 from deictic.interrupt_options import add_interrupt_arguments, interrupting_env
+from deictic.jobs import evaluate_stopping, merge_reports
 from learner.errors import UsageError
-from learner.evaluate import evaluate, random_instances, read_instances
+from learner.evaluate import random_instances, read_instances
 from learner.imitate import read_learned_descriptor
 
 NAME = "evaluate"
@@ -82,9 +83,11 @@ def run(args: argparse.Namespace) -> int:
         interrupting = interrupting_env(args, policy, first, env)
         runner = env if interrupting is None else interrupting
         with tqdm(total=total, desc=f"evaluate {cls.name}", file=sys.stderr, leave=False) as bar:
-            report = evaluate(
-                policy, instances, lambda: runner, progress=lambda done: bar.update(1)
-            )
+            reports = []
+            for instance in instances:
+                reports.append(evaluate_stopping(policy, instance, runner))
+                bar.update(1)
+        report = merge_reports(reports)
     finally:
         if args.backend != "symbolic":
             env.close()  # the scene's renderers
