@@ -34,15 +34,11 @@ from learner.executor import execute
 from perception.rfid import RfidReader
 from robot_model.home import ROBOT_PREFIX
 from scenes.errors import PerceptionMismatchError
-from scenes.keyed_rooms import (
-    BIN_CENTRE,
-    OUTSIDE_TAG,
-    PAINT_HUES,
-    TAG_PREFIX,
-    CompiledScene,
-    compile_scene,
-)
+from scenes.keyed_rooms import CompiledScene, compile_scene
 from scenes.keyed_rooms_doors import DoorLocks
+from scenes.keyed_rooms_layout import OUTSIDE_TAG, TAG_PREFIX
+from scenes.keyed_rooms_paint import PAINT_HUES
+from scenes.keyed_rooms_robot import BIN_CENTRE
 from scenes.keyed_rooms_stage import DOOR_WAIT, TURN_STEP, KeyedRoomsStage, Pause
 from scenes.physical_env import PhysicalEnv, differences
 from scenes.two_rooms import heading_degrees

@@ -15,7 +15,8 @@ import math
 import mujoco
 import numpy as np
 
-from scenes.keyed_rooms import DOOR_TRAVEL, KEY_TAG_PREFIX
+from scenes.keyed_rooms_door_frame import DOOR_TRAVEL
+from scenes.keyed_rooms_keys import KEY_TAG_PREFIX
 
 READ_RANGE = 0.3
 """Largest reader-to-tag distance that reads, metres: a key in the bin of a robot facing

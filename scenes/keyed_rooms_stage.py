@@ -25,18 +25,12 @@ from robot_model import TILE_SIZE
 from robot_model.home import ROBOT_PREFIX
 from robot_model.specs import FOOTPRINT_RADIUS, FRONT_RANGEFINDER, RANGEFINDER_RADIUS
 from scenes.errors import SceneError
-from scenes.keyed_rooms import (
-    BIN_CENTRE,
-    CORNER_CAMERAS,
-    KEY_HALF,
-    OUTSIDE_TAG,
-    PAINT_HUES,
-    PEDESTAL_HALF,
-    TAG_PREFIX,
-    CompiledScene,
-    compile_scene,
-)
+from scenes.keyed_rooms import CompiledScene, compile_scene
 from scenes.keyed_rooms_doors import DoorLocks
+from scenes.keyed_rooms_keys import KEY_HALF, PEDESTAL_HALF
+from scenes.keyed_rooms_layout import OUTSIDE_TAG, TAG_PREFIX
+from scenes.keyed_rooms_paint import PAINT_HUES
+from scenes.keyed_rooms_robot import BIN_CENTRE, CORNER_CAMERAS
 from scenes.stage import Percept
 from scenes.two_rooms import HEAD_CAMERAS, heading_degrees
 from skills.arm.arms import Arms

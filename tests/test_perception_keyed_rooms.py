@@ -3,7 +3,9 @@
 import numpy as np
 
 from perception.keyed_rooms import KeyedRoomsPerception, door_from_plates
-from scenes.keyed_rooms import PAINT_HUES, TAG_PREFIX, compile_scene, paint_rgb
+from scenes.keyed_rooms import compile_scene
+from scenes.keyed_rooms_layout import TAG_PREFIX
+from scenes.keyed_rooms_paint import PAINT_HUES, paint_rgb
 from worlds.keyed_rooms import KeyedRooms
 
 ROOM = {

@@ -1,19 +1,13 @@
 """The keyed-rooms scene: tags, walls and doors of an instance; each lock opens for its key."""
 
 import mujoco
-import numpy as np
 import pytest
 
-from scenes.errors import SceneError
-from scenes.keyed_rooms import (
-    BIN_CENTRE,
-    DOOR_TRAVEL,
-    TAG_PREFIX,
-    Placement,
-    compile_scene,
-    paint_rgb,
-)
+from scenes.keyed_rooms import compile_scene
+from scenes.keyed_rooms_door_frame import DOOR_TRAVEL
 from scenes.keyed_rooms_doors import CLOSE_DELAY, DoorLocks
+from scenes.keyed_rooms_layout import TAG_PREFIX, Placement
+from scenes.keyed_rooms_robot import BIN_CENTRE
 from worlds.keyed_rooms import KeyedRooms
 
 TWO_ROOMS = {
@@ -67,9 +61,3 @@ def test_a_door_opens_only_for_a_key_of_its_colour_and_shuts_after_its_delay(sce
     data.time += CLOSE_DELAY + 0.01
     locks.update(data)
     assert data.ctrl[model.actuator("door_0").id] == 0.0
-
-
-def test_a_colour_without_a_paint_is_refused_naming_the_paints() -> None:
-    with pytest.raises(SceneError, match="valid colours: red"):
-        paint_rgb("mauve")
-    assert np.allclose(max(paint_rgb("red")), 0.75)

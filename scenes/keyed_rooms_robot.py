@@ -1,0 +1,72 @@
+"""The robot's equipment in the keyed-rooms world: a key bin on its base and four cameras
+on the base rim (:data:`CORNER_CAMERAS`) looking out at the corners of its own tile, where
+that tile's keys stand. The torso is lifted :data:`TORSO_LIFT` so the hands reach the
+pedestal tops.
+"""
+
+from __future__ import annotations
+
+import math
+
+from dm_control import mjcf
+
+TORSO_LIFT = 0.1
+"""Torso lift of the robot in this world, metres: the hands reach the pedestal tops."""
+CORNER_CAMERAS = tuple(f"base_corner_{name}_rgbd" for name in ("fl", "bl", "br", "fr"))
+"""Cameras on the base rim looking out at the four corners of the robot's tile (names
+without the prefix), at bearings 45, 135, 225 and 315 degrees."""
+CORNER_DEPRESSION = 0.17
+"""How far below the horizon the corner cameras look, radians."""
+CORNER_MOUNT = (0.25, 0.3)
+"""Distance of the corner cameras from the base axis and their height, metres."""
+CORNER_FOVY = 60.0
+"""Vertical field of view of the corner cameras, degrees."""
+BIN_CENTRE = (0.19, 0.0, 0.235)
+"""Centre of the key bin's floor on the robot's base, base frame, metres."""
+BIN_HALF = (0.07, 0.11, 0.04)
+"""Inner half sizes of the key bin, metres."""
+
+
+def add_corner_cameras(robot: mjcf.RootElement) -> None:
+    """Add the four base cameras looking out at the corners of the robot's tile."""
+    base = robot.find("body", "base")
+    for index, name in enumerate(CORNER_CAMERAS):
+        bearing = math.radians(45.0 + 90.0 * index)
+        cos_d, sin_d = math.cos(CORNER_DEPRESSION), math.sin(CORNER_DEPRESSION)
+        view = (math.cos(bearing) * cos_d, math.sin(bearing) * cos_d, -sin_d)
+        right = (math.sin(bearing), -math.cos(bearing), 0.0)
+        # image up = (-view) x right
+        up = (
+            -(view[1] * right[2] - view[2] * right[1]),
+            -(view[2] * right[0] - view[0] * right[2]),
+            -(view[0] * right[1] - view[1] * right[0]),
+        )
+        radius, height = CORNER_MOUNT
+        pos = (radius * math.cos(bearing), radius * math.sin(bearing), height)
+        base.add("camera", name=name, pos=pos, xyaxes=(*right, *up), fovy=CORNER_FOVY)
+
+
+def add_key_bin(robot: mjcf.RootElement) -> None:
+    """Add the key bin on the robot's base: a floor and four low walls."""
+    base = robot.find("body", "base")
+    (hx, hy, hz), t = BIN_HALF, 0.005
+    holder = base.add("body", name="key_bin", pos=BIN_CENTRE)
+    parts = (
+        ("floor", (0, 0, 0), (hx, hy, t)),
+        ("front", (hx, 0, hz), (t, hy, hz)),
+        ("back", (-hx, 0, hz), (t, hy, hz)),
+        ("left", (0, hy, hz), (hx, t, hz)),
+        ("right", (0, -hy, hz), (hx, t, hz)),
+    )
+    for name, pos, size in parts:
+        holder.add(
+            "geom",
+            name=f"key_bin_{name}",
+            type="box",
+            pos=pos,
+            size=size,
+            mass=0.05,
+            rgba=(0.3, 0.3, 0.32, 1),
+            contype=2,
+            conaffinity=1,
+        )
