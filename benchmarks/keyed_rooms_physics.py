@@ -47,7 +47,7 @@ from worlds.env import StepResult, SymbolicEnv
 from worlds.grid import HEADINGS
 from worlds.keyed_rooms import KeyedRooms, KeyedRoomsConfig
 
-ACTIONS = ("F", "L", "R", "P", "NK")
+ACTIONS = ("F", "L", "R", "P", "NK", "B", "D")
 
 
 class TimedEnv(PhysicalEnv):

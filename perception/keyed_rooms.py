@@ -9,7 +9,10 @@
 * keys: painted points between :data:`KEY_SPAN` heights, clustered
   (:data:`KEY_CLUSTER`); a key's tile is its position rounded to whole tiles;
 * doors: painted points above :data:`PLATE_MIN_HEIGHT`, two plates of one colour
-  flanking an opening (:func:`door_from_plates`).
+  flanking an opening (:func:`door_from_plates`);
+* a key in the robot's bin: the bin camera's pixels of its paint, back-projected into the
+  base frame; the highest of them (within :data:`TOP_FACE_BAND`) are its top face, whose
+  centre and turn (a minimum-area rectangle) are the key's (:class:`BinKey`).
 
 Offsets are in tile units ``(columns east, rows south)`` from the robot's tile centre,
 as :mod:`worlds.grid` counts them.
@@ -50,6 +53,24 @@ PLATE_CLUSTER = 0.3
 """Largest distance between a plate's nearest point and its others, metres."""
 MIN_POINTS = 1
 """Least points of a cluster that count as a key or a plate."""
+TOP_FACE_BAND = 0.008
+"""Depth of the band below the highest painted point of a key in the bin that is its top
+face, metres."""
+MIN_TOP_POINTS = 12
+"""Least top-face points of a key in the bin that locate it."""
+
+
+@dataclass(frozen=True)
+class BinKey:
+    """A key seen in the robot's bin, base frame.
+
+    Attributes:
+        top: ``(x, y, z)`` of its top face's centre, metres.
+        yaw: Direction of one of its faces' normals about +z, radians.
+    """
+
+    top: tuple[float, float, float]
+    yaw: float
 
 
 @dataclass(frozen=True)
@@ -117,6 +138,8 @@ class KeyedRoomsPerception:
             of their images, pixels; together they see all round.
         paints: OpenCV hue (0..179) of each paint name.
         tag_prefix: Site-name prefix of the floor tags.
+        bin_camera: Name (without the prefix) and image ``(width, height)`` of the camera
+            looking into the key bin.
     """
 
     def __init__(
@@ -126,15 +149,17 @@ class KeyedRoomsPerception:
         cameras: tuple[tuple[tuple[str, ...], tuple[int, int]], ...],
         paints: Mapping[str, int],
         tag_prefix: str,
+        bin_camera: tuple[str, tuple[int, int]],
     ) -> None:
         self.views = tuple(HeadViews(model, prefix, names, *size) for names, size in cameras)
+        self.bin_view = HeadViews(model, prefix, (bin_camera[0],), *bin_camera[1])
         self.tile_reader = RfidReader(model, prefix + "base_rfid_reader", prefix=tag_prefix)
         self.names = tuple(paints)
         self.hues = np.array([paints[name] for name in self.names], dtype=int)
 
     def close(self) -> None:
         """Free the rendering contexts."""
-        for views in self.views:
+        for views in (*self.views, self.bin_view):
             views.close()
 
     def tag(self, data: mujoco.MjData) -> str:
@@ -204,6 +229,40 @@ class KeyedRoomsPerception:
             keys += _clusters(points[mine & in_keys, :2], name, KEY_CLUSTER, KEY_DEPTH)
             plates += _clusters(points[mine & in_plates, :2], name, PLATE_CLUSTER, 0.0)
         return Look(tuple(keys), tuple(plates))
+
+    def bin_key(
+        self,
+        data: mujoco.MjData,
+        colour: str,
+        region: tuple[tuple[float, float], tuple[float, float]],
+    ) -> BinKey | None:
+        """Return the highest key of ``colour`` the bin camera sees, or ``None``.
+
+        Args:
+            data: The simulation state.
+            colour: The key's paint.
+            region: ``((x_low, x_high), (y_low, y_high))`` of the bin's inside, base frame,
+                metres (painted points elsewhere, the robot's own, do not count).
+        """
+        views = self.bin_view
+        camera = views.cameras[0]
+        rgb, depth = views.renderer.render_rgbd(data, camera)
+        pixels, paint = self.painted(rgb)
+        mine = pixels[paint == self.names.index(colour)]
+        if not len(mine):
+            return None
+        cloud = camera_points(depth, views.renderer.intrinsics(camera)).reshape(-1, 3)
+        points = views.camera_pose(data, camera).apply(cloud[mine].astype(float))
+        (x_low, x_high), (y_low, y_high) = region
+        inside = (points[:, 0] >= x_low) & (points[:, 0] <= x_high)
+        points = points[inside & (points[:, 1] >= y_low) & (points[:, 1] <= y_high)]
+        if not len(points):
+            return None
+        top = points[points[:, 2] >= points[:, 2].max() - TOP_FACE_BAND]
+        if len(top) < MIN_TOP_POINTS:
+            return None
+        (x, y), _, angle = cv2.minAreaRect(top[:, :2].astype(np.float32))
+        return BinKey((float(x), float(y), float(np.median(top[:, 2]))), math.radians(angle))
 
 
 def _clusters(flat: np.ndarray, colour: str, radius: float, depth: float) -> list[Seen]:

@@ -41,6 +41,9 @@ RANGEFINDER_NAMES: tuple[str, ...] = (
 FRONT_RANGEFINDER: int = 0
 """Index in ``RANGEFINDER_NAMES`` of the range finder looking straight ahead."""
 
+BACK_RANGEFINDER: int = 4
+"""Index in ``RANGEFINDER_NAMES`` of the range finder looking straight back."""
+
 BUMPER_NAMES: tuple[str, ...] = tuple(name.replace("range", "bumper") for name in RANGEFINDER_NAMES)
 """Bumper touch sensor names, counter-clockwise from the front, 45 degrees apart."""
 

@@ -5,7 +5,11 @@ Each exit door is a sliding panel (a slide joint with its own position actuator)
 far face of the wall, covering an opening of :data:`OPENING` between two jambs, and an
 RFID lock reader (site ``door_reader_<i>``) in the door frame on the near side; two
 painted plates of the door's colour on the jambs flank the opening on the near face only,
-so a door's colour is seen from the room it leads out of.
+so a door's colour is seen from the room it leads out of. Beyond the door, an overhead
+reader (site ``door_far_reader_<i>``, looking down) reads the keys in the bin of a robot that
+came through and stands on the tile there facing on, so the door opens for it to back through
+(``B``); a light beam across the opening (a range finder ``door_beam_<i>``) keeps the door
+open while anything is in the doorway.
 """
 
 from __future__ import annotations
@@ -36,6 +40,11 @@ READER_INSET = 0.1
 """Distance of a door's lock reader from the wall face into the room, metres."""
 READER_HEIGHT = BIN_CENTRE[2] + 0.03
 """Height of the lock readers above the floor, metres (that of the keys in the bin)."""
+FAR_READER_REACH = 0.5 * TILE_SIZE + BIN_CENTRE[0]
+"""Horizontal distance of the overhead reader beyond the wall line, metres: above the bin of
+a robot on the tile there facing away from the door."""
+BEAM_HEIGHT = 0.15
+"""Height of the doorway beam above the floor, metres (through the robot's base)."""
 
 
 @dataclass(frozen=True)
@@ -138,3 +147,20 @@ def add_door(root: mjcf.RootElement, site: DoorSite) -> None:
         size=(0.01,),
         group=4,
     )
+    body.add(
+        "site",
+        name=f"door_far_reader_{site.index}",
+        pos=(*at(0.0, -FAR_READER_REACH), WALL_HEIGHT),
+        size=(0.01,),
+        group=4,
+    )
+    # the beam's site looks along +z: turn z onto the wall's direction
+    beam = body.add(
+        "site",
+        name=f"door_beam_{site.index}",
+        pos=(*at(-0.5 * OPENING, 0.0), BEAM_HEIGHT),
+        zaxis=(*along, 0.0),
+        size=(0.005,),
+        group=4,
+    )
+    root.sensor.add("rangefinder", name=f"door_beam_{site.index}", site=beam, cutoff=OPENING)

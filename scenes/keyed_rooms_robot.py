@@ -25,6 +25,12 @@ BIN_CENTRE = (0.19, 0.0, 0.235)
 """Centre of the key bin's floor on the robot's base, base frame, metres."""
 BIN_HALF = (0.07, 0.11, 0.04)
 """Inner half sizes of the key bin, metres."""
+BIN_CAMERA = "key_bin_rgbd"
+"""Camera on the base looking straight down into the key bin (name without the prefix)."""
+BIN_CAMERA_HEIGHT = 0.42
+"""Height of the bin camera above the bin's floor, metres."""
+BIN_CAMERA_FOVY = 45.0
+"""Vertical field of view of the bin camera, degrees."""
 
 
 def add_corner_cameras(robot: mjcf.RootElement) -> None:
@@ -47,7 +53,8 @@ def add_corner_cameras(robot: mjcf.RootElement) -> None:
 
 
 def add_key_bin(robot: mjcf.RootElement) -> None:
-    """Add the key bin on the robot's base: a floor and four low walls."""
+    """Add the key bin on the robot's base (a floor and four low walls) and the camera
+    looking down into it (image up is the base's forward direction)."""
     base = robot.find("body", "base")
     (hx, hy, hz), t = BIN_HALF, 0.005
     holder = base.add("body", name="key_bin", pos=BIN_CENTRE)
@@ -70,3 +77,11 @@ def add_key_bin(robot: mjcf.RootElement) -> None:
             contype=2,
             conaffinity=1,
         )
+    x, y, z = BIN_CENTRE
+    base.add(
+        "camera",
+        name=BIN_CAMERA,
+        pos=(x, y, z + BIN_CAMERA_HEIGHT),
+        xyaxes=(0, -1, 0, 1, 0, 0),
+        fovy=BIN_CAMERA_FOVY,
+    )

@@ -1,14 +1,17 @@
-"""The keyed-rooms world acted out by the robot: F/L/R by the base, P by an arm, NK mental.
+"""The keyed-rooms world acted out by the robot: F/L/R/B by the base, P/D by an arm, NK mental.
 
-``F`` facing something within a tile pauses :data:`DOOR_WAIT` seconds at rest (a door
-whose reader senses a key of its colour slides open meanwhile), then drives one tile
-unless the front range finder sees a wall or a shut door. ``P`` picks up every key the
-cameras see on the robot's tile: for each, a quarter turn first if it stands behind the
-robot, a one-hand top-down grasp on its pedestal (GraspAssist), a drop into the key bin
-on the base, the arms back to their tucked posture and the turn undone. ``NK`` moves the
-robot's attention to the next key on the floor of its room; nothing moves. The reversal
-actions ``B`` and ``D`` have no skills here (reversing learning is not supported on this
-stage).
+``F`` (``B``) facing (backing towards) something within a tile pauses :data:`DOOR_WAIT`
+seconds at rest (a door whose readers sense a key of its colour slides open meanwhile), then
+drives one tile unless the front (rear) range finder sees a wall or a shut door. ``P`` picks
+up every key the cameras see on the robot's tile: for each, a quarter turn first if it
+stands behind the robot, a one-hand top-down grasp on its pedestal (GraspAssist), a drop
+into the key bin on the base, the arms back to their tucked posture and the turn undone.
+``D`` puts back every key lifted from the robot's tile (the robot's record of where it
+picked each, and of its colour as seen): the same quarter turn if its pedestal is behind,
+the bin camera locates the key of that colour in the bin, a grasp there, a lift clear of
+the bin's walls, a put on its pedestal, the arms tucked, the turn undone. ``NK`` moves the
+robot's attention to the next key on the floor of its room; nothing moves. Outside the last
+room only ``B`` moves the robot (the task is over: ``L`` and ``R`` are refused).
 """
 
 from __future__ import annotations
@@ -23,27 +26,37 @@ import numpy as np
 from perception.keyed_rooms import KeyedRoomsPerception, Look, door_from_plates
 from robot_model import TILE_SIZE
 from robot_model.home import ROBOT_PREFIX
-from robot_model.specs import FOOTPRINT_RADIUS, FRONT_RANGEFINDER, RANGEFINDER_RADIUS
+from robot_model.specs import (
+    BACK_RANGEFINDER,
+    FOOTPRINT_RADIUS,
+    FRONT_RANGEFINDER,
+    RANGEFINDER_RADIUS,
+)
 from scenes.errors import SceneError
 from scenes.keyed_rooms import CompiledScene, compile_scene
 from scenes.keyed_rooms_doors import DoorLocks
 from scenes.keyed_rooms_keys import KEY_HALF, PEDESTAL_HALF
 from scenes.keyed_rooms_layout import OUTSIDE_TAG, TAG_PREFIX
 from scenes.keyed_rooms_paint import PAINT_HUES
-from scenes.keyed_rooms_robot import BIN_CENTRE, CORNER_CAMERAS
+from scenes.keyed_rooms_robot import BIN_CAMERA, BIN_CENTRE, BIN_HALF, CORNER_CAMERAS
 from scenes.stage import Percept
 from scenes.two_rooms import HEAD_CAMERAS, heading_degrees
 from skills.arm.arms import Arms
 from skills.arm.drop import drop_into
-from skills.arm.grasp import grasp
+from skills.arm.grasp import APPROACH_HEIGHT, closing_yaw, grasp
 from skills.arm.ik import SIDES, HandTarget, top_down_rotation
+from skills.arm.motion import MovePhase, run_phases
 from skills.arm.park import park
+from skills.arm.put import put
 from skills.base.actions import CLEARANCE_MARGIN
 from skills.base.mobile_base import MobileBase, make_mobile_base
+from skills.errors import UnreachableTargetError
 from skills.result import SkillOutcome, SkillResult, SkillStatus
 from worlds.grid import HEADINGS
 from worlds.keyed_rooms import OUTSIDE_FEATURES, KeyedRooms, KeyedRoomsConfig, room_features
 
+ACTIONS = ("F", "L", "R", "P", "B", "D")
+"""The physical actions the stage has skills for (``B`` and ``D`` reverse ``F`` and ``P``)."""
 TURN_STEP = 90.0
 """Turn of one L or R, degrees."""
 DOOR_WAIT = 0.5
@@ -54,15 +67,30 @@ HEAD_IMAGE_SIZE = (480, 360)
 still a few pixels across in the 112-degree cameras."""
 CORNER_IMAGE_SIZE = (160, 120)
 """Width and height of the corner cameras' images, pixels (they look 0.3 m away)."""
+BIN_IMAGE_SIZE = (160, 120)
+"""Width and height of the bin camera's images, pixels (a key's top face is about 15 pixels
+across)."""
 DROP_HEIGHT = 0.19
 """Height of the hand above the bin's floor when it lets a key go, metres."""
-DROP_SPOTS = ((-0.03, 0.07), (0.03, 0.03), (0.03, 0.07), (-0.03, 0.03))
+DROP_SPOTS = ((-0.035, 0.045), (0.035, 0.045))
 """Where a hand lets its keys go in turn, ``(x, |y|)`` from the bin's centre, metres (the
-left hand on the left half, the right hand on the right): the keys spread over the bin."""
+left hand on the left half, the right hand on the right): clear of the walls by more than
+an open hand closing across the bin (a third key of a hand lands on its first)."""
+BIN_REGION = (
+    (BIN_CENTRE[0] - BIN_HALF[0], BIN_CENTRE[0] + BIN_HALF[0]),
+    (BIN_CENTRE[1] - BIN_HALF[1], BIN_CENTRE[1] + BIN_HALF[1]),
+)
+"""The bin's inside, ``((x_low, x_high), (y_low, y_high))`` in the base frame, metres."""
+BIN_LIFT = 0.1
+"""Straight lift of a hand with a key taken out of the bin, metres (clearing the walls)."""
 GRASP_BUDGET = 8.0
 """Simulated-time budget of a key grasp from the tucked posture, seconds."""
 READY_HAND = (0.36, 0.36, 0.3)
 """Hand position (base frame, y mirrored) of the nominal posture IK retries from, metres."""
+
+
+Step = Callable[[], SkillResult]
+"""One step of a compound skill."""
 
 
 class Pause:
@@ -102,6 +130,9 @@ class KeyedRoomsStage:
         self._ready: np.ndarray | None = None
         self._held: list[int] = []
         self._held_colours: list[str] = []
+        self._stood: dict[int, tuple[float, float]] = {}
+        """Where each held key stood when picked: levelled ``(east, north)`` from the
+        centre of its tile, metres (as the cameras saw it)."""
         self._dropped: dict[str, int] = dict.fromkeys(SIDES, 0)
         self._focus: int | None = None
         self._room = 0
@@ -125,6 +156,7 @@ class KeyedRoomsStage:
                 ((HEAD_CAMERAS, HEAD_IMAGE_SIZE), (CORNER_CAMERAS, CORNER_IMAGE_SIZE)),
                 PAINT_HUES,
                 TAG_PREFIX,
+                (BIN_CAMERA, BIN_IMAGE_SIZE),
             )
             self.locks = DoorLocks(self.scene.model, tuple(r.exit.colour for r in world.rooms))
             self._ready = None
@@ -168,6 +200,7 @@ class KeyedRoomsStage:
             self._ready = self._arms.kinematics.solve(targets, seed)
         self._arms.nominal_posture = self._ready
         self._held, self._held_colours, self._room = [], [], room
+        self._stood = {}
         self._dropped = dict.fromkeys(SIDES, 0)
         self._look = None
         floor = self._floor_keys()
@@ -181,27 +214,35 @@ class KeyedRoomsStage:
 
     # -------------------------------------------------------------- actions
     def act(self, action: str) -> SkillResult:
-        """Run the skill of ``action`` (``F``, ``L``, ``R`` or ``P``).
+        """Run the skill of ``action`` (one of :data:`ACTIONS`).
 
         Raises:
-            SceneError: For ``B`` or ``D`` (no skills on this stage) or an unknown action.
+            SceneError: For an unknown action.
         """
         self._look = None
+        if action not in ACTIONS:
+            raise SceneError(
+                f"keyed_rooms stage has no skill for {action!r}; valid: {', '.join(ACTIONS)}"
+            )
+        if action in ("L", "R") and self._perceived_room() == len(self.world.rooms):
+            return SkillResult(SkillStatus.REFUSED, "outside: the task is over", 0.0, 0)
         if action in ("L", "R"):
             return self._base.actions.act(action)
-        if action == "F":
-            return self._forward()
+        if action in ("F", "B"):
+            return self._move(action)
         if action == "P":
             return self._pick()
-        raise SceneError(f"keyed_rooms stage has no skill for {action!r}; valid: F, L, R, P")
+        return self._put_down()
 
-    def _forward(self) -> SkillResult:
+    def _move(self, action: str) -> SkillResult:
+        """F or B: wait for a door if something is within a tile that way, then drive."""
         waited = SkillResult(SkillStatus.DONE, "", 0.0, 0)
-        reading = self._base.base_io.range(FRONT_RANGEFINDER)
+        sensor = FRONT_RANGEFINDER if action == "F" else BACK_RANGEFINDER
+        reading = self._base.base_io.range(sensor)
         blocked = TILE_SIZE + FOOTPRINT_RADIUS + CLEARANCE_MARGIN - RANGEFINDER_RADIUS
-        if 0.0 <= reading < blocked:  # F would refuse: give a door time to open
+        if 0.0 <= reading < blocked:  # the move would refuse: give a door time to open
             waited = self._base.runner.run(Pause(self._base, DOOR_WAIT))
-        result = self._base.actions.act("F")
+        result = self._base.actions.act(action)
         room = self._perceived_room()
         if result.done and room != self._room:
             self._room = room
@@ -223,15 +264,42 @@ class KeyedRoomsStage:
                 return total
             self._held.append(index)
             self._held_colours.append(seen.colour)
+            self._stood[index] = (seen.east, seen.north)
         self._look = None
         if self._focus in {index for index, _ in here}:
             self._focus = self._next_floor_key(self._focus)
         return total
 
     def _pick_one(self, east: float, north: float) -> SkillResult:
-        """Turn so the key at (east, north) (levelled, metres) is in front, pick, turn back."""
-        yaw = self.perception.yaw(self.scene.data)
-        x, y = _in_base(east, north, yaw)
+        """Turn so the key at (east, north) (levelled, metres) is in front, pick it from its
+        pedestal, drop it into the bin, turn back."""
+
+        def steps(side: str, sign: float, x: float, y: float) -> list[Step]:
+            height = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]
+            return [
+                lambda: (
+                    grasp(
+                        self._arms,
+                        side,
+                        np.array([x, y, height]),
+                        math.atan2(y, x),  # square to two faces: keys stand turned 45 degrees
+                        KEY_HALF[0],
+                        KEY_HALF[2],
+                        GRASP_BUDGET,
+                    ).result
+                ),
+                lambda: drop_into(self._arms, side, self._drop_point(side, sign)).result,
+            ]
+
+        return self._at_pedestal(east, north, steps)
+
+    def _at_pedestal(
+        self, east: float, north: float, steps: Callable[[str, float, float, float], list[Step]]
+    ) -> SkillResult:
+        """Turn a quarter if the pedestal at (east, north) (levelled, metres) stands behind
+        the robot, run ``steps(side, sign, x, y)`` of the hand on its side (``x, y`` in the
+        base frame, metres), park the arms and undo the turn."""
+        x, y = _in_base(east, north, self.perception.yaw(self.scene.data))
         turn = None
         if x < 0.0:
             turn = "L" if y > 0.0 else "R"
@@ -240,30 +308,89 @@ class KeyedRoomsStage:
                 return result
             x, y = _in_base(east, north, self.perception.yaw(self.scene.data))
         side, sign = (SIDES[0], 1.0) if y > 0.0 else (SIDES[1], -1.0)
-        height = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]
-        steps = [
-            lambda: (
-                grasp(
-                    self._arms,
-                    side,
-                    np.array([x, y, height]),
-                    math.atan2(y, x),  # square to two faces: keys stand turned 45 degrees
-                    KEY_HALF[0],
-                    KEY_HALF[2],
-                    GRASP_BUDGET,
-                ).result
-            ),
-            lambda: drop_into(self._arms, side, self._drop_point(side, sign)).result,
-            lambda: park(self._arms, posture=self._tucked).result,
-        ]
+        run = [*steps(side, sign, x, y), lambda: park(self._arms, posture=self._tucked).result]
         if turn is not None:
-            steps.append(lambda: self._base.actions.act("R" if turn == "L" else "L"))
+            run.append(lambda: self._base.actions.act("R" if turn == "L" else "L"))
         total = SkillResult(SkillStatus.DONE, "", 0.0, 0)
-        for step in steps:
+        for step in run:
             total = _sum(total, step())
             if not total.done:
                 return total
         return total
+
+    def _put_down(self) -> SkillResult:
+        """D: put every key lifted from the robot's tile back on its pedestal."""
+        room = self._perceived_room()
+        if room == len(self.world.rooms):
+            return SkillResult(SkillStatus.REFUSED, "no pedestal outside", 0.0, 0)
+        tile = self._tile()
+        here = [k for k in sorted(self._held) if self.world.keys[k][0] == room]
+        here = [k for k in here if self.world.keys[k][1].tile == tile]
+        if not here:
+            return SkillResult(SkillStatus.REFUSED, "no key lifted from this tile held", 0.0, 0)
+        total = SkillResult(SkillStatus.DONE, "", 0.0, 0)
+        for index in here:
+            colour = self._held_colours[self._held.index(index)]
+            result = self._at_pedestal(*self._stood[index], self._put_back_steps(colour))
+            total = _sum(total, result)
+            if not result.done:
+                return total
+            self._held_colours.pop(self._held.index(index))
+            self._held.remove(index)
+            del self._stood[index]
+        self._look = None
+        if self._focus is None:
+            self._focus = here[0]
+        return total
+
+    def _put_back_steps(self, colour: str) -> Callable[[str, float, float, float], list[Step]]:
+        """The steps that take the key of ``colour`` from the bin onto the pedestal."""
+
+        def steps(side: str, sign: float, x: float, y: float) -> list[Step]:
+            del sign  # the key comes from wherever it lies in the bin
+            height = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]
+            return [
+                lambda: self._grasp_from_bin(side, colour),
+                lambda: (
+                    put(
+                        self._arms, side, np.array([x, y, height]), math.atan2(y, x), GRASP_BUDGET
+                    ).result
+                ),
+            ]
+
+        return steps
+
+    def _grasp_from_bin(self, side: str, colour: str) -> SkillResult:
+        """Find the key of ``colour`` with the bin camera; bring ``side``'s hand above it
+        (a joint move solved from the nominal posture: the tucked hand is too high for a
+        straight transfer) and grasp it."""
+        seen = self.perception.bin_key(self.scene.data, colour, BIN_REGION)
+        if seen is None:
+            return SkillResult(SkillStatus.FAILED, f"no {colour} key seen in the bin", 0.0, 0)
+        centre = np.array(seen.top) - np.array([0.0, 0.0, KEY_HALF[2]])
+        # close across the bin (along y): the wrist's natural direction, clear of the walls
+        yaw = min(
+            (closing_yaw(seen.yaw + turn) for turn in (0.0, 0.5 * math.pi)),
+            key=lambda closing: abs(closing - 0.5 * math.pi),
+        )
+        above = HandTarget(centre + np.array([0.0, 0.0, APPROACH_HEIGHT]), top_down_rotation(yaw))
+        try:
+            posture = self._arms.kinematics.solve({side: above}, self._ready)
+        except UnreachableTargetError as error:
+            return SkillResult(SkillStatus.REFUSED, str(error), 0.0, 0)
+        moved = park(self._arms, (side,), posture).result
+        if not moved.done:
+            return moved
+        caught = _sum(
+            moved,
+            grasp(self._arms, side, centre, yaw, KEY_HALF[0], KEY_HALF[2], GRASP_BUDGET).result,
+        )
+        if not caught.done:
+            return caught
+        lift = MovePhase(
+            lambda arms: arms.line_path(side, np.array([0.0, 0.0, BIN_LIFT])), holding=(side,)
+        )
+        return _sum(caught, run_phases(self._arms, [lift], GRASP_BUDGET).result)
 
     def _drop_point(self, side: str, sign: float) -> np.ndarray:
         """The next drop point of ``side``'s hand in the bin, base frame, metres."""

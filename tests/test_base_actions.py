@@ -27,8 +27,12 @@ def test_next_grid_pose_turns_by_one_step_and_wraps_the_heading() -> None:
 
 
 def test_an_unknown_action_name_is_rejected() -> None:
-    with pytest.raises(SkillParameterError):
-        next_grid_pose((0, 0), 0.0, "B", 90.0)
+    with pytest.raises(SkillParameterError, match="'F', 'L', 'R', 'B'"):
+        next_grid_pose((0, 0), 0.0, "X", 90.0)
+
+
+def test_back_moves_to_the_tile_behind_keeping_the_heading() -> None:
+    assert next_grid_pose((3, 3), 90.0, "B", 90.0) == ((3, 2), 90.0)
 
 
 @pytest.mark.parametrize(("heading_deg", "turn_step_deg"), [(0.0, 30.0), (45.0, 90.0)])
@@ -82,6 +86,18 @@ def test_forward_through_an_interior_wall_is_refused_but_forward_along_it_is_not
     assert base.actions.left().done
     assert base.actions.forward().status is SkillStatus.DONE
     assert base.actions.tile == (0, 1)
+
+
+def test_back_drives_one_tile_backwards_and_a_wall_behind_refuses_it() -> None:
+    base = make_base(cols=2, rows=2, tile=(0, 1), heading_deg=90.0, outer_walls=True)
+    assert base.actions.act("B").status is SkillStatus.DONE
+    x, y, yaw = ground_truth_base_pose(base.model, base.data)
+    assert base.actions.tile == (0, 0)
+    assert math.dist((x, y), tile_centre(0, 0)) < 0.01
+    assert abs(math.degrees(yaw) - 90.0) < 1.0
+    refused = base.actions.act("B")
+    assert refused.status is SkillStatus.REFUSED and "behind" in refused.reason
+    assert base.actions.tile == (0, 0)
 
 
 def test_forward_with_a_wall_one_tile_further_is_carried_out() -> None:

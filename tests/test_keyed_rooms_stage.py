@@ -1,4 +1,4 @@
-"""The keyed-rooms stage on a one-room scene: door refusal, pick-up, exit, determinism."""
+"""The keyed-rooms stage: door refusal, pick-up and put-back, exit and backing in, determinism."""
 
 import numpy as np
 import pytest
@@ -20,30 +20,61 @@ ROOM = {
 }
 
 
+TWO_ROOMS = {
+    "rooms": [
+        dict(ROOM["rooms"][0]),
+        {
+            "size": [3, 3],
+            "exit": [3, 3, "S", "blue"],
+            "entry": [1, 2, "E"],
+            "keys": [[2, 2, "blue"]],
+        },
+    ],
+    "start": [3, 1, "E"],
+}
+RUN = ["F", "P", "D", "P", "R", "F", "L", "F", "B", "F"]
+"""Into the wall, pick the red key, put it back, pick it again, out of the red door, back in
+backwards, out again."""
+
+
 @pytest.fixture(scope="module")
 def run() -> tuple[PhysicalEnv, list[tuple[bool, bool]], np.ndarray]:
-    """One cross-checked run: into a wall, pick the red key, through the red door."""
+    """The cross-checked run of :data:`RUN`."""
     env = PhysicalEnv(KeyedRoomsStage())
     env.reset(KeyedRooms.from_json(ROOM))
-    outcomes = [(r.changed, r.complete) for r in map(env.act, ["F", "P", "R", "F", "L", "F"])]
+    outcomes = [(r.changed, r.complete) for r in map(env.act, RUN)]
     qpos = np.array(env.stage.scene.data.qpos)
     yield env, outcomes, qpos
     env.close()
 
 
-def test_the_robot_is_refused_by_the_wall_picks_the_key_and_leaves_through_its_door(
+def test_the_robot_picks_puts_back_and_repicks_the_key_and_backs_in_through_its_door(
     run: tuple[PhysicalEnv, list[tuple[bool, bool]], np.ndarray],
 ) -> None:
     env, outcomes, _ = run
-    assert outcomes == [
-        (False, False),
-        (True, False),
-        (True, False),
-        (True, False),
-        (True, False),
-        (True, True),
-    ]
+    changed = [(True, False)] * 6
+    assert outcomes == [(False, False), *changed, (True, True), (True, False), (True, True)]
     assert env.state().held == (1,)
+
+
+def test_d_without_a_key_from_this_tile_is_refused_and_b_into_a_wall_too() -> None:
+    env = PhysicalEnv(KeyedRoomsStage())
+    env.reset(KeyedRooms.from_json(dict(ROOM, start=[1, 1, "E"])))
+    assert not env.act("D").changed
+    assert not env.act("B").changed
+    env.close()
+
+
+def test_the_entry_door_is_one_way_forward_but_opens_to_back_through() -> None:
+    env = PhysicalEnv(KeyedRoomsStage())
+    env.reset(KeyedRooms.from_json(TWO_ROOMS))
+    for action in ["P", "R", "F", "L", "F"]:  # the red key, into room 2's entry tile
+        env.act(action)
+    assert env.state().room == 1
+    turned = [env.act(action).changed for action in ["L", "L", "F", "L", "L", "B"]]
+    assert turned == [True, True, False, True, True, True]
+    assert (env.state().room, env.state().tile) == (0, (3, 2))
+    env.close()
 
 
 def test_a_closed_door_refuses_f_without_its_key_like_a_wall() -> None:
@@ -60,7 +91,7 @@ def test_the_stage_is_bit_identical_when_run_again(
     _, _, qpos = run
     env = PhysicalEnv(KeyedRoomsStage())
     env.reset(KeyedRooms.from_json(ROOM))
-    for action in ["F", "P", "R", "F", "L", "F"]:
+    for action in RUN:
         env.act(action)
     assert np.array_equal(np.array(env.stage.scene.data.qpos), qpos)
     env.close()

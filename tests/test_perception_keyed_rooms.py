@@ -1,11 +1,15 @@
-"""Keyed-rooms perception: doors located from their plates, paints told apart by hue."""
+"""Keyed-rooms perception: doors located from their plates, paints told apart by hue, a key
+in the bin located."""
 
+import mujoco
 import numpy as np
 
 from perception.keyed_rooms import KeyedRoomsPerception, door_from_plates
 from scenes.keyed_rooms import compile_scene
+from scenes.keyed_rooms_keys import KEY_HALF
 from scenes.keyed_rooms_layout import TAG_PREFIX
 from scenes.keyed_rooms_paint import PAINT_HUES, paint_rgb
+from scenes.keyed_rooms_robot import BIN_CAMERA, BIN_CENTRE, BIN_HALF
 from worlds.keyed_rooms import KeyedRooms
 
 ROOM = {
@@ -15,6 +19,9 @@ ROOM = {
     ],
     "start": [1, 2, "E"],
 }  # fmt: skip
+
+
+BIN = (BIN_CAMERA, (160, 120))
 
 
 def test_two_plates_on_an_east_wall_locate_the_door_tile_and_its_heading() -> None:
@@ -32,7 +39,7 @@ def test_plates_on_north_south_and_west_walls_give_those_headings() -> None:
 def test_every_paint_is_classified_as_itself_in_light_and_shade() -> None:
     scene = compile_scene(KeyedRooms.from_json(ROOM))
     perception = KeyedRoomsPerception(
-        scene.model, "deictic_robot/", ((("head_rgbd",), (16, 12)),), PAINT_HUES, TAG_PREFIX
+        scene.model, "deictic_robot/", ((("head_rgbd",), (16, 12)),), PAINT_HUES, TAG_PREFIX, BIN
     )
     for shade in (0.4, 1.0):
         pixels = np.array(
@@ -52,6 +59,7 @@ def test_the_robot_sees_both_keys_and_the_door_from_its_start() -> None:
         ((("head_rgbd", "head_left_rgbd", "head_rear_rgbd", "head_right_rgbd"), (480, 360)),),
         PAINT_HUES,
         TAG_PREFIX,
+        BIN,
     )
     look = perception.look(scene.data)
     keys = sorted((k.colour, round(k.east), round(-k.north)) for k in look.keys)
@@ -60,4 +68,32 @@ def test_the_robot_sees_both_keys_and_the_door_from_its_start() -> None:
     assert len(plates) == 2
     assert perception.tag(scene.data) == "k0_1_2"
     assert perception.heading(scene.data) == 2
+    perception.close()
+
+
+def test_a_key_lying_turned_in_the_bin_is_located_by_its_top_face_within_3_mm() -> None:
+    scene = compile_scene(KeyedRooms.from_json(ROOM))
+    model, data = scene.model, scene.data
+    perception = KeyedRoomsPerception(
+        model, "deictic_robot/", ((("head_rgbd",), (16, 12)),), PAINT_HUES, TAG_PREFIX, BIN
+    )
+    x, y = scene.placement.centre(scene.placement.global_tile(0, (1, 2)))  # robot faces east
+    address = model.jnt_qposadr[model.joint("key_1").id]  # the red key, put in the bin
+    turn = 0.3
+    data.qpos[address : address + 7] = (
+        x + BIN_CENTRE[0] + 0.02,
+        y - 0.04,
+        BIN_CENTRE[2] + 0.005 + KEY_HALF[2],
+        np.cos(turn / 2),
+        0.0,
+        0.0,
+        np.sin(turn / 2),
+    )
+    mujoco.mj_forward(model, data)
+    region = tuple((c - h, c + h) for c, h in zip(BIN_CENTRE[:2], BIN_HALF[:2], strict=False))
+    seen = perception.bin_key(data, "red", region)
+    assert seen is not None and perception.bin_key(data, "blue", region) is None
+    assert np.allclose(seen.top[:2], (BIN_CENTRE[0] + 0.02, -0.04), atol=0.003)
+    assert abs(seen.top[2] - (BIN_CENTRE[2] + 0.005 + 2 * KEY_HALF[2])) < 0.003
+    assert abs((seen.yaw - turn + np.pi / 4) % (np.pi / 2) - np.pi / 4) < 0.05
     perception.close()

@@ -61,3 +61,36 @@ def test_a_door_opens_only_for_a_key_of_its_colour_and_shuts_after_its_delay(sce
     data.time += CLOSE_DELAY + 0.01
     locks.update(data)
     assert data.ctrl[model.actuator("door_0").id] == 0.0
+
+
+def _key_in_bin(scene, key: int, room: int, tile: tuple[int, int], heading: int) -> None:
+    """Reset with the robot on ``tile`` facing ``heading`` (2 E, 6 W) and ``key`` in its bin."""
+    model, data = scene.model, scene.data
+    scene.reset(tile, heading, room)
+    x, y = scene.placement.centre(scene.placement.global_tile(room, tile))
+    ahead = BIN_CENTRE[0] if heading == 2 else -BIN_CENTRE[0]
+    address = model.jnt_qposadr[model.joint(f"key_{key}").id]
+    data.qpos[address : address + 3] = (x + ahead, y, BIN_CENTRE[2] + 0.03)
+    mujoco.mj_forward(model, data)
+
+
+def test_the_overhead_reader_opens_the_door_for_a_robot_beyond_it_facing_on_only(scene) -> None:
+    model, data = scene.model, scene.data
+    locks = DoorLocks(model, ("red", "blue"))
+    for heading, opens in ((2, True), (6, False)):  # facing on, facing the door
+        _key_in_bin(scene, 1, 1, (1, 3), heading)  # room 2's entry tile, the red key
+        locks.reset()
+        locks.update(data)
+        assert data.ctrl[model.actuator("door_0").id] == (DOOR_TRAVEL if opens else 0.0)
+
+
+def test_the_beam_keeps_a_door_open_while_the_robot_is_in_the_doorway(scene) -> None:
+    model, data = scene.model, scene.data
+    locks = DoorLocks(model, ("red", "blue"))
+    scene.reset((3, 2), 2)
+    address = model.jnt_qposadr[model.joint("deictic_robot/").id]
+    data.qpos[address] += 0.5  # centred in the opening, no key near a reader
+    mujoco.mj_forward(model, data)
+    assert not locks.doorway_clear(data, 0) and locks.doorway_clear(data, 1)
+    locks.update(data)
+    assert data.ctrl[model.actuator("door_0").id] == DOOR_TRAVEL

@@ -6,12 +6,18 @@ the centre of the next tile in the heading direction (a diagonal tile is ``sqrt(
 away); L and R turn by one step. Every motion targets the nominal pose in the odometry frame, so
 tracking errors of one action do not add up over the next ones; after every action the odometry
 is corrected from the walls the range finders see (:mod:`skills.base.landmarks`), so neither
-does the odometry's own drift.
+does the odometry's own drift. ``B``, the reversal of F (seed section 6.4), backs one tile up,
+sensing the way with the rear range finder.
 """
 
 import math
 
-from robot_model.specs import FOOTPRINT_RADIUS, FRONT_RANGEFINDER, RANGEFINDER_RADIUS
+from robot_model.specs import (
+    BACK_RANGEFINDER,
+    FOOTPRINT_RADIUS,
+    FRONT_RANGEFINDER,
+    RANGEFINDER_RADIUS,
+)
 from robot_model.tiles import tile_centre
 from skills.base.drive import DriveStraight
 from skills.base.io import BaseIO
@@ -30,6 +36,9 @@ SENSING_PERIODS: int = 3
 
 ACTIONS: tuple[str, ...] = ("F", "L", "R")
 """Names of the base actions."""
+
+BACK: str = "B"
+"""Name of the action that undoes an F: one tile straight back, the heading kept."""
 
 
 def grid_step(heading_deg: float) -> tuple[int, int]:
@@ -53,7 +62,7 @@ def next_grid_pose(
     Args:
         tile: ``(col, row)`` before the action.
         heading_deg: Heading before the action, in degrees.
-        action: ``"F"``, ``"L"`` or ``"R"``.
+        action: ``"F"``, ``"L"``, ``"R"`` or ``"B"``.
         turn_step_deg: Angle of one L or R, in degrees.
 
     Returns:
@@ -62,29 +71,35 @@ def next_grid_pose(
     Raises:
         SkillParameterError: If the action name is unknown.
     """
-    if action == "F":
+    if action in ("F", BACK):
         d_col, d_row = grid_step(heading_deg)
-        return (tile[0] + d_col, tile[1] + d_row), heading_deg
+        sign = 1 if action == "F" else -1
+        return (tile[0] + sign * d_col, tile[1] + sign * d_row), heading_deg
     if action in ("L", "R"):
         step = turn_step_deg if action == "L" else -turn_step_deg
         return tile, (heading_deg + step) % 360.0
-    raise SkillParameterError(f"unknown action {action!r}, expected one of {ACTIONS}")
+    raise SkillParameterError(f"unknown action {action!r}, expected one of {(*ACTIONS, BACK)}")
 
 
 class ForwardMove:
-    """F: senses the way ahead at rest, then drives to the next tile centre or refuses.
+    """F (or B): senses the way at rest, then drives to the next tile centre or refuses.
 
-    The move is refused when the front range finder sees an obstacle so close that the
-    footprint would end less than ``CLEARANCE_MARGIN`` from it.
+    The move is refused when the range finder looking along the way sees an obstacle so close
+    that the footprint would end less than ``CLEARANCE_MARGIN`` from it.
 
     Args:
         base_io: Sensor and actuator access of the base.
-        drive: The drive along the grid line to the next tile centre.
+        drive: The drive along the grid line to the next tile centre (a negative distance
+            backs up).
+        rangefinder: Index of the range finder looking along the way.
     """
 
-    def __init__(self, base_io: BaseIO, drive: DriveStraight) -> None:
+    def __init__(
+        self, base_io: BaseIO, drive: DriveStraight, rangefinder: int = FRONT_RANGEFINDER
+    ) -> None:
         self._base_io = base_io
         self._drive = drive
+        self._rangefinder = rangefinder
         self._nearest_obstacle = math.inf
         self._sensing_periods = 0
         self._driving = False
@@ -101,17 +116,18 @@ class ForwardMove:
         """Runs one control period; see ``ProfileTrackingSkill.control``."""
         if self._driving:
             return self._drive.control(time - self._drive_start_time)
-        reading = self._base_io.range(FRONT_RANGEFINDER)
+        reading = self._base_io.range(self._rangefinder)
         if reading >= 0.0:
             self._nearest_obstacle = min(self._nearest_obstacle, reading + RANGEFINDER_RADIUS)
         self._sensing_periods += 1
         if self._sensing_periods < SENSING_PERIODS:
             return None
-        free_after_move = self._nearest_obstacle - self._drive.distance - FOOTPRINT_RADIUS
+        free_after_move = self._nearest_obstacle - abs(self._drive.distance) - FOOTPRINT_RADIUS
         if free_after_move < CLEARANCE_MARGIN:
+            where = "ahead" if self._rangefinder == FRONT_RANGEFINDER else "behind"
             return SkillOutcome(
                 SkillStatus.REFUSED,
-                f"obstacle {self._nearest_obstacle:.3f} m ahead, closer than the next tile",
+                f"obstacle {self._nearest_obstacle:.3f} m {where}, closer than the next tile",
             )
         self._driving = True
         self._drive_start_time = time
@@ -124,7 +140,7 @@ class ForwardMove:
 
 
 class BaseActions:
-    """Executes F, L and R from a nominal grid pose and keeps that pose up to date.
+    """Executes F, L, R and B from a nominal grid pose and keeps that pose up to date.
 
     Args:
         runner: Runner of the robot's skills.
@@ -162,7 +178,7 @@ class BaseActions:
         """Executes one action by name and updates the nominal pose if it succeeds.
 
         Args:
-            action: ``"F"``, ``"L"`` or ``"R"``.
+            action: ``"F"``, ``"L"``, ``"R"`` or ``"B"``.
 
         Returns:
             The result of the action.
@@ -171,16 +187,18 @@ class BaseActions:
             SkillParameterError: If the action name is unknown.
         """
         tile, heading_deg = next_grid_pose(self.tile, self.heading_deg, action, self.turn_step_deg)
-        if action == "F":
+        if action in ("F", BACK):
+            sign = 1.0 if action == "F" else -1.0
             skill = ForwardMove(
                 self.runner.base_io,
                 DriveStraight(
                     self.runner.base_io,
                     self.odometry,
-                    distance=math.dist(tile_centre(*self.tile), tile_centre(*tile)),
+                    distance=sign * math.dist(tile_centre(*self.tile), tile_centre(*tile)),
                     origin=tile_centre(*self.tile),
                     heading=math.radians(heading_deg),
                 ),
+                FRONT_RANGEFINDER if action == "F" else BACK_RANGEFINDER,
             )
         else:
             angle = wrap_angle(math.radians(heading_deg) - self.odometry.heading)
