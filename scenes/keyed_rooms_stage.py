@@ -35,22 +35,16 @@ from robot_model.specs import (
 from scenes.errors import SceneError
 from scenes.keyed_rooms import CompiledScene, compile_scene
 from scenes.keyed_rooms_doors import DoorLocks
-from scenes.keyed_rooms_keys import KEY_HALF, PEDESTAL_HALF
+from scenes.keyed_rooms_hands import KeyHands, then
 from scenes.keyed_rooms_layout import OUTSIDE_TAG, TAG_PREFIX
 from scenes.keyed_rooms_paint import PAINT_HUES
-from scenes.keyed_rooms_robot import BIN_CAMERA, BIN_CENTRE, BIN_HALF, CORNER_CAMERAS
+from scenes.keyed_rooms_robot import BIN_CAMERA, CORNER_CAMERAS
 from scenes.stage import Percept
 from scenes.two_rooms import HEAD_CAMERAS, heading_degrees
 from skills.arm.arms import Arms
-from skills.arm.drop import drop_into
-from skills.arm.grasp import APPROACH_HEIGHT, closing_yaw, grasp
 from skills.arm.ik import SIDES, HandTarget, top_down_rotation
-from skills.arm.motion import MovePhase, run_phases
-from skills.arm.park import park
-from skills.arm.put import put
 from skills.base.actions import CLEARANCE_MARGIN
 from skills.base.mobile_base import MobileBase, make_mobile_base
-from skills.errors import UnreachableTargetError
 from skills.result import SkillOutcome, SkillResult, SkillStatus
 from worlds.grid import HEADINGS
 from worlds.keyed_rooms import OUTSIDE_FEATURES, KeyedRooms, KeyedRoomsConfig, room_features
@@ -70,27 +64,8 @@ CORNER_IMAGE_SIZE = (160, 120)
 BIN_IMAGE_SIZE = (160, 120)
 """Width and height of the bin camera's images, pixels (a key's top face is about 15 pixels
 across)."""
-DROP_HEIGHT = 0.19
-"""Height of the hand above the bin's floor when it lets a key go, metres."""
-DROP_SPOTS = ((-0.035, 0.045), (0.035, 0.045))
-"""Where a hand lets its keys go in turn, ``(x, |y|)`` from the bin's centre, metres (the
-left hand on the left half, the right hand on the right): clear of the walls by more than
-an open hand closing across the bin (a third key of a hand lands on its first)."""
-BIN_REGION = (
-    (BIN_CENTRE[0] - BIN_HALF[0], BIN_CENTRE[0] + BIN_HALF[0]),
-    (BIN_CENTRE[1] - BIN_HALF[1], BIN_CENTRE[1] + BIN_HALF[1]),
-)
-"""The bin's inside, ``((x_low, x_high), (y_low, y_high))`` in the base frame, metres."""
-BIN_LIFT = 0.1
-"""Straight lift of a hand with a key taken out of the bin, metres (clearing the walls)."""
-GRASP_BUDGET = 8.0
-"""Simulated-time budget of a key grasp from the tucked posture, seconds."""
 READY_HAND = (0.36, 0.36, 0.3)
 """Hand position (base frame, y mirrored) of the nominal posture IK retries from, metres."""
-
-
-Step = Callable[[], SkillResult]
-"""One step of a compound skill."""
 
 
 class Pause:
@@ -125,15 +100,13 @@ class KeyedRoomsStage:
         self.locks: DoorLocks | None = None
         self.observer: Callable[[mujoco.MjData], None] | None = None
         self._base: MobileBase | None = None
-        self._arms: Arms | None = None
-        self._tucked: np.ndarray | None = None
+        self.hands: KeyHands | None = None
         self._ready: np.ndarray | None = None
         self._held: list[int] = []
         self._held_colours: list[str] = []
         self._stood: dict[int, tuple[float, float]] = {}
         """Where each held key stood when picked: levelled ``(east, north)`` from the
         centre of its tile, metres (as the cameras saw it)."""
-        self._dropped: dict[str, int] = dict.fromkeys(SIDES, 0)
         self._focus: int | None = None
         self._room = 0
         self._look: Look | None = None
@@ -188,8 +161,8 @@ class KeyedRoomsStage:
             TURN_STEP,
             observer=self.update,
         )
-        self._arms = Arms(scene.model, scene.data, ROBOT_PREFIX, (self,))
-        self._tucked = self._arms.io.joint_positions().copy()
+        arms = Arms(scene.model, scene.data, ROBOT_PREFIX, (self,))
+        tucked = arms.io.joint_positions().copy()
         if self._ready is None:
             seed = np.array([-0.5, 0.0, 0.0, -1.2, 0.0, 1.7, 0.0] * 2)
             hx, hy, hz = READY_HAND
@@ -197,11 +170,11 @@ class KeyedRoomsStage:
                 side: HandTarget(np.array([hx, sign * hy, hz]), top_down_rotation(np.pi / 2))
                 for side, sign in zip(SIDES, (1.0, -1.0), strict=True)
             }
-            self._ready = self._arms.kinematics.solve(targets, seed)
-        self._arms.nominal_posture = self._ready
+            self._ready = arms.kinematics.solve(targets, seed)
+        arms.nominal_posture = self._ready
+        self.hands = KeyHands(arms, self._base, self.perception, scene.data, tucked, self._ready)
         self._held, self._held_colours, self._room = [], [], room
         self._stood = {}
-        self._dropped = dict.fromkeys(SIDES, 0)
         self._look = None
         floor = self._floor_keys()
         self._focus = floor[0] if floor else None
@@ -248,7 +221,7 @@ class KeyedRoomsStage:
             self._room = room
             floor = self._floor_keys()
             self._focus = floor[0] if floor else None
-        return _sum(waited, result)
+        return then(waited, result)
 
     def _pick(self) -> SkillResult:
         if self._perceived_room() == len(self.world.rooms):
@@ -258,8 +231,8 @@ class KeyedRoomsStage:
             return SkillResult(SkillStatus.REFUSED, "no key seen on the robot's tile", 0.0, 0)
         total = SkillResult(SkillStatus.DONE, "", 0.0, 0)
         for index, seen in here:
-            result = self._pick_one(seen.east, seen.north)
-            total = _sum(total, result)
+            result = self.hands.pick(seen.east, seen.north)
+            total = then(total, result)
             if not result.done:
                 return total
             self._held.append(index)
@@ -268,54 +241,6 @@ class KeyedRoomsStage:
         self._look = None
         if self._focus in {index for index, _ in here}:
             self._focus = self._next_floor_key(self._focus)
-        return total
-
-    def _pick_one(self, east: float, north: float) -> SkillResult:
-        """Turn so the key at (east, north) (levelled, metres) is in front, pick it from its
-        pedestal, drop it into the bin, turn back."""
-
-        def steps(side: str, sign: float, x: float, y: float) -> list[Step]:
-            height = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]
-            return [
-                lambda: (
-                    grasp(
-                        self._arms,
-                        side,
-                        np.array([x, y, height]),
-                        math.atan2(y, x),  # square to two faces: keys stand turned 45 degrees
-                        KEY_HALF[0],
-                        KEY_HALF[2],
-                        GRASP_BUDGET,
-                    ).result
-                ),
-                lambda: drop_into(self._arms, side, self._drop_point(side, sign)).result,
-            ]
-
-        return self._at_pedestal(east, north, steps)
-
-    def _at_pedestal(
-        self, east: float, north: float, steps: Callable[[str, float, float, float], list[Step]]
-    ) -> SkillResult:
-        """Turn a quarter if the pedestal at (east, north) (levelled, metres) stands behind
-        the robot, run ``steps(side, sign, x, y)`` of the hand on its side (``x, y`` in the
-        base frame, metres), park the arms and undo the turn."""
-        x, y = _in_base(east, north, self.perception.yaw(self.scene.data))
-        turn = None
-        if x < 0.0:
-            turn = "L" if y > 0.0 else "R"
-            result = self._base.actions.act(turn)
-            if not result.done:
-                return result
-            x, y = _in_base(east, north, self.perception.yaw(self.scene.data))
-        side, sign = (SIDES[0], 1.0) if y > 0.0 else (SIDES[1], -1.0)
-        run = [*steps(side, sign, x, y), lambda: park(self._arms, posture=self._tucked).result]
-        if turn is not None:
-            run.append(lambda: self._base.actions.act("R" if turn == "L" else "L"))
-        total = SkillResult(SkillStatus.DONE, "", 0.0, 0)
-        for step in run:
-            total = _sum(total, step())
-            if not total.done:
-                return total
         return total
 
     def _put_down(self) -> SkillResult:
@@ -331,8 +256,8 @@ class KeyedRoomsStage:
         total = SkillResult(SkillStatus.DONE, "", 0.0, 0)
         for index in here:
             colour = self._held_colours[self._held.index(index)]
-            result = self._at_pedestal(*self._stood[index], self._put_back_steps(colour))
-            total = _sum(total, result)
+            result = self.hands.put_back(colour, *self._stood[index])
+            total = then(total, result)
             if not result.done:
                 return total
             self._held_colours.pop(self._held.index(index))
@@ -342,61 +267,6 @@ class KeyedRoomsStage:
         if self._focus is None:
             self._focus = here[0]
         return total
-
-    def _put_back_steps(self, colour: str) -> Callable[[str, float, float, float], list[Step]]:
-        """The steps that take the key of ``colour`` from the bin onto the pedestal."""
-
-        def steps(side: str, sign: float, x: float, y: float) -> list[Step]:
-            del sign  # the key comes from wherever it lies in the bin
-            height = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]
-            return [
-                lambda: self._grasp_from_bin(side, colour),
-                lambda: (
-                    put(
-                        self._arms, side, np.array([x, y, height]), math.atan2(y, x), GRASP_BUDGET
-                    ).result
-                ),
-            ]
-
-        return steps
-
-    def _grasp_from_bin(self, side: str, colour: str) -> SkillResult:
-        """Find the key of ``colour`` with the bin camera; bring ``side``'s hand above it
-        (a joint move solved from the nominal posture: the tucked hand is too high for a
-        straight transfer) and grasp it."""
-        seen = self.perception.bin_key(self.scene.data, colour, BIN_REGION)
-        if seen is None:
-            return SkillResult(SkillStatus.FAILED, f"no {colour} key seen in the bin", 0.0, 0)
-        centre = np.array(seen.top) - np.array([0.0, 0.0, KEY_HALF[2]])
-        # close across the bin (along y): the wrist's natural direction, clear of the walls
-        yaw = min(
-            (closing_yaw(seen.yaw + turn) for turn in (0.0, 0.5 * math.pi)),
-            key=lambda closing: abs(closing - 0.5 * math.pi),
-        )
-        above = HandTarget(centre + np.array([0.0, 0.0, APPROACH_HEIGHT]), top_down_rotation(yaw))
-        try:
-            posture = self._arms.kinematics.solve({side: above}, self._ready)
-        except UnreachableTargetError as error:
-            return SkillResult(SkillStatus.REFUSED, str(error), 0.0, 0)
-        moved = park(self._arms, (side,), posture).result
-        if not moved.done:
-            return moved
-        caught = _sum(
-            moved,
-            grasp(self._arms, side, centre, yaw, KEY_HALF[0], KEY_HALF[2], GRASP_BUDGET).result,
-        )
-        if not caught.done:
-            return caught
-        lift = MovePhase(
-            lambda arms: arms.line_path(side, np.array([0.0, 0.0, BIN_LIFT])), holding=(side,)
-        )
-        return _sum(caught, run_phases(self._arms, [lift], GRASP_BUDGET).result)
-
-    def _drop_point(self, side: str, sign: float) -> np.ndarray:
-        """The next drop point of ``side``'s hand in the bin, base frame, metres."""
-        dx, dy = DROP_SPOTS[self._dropped[side] % len(DROP_SPOTS)]
-        self._dropped[side] += 1
-        return np.array(BIN_CENTRE) + np.array([dx, sign * dy, DROP_HEIGHT])
 
     def focus(self, action: str) -> SkillResult:
         """``NK``: attend to the next key on the room's floor (nothing moves).
@@ -550,19 +420,3 @@ def _offset(seen: Any) -> tuple[int, int]:
     """A seen key's tile, as a whole-tile vector from the robot's tile."""
     east, south = seen.tile_offset(TILE_SIZE)
     return (round(east), round(south))
-
-
-def _in_base(east: float, north: float, yaw: float) -> tuple[float, float]:
-    """A levelled offset turned into the base frame (x forward, y left)."""
-    cos, sin = math.cos(yaw), math.sin(yaw)
-    return (cos * east + sin * north, -sin * east + cos * north)
-
-
-def _sum(first: SkillResult, second: SkillResult) -> SkillResult:
-    """The result of two skills run one after the other (the second's status)."""
-    return SkillResult(
-        second.status,
-        second.reason,
-        first.sim_seconds + second.sim_seconds,
-        first.steps + second.steps,
-    )

@@ -1,0 +1,196 @@
+"""The keyed-rooms robot's hands: a key picked from its pedestal into the bin, and back.
+
+``pick``: a quarter turn first if the pedestal stands behind the robot, a one-hand
+top-down grasp on the pedestal (GraspAssist), a drop into the key bin on the base, the arms
+back to their tucked posture and the turn undone. ``put_back``: the same quarter turn, the
+bin camera locates the key of the colour in the bin, the hand above it (a joint move), a
+grasp, a lift clear of the bin's walls, a put on the pedestal, the arms tucked, the turn
+undone.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+import mujoco
+import numpy as np
+
+from perception.keyed_rooms import KeyedRoomsPerception
+from scenes.keyed_rooms_keys import KEY_HALF, PEDESTAL_HALF
+from scenes.keyed_rooms_robot import BIN_CENTRE, BIN_HALF
+from skills.arm.arms import Arms
+from skills.arm.drop import drop_into
+from skills.arm.grasp import APPROACH_HEIGHT, closing_yaw, grasp
+from skills.arm.ik import SIDES, HandTarget, top_down_rotation
+from skills.arm.motion import MovePhase, run_phases
+from skills.arm.park import park
+from skills.arm.put import put
+from skills.base.mobile_base import MobileBase
+from skills.errors import UnreachableTargetError
+from skills.result import SkillResult, SkillStatus
+
+DROP_HEIGHT = 0.19
+"""Height of the hand above the bin's floor when it lets a key go, metres."""
+DROP_SPOTS = ((-0.035, 0.045), (0.035, 0.045))
+"""Where a hand lets its keys go in turn, ``(x, |y|)`` from the bin's centre, metres (the
+left hand on the left half, the right hand on the right): clear of the walls by more than
+an open hand closing across the bin (a third key of a hand lands on its first)."""
+BIN_REGION = (
+    (BIN_CENTRE[0] - BIN_HALF[0], BIN_CENTRE[0] + BIN_HALF[0]),
+    (BIN_CENTRE[1] - BIN_HALF[1], BIN_CENTRE[1] + BIN_HALF[1]),
+)
+"""The bin's inside, ``((x_low, x_high), (y_low, y_high))`` in the base frame, metres."""
+BIN_LIFT = 0.1
+"""Straight lift of a hand with a key taken out of the bin, metres (clearing the walls)."""
+GRASP_BUDGET = 8.0
+"""Simulated-time budget of a key grasp from the tucked posture, seconds."""
+
+Step = Callable[[], SkillResult]
+"""One step of a compound skill."""
+
+
+class KeyHands:
+    """The arms, base and cameras of the robot handling keys.
+
+    Args:
+        arms: The arm controller.
+        base: The mobile base (for the quarter turns).
+        perception: The robot's perception (IMU yaw, the bin camera).
+        data: The simulation state.
+        tucked: The arms' tucked posture (14,), radians.
+        ready: The nominal posture (14,) IK retries from, radians.
+    """
+
+    def __init__(
+        self,
+        arms: Arms,
+        base: MobileBase,
+        perception: KeyedRoomsPerception,
+        data: mujoco.MjData,
+        tucked: np.ndarray,
+        ready: np.ndarray,
+    ) -> None:
+        self.arms, self.base, self.perception, self.data = arms, base, perception, data
+        self.tucked, self.ready = tucked, ready
+        self._dropped = dict.fromkeys(SIDES, 0)
+
+    def pick(self, east: float, north: float) -> SkillResult:
+        """Turn so the key at (east, north) (levelled, metres) is in front, pick it from its
+        pedestal, drop it into the bin, turn back."""
+
+        def steps(side: str, sign: float, x: float, y: float) -> list[Step]:
+            height = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]
+            return [
+                lambda: (
+                    grasp(
+                        self.arms,
+                        side,
+                        np.array([x, y, height]),
+                        math.atan2(y, x),  # square to two faces: keys stand turned 45 degrees
+                        KEY_HALF[0],
+                        KEY_HALF[2],
+                        GRASP_BUDGET,
+                    ).result
+                ),
+                lambda: drop_into(self.arms, side, self._drop_point(side, sign)).result,
+            ]
+
+        return self._at_pedestal(east, north, steps)
+
+    def _at_pedestal(
+        self, east: float, north: float, steps: Callable[[str, float, float, float], list[Step]]
+    ) -> SkillResult:
+        """Turn a quarter if the pedestal at (east, north) (levelled, metres) stands behind
+        the robot, run ``steps(side, sign, x, y)`` of the hand on its side (``x, y`` in the
+        base frame, metres), park the arms and undo the turn."""
+        x, y = _in_base(east, north, self.perception.yaw(self.data))
+        turn = None
+        if x < 0.0:
+            turn = "L" if y > 0.0 else "R"
+            result = self.base.actions.act(turn)
+            if not result.done:
+                return result
+            x, y = _in_base(east, north, self.perception.yaw(self.data))
+        side, sign = (SIDES[0], 1.0) if y > 0.0 else (SIDES[1], -1.0)
+        run = [*steps(side, sign, x, y), lambda: park(self.arms, posture=self.tucked).result]
+        if turn is not None:
+            run.append(lambda: self.base.actions.act("R" if turn == "L" else "L"))
+        total = SkillResult(SkillStatus.DONE, "", 0.0, 0)
+        for step in run:
+            total = then(total, step())
+            if not total.done:
+                return total
+        return total
+
+    def put_back(self, colour: str, east: float, north: float) -> SkillResult:
+        """Take the key of ``colour`` out of the bin and put it on the pedestal at (east,
+        north) (levelled, metres), turning first if the pedestal stands behind."""
+
+        def steps(side: str, sign: float, x: float, y: float) -> list[Step]:
+            del sign  # the key comes from wherever it lies in the bin
+            height = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]
+            return [
+                lambda: self._grasp_from_bin(side, colour),
+                lambda: (
+                    put(
+                        self.arms, side, np.array([x, y, height]), math.atan2(y, x), GRASP_BUDGET
+                    ).result
+                ),
+            ]
+
+        return self._at_pedestal(east, north, steps)
+
+    def _grasp_from_bin(self, side: str, colour: str) -> SkillResult:
+        """Find the key of ``colour`` with the bin camera; bring ``side``'s hand above it
+        (a joint move solved from the nominal posture: the tucked hand is too high for a
+        straight transfer) and grasp it."""
+        seen = self.perception.bin_key(self.data, colour, BIN_REGION)
+        if seen is None:
+            return SkillResult(SkillStatus.FAILED, f"no {colour} key seen in the bin", 0.0, 0)
+        centre = np.array(seen.top) - np.array([0.0, 0.0, KEY_HALF[2]])
+        # close across the bin (along y): the wrist's natural direction, clear of the walls
+        yaw = min(
+            (closing_yaw(seen.yaw + turn) for turn in (0.0, 0.5 * math.pi)),
+            key=lambda closing: abs(closing - 0.5 * math.pi),
+        )
+        above = HandTarget(centre + np.array([0.0, 0.0, APPROACH_HEIGHT]), top_down_rotation(yaw))
+        try:
+            posture = self.arms.kinematics.solve({side: above}, self.ready)
+        except UnreachableTargetError as error:
+            return SkillResult(SkillStatus.REFUSED, str(error), 0.0, 0)
+        moved = park(self.arms, (side,), posture).result
+        if not moved.done:
+            return moved
+        caught = then(
+            moved,
+            grasp(self.arms, side, centre, yaw, KEY_HALF[0], KEY_HALF[2], GRASP_BUDGET).result,
+        )
+        if not caught.done:
+            return caught
+        lift = MovePhase(
+            lambda arms: arms.line_path(side, np.array([0.0, 0.0, BIN_LIFT])), holding=(side,)
+        )
+        return then(caught, run_phases(self.arms, [lift], GRASP_BUDGET).result)
+
+    def _drop_point(self, side: str, sign: float) -> np.ndarray:
+        """The next drop point of ``side``'s hand in the bin, base frame, metres."""
+        dx, dy = DROP_SPOTS[self._dropped[side] % len(DROP_SPOTS)]
+        self._dropped[side] += 1
+        return np.array(BIN_CENTRE) + np.array([dx, sign * dy, DROP_HEIGHT])
+
+
+def _in_base(east: float, north: float, yaw: float) -> tuple[float, float]:
+    """A levelled offset turned into the base frame (x forward, y left)."""
+    cos, sin = math.cos(yaw), math.sin(yaw)
+    return (cos * east + sin * north, -sin * east + cos * north)
+
+
+def then(first: SkillResult, second: SkillResult) -> SkillResult:
+    """The result of two skills run one after the other (the second's status)."""
+    return SkillResult(
+        second.status,
+        second.reason,
+        first.sim_seconds + second.sim_seconds,
+        first.steps + second.steps,
+    )
