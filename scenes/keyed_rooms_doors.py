@@ -46,26 +46,30 @@ class DoorLocks:
         self.colours = colours
         self.tag_sites = np.array(tags, dtype=int)
         self.tag_colours = [names[i][len(KEY_TAG_PREFIX) :].rsplit("_", 1)[0] for i in tags]
-        self.readers = [model.site(f"door_reader_{i}").id for i in range(len(colours))]
-        self.far_readers = [model.site(f"door_far_reader_{i}").id for i in range(len(colours))]
-        self.beams = [model.sensor(f"door_beam_{i}").adr[0] for i in range(len(colours))]
-        self.actuators = [model.actuator(f"door_{i}").id for i in range(len(colours))]
-        self.last_sensed = [-math.inf] * len(colours)
-        """Simulated time each reader last sensed a key of its door's colour, seconds."""
+        doors = range(len(colours))
+        self.readers = np.array([model.site(f"door_reader_{i}").id for i in doors], dtype=int)
+        self.far_readers = np.array(
+            [model.site(f"door_far_reader_{i}").id for i in doors], dtype=int
+        )
+        self.beams = np.array([model.sensor(f"door_beam_{i}").adr[0] for i in doors], dtype=int)
+        self.actuators = np.array([model.actuator(f"door_{i}").id for i in doors], dtype=int)
+        self.keys_of = np.array([[c == d for c in self.tag_colours] for d in colours], dtype=bool)
+        """``(doors, tags)``: whether a tag is of a door's colour."""
+        self.last_sensed = np.full(len(colours), -math.inf)
+        """Simulated time each door's readers last sensed a key of its colour, seconds."""
 
     def reset(self) -> None:
         """Forget every sensing (the scene was reset with the doors shut)."""
-        self.last_sensed = [-math.inf] * len(self.colours)
+        self.last_sensed = np.full(len(self.colours), -math.inf)
 
-    def sensed(self, data: mujoco.MjData, door: int) -> list[str]:
-        """Return the colours of the key tags door ``door``'s two readers sense."""
+    def _reads(self, data: mujoco.MjData) -> np.ndarray:
+        """``(doors, tags)``: whether either reader of a door reads a tag."""
         tags = data.site_xpos[self.tag_sites]
-        offsets = tags - data.site_xpos[self.readers[door]]
-        near = np.einsum("ij,ij->i", offsets, offsets) <= READ_RANGE**2
-        below = (tags - data.site_xpos[self.far_readers[door]])[:, :2]
-        far = np.einsum("ij,ij->i", below, below) <= FAR_READ_RADIUS**2
-        hits = near | far
-        return [colour for colour, hit in zip(self.tag_colours, hits, strict=True) if hit]
+        near = tags[None] - data.site_xpos[self.readers][:, None]
+        below = (tags[None] - data.site_xpos[self.far_readers][:, None])[..., :2]
+        return (np.einsum("dtk,dtk->dt", near, near) <= READ_RANGE**2) | (
+            np.einsum("dtk,dtk->dt", below, below) <= FAR_READ_RADIUS**2
+        )
 
     def doorway_clear(self, data: mujoco.MjData, door: int) -> bool:
         """Whether door ``door``'s beam crosses the opening unbroken."""
@@ -73,9 +77,8 @@ class DoorLocks:
 
     def update(self, data: mujoco.MjData) -> None:
         """Command each door open or shut from what its readers and beam sense."""
-        for door, colour in enumerate(self.colours):
-            if colour in self.sensed(data, door):
-                self.last_sensed[door] = data.time
-            recent = data.time - self.last_sensed[door] <= CLOSE_DELAY
-            keep = recent or not self.doorway_clear(data, door)
-            data.ctrl[self.actuators[door]] = DOOR_TRAVEL if keep else 0.0
+        keyed = (self._reads(data) & self.keys_of).any(axis=1)
+        self.last_sensed[keyed] = data.time
+        recent = data.time - self.last_sensed <= CLOSE_DELAY
+        keep = recent | (data.sensordata[self.beams] >= 0.0)
+        data.ctrl[self.actuators] = np.where(keep, DOOR_TRAVEL, 0.0)

@@ -16,8 +16,9 @@ room only ``B`` moves the robot (the task is over: ``L`` and ``R`` are refused).
 
 from __future__ import annotations
 
+import contextlib
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from typing import Any
 
 import mujoco
@@ -53,6 +54,11 @@ ACTIONS = ("F", "L", "R", "P", "B", "D")
 """The physical actions the stage has skills for (``B`` and ``D`` reverse ``F`` and ``P``)."""
 TURN_STEP = 90.0
 """Turn of one L or R, degrees."""
+BASE_TIMESTEP = 0.005
+"""Physics timestep while only the base moves (F, L, R, B), seconds: 2.5 times the scene's,
+for the same 10 ms control period (:data:`BASE_CONTROL_STEPS`); the arms stay tucked."""
+BASE_CONTROL_STEPS = 2
+"""Physics steps per control period at :data:`BASE_TIMESTEP`."""
 DOOR_WAIT = 0.5
 """Time F waits at rest before sensing ahead when the front range finder sees something
 within a tile, seconds (a door opens in about 0.3 s)."""
@@ -200,12 +206,26 @@ class KeyedRoomsStage:
         if action in ("L", "R") and self._perceived_room() == len(self.world.rooms):
             return SkillResult(SkillStatus.REFUSED, "outside: the task is over", 0.0, 0)
         if action in ("L", "R"):
-            return self._base.actions.act(action)
+            with self._coarse_steps():
+                return self._base.actions.act(action)
         if action in ("F", "B"):
-            return self._move(action)
+            with self._coarse_steps():
+                return self._move(action)
         if action == "P":
             return self._pick()
         return self._put_down()
+
+    @contextlib.contextmanager
+    def _coarse_steps(self) -> Iterator[None]:
+        """Step the physics at :data:`BASE_TIMESTEP` (the same control period) while only the
+        base moves; the arm skills keep the scene's finer timestep."""
+        model, runner = self.scene.model, self._base.runner
+        fine = (model.opt.timestep, runner.control_steps)
+        model.opt.timestep, runner.control_steps = BASE_TIMESTEP, BASE_CONTROL_STEPS
+        try:
+            yield
+        finally:
+            model.opt.timestep, runner.control_steps = fine
 
     def _move(self, action: str) -> SkillResult:
         """F or B: wait for a door if something is within a tile that way, then drive."""
