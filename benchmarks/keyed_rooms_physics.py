@@ -5,11 +5,12 @@ with MEASURE one of
 
 * ``doors``: every door colour against every key colour of the scene's paints (14 x 14
   pairs): a one-room scene whose door has the one colour, the robot reset on the tile in
-  front of the door facing it with a key of the other colour in its bin; ``F`` must pass
-  exactly when the colours are the same (and never with an empty bin);
+  front of the door facing it with a key of the other colour in its bin, ``F`` must pass
+  exactly when the colours are the same (and never with an empty bin); and the robot
+  reset beyond the door facing on, ``B`` must back in exactly then;
 * ``static``: the robot set down on every tile of Figure 5.9 in every heading; what it
   perceives against the prediction;
-* ``random [--actions N]``: N random actions (F, L, R, P, NK uniformly) on physics with
+* ``random [--actions N]``: N random actions (F, L, R, P, NK, B, D uniformly) on physics with
   the cross-check on, over random instances of 1 and 2 rooms and Figure 5.9, a new
   instance at each goal; prints the mismatches, the wall time per physical action
   (median, p90, max) per action;
@@ -79,33 +80,40 @@ def _door_room(door: str, keys: list[str]) -> KeyedRooms:
     return KeyedRooms.from_json(document)
 
 
-def _through(scene: CompiledScene, key: int | None) -> bool:
-    """Reset the robot facing the door with key ``key`` (or none) in its bin; drive F;
-    return whether the base reader then reads the outside tile's tag."""
+def _through(scene: CompiledScene, key: int | None, action: str = "F") -> bool:
+    """Reset the robot facing east with key ``key`` (or none) in its bin, in front of the
+    door (``F``) or beyond it on the outside tile (``B``); wait, drive ``action``; return
+    whether the base reader then reads the tag of the tile on the door's other side."""
     world, model, data = scene.world, scene.model, scene.data
     scene.reset((3, 2), HEADINGS.index("E"))
+    x, y = scene.placement.centre(scene.placement.global_tile(0, (3, 2)))
+    column, row = scene.placement.arena_tile(scene.placement.global_tile(0, (3, 2)))
+    if action == "B":  # a reset on the outside tile, one tile east
+        x, column = x + 1.0, column + 1
+        data.qpos[model.jnt_qposadr[model.joint(ROBOT_PREFIX).id]] = x
     if key is not None:  # a reset: the key starts in the bin
-        x, y = scene.placement.centre(scene.placement.global_tile(0, (3, 2)))
         address = model.jnt_qposadr[model.joint(f"key_{key}").id]
         data.qpos[address : address + 3] = (x + BIN_CENTRE[0], y, BIN_CENTRE[2] + 0.03)
-        mujoco.mj_forward(model, data)
+    mujoco.mj_forward(model, data)
     locks = DoorLocks(model, (world.rooms[0].exit.colour,))
     base = make_mobile_base(
         model,
         data,
-        scene.placement.arena_tile(scene.placement.global_tile(0, (3, 2))),
+        (column, row),
         heading_degrees(HEADINGS.index("E")),
         TURN_STEP,
         observer=locks.update,
     )
     base.runner.run(Pause(base, DOOR_WAIT))
-    result = base.actions.act("F")
+    result = base.actions.act(action)
     reader = RfidReader(model, f"{ROBOT_PREFIX}base_rfid_reader", prefix=TAG_PREFIX)
-    return result.done and reader.read(data) == OUTSIDE_TAG
+    return result.done and reader.read(data) == (OUTSIDE_TAG if action == "F" else "k0_3_2")
 
 
 def doors() -> None:
-    """Every door colour against every key colour, and against an empty bin."""
+    """Every door colour against every key colour, and against an empty bin: driving
+    forward through the door (its lock reader) and backing in through it from beyond (its
+    overhead reader)."""
     colours = list(PAINT_HUES)
     wrong = []
     trials = 0
@@ -115,14 +123,16 @@ def doors() -> None:
             pair = others[start : start + 2]
             scene = compile_scene(_door_room(door, pair))
             for offset, colour in enumerate(pair):
-                passed = _through(scene, 1 + offset)
-                trials += 1
-                if passed != (colour == door):
-                    wrong.append((door, colour, passed))
-        trials += 1
-        if _through(scene, None):
-            wrong.append((door, None, True))
-    print(f"doors: {trials} trials, {len(wrong)} wrong {wrong}")
+                for action in ("F", "B"):
+                    passed = _through(scene, 1 + offset, action)
+                    trials += 1
+                    if passed != (colour == door):
+                        wrong.append((door, colour, action, passed))
+        for action in ("F", "B"):
+            trials += 1
+            if _through(scene, None, action):
+                wrong.append((door, None, action, True))
+    print(f"doors: {trials} trials (F and B), {len(wrong)} wrong {wrong}")
 
 
 def static() -> None:

@@ -12,7 +12,8 @@
   flanking an opening (:func:`door_from_plates`);
 * a key in the robot's bin: the bin camera's pixels of its paint, back-projected into the
   base frame; the highest of them (within :data:`TOP_FACE_BAND`) are its top face, whose
-  centre and turn (a minimum-area rectangle) are the key's (:class:`BinKey`).
+  centre and turn (a minimum-area rectangle) are the key's (:class:`BinKey`); the bin
+  camera's depth also gives the height of what lies on each of the bin's spots.
 
 Offsets are in tile units ``(columns east, rows south)`` from the robot's tile centre,
 as :mod:`worlds.grid` counts them.
@@ -263,6 +264,27 @@ class KeyedRoomsPerception:
             return None
         (x, y), _, angle = cv2.minAreaRect(top[:, :2].astype(np.float32))
         return BinKey((float(x), float(y), float(np.median(top[:, 2]))), math.radians(angle))
+
+    def bin_surface(
+        self, data: mujoco.MjData, spots: tuple[tuple[float, float], ...], half: float
+    ) -> list[float]:
+        """Return the height of what the bin camera sees highest over each spot, metres.
+
+        Args:
+            data: The simulation state.
+            spots: ``(x, y)`` of each spot, base frame, metres.
+            half: Half side of each spot's square, metres.
+        """
+        views = self.bin_view
+        camera = views.cameras[0]
+        _, depth = views.renderer.render_rgbd(data, camera)
+        cloud = camera_points(depth, views.renderer.intrinsics(camera)).reshape(-1, 3)
+        points = views.camera_pose(data, camera).apply(cloud.astype(float))
+        heights = []
+        for x, y in spots:
+            over = (np.abs(points[:, 0] - x) <= half) & (np.abs(points[:, 1] - y) <= half)
+            heights.append(float(points[over, 2].max()) if over.any() else -math.inf)
+        return heights
 
 
 def _clusters(flat: np.ndarray, colour: str, radius: float, depth: float) -> list[Seen]:

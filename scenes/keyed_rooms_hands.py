@@ -26,16 +26,20 @@ from skills.arm.ik import SIDES, HandTarget, top_down_rotation
 from skills.arm.motion import MovePhase, run_phases
 from skills.arm.park import park
 from skills.arm.put import put
+from skills.arm.result import ArmFailure
 from skills.base.mobile_base import MobileBase
 from skills.errors import UnreachableTargetError
 from skills.result import SkillResult, SkillStatus
 
 DROP_HEIGHT = 0.19
 """Height of the hand above the bin's floor when it lets a key go, metres."""
-DROP_SPOTS = ((-0.035, 0.045), (0.035, 0.045))
-"""Where a hand lets its keys go in turn, ``(x, |y|)`` from the bin's centre, metres (the
-left hand on the left half, the right hand on the right): clear of the walls by more than
-an open hand closing across the bin (a third key of a hand lands on its first)."""
+BIN_SPOTS = ((-0.035, 0.045), (0.005, 0.045), (0.045, 0.045))
+"""Where a hand lets its keys go, ``(x, |y|)`` from the bin's centre, metres (the left hand
+on the left half, the right hand on the right): clear of the walls for a hand closing
+across the bin. A key falls on the spot whose top the bin camera sees lowest (the bin's
+floor, or the keys there), so keys pile up only once every spot of a half is taken."""
+SPOT_HALF = 0.015
+"""Half side of the square over a spot whose highest point is the spot's top, metres."""
 BIN_REGION = (
     (BIN_CENTRE[0] - BIN_HALF[0], BIN_CENTRE[0] + BIN_HALF[0]),
     (BIN_CENTRE[1] - BIN_HALF[1], BIN_CENTRE[1] + BIN_HALF[1]),
@@ -43,6 +47,8 @@ BIN_REGION = (
 """The bin's inside, ``((x_low, x_high), (y_low, y_high))`` in the base frame, metres."""
 BIN_LIFT = 0.1
 """Straight lift of a hand with a key taken out of the bin, metres (clearing the walls)."""
+BIN_ATTEMPTS = 2
+"""Grasps tried on a key in the bin before D fails."""
 GRASP_BUDGET = 8.0
 """Simulated-time budget of a key grasp from the tucked posture, seconds."""
 
@@ -73,7 +79,6 @@ class KeyHands:
     ) -> None:
         self.arms, self.base, self.perception, self.data = arms, base, perception, data
         self.tucked, self.ready = tucked, ready
-        self._dropped = dict.fromkeys(SIDES, 0)
 
     def pick(self, east: float, north: float) -> SkillResult:
         """Turn so the key at (east, north) (levelled, metres) is in front, pick it from its
@@ -93,10 +98,34 @@ class KeyHands:
                         GRASP_BUDGET,
                     ).result
                 ),
-                lambda: drop_into(self.arms, side, self._drop_point(side, sign)).result,
+                lambda: self._into_bin(side, sign),
             ]
 
         return self._at_pedestal(east, north, steps)
+
+    def _into_bin(self, side: str, sign: float) -> SkillResult:
+        """Drop the key held in ``side``'s hand (``sign`` 1 left, -1 right) over the lowest
+        of its half's spots in the bin (as the bin camera sees them)."""
+        spots = [(BIN_CENTRE[0] + dx, BIN_CENTRE[1] + sign * dy) for dx, dy in BIN_SPOTS]
+        tops = self.perception.bin_surface(self.data, tuple(spots), SPOT_HALF)
+        x, y = spots[int(np.argmin(tops))]
+        return drop_into(self.arms, side, np.array([x, y, BIN_CENTRE[2] + DROP_HEIGHT])).result
+
+    def _hand_to(self, side: str, target: HandTarget) -> SkillResult:
+        """Move ``side``'s hand to ``target`` by a joint move solved from the nominal posture
+        (over the bin, near the torso, a solve from afar does not converge)."""
+        try:
+            posture = self.arms.kinematics.solve({side: target}, self.ready)
+        except UnreachableTargetError as error:
+            return SkillResult(SkillStatus.REFUSED, str(error), 0.0, 0)
+        return park(self.arms, (side,), posture).result
+
+    def _lift(self, side: str) -> SkillResult:
+        """Lift ``side``'s hand and what it holds :data:`BIN_LIFT` straight up."""
+        lift = MovePhase(
+            lambda arms: arms.line_path(side, np.array([0.0, 0.0, BIN_LIFT])), holding=(side,)
+        )
+        return run_phases(self.arms, [lift], GRASP_BUDGET).result
 
     def _at_pedestal(
         self, east: float, north: float, steps: Callable[[str, float, float, float], list[Step]]
@@ -142,9 +171,24 @@ class KeyHands:
         return self._at_pedestal(east, north, steps)
 
     def _grasp_from_bin(self, side: str, colour: str) -> SkillResult:
+        """Take the key of ``colour`` out of the bin; after a grasp that closed on nothing
+        (the key sat on another, or the fingers pushed it), tuck the arms so the bin camera
+        sees the bin again, and try once more."""
+        total = SkillResult(SkillStatus.DONE, "", 0.0, 0)
+        for attempt in range(BIN_ATTEMPTS):
+            if attempt:
+                total = then(total, park(self.arms, posture=self.tucked).result)
+                if not total.done:
+                    return total
+            total = then(total, self._grasp_in_bin(side, colour))
+            if ArmFailure.NOTHING_GRASPED.value not in total.reason:
+                return total
+        return total
+
+    def _grasp_in_bin(self, side: str, colour: str) -> SkillResult:
         """Find the key of ``colour`` with the bin camera; bring ``side``'s hand above it
         (a joint move solved from the nominal posture: the tucked hand is too high for a
-        straight transfer) and grasp it."""
+        straight transfer), grasp it and lift it clear of the walls."""
         seen = self.perception.bin_key(self.data, colour, BIN_REGION)
         if seen is None:
             return SkillResult(SkillStatus.FAILED, f"no {colour} key seen in the bin", 0.0, 0)
@@ -155,11 +199,7 @@ class KeyHands:
             key=lambda closing: abs(closing - 0.5 * math.pi),
         )
         above = HandTarget(centre + np.array([0.0, 0.0, APPROACH_HEIGHT]), top_down_rotation(yaw))
-        try:
-            posture = self.arms.kinematics.solve({side: above}, self.ready)
-        except UnreachableTargetError as error:
-            return SkillResult(SkillStatus.REFUSED, str(error), 0.0, 0)
-        moved = park(self.arms, (side,), posture).result
+        moved = self._hand_to(side, above)
         if not moved.done:
             return moved
         caught = then(
@@ -168,16 +208,7 @@ class KeyHands:
         )
         if not caught.done:
             return caught
-        lift = MovePhase(
-            lambda arms: arms.line_path(side, np.array([0.0, 0.0, BIN_LIFT])), holding=(side,)
-        )
-        return then(caught, run_phases(self.arms, [lift], GRASP_BUDGET).result)
-
-    def _drop_point(self, side: str, sign: float) -> np.ndarray:
-        """The next drop point of ``side``'s hand in the bin, base frame, metres."""
-        dx, dy = DROP_SPOTS[self._dropped[side] % len(DROP_SPOTS)]
-        self._dropped[side] += 1
-        return np.array(BIN_CENTRE) + np.array([dx, sign * dy, DROP_HEIGHT])
+        return then(caught, self._lift(side))
 
 
 def _in_base(east: float, north: float, yaw: float) -> tuple[float, float]:

@@ -18,8 +18,9 @@ from __future__ import annotations
 
 import contextlib
 import math
-from collections.abc import Callable, Iterator
-from typing import Any
+from collections.abc import Callable, Iterator, Mapping
+from types import MappingProxyType
+from typing import Any, ClassVar
 
 import mujoco
 import numpy as np
@@ -96,8 +97,15 @@ class Pause:
 class KeyedRoomsStage:
     """The robot in the MuJoCo scene of a keyed-rooms instance."""
 
-    see_through: tuple[str, ...] = ()
+    see_through: tuple[str, ...] = ("wall",)
+    """Videos draw the walls translucent: the robot, its keys and the door stay in view."""
     video_cameras: tuple[str, ...] = ()
+    """No fixed scene camera: videos follow the robot's base."""
+    video_view: ClassVar[Mapping[str, float]] = MappingProxyType(
+        {"distance": 3.2, "elevation": -50.0, "azimuth": -120.0}
+    )
+    """The video camera's distance (m), elevation and azimuth (degrees): close behind and
+    above the robot, its tile's pedestals and the tiles around it in the frame."""
 
     def __init__(self) -> None:
         self.scene: CompiledScene | None = None
