@@ -34,7 +34,7 @@ from deictic.inputs import load_policy
 from learner.executor import execute
 from perception.rfid import RfidReader
 from robot_model.home import ROBOT_PREFIX
-from scenes.errors import PerceptionMismatchError
+from scenes.errors import PerceptionMismatchError, SkillFailedError
 from scenes.keyed_rooms import CompiledScene, compile_scene
 from scenes.keyed_rooms_doors import DoorLocks
 from scenes.keyed_rooms_layout import OUTSIDE_TAG, TAG_PREFIX
@@ -167,7 +167,7 @@ def random_actions(rng: np.random.Generator, actions: int) -> None:
     worlds = [*_instances(rng, 20), *KeyedRooms.training_examples()]
     index = 0
     env.reset(worlds[index])
-    mismatches = []
+    mismatches, failures = [], []
     for _ in range(actions):
         action = ACTIONS[int(rng.integers(len(ACTIONS)))]
         try:
@@ -175,13 +175,17 @@ def random_actions(rng: np.random.Generator, actions: int) -> None:
         except PerceptionMismatchError as error:
             mismatches.append(str(error))
             outcome = StepResult(cost=0.0, changed=False, complete=True)
+        except SkillFailedError as error:  # counted apart; the next instance starts
+            failures.append(str(error))
+            outcome = StepResult(cost=0.0, changed=False, complete=True)
         if outcome.complete:
             index = (index + 1) % len(worlds)
             env.reset(worlds[index])
     env.close()
     physical = sorted(t for name, times in env.seconds.items() if name != "NK" for t in times)
     print(
-        f"random: {actions} actions, {len(mismatches)} mismatches, {env.counters.episodes} "
+        f"random: {actions} actions, {len(mismatches)} mismatches, {len(failures)} skills "
+        f"failed, {env.counters.episodes} "
         f"episodes; physical wall per action median {statistics.median(physical):.3f} s, "
         f"p90 {physical[int(0.9 * len(physical))]:.3f} s, max {physical[-1]:.3f} s"
     )
@@ -189,6 +193,8 @@ def random_actions(rng: np.random.Generator, actions: int) -> None:
         print(f"  {name}: {len(times)}, median {statistics.median(times):.3f} s")
     for mismatch in mismatches[:10]:
         print("  mismatch:", mismatch)
+    for failure in failures[:10]:
+        print("  failed:", failure)
 
 
 def held_out(rng: np.random.Generator, spec: str, count: int) -> None:

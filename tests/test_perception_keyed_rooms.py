@@ -97,3 +97,21 @@ def test_a_key_lying_turned_in_the_bin_is_located_by_its_top_face_within_3_mm() 
     assert abs(seen.top[2] - (BIN_CENTRE[2] + 0.005 + 2 * KEY_HALF[2])) < 0.003
     assert abs((seen.yaw - turn + np.pi / 4) % (np.pi / 2) - np.pi / 4) < 0.05
     perception.close()
+
+
+def test_the_bin_camera_sees_a_keys_top_over_its_spot_and_the_floor_over_an_empty_one() -> None:
+    scene = compile_scene(KeyedRooms.from_json(ROOM))
+    model, data = scene.model, scene.data
+    perception = KeyedRoomsPerception(
+        model, "deictic_robot/", ((("head_rgbd",), (16, 12)),), PAINT_HUES, TAG_PREFIX, BIN
+    )
+    x, y = scene.placement.centre(scene.placement.global_tile(0, (1, 2)))  # robot faces east
+    address = model.jnt_qposadr[model.joint("key_1").id]
+    floor = BIN_CENTRE[2] + 0.005
+    data.qpos[address : address + 3] = (x + BIN_CENTRE[0], y + 0.045, floor + KEY_HALF[2])
+    mujoco.mj_forward(model, data)
+    spots = ((BIN_CENTRE[0], 0.045), (BIN_CENTRE[0], -0.045))
+    key_top, empty = perception.bin_surface(data, spots, 0.015)
+    assert abs(key_top - (floor + 2 * KEY_HALF[2])) < 0.003
+    assert abs(empty - floor) < 0.003
+    perception.close()
