@@ -102,7 +102,7 @@ class KeyedRoomsStage:
     video_cameras: tuple[str, ...] = ()
     """No fixed scene camera: videos follow the robot's base."""
     video_view: ClassVar[Mapping[str, float]] = MappingProxyType(
-        {"distance": 3.2, "elevation": -50.0, "azimuth": -120.0}
+        {"distance": 3.6, "elevation": -68.0, "azimuth": -120.0}
     )
     """The video camera's distance (m), elevation and azimuth (degrees): close behind and
     above the robot, its tile's pedestals and the tiles around it in the frame."""
