@@ -5,11 +5,12 @@ with MEASURE one of
 
 * ``doors``: every door colour against every key colour of the scene's paints (14 x 14
   pairs): a one-room scene whose door has the one colour, the robot reset on the tile in
-  front of the door facing it with a key of the other colour in its bin; ``F`` must pass
-  exactly when the colours are the same (and never with an empty bin);
+  front of the door facing it with a key of the other colour in its bin, ``F`` must pass
+  exactly when the colours are the same (and never with an empty bin); and the robot
+  reset beyond the door facing on, ``B`` must back in exactly then;
 * ``static``: the robot set down on every tile of Figure 5.9 in every heading; what it
   perceives against the prediction;
-* ``random [--actions N]``: N random actions (F, L, R, P, NK uniformly) on physics with
+* ``random [--actions N]``: N random actions (F, L, R, P, NK, B, D uniformly) on physics with
   the cross-check on, over random instances of 1 and 2 rooms and Figure 5.9, a new
   instance at each goal; prints the mismatches, the wall time per physical action
   (median, p90, max) per action;
@@ -33,16 +34,12 @@ from deictic.inputs import load_policy
 from learner.executor import execute
 from perception.rfid import RfidReader
 from robot_model.home import ROBOT_PREFIX
-from scenes.errors import PerceptionMismatchError
-from scenes.keyed_rooms import (
-    BIN_CENTRE,
-    OUTSIDE_TAG,
-    PAINT_HUES,
-    TAG_PREFIX,
-    CompiledScene,
-    compile_scene,
-)
+from scenes.errors import PerceptionMismatchError, SkillFailedError
+from scenes.keyed_rooms import CompiledScene, compile_scene
 from scenes.keyed_rooms_doors import DoorLocks
+from scenes.keyed_rooms_layout import OUTSIDE_TAG, TAG_PREFIX
+from scenes.keyed_rooms_paint import PAINT_HUES
+from scenes.keyed_rooms_robot import BIN_CENTRE
 from scenes.keyed_rooms_stage import DOOR_WAIT, TURN_STEP, KeyedRoomsStage, Pause
 from scenes.physical_env import PhysicalEnv, differences
 from scenes.two_rooms import heading_degrees
@@ -51,7 +48,7 @@ from worlds.env import StepResult, SymbolicEnv
 from worlds.grid import HEADINGS
 from worlds.keyed_rooms import KeyedRooms, KeyedRoomsConfig
 
-ACTIONS = ("F", "L", "R", "P", "NK")
+ACTIONS = ("F", "L", "R", "P", "NK", "B", "D")
 
 
 class TimedEnv(PhysicalEnv):
@@ -83,33 +80,40 @@ def _door_room(door: str, keys: list[str]) -> KeyedRooms:
     return KeyedRooms.from_json(document)
 
 
-def _through(scene: CompiledScene, key: int | None) -> bool:
-    """Reset the robot facing the door with key ``key`` (or none) in its bin; drive F;
-    return whether the base reader then reads the outside tile's tag."""
+def _through(scene: CompiledScene, key: int | None, action: str = "F") -> bool:
+    """Reset the robot facing east with key ``key`` (or none) in its bin, in front of the
+    door (``F``) or beyond it on the outside tile (``B``); wait, drive ``action``; return
+    whether the base reader then reads the tag of the tile on the door's other side."""
     world, model, data = scene.world, scene.model, scene.data
     scene.reset((3, 2), HEADINGS.index("E"))
+    x, y = scene.placement.centre(scene.placement.global_tile(0, (3, 2)))
+    column, row = scene.placement.arena_tile(scene.placement.global_tile(0, (3, 2)))
+    if action == "B":  # a reset on the outside tile, one tile east
+        x, column = x + 1.0, column + 1
+        data.qpos[model.jnt_qposadr[model.joint(ROBOT_PREFIX).id]] = x
     if key is not None:  # a reset: the key starts in the bin
-        x, y = scene.placement.centre(scene.placement.global_tile(0, (3, 2)))
         address = model.jnt_qposadr[model.joint(f"key_{key}").id]
         data.qpos[address : address + 3] = (x + BIN_CENTRE[0], y, BIN_CENTRE[2] + 0.03)
-        mujoco.mj_forward(model, data)
+    mujoco.mj_forward(model, data)
     locks = DoorLocks(model, (world.rooms[0].exit.colour,))
     base = make_mobile_base(
         model,
         data,
-        scene.placement.arena_tile(scene.placement.global_tile(0, (3, 2))),
+        (column, row),
         heading_degrees(HEADINGS.index("E")),
         TURN_STEP,
         observer=locks.update,
     )
     base.runner.run(Pause(base, DOOR_WAIT))
-    result = base.actions.act("F")
+    result = base.actions.act(action)
     reader = RfidReader(model, f"{ROBOT_PREFIX}base_rfid_reader", prefix=TAG_PREFIX)
-    return result.done and reader.read(data) == OUTSIDE_TAG
+    return result.done and reader.read(data) == (OUTSIDE_TAG if action == "F" else "k0_3_2")
 
 
 def doors() -> None:
-    """Every door colour against every key colour, and against an empty bin."""
+    """Every door colour against every key colour, and against an empty bin: driving
+    forward through the door (its lock reader) and backing in through it from beyond (its
+    overhead reader)."""
     colours = list(PAINT_HUES)
     wrong = []
     trials = 0
@@ -119,14 +123,16 @@ def doors() -> None:
             pair = others[start : start + 2]
             scene = compile_scene(_door_room(door, pair))
             for offset, colour in enumerate(pair):
-                passed = _through(scene, 1 + offset)
-                trials += 1
-                if passed != (colour == door):
-                    wrong.append((door, colour, passed))
-        trials += 1
-        if _through(scene, None):
-            wrong.append((door, None, True))
-    print(f"doors: {trials} trials, {len(wrong)} wrong {wrong}")
+                for action in ("F", "B"):
+                    passed = _through(scene, 1 + offset, action)
+                    trials += 1
+                    if passed != (colour == door):
+                        wrong.append((door, colour, action, passed))
+        for action in ("F", "B"):
+            trials += 1
+            if _through(scene, None, action):
+                wrong.append((door, None, action, True))
+    print(f"doors: {trials} trials (F and B), {len(wrong)} wrong {wrong}")
 
 
 def static() -> None:
@@ -161,7 +167,7 @@ def random_actions(rng: np.random.Generator, actions: int) -> None:
     worlds = [*_instances(rng, 20), *KeyedRooms.training_examples()]
     index = 0
     env.reset(worlds[index])
-    mismatches = []
+    mismatches, failures = [], []
     for _ in range(actions):
         action = ACTIONS[int(rng.integers(len(ACTIONS)))]
         try:
@@ -169,13 +175,17 @@ def random_actions(rng: np.random.Generator, actions: int) -> None:
         except PerceptionMismatchError as error:
             mismatches.append(str(error))
             outcome = StepResult(cost=0.0, changed=False, complete=True)
+        except SkillFailedError as error:  # counted apart; the next instance starts
+            failures.append(str(error))
+            outcome = StepResult(cost=0.0, changed=False, complete=True)
         if outcome.complete:
             index = (index + 1) % len(worlds)
             env.reset(worlds[index])
     env.close()
     physical = sorted(t for name, times in env.seconds.items() if name != "NK" for t in times)
     print(
-        f"random: {actions} actions, {len(mismatches)} mismatches, {env.counters.episodes} "
+        f"random: {actions} actions, {len(mismatches)} mismatches, {len(failures)} skills "
+        f"failed, {env.counters.episodes} "
         f"episodes; physical wall per action median {statistics.median(physical):.3f} s, "
         f"p90 {physical[int(0.9 * len(physical))]:.3f} s, max {physical[-1]:.3f} s"
     )
@@ -183,6 +193,8 @@ def random_actions(rng: np.random.Generator, actions: int) -> None:
         print(f"  {name}: {len(times)}, median {statistics.median(times):.3f} s")
     for mismatch in mismatches[:10]:
         print("  mismatch:", mismatch)
+    for failure in failures[:10]:
+        print("  failed:", failure)
 
 
 def held_out(rng: np.random.Generator, spec: str, count: int) -> None:

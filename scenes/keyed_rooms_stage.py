@@ -1,21 +1,26 @@
-"""The keyed-rooms world acted out by the robot: F/L/R by the base, P by an arm, NK mental.
+"""The keyed-rooms world acted out by the robot: F/L/R/B by the base, P/D by an arm, NK mental.
 
-``F`` facing something within a tile pauses :data:`DOOR_WAIT` seconds at rest (a door
-whose reader senses a key of its colour slides open meanwhile), then drives one tile
-unless the front range finder sees a wall or a shut door. ``P`` picks up every key the
-cameras see on the robot's tile: for each, a quarter turn first if it stands behind the
-robot, a one-hand top-down grasp on its pedestal (GraspAssist), a drop into the key bin
-on the base, the arms back to their tucked posture and the turn undone. ``NK`` moves the
-robot's attention to the next key on the floor of its room; nothing moves. The reversal
-actions ``B`` and ``D`` have no skills here (reversing learning is not supported on this
-stage).
+``F`` (``B``) facing (backing towards) something within a tile pauses :data:`DOOR_WAIT`
+seconds at rest (a door whose readers sense a key of its colour slides open meanwhile), then
+drives one tile unless the front (rear) range finder sees a wall or a shut door. ``P`` picks
+up every key the cameras see on the robot's tile: for each, a quarter turn first if it
+stands behind the robot, a one-hand top-down grasp on its pedestal (GraspAssist), a drop
+into the key bin on the base, the arms back to their tucked posture and the turn undone.
+``D`` puts back every key lifted from the robot's tile (the robot's record of where it
+picked each, and of its colour as seen): the same quarter turn if its pedestal is behind,
+the bin camera locates the key of that colour in the bin, a grasp there, a lift clear of
+the bin's walls, a put on its pedestal, the arms tucked, the turn undone. ``NK`` moves the
+robot's attention to the next key on the floor of its room; nothing moves. Outside the last
+room only ``B`` moves the robot (the task is over: ``L`` and ``R`` are refused).
 """
 
 from __future__ import annotations
 
+import contextlib
 import math
-from collections.abc import Callable
-from typing import Any
+from collections.abc import Callable, Iterator, Mapping
+from types import MappingProxyType
+from typing import Any, ClassVar
 
 import mujoco
 import numpy as np
@@ -23,35 +28,38 @@ import numpy as np
 from perception.keyed_rooms import KeyedRoomsPerception, Look, door_from_plates
 from robot_model import TILE_SIZE
 from robot_model.home import ROBOT_PREFIX
-from robot_model.specs import FOOTPRINT_RADIUS, FRONT_RANGEFINDER, RANGEFINDER_RADIUS
-from scenes.errors import SceneError
-from scenes.keyed_rooms import (
-    BIN_CENTRE,
-    CORNER_CAMERAS,
-    KEY_HALF,
-    OUTSIDE_TAG,
-    PAINT_HUES,
-    PEDESTAL_HALF,
-    TAG_PREFIX,
-    CompiledScene,
-    compile_scene,
+from robot_model.specs import (
+    BACK_RANGEFINDER,
+    FOOTPRINT_RADIUS,
+    FRONT_RANGEFINDER,
+    RANGEFINDER_RADIUS,
 )
+from scenes.errors import SceneError
+from scenes.keyed_rooms import CompiledScene, compile_scene
 from scenes.keyed_rooms_doors import DoorLocks
+from scenes.keyed_rooms_hands import KeyHands, then
+from scenes.keyed_rooms_layout import OUTSIDE_TAG, TAG_PREFIX
+from scenes.keyed_rooms_paint import PAINT_HUES
+from scenes.keyed_rooms_robot import BIN_CAMERA, CORNER_CAMERAS
 from scenes.stage import Percept
 from scenes.two_rooms import HEAD_CAMERAS, heading_degrees
 from skills.arm.arms import Arms
-from skills.arm.drop import drop_into
-from skills.arm.grasp import grasp
 from skills.arm.ik import SIDES, HandTarget, top_down_rotation
-from skills.arm.park import park
 from skills.base.actions import CLEARANCE_MARGIN
 from skills.base.mobile_base import MobileBase, make_mobile_base
 from skills.result import SkillOutcome, SkillResult, SkillStatus
 from worlds.grid import HEADINGS
 from worlds.keyed_rooms import OUTSIDE_FEATURES, KeyedRooms, KeyedRoomsConfig, room_features
 
+ACTIONS = ("F", "L", "R", "P", "B", "D")
+"""The physical actions the stage has skills for (``B`` and ``D`` reverse ``F`` and ``P``)."""
 TURN_STEP = 90.0
 """Turn of one L or R, degrees."""
+BASE_TIMESTEP = 0.005
+"""Physics timestep while only the base moves (F, L, R, B), seconds: 2.5 times the scene's,
+for the same 10 ms control period (:data:`BASE_CONTROL_STEPS`); the arms stay tucked."""
+BASE_CONTROL_STEPS = 2
+"""Physics steps per control period at :data:`BASE_TIMESTEP`."""
 DOOR_WAIT = 0.5
 """Time F waits at rest before sensing ahead when the front range finder sees something
 within a tile, seconds (a door opens in about 0.3 s)."""
@@ -60,13 +68,9 @@ HEAD_IMAGE_SIZE = (480, 360)
 still a few pixels across in the 112-degree cameras."""
 CORNER_IMAGE_SIZE = (160, 120)
 """Width and height of the corner cameras' images, pixels (they look 0.3 m away)."""
-DROP_HEIGHT = 0.19
-"""Height of the hand above the bin's floor when it lets a key go, metres."""
-DROP_SPOTS = ((-0.03, 0.07), (0.03, 0.03), (0.03, 0.07), (-0.03, 0.03))
-"""Where a hand lets its keys go in turn, ``(x, |y|)`` from the bin's centre, metres (the
-left hand on the left half, the right hand on the right): the keys spread over the bin."""
-GRASP_BUDGET = 8.0
-"""Simulated-time budget of a key grasp from the tucked posture, seconds."""
+BIN_IMAGE_SIZE = (160, 120)
+"""Width and height of the bin camera's images, pixels (a key's top face is about 15 pixels
+across)."""
 READY_HAND = (0.36, 0.36, 0.3)
 """Hand position (base frame, y mirrored) of the nominal posture IK retries from, metres."""
 
@@ -93,8 +97,15 @@ class Pause:
 class KeyedRoomsStage:
     """The robot in the MuJoCo scene of a keyed-rooms instance."""
 
-    see_through: tuple[str, ...] = ()
+    see_through: tuple[str, ...] = ("wall",)
+    """Videos draw the walls translucent: the robot, its keys and the door stay in view."""
     video_cameras: tuple[str, ...] = ()
+    """No fixed scene camera: videos follow the robot's base."""
+    video_view: ClassVar[Mapping[str, float]] = MappingProxyType(
+        {"distance": 3.6, "elevation": -68.0, "azimuth": -120.0}
+    )
+    """The video camera's distance (m), elevation and azimuth (degrees): close behind and
+    above the robot, its tile's pedestals and the tiles around it in the frame."""
 
     def __init__(self) -> None:
         self.scene: CompiledScene | None = None
@@ -103,12 +114,13 @@ class KeyedRoomsStage:
         self.locks: DoorLocks | None = None
         self.observer: Callable[[mujoco.MjData], None] | None = None
         self._base: MobileBase | None = None
-        self._arms: Arms | None = None
-        self._tucked: np.ndarray | None = None
+        self.hands: KeyHands | None = None
         self._ready: np.ndarray | None = None
         self._held: list[int] = []
         self._held_colours: list[str] = []
-        self._dropped: dict[str, int] = dict.fromkeys(SIDES, 0)
+        self._stood: dict[int, tuple[float, float]] = {}
+        """Where each held key stood when picked: levelled ``(east, north)`` from the
+        centre of its tile, metres (as the cameras saw it)."""
         self._focus: int | None = None
         self._room = 0
         self._look: Look | None = None
@@ -131,6 +143,7 @@ class KeyedRoomsStage:
                 ((HEAD_CAMERAS, HEAD_IMAGE_SIZE), (CORNER_CAMERAS, CORNER_IMAGE_SIZE)),
                 PAINT_HUES,
                 TAG_PREFIX,
+                (BIN_CAMERA, BIN_IMAGE_SIZE),
             )
             self.locks = DoorLocks(self.scene.model, tuple(r.exit.colour for r in world.rooms))
             self._ready = None
@@ -162,8 +175,8 @@ class KeyedRoomsStage:
             TURN_STEP,
             observer=self.update,
         )
-        self._arms = Arms(scene.model, scene.data, ROBOT_PREFIX, (self,))
-        self._tucked = self._arms.io.joint_positions().copy()
+        arms = Arms(scene.model, scene.data, ROBOT_PREFIX, (self,))
+        tucked = arms.io.joint_positions().copy()
         if self._ready is None:
             seed = np.array([-0.5, 0.0, 0.0, -1.2, 0.0, 1.7, 0.0] * 2)
             hx, hy, hz = READY_HAND
@@ -171,10 +184,11 @@ class KeyedRoomsStage:
                 side: HandTarget(np.array([hx, sign * hy, hz]), top_down_rotation(np.pi / 2))
                 for side, sign in zip(SIDES, (1.0, -1.0), strict=True)
             }
-            self._ready = self._arms.kinematics.solve(targets, seed)
-        self._arms.nominal_posture = self._ready
+            self._ready = arms.kinematics.solve(targets, seed)
+        arms.nominal_posture = self._ready
+        self.hands = KeyHands(arms, self._base, self.perception, scene.data, tucked, self._ready)
         self._held, self._held_colours, self._room = [], [], room
-        self._dropped = dict.fromkeys(SIDES, 0)
+        self._stood = {}
         self._look = None
         floor = self._floor_keys()
         self._focus = floor[0] if floor else None
@@ -187,33 +201,55 @@ class KeyedRoomsStage:
 
     # -------------------------------------------------------------- actions
     def act(self, action: str) -> SkillResult:
-        """Run the skill of ``action`` (``F``, ``L``, ``R`` or ``P``).
+        """Run the skill of ``action`` (one of :data:`ACTIONS`).
 
         Raises:
-            SceneError: For ``B`` or ``D`` (no skills on this stage) or an unknown action.
+            SceneError: For an unknown action.
         """
         self._look = None
+        if action not in ACTIONS:
+            raise SceneError(
+                f"keyed_rooms stage has no skill for {action!r}; valid: {', '.join(ACTIONS)}"
+            )
+        if action in ("L", "R") and self._perceived_room() == len(self.world.rooms):
+            return SkillResult(SkillStatus.REFUSED, "outside: the task is over", 0.0, 0)
         if action in ("L", "R"):
-            return self._base.actions.act(action)
-        if action == "F":
-            return self._forward()
+            with self._coarse_steps():
+                return self._base.actions.act(action)
+        if action in ("F", "B"):
+            with self._coarse_steps():
+                return self._move(action)
         if action == "P":
             return self._pick()
-        raise SceneError(f"keyed_rooms stage has no skill for {action!r}; valid: F, L, R, P")
+        return self._put_down()
 
-    def _forward(self) -> SkillResult:
+    @contextlib.contextmanager
+    def _coarse_steps(self) -> Iterator[None]:
+        """Step the physics at :data:`BASE_TIMESTEP` (the same control period) while only the
+        base moves; the arm skills keep the scene's finer timestep."""
+        model, runner = self.scene.model, self._base.runner
+        fine = (model.opt.timestep, runner.control_steps)
+        model.opt.timestep, runner.control_steps = BASE_TIMESTEP, BASE_CONTROL_STEPS
+        try:
+            yield
+        finally:
+            model.opt.timestep, runner.control_steps = fine
+
+    def _move(self, action: str) -> SkillResult:
+        """F or B: wait for a door if something is within a tile that way, then drive."""
         waited = SkillResult(SkillStatus.DONE, "", 0.0, 0)
-        reading = self._base.base_io.range(FRONT_RANGEFINDER)
+        sensor = FRONT_RANGEFINDER if action == "F" else BACK_RANGEFINDER
+        reading = self._base.base_io.range(sensor)
         blocked = TILE_SIZE + FOOTPRINT_RADIUS + CLEARANCE_MARGIN - RANGEFINDER_RADIUS
-        if 0.0 <= reading < blocked:  # F would refuse: give a door time to open
+        if 0.0 <= reading < blocked:  # the move would refuse: give a door time to open
             waited = self._base.runner.run(Pause(self._base, DOOR_WAIT))
-        result = self._base.actions.act("F")
+        result = self._base.actions.act(action)
         room = self._perceived_room()
         if result.done and room != self._room:
             self._room = room
             floor = self._floor_keys()
             self._focus = floor[0] if floor else None
-        return _sum(waited, result)
+        return then(waited, result)
 
     def _pick(self) -> SkillResult:
         if self._perceived_room() == len(self.world.rooms):
@@ -223,59 +259,42 @@ class KeyedRoomsStage:
             return SkillResult(SkillStatus.REFUSED, "no key seen on the robot's tile", 0.0, 0)
         total = SkillResult(SkillStatus.DONE, "", 0.0, 0)
         for index, seen in here:
-            result = self._pick_one(seen.east, seen.north)
-            total = _sum(total, result)
+            result = self.hands.pick(seen.east, seen.north)
+            total = then(total, result)
             if not result.done:
                 return total
             self._held.append(index)
             self._held_colours.append(seen.colour)
+            self._stood[index] = (seen.east, seen.north)
         self._look = None
         if self._focus in {index for index, _ in here}:
             self._focus = self._next_floor_key(self._focus)
         return total
 
-    def _pick_one(self, east: float, north: float) -> SkillResult:
-        """Turn so the key at (east, north) (levelled, metres) is in front, pick, turn back."""
-        yaw = self.perception.yaw(self.scene.data)
-        x, y = _in_base(east, north, yaw)
-        turn = None
-        if x < 0.0:
-            turn = "L" if y > 0.0 else "R"
-            result = self._base.actions.act(turn)
-            if not result.done:
-                return result
-            x, y = _in_base(east, north, self.perception.yaw(self.scene.data))
-        side, sign = (SIDES[0], 1.0) if y > 0.0 else (SIDES[1], -1.0)
-        height = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]
-        steps = [
-            lambda: (
-                grasp(
-                    self._arms,
-                    side,
-                    np.array([x, y, height]),
-                    math.atan2(y, x),  # square to two faces: keys stand turned 45 degrees
-                    KEY_HALF[0],
-                    KEY_HALF[2],
-                    GRASP_BUDGET,
-                ).result
-            ),
-            lambda: drop_into(self._arms, side, self._drop_point(side, sign)).result,
-            lambda: park(self._arms, posture=self._tucked).result,
-        ]
-        if turn is not None:
-            steps.append(lambda: self._base.actions.act("R" if turn == "L" else "L"))
+    def _put_down(self) -> SkillResult:
+        """D: put every key lifted from the robot's tile back on its pedestal."""
+        room = self._perceived_room()
+        if room == len(self.world.rooms):
+            return SkillResult(SkillStatus.REFUSED, "no pedestal outside", 0.0, 0)
+        tile = self._tile()
+        here = [k for k in sorted(self._held) if self.world.keys[k][0] == room]
+        here = [k for k in here if self.world.keys[k][1].tile == tile]
+        if not here:
+            return SkillResult(SkillStatus.REFUSED, "no key lifted from this tile held", 0.0, 0)
         total = SkillResult(SkillStatus.DONE, "", 0.0, 0)
-        for step in steps:
-            total = _sum(total, step())
-            if not total.done:
+        for index in here:
+            colour = self._held_colours[self._held.index(index)]
+            result = self.hands.put_back(colour, *self._stood[index])
+            total = then(total, result)
+            if not result.done:
                 return total
+            self._held_colours.pop(self._held.index(index))
+            self._held.remove(index)
+            del self._stood[index]
+        self._look = None
+        if self._focus is None:
+            self._focus = here[0]
         return total
-
-    def _drop_point(self, side: str, sign: float) -> np.ndarray:
-        """The next drop point of ``side``'s hand in the bin, base frame, metres."""
-        dx, dy = DROP_SPOTS[self._dropped[side] % len(DROP_SPOTS)]
-        self._dropped[side] += 1
-        return np.array(BIN_CENTRE) + np.array([dx, sign * dy, DROP_HEIGHT])
 
     def focus(self, action: str) -> SkillResult:
         """``NK``: attend to the next key on the room's floor (nothing moves).
@@ -429,19 +448,3 @@ def _offset(seen: Any) -> tuple[int, int]:
     """A seen key's tile, as a whole-tile vector from the robot's tile."""
     east, south = seen.tile_offset(TILE_SIZE)
     return (round(east), round(south))
-
-
-def _in_base(east: float, north: float, yaw: float) -> tuple[float, float]:
-    """A levelled offset turned into the base frame (x forward, y left)."""
-    cos, sin = math.cos(yaw), math.sin(yaw)
-    return (cos * east + sin * north, -sin * east + cos * north)
-
-
-def _sum(first: SkillResult, second: SkillResult) -> SkillResult:
-    """The result of two skills run one after the other (the second's status)."""
-    return SkillResult(
-        second.status,
-        second.reason,
-        first.sim_seconds + second.sim_seconds,
-        first.steps + second.steps,
-    )
