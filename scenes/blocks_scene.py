@@ -57,6 +57,10 @@ LOOK_HEIGHT = 0.70
 RISE_STEP = 0.03
 """Step by which the rise before the swing to the looking posture is lowered when the
 hand cannot reach :data:`LOOK_HEIGHT`, metres."""
+RISE_JOINT_STEP = 0.1
+"""Largest joint change between two waypoints of the rise (1 cm apart), radians: the rise
+stops before a waypoint where the IK turns the wrist over (such a flip once made the rise
+last 7.9 s and spend the budget)."""
 LOOK_BUDGET = 8.0
 """Simulated-time budget of going back to the looking posture, seconds."""
 MIRRORED_JOINTS = (1, 2, 4, 6)
@@ -98,6 +102,14 @@ def work_region() -> WorkRegion:
 def legend(names: Sequence[str]) -> ColourLegend:
     """The colour of each block, evenly spread hues in name order."""
     return ColourLegend(dict(zip(sorted(names), spread_colours(len(names)), strict=True)))
+
+
+def smooth_prefix(start: np.ndarray, path: np.ndarray) -> np.ndarray:
+    """The waypoints of ``path`` ``(K, 14)`` before its first joint step above
+    :data:`RISE_JOINT_STEP` (from ``start`` ``(14,)``, radians)."""
+    steps = np.abs(np.diff(np.vstack([start, path]), axis=0)).max(axis=1)
+    jumps = np.flatnonzero(steps > RISE_JOINT_STEP)
+    return path[: jumps[0]] if jumps.size else path
 
 
 class BlocksScene(Workbench):
@@ -165,8 +177,9 @@ class BlocksScene(Workbench):
 
     def look(self, side: str) -> ArmResult:
         """Bring one arm back to the looking posture: straight up towards
-        :data:`LOOK_HEIGHT` (clear of every stack; as high as the wrist's turn reaches),
-        then a joint move. The rise is planned before the arm moves."""
+        :data:`LOOK_HEIGHT` (clear of every stack; as high as the wrist's turn reaches, and
+        no further than the IK goes smoothly, :data:`RISE_JOINT_STEP`), then a joint move.
+        The rise is planned before the arm moves."""
         arms = self.arms
         arms.kinematics.set_torso_lift(arms.io.torso_lift())
         height = arms.kinematics.hand_pose(side, arms.reference)[0][2]
@@ -183,7 +196,9 @@ class BlocksScene(Workbench):
                 rise = arms.line_path(side, np.array([0.0, 0.0, top - height]))
             except UnreachableTargetError:
                 continue
-            phases.insert(0, MovePhase(rise))
+            rise = smooth_prefix(arms.reference, rise)
+            if len(rise):
+                phases.insert(0, MovePhase(rise))
             break
         return run_phases(arms, phases, LOOK_BUDGET)
 

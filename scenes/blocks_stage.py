@@ -72,9 +72,10 @@ LIFT_BUDGET = 2.0
 
 FOREARM_REACH = 0.1
 """How far outward of the hand a forearm reaching down passes over the row, metres."""
-REGRIP_FORCE = 2.0
-"""Least fingertip force of a balanced grip, newtons: a weaker finger means the block
-sits off-centre in the fingers, so it is put back and grasped again."""
+REGRIP_FORCE = 1.0
+"""Least fingertip force of a balanced grip, newtons (an even pinch reads 2-3 N on each
+fingertip): a weaker finger means the block sits off-centre in the fingers, so it is put
+back and grasped again."""
 
 
 class Refusal(enum.Enum):

@@ -11,6 +11,7 @@ from scenes.blocks_scene import (
     legend,
     look_posture,
     places,
+    smooth_prefix,
 )
 from scenes.workbench import TABLE_HEIGHT
 
@@ -39,3 +40,11 @@ def test_arranging_sets_the_stacks_on_spread_places_and_refuses_missing_blocks()
     np.testing.assert_allclose(scene.arms.reference, look_posture(), atol=1e-9)
     with pytest.raises(ValueError, match="do not hold"):
         scene.arrange([["A", "B"]])
+
+
+def test_a_rise_stops_before_the_first_waypoint_where_the_wrist_turns_over():
+    start = np.zeros(14)
+    path = np.array([np.full(14, 0.02), np.full(14, 0.04), np.full(14, 0.9), np.full(14, 0.92)])
+    np.testing.assert_array_equal(smooth_prefix(start, path), path[:2])
+    np.testing.assert_array_equal(smooth_prefix(start, path[:2]), path[:2])
+    assert len(smooth_prefix(start, path[2:])) == 0

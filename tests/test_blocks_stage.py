@@ -3,8 +3,10 @@
 import numpy as np
 import pytest
 
+from scenes.blocks_scene import look_posture
 from scenes.blocks_stage import BlocksStage, Refusal, grasp_yaw
 from scenes.physical_env import PhysicalEnv
+from skills.arm.grasp import grasp
 from skills.result import SkillStatus
 from worlds.blocks import Blocks, BlocksConfig
 
@@ -79,3 +81,25 @@ def test_the_left_hand_closes_just_above_zero_and_the_right_just_below_a_half_tu
     assert grasp_yaw(0.0, "right") == pytest.approx(np.pi - 0.01)
     assert grasp_yaw(0.05, "right") == pytest.approx(np.pi - 0.01)
     assert grasp_yaw(-0.4, "left") == pytest.approx(-0.4 + np.pi / 2)
+
+
+def test_a_right_hand_grasp_of_a_stacked_block_pinches_it_evenly(env):
+    env.reset(Blocks([["A"], ["B", "C", "D"]]))
+    stage = env.stage
+    top = stage.seen.stacks[1][-1]
+    arms = stage.scene.arms
+    # the wrist turned half round: the grasp whose weld once locked in a 4.2 N / 1.0 N pinch
+    result = grasp(arms, "right", top.position, np.pi - 0.01, top.half_size[0], top.half_size[2])
+    assert result.done
+    weaker, firmer = sorted(arms.io.fingertip_forces("right"))
+    assert weaker > 0.5 * firmer
+
+
+def test_a_right_hand_move_after_a_hand_over_comes_back_to_the_looking_posture_in_time(env):
+    env.reset(Blocks([["A"], ["B"]]))  # A left of the middle, B right of it
+    for action in ("PUT", "NEXT", "MOVS"):  # A goes onto B through the hand-over place
+        env.act(action)
+    # the right hand's rise after this put once flipped the wrist and spent the look's budget
+    assert env.act("MOVT").changed
+    assert env.state() == BlocksConfig(stacks=(("A",), ("B",)), focus="B")
+    np.testing.assert_allclose(env.stage.scene.arms.reference, look_posture(), atol=1e-6)

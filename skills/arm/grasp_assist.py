@@ -8,10 +8,11 @@ rule, applied every control period:
 
     the weld of a hand is switched ON (fixing the object at its current pose in the hand) when
     the gripper is commanded to close (finger command below the measured finger travel) and
-    has settled (its finger encoder moved less than ``SETTLED_TRAVEL`` in the last control
-    period, so the object is centred between the fingers), both fingertip touch sensors of
-    that hand read at least ``TOUCH_THRESHOLD``, and both fingers are in contact with the same
-    body that has a weld with this hand; it is switched OFF as soon as the gripper is
+    has settled (its finger encoder moved less than ``SETTLED_TRAVEL`` per control period,
+    with both fingertip touch sensors of that hand reading at least ``TOUCH_THRESHOLD``, for
+    ``SETTLED_PERIODS`` control periods in a row, so the squeeze has finished and the object
+    is centred between the fingers), and both fingers are in contact with the same body that
+    has a weld with this hand; it is switched OFF as soon as the gripper is
     commanded open, when a fingertip has reported no contact (below ``CONTACT_FORCE``, or
     neither fingertip firm) for ``RELEASE_PERIODS`` control periods in a row (50 ms: the
     touch reading is debounced), or when the weld carries more than ``BREAK_FORCE`` (the
@@ -42,6 +43,12 @@ fixes it a fraction of a millimetre off-centre) keeps a light touch on the other
 
 SETTLED_TRAVEL: float = 0.0001
 """Largest finger travel in one control period for the gripper to count as settled, in m."""
+
+SETTLED_PERIODS: int = 10
+"""Consecutive settled control periods (100 ms) with both fingertips touching before the weld
+engages. A weld engaged in the first settled period, while the squeeze still rises, fixes the
+pinch unbalanced: the driven finger keeps pressing (4-5 N) and its coupled partner relaxes
+towards no contact (under 0.2 N), so a carry loses the touch and the hold."""
 
 RELEASE_PERIODS: int = 5
 """Consecutive control periods (50 ms) a fingertip must read no contact before the weld lets go
@@ -121,6 +128,7 @@ class GraspAssist:
             for side in SIDES
         }
         self._untouched = dict.fromkeys(SIDES, 0)
+        self._settled = dict.fromkeys(SIDES, 0)
         self._last_opening = {side: arm_io.gripper_opening(side) for side in SIDES}
         self.active: dict[str, int | None] = dict.fromkeys(SIDES)
         """Index of the active weld of each hand, or None."""
@@ -138,7 +146,9 @@ class GraspAssist:
             settled = abs(opening - self._last_opening[side]) < SETTLED_TRAVEL
             self._last_opening[side] = opening
             if weld is None:
-                if settled and self.rule_holds(side):
+                pinching = settled and self.rule_holds(side)
+                self._settled[side] = self._settled[side] + 1 if pinching else 0
+                if self._settled[side] >= SETTLED_PERIODS:
                     self._engage(side)
                 continue
             touching = fingertips_in_contact(self.arm_io, side)
