@@ -31,6 +31,7 @@ import mujoco
 import numpy as np
 
 from perception.errors import FeatureNotSeenError
+from perception.in_hand import WristCamera
 from perception.levelled_camera import LevelledCamera
 from perception.objects import ObjectDetector, SeenObject, Stacks, build_stacks, free_places
 from perception.rfid import RfidReader
@@ -38,7 +39,7 @@ from robot_model.home import ROBOT_PREFIX
 from scenes.blocks_scene import BLOCK_EDGE, IMAGE_SIZE, BlocksScene, hand_over, work_region
 from scenes.stage import Percept
 from scenes.workbench import TABLE_HEIGHT
-from skills.arm.grasp import grasp
+from skills.arm.grasp import grasp, held_as_measured
 from skills.arm.ik import SIDES
 from skills.arm.motion import MovePhase, run_phases
 from skills.arm.put import put
@@ -147,15 +148,18 @@ class BlocksStage:
         self.focus_block = ""
         self.sticker: str | None = None
         self._readers: dict[str, RfidReader] = {}
+        self._wrists: dict[str, WristCamera] = {}
         self._last_look: Stacks | None = None
-        self._built: dict[tuple[str, ...], tuple[BlocksScene, ObjectDetector, dict]] = {}
+        self._built: dict[tuple[str, ...], tuple[BlocksScene, ObjectDetector, dict, dict]] = {}
         self.observer: Callable[[mujoco.MjData], None] | None = None
         """Called after every control period of a skill (videos record through it)."""
 
     def close(self) -> None:
         """Free the rendering contexts of every scene built."""
-        for _, detector, _ in self._built.values():
+        for _, detector, _, wrists in self._built.values():
             detector.close()
+            for wrist in wrists.values():
+                wrist.close()
         self._built.clear()
         self.scene = self.detector = None
 
@@ -171,12 +175,16 @@ class BlocksStage:
             readers = {
                 side: RfidReader(scene.model, scene.hand_reader(side), TAG_RANGE) for side in SIDES
             }
+            wrists = {
+                side: WristCamera(scene.model, ROBOT_PREFIX, side, scene.legend) for side in SIDES
+            }
             self._built[names] = (
                 scene,
                 ObjectDetector(camera, scene.legend, work_region()),
                 readers,
+                wrists,
             )
-        self.scene, self.detector, self._readers = self._built[names]
+        self.scene, self.detector, self._readers, self._wrists = self._built[names]
         self.scene.arrange(world.stacks)
         self._last_look = None
         self.scene.arms.runner.observer = self._observe
@@ -400,7 +408,8 @@ class BlocksStage:
         destination: np.ndarray,
         surface: float,
     ) -> SkillResult:
-        """Grasp ``block`` with one hand, check its tag, put it on ``surface`` at
+        """Grasp ``block`` with one hand, check its tag, measure it in the hand with the
+        wrist camera (the put places it as measured), put it on ``surface`` at
         ``destination`` and park both arms in the looking posture."""
         steps = self._grasp_balanced(side, block)
         if steps[-1].done:
@@ -408,6 +417,8 @@ class BlocksStage:
             if tag != block.name:
                 reason = f"the {side} hand reads tag {tag!r}, the camera saw {block.name!r}"
                 return _total([s.result for s in steps], failed=reason)
+            in_hand = self._wrists[side].measure(self.scene.data, block.name, block.half_size)
+            self.scene.arms.held[side] = held_as_measured(in_hand.centre, in_hand.yaw)
             steps.append(self._lift_clear(stacks, side, block))
         if steps[-1].done:
             centre = np.array([*destination, surface + block.half_size[2]])

@@ -103,3 +103,15 @@ def test_a_right_hand_move_after_a_hand_over_comes_back_to_the_looking_posture_i
     assert env.act("MOVT").changed
     assert env.state() == BlocksConfig(stacks=(("A",), ("B",)), focus="B")
     np.testing.assert_allclose(env.stage.scene.arms.reference, look_posture(), atol=1e-6)
+
+
+def test_a_moved_block_is_put_square_on_its_free_place_as_the_wrist_camera_measured_it(env):
+    env.reset(Blocks([["A", "B"]]))
+    assert env.act("MOVT").changed
+    stage = env.stage
+    position, rotation = stage.scene.object_pose("B")
+    places = stage.scene.places
+    nearest = places[np.argmin(np.linalg.norm(places - position[:2], axis=1))]
+    assert np.linalg.norm(position[:2] - nearest) < 0.003
+    yaw = np.arctan2(rotation[1, 0], rotation[0, 0])
+    assert abs((yaw + np.pi / 4) % (np.pi / 2) - np.pi / 4) < np.deg2rad(2.0)

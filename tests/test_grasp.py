@@ -2,7 +2,8 @@ import numpy as np
 import pytest
 
 from scenes.workbench import TABLE_HEIGHT
-from skills.arm.grasp import closing_yaw, grasp
+from skills.arm.grasp import closing_yaw, grasp, held_as_measured, rotation_z
+from skills.arm.ik import top_down_rotation
 from skills.arm.result import ArmFailure
 from skills.errors import SkillParameterError
 from skills.result import SkillStatus
@@ -63,3 +64,18 @@ def test_closing_yaw_keeps_the_wrist_within_a_quarter_turn():
         folded = closing_yaw(yaw)
         assert 0.0 < folded <= np.pi + 1e-12
         assert np.isclose(np.sin(2 * folded), np.sin(2 * yaw), atol=1e-9)
+
+
+def test_a_block_measured_centred_and_square_in_the_hand_has_the_record_of_a_square_grasp():
+    held = held_as_measured(np.zeros(3), 0.0)
+    offset, rotation = held.hand_in_object
+    np.testing.assert_allclose(offset, 0.0, atol=1e-12)
+    np.testing.assert_allclose(rotation, top_down_rotation(0.0), atol=1e-12)
+
+
+def test_a_block_measured_off_centre_and_turned_puts_the_hand_where_it_really_is():
+    centre, turn = np.array([0.002, -0.001, 0.004]), 0.05
+    offset, rotation = held_as_measured(centre, turn).hand_in_object
+    # the object's frame seen from the hand: rotation.T; the hand's origin seen from the object
+    np.testing.assert_allclose(rotation.T @ -offset, centre, atol=1e-12)
+    np.testing.assert_allclose(rotation.T @ top_down_rotation(0.0), rotation_z(turn), atol=1e-12)

@@ -119,6 +119,22 @@ def grasp(
     return result
 
 
+def held_as_measured(centre: np.ndarray, yaw: float) -> HeldObject:
+    """Returns the record of an object held as measured in the hand after a grasp.
+
+    Args:
+        centre: The object's centre in the hand frame, shape (3,), in metres.
+        yaw: The object's turn about the hand's z axis from where a square grasp holds it
+            (its faces square to the fingers), in radians.
+
+    Returns:
+        The hand pose in the object's frame, in the convention of ``grasp``'s record.
+    """
+    turn = rotation_z(yaw)
+    square = top_down_rotation(0.0)  # the hand in the object's frame of a square grasp
+    return HeldObject((-(square @ turn.T @ np.asarray(centre, dtype=float)), square @ turn.T))
+
+
 def grip(arms: Arms, side: str, budget_seconds: float = 1.0) -> ArmResult:
     """Closes a hand until both fingertips touch what is between them, and checks the hold.
 
