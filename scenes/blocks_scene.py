@@ -57,10 +57,13 @@ LOOK_HEIGHT = 0.70
 RISE_STEP = 0.03
 """Step by which the rise before the swing to the looking posture is lowered when the
 hand cannot reach :data:`LOOK_HEIGHT`, metres."""
-RISE_JOINT_STEP = 0.1
-"""Largest joint change between two waypoints of the rise (1 cm apart), radians: the rise
-stops before a waypoint where the IK turns the wrist over (such a flip once made the rise
-last 7.9 s and spend the budget)."""
+LINE_SPACING = 0.03
+"""Distance between the IK waypoints of the hands' straight moves here, metres (the arm
+skills' default is 1 cm: three times the IK solves for lines no straighter to the eye)."""
+RISE_JOINT_STEP = 0.3
+"""Largest joint change between two waypoints of the rise (:data:`LINE_SPACING` apart),
+radians: the rise stops before a waypoint where the IK turns the wrist over (such a flip
+once made the rise last 7.9 s and spend the budget)."""
 LOOK_BUDGET = 8.0
 """Simulated-time budget of going back to the looking posture, seconds."""
 MIRRORED_JOINTS = (1, 2, 4, 6)
@@ -152,6 +155,7 @@ class BlocksScene(Workbench):
         data.qpos[tilt.qposadr[0]] = HEAD_TILT
         data.ctrl[model.actuator(f"{ROBOT_PREFIX}head_tilt").id] = HEAD_TILT
         self._set_arm_joints(look_posture())
+        self.arms.line_spacing = LINE_SPACING
 
     def arrange(self, stacks: Sequence[Sequence[str]]) -> None:
         """Reset the scene with ``stacks`` on places spread along the table, left first.

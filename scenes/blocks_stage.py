@@ -52,6 +52,10 @@ TAG_RANGE = 0.05
 """Read range of a hand's RFID reader: only the tag of the block in the hand, metres."""
 
 
+APPROACH_HEIGHT = 0.05
+"""Height above a grasp or a put where the hand's slow straight descent starts (and to
+which it lifts or retreats), metres: the open fingertips, 1 cm below the hand, stay 1 cm
+above a block's top (the arm skills' default is 7 cm; the transfers clear every stack)."""
 MOVE_BUDGET = 8.0
 """Simulated-time budget of each grasp and each put, seconds (a transfer from the
 looking posture is long)."""
@@ -378,7 +382,14 @@ class BlocksStage:
             size = item.half_size
             return first_reachable(
                 lambda yaw: grasp(
-                    arms, side, item.position, yaw, size[0], size[2], budget_seconds=MOVE_BUDGET
+                    arms,
+                    side,
+                    item.position,
+                    yaw,
+                    size[0],
+                    size[2],
+                    budget_seconds=MOVE_BUDGET,
+                    approach_height=APPROACH_HEIGHT,
                 ),
                 wrist_sides(item.yaw),
             )
@@ -396,7 +407,14 @@ class BlocksStage:
         """Put the held block with its centre at ``centre`` squared to ``yaw``."""
         arms = self.scene.arms
         return first_reachable(
-            lambda closing: put(arms, side, centre, closing, budget_seconds=MOVE_BUDGET),
+            lambda closing: put(
+                arms,
+                side,
+                centre,
+                closing,
+                budget_seconds=MOVE_BUDGET,
+                approach_height=APPROACH_HEIGHT,
+            ),
             wrist_sides(yaw),
         )
 

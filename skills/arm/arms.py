@@ -88,6 +88,9 @@ class Arms:
         self.max_velocity = np.full(14, JOINT_MAX_VELOCITY)
         self.max_acceleration = np.full(14, JOINT_MAX_ACCELERATION)
         self.max_jerk = np.full(14, JOINT_MAX_JERK)
+        self.line_spacing = LINE_SPACING
+        """Distance between the IK waypoints of straight hand moves (transfers, line paths,
+        the grasp's and put's descents), in metres; a scene may coarsen it (fewer IK solves)."""
 
     def solve(
         self,
@@ -135,7 +138,7 @@ class Arms:
             solutions.append(previous)
         return np.array(solutions)
 
-    def line_path(self, side: str, offset: np.ndarray, spacing: float = LINE_SPACING) -> np.ndarray:
+    def line_path(self, side: str, offset: np.ndarray, spacing: float | None = None) -> np.ndarray:
         """Solves joint waypoints that move a hand by ``offset`` in a straight line.
 
         The line starts at the hand pose of the current reference and keeps its orientation.
@@ -143,7 +146,8 @@ class Arms:
         Args:
             side: The hand.
             offset: Displacement of the hand, shape (3,), base frame, in metres.
-            spacing: Largest distance between waypoints, in metres.
+            spacing: Largest distance between waypoints, in metres (default
+                ``line_spacing``).
 
         Returns:
             Joint waypoints, shape (K, 14), in radians.
@@ -154,6 +158,7 @@ class Arms:
         self.kinematics.set_torso_lift(self.io.torso_lift())
         start = HandTarget(*self.kinematics.hand_pose(side, self.reference))
         end = start.shifted(offset)
+        spacing = self.line_spacing if spacing is None else spacing
         return self.solve_path([{side: t} for t in line_targets(start, end, spacing)])
 
     def transfer(self, side: str, target: HandTarget) -> list[np.ndarray]:
@@ -180,16 +185,16 @@ class Arms:
         up = np.array([0.0, 0.0, 1.0])
         moves = []
         seed = self.reference
-        if height - start[2] > LINE_SPACING:
+        if height - start[2] > self.line_spacing:
             moves.append(self.line_path(side, (height - start[2]) * up))
             seed = moves[-1][-1]
         across = target.shifted((height - target.position[2]) * up)
         seed = self.solve({side: across}, seed=seed)
         moves.append(seed)
-        if height - target.position[2] > LINE_SPACING:
+        if height - target.position[2] > self.line_spacing:
             moves.append(
                 self.solve_path(
-                    [{side: t} for t in line_targets(across, target, LINE_SPACING)], seed
+                    [{side: t} for t in line_targets(across, target, self.line_spacing)], seed
                 )
             )
         return moves

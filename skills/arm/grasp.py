@@ -10,7 +10,7 @@ and ends in the typed failure ``NOTHING_GRASPED``.
 
 import numpy as np
 
-from skills.arm.arms import LINE_SPACING, Arms, HeldObject
+from skills.arm.arms import Arms, HeldObject
 from skills.arm.ik import HandTarget, line_targets, top_down_rotation
 from skills.arm.motion import CheckPhase, GripperPhase, MovePhase, TouchGuard, holds, run_phases
 from skills.arm.result import ArmFailure, ArmResult, refused
@@ -61,6 +61,7 @@ def grasp(
     half_width: float,
     half_height: float,
     budget_seconds: float = GRASP_BUDGET,
+    approach_height: float = APPROACH_HEIGHT,
 ) -> ArmResult:
     """Grasps an upright object from above with one hand.
 
@@ -73,6 +74,8 @@ def grasp(
         half_width: Half the object's width along that direction, in metres.
         half_height: Half the object's height, in metres.
         budget_seconds: Simulated-time budget, in seconds.
+        approach_height: Height of the pre-grasp (and lift) pose above the grasp pose, in
+            metres.
 
     Returns:
         Done with the object held; refused ``UNREACHABLE`` before moving if a pose is out of
@@ -93,12 +96,12 @@ def grasp(
         [position[0], position[1], max(position[2], bottom + FINGER_BELOW_HAND + SURFACE_CLEARANCE)]
     )
     target = HandTarget(hand, top_down_rotation(yaw))
-    above = target.shifted([0.0, 0.0, APPROACH_HEIGHT])
+    above = target.shifted([0.0, 0.0, approach_height])
     try:
         transfer = arms.transfer(side, above)
         q_above = transfer[-1] if transfer[-1].ndim == 1 else transfer[-1][-1]
         descent = arms.solve_path(
-            [{side: t} for t in line_targets(above, target, LINE_SPACING)], seed=q_above
+            [{side: t} for t in line_targets(above, target, arms.line_spacing)], seed=q_above
         )
     except UnreachableTargetError as error:
         return refused(ArmFailure.UNREACHABLE, str(error))

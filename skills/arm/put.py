@@ -10,7 +10,7 @@ While carrying, losing fingertip contact ends the skill with ``OBJECT_LOST``.
 
 import numpy as np
 
-from skills.arm.arms import LINE_SPACING, Arms
+from skills.arm.arms import Arms
 from skills.arm.grasp import APPROACH_HEIGHT, DESCENT_SPEED, closing_yaw, rotation_z
 from skills.arm.grasp_assist import TOUCH_THRESHOLD
 from skills.arm.ik import HandTarget, line_targets
@@ -49,6 +49,7 @@ def put(
     position: np.ndarray,
     yaw: float,
     budget_seconds: float = PUT_BUDGET,
+    approach_height: float = APPROACH_HEIGHT,
 ) -> ArmResult:
     """Puts the object held in one hand down with its centre at ``position``.
 
@@ -59,6 +60,8 @@ def put(
             bottom is where the surface or stack top is expected.
         yaw: Target direction of the object's grasp axis, in radians about +z.
         budget_seconds: Simulated-time budget, in seconds.
+        approach_height: Height above the target where the guarded descent starts, and of
+            the retreat, in metres.
 
     Returns:
         Done with the object released on the surface; refused ``NOT_HOLDING`` or
@@ -68,12 +71,12 @@ def put(
         return refused(ArmFailure.NOT_HOLDING, f"the {side} hand holds nothing")
     target = object_to_hand(arms, side, position, yaw)
     try:
-        above = target.shifted(APPROACH_HEIGHT * UP)
+        above = target.shifted(approach_height * UP)
         transfer = arms.transfer(side, above)
         q_above = transfer[-1] if transfer[-1].ndim == 1 else transfer[-1][-1]
         bottom = target.shifted(-DESCENT_OVERSHOOT * UP)
         descent = arms.solve_path(
-            [{side: t} for t in line_targets(above, bottom, LINE_SPACING)], seed=q_above
+            [{side: t} for t in line_targets(above, bottom, arms.line_spacing)], seed=q_above
         )
     except UnreachableTargetError as error:
         return refused(ArmFailure.UNREACHABLE, str(error))
@@ -90,7 +93,7 @@ def put(
         ),
         GripperPhase(side, release),
         MovePhase(
-            lambda arms: arms.line_path(side, APPROACH_HEIGHT * UP), speed_scale=DESCENT_SPEED
+            lambda arms: arms.line_path(side, approach_height * UP), speed_scale=DESCENT_SPEED
         ),
         CheckPhase(
             lambda arms: max(arms.io.fingertip_forces(side)) < TOUCH_THRESHOLD, ArmFailure.STUCK
