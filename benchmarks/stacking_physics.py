@@ -52,13 +52,17 @@ class TimedEnv(PhysicalEnv):
     def __init__(self) -> None:
         super().__init__(BlocksStage())
         self.seconds: dict[bool, list[float]] = {True: [], False: []}
+        """Wall seconds of each physical action: moves (True) and refused ones (False)."""
+        self.cpu_seconds: dict[bool, list[float]] = {True: [], False: []}
+        """This process's CPU seconds of the same actions (the machine is shared)."""
 
     def act(self, action: str) -> StepResult:
         """Time one action, skills and perception together (physical ones kept)."""
-        began = time.perf_counter()
+        began, cpu = time.perf_counter(), time.process_time()
         outcome = super().act(action)
         if self.world.action(action).kind == "physical":
             self.seconds[outcome.changed].append(time.perf_counter() - began)
+            self.cpu_seconds[outcome.changed].append(time.process_time() - cpu)
         return outcome
 
 
@@ -121,10 +125,18 @@ def summary(
         f"random actions: {done} ({physical} physical: {len(legal)} moves, "
         f"{len(refused)} refused), mismatches or failed skills: {failures}"
     )
-    for label, seconds in (("all physical", every), ("moves", legal), ("refused", refused)):
+    cpu_legal, cpu_refused = sorted(env.cpu_seconds[True]), sorted(env.cpu_seconds[False])
+    rows = (
+        ("wall", "all physical", every),
+        ("wall", "moves", legal),
+        ("wall", "refused", refused),
+        ("CPU", "all physical", sorted(cpu_legal + cpu_refused)),
+        ("CPU", "moves", cpu_legal),
+    )
+    for clock, label, seconds in rows:
         if seconds:
             print(
-                f"  wall per action, {label}: median {statistics.median(seconds):.3f} s, "
+                f"  {clock} per action, {label}: median {statistics.median(seconds):.3f} s, "
                 f"p90 {seconds[int(0.9 * len(seconds))]:.3f} s, max {seconds[-1]:.3f} s"
             )
     for label, visible in (("top visible", True), ("covered", False)):
@@ -141,9 +153,10 @@ def summary(
 
 
 def replay_ratio(count: int, rng: np.random.Generator) -> None:
-    """Print the median ratio of a move's wall time to a raw ``mj_step`` replay."""
+    """Print the median ratio of a move's wall time (and CPU time) to a raw ``mj_step``
+    replay of the same actuator commands."""
     stage = BlocksStage()
-    ratios = []
+    ratios, cpu_ratios = [], []
     while len(ratios) < count:
         stage.reset(Blocks.random(rng, 5))
         stage.perceive()
@@ -152,23 +165,25 @@ def replay_ratio(count: int, rng: np.random.Generator) -> None:
         mujoco.mj_copyData(snapshot, model, data)
         commands: list[np.ndarray] = []
         stage.observer = lambda observed, into=commands: into.append(observed.ctrl.copy())
-        began = time.perf_counter()
+        began, cpu = time.perf_counter(), time.process_time()
         result = stage.act("MOVT")
         stage.perceive()
-        wall = time.perf_counter() - began
+        wall, cpu = time.perf_counter() - began, time.process_time() - cpu
         stage.observer = None
         if not result.done:
             continue
         steps = stage.scene.arms.runner.control_steps
-        began = time.perf_counter()
+        began, replay_cpu = time.perf_counter(), time.process_time()
         for command in commands:
             snapshot.ctrl[:] = command
             mujoco.mj_step(model, snapshot, nstep=steps)
         ratios.append(wall / (time.perf_counter() - began))
+        cpu_ratios.append(cpu / (time.process_time() - replay_cpu))
     stage.close()
     print(
-        f"move wall / raw mj_step replay over {count} MOVT: median "
-        f"{statistics.median(ratios):.2f}, max {max(ratios):.2f}",
+        f"move / raw mj_step replay over {count} MOVT: wall median "
+        f"{statistics.median(ratios):.2f}, max {max(ratios):.2f}; CPU median "
+        f"{statistics.median(cpu_ratios):.2f}, max {max(cpu_ratios):.2f}",
         flush=True,
     )
 
