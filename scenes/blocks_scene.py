@@ -33,7 +33,7 @@ from scenes.workbench import (
     build_workbench_mjcf,
 )
 from skills.arm.arms import Arms
-from skills.arm.ik import SIDES
+from skills.arm.ik import SIDES, HandTarget, line_targets
 from skills.arm.motion import MovePhase, run_phases
 from skills.arm.result import ArmResult
 from skills.errors import UnreachableTargetError
@@ -64,6 +64,10 @@ RISE_JOINT_STEP = 0.3
 """Largest joint change between two waypoints of the rise (:data:`LINE_SPACING` apart),
 radians: the rise stops before a waypoint where the IK turns the wrist over (such a flip
 once made the rise last 7.9 s and spend the budget)."""
+OUTWARD_Y = 0.40
+"""Distance from the base axis beyond the row (its last place is at 0.36 m) to which a
+hand that cannot rise above the stacks moves out before swinging to the looking posture,
+metres."""
 LOOK_BUDGET = 8.0
 """Simulated-time budget of going back to the looking posture, seconds."""
 MIRRORED_JOINTS = (1, 2, 4, 6)
@@ -179,14 +183,19 @@ class BlocksScene(Workbench):
         data.qvel[:] = 0.0
         mujoco.mj_forward(model, data)
 
-    def look(self, side: str) -> ArmResult:
-        """Bring one arm back to the looking posture: straight up towards
-        :data:`LOOK_HEIGHT` (clear of every stack; as high as the wrist's turn reaches, and
-        no further than the IK goes smoothly, :data:`RISE_JOINT_STEP`), then a joint move.
-        The rise is planned before the arm moves."""
+    def look(self, side: str, clear_of: float = TABLE_HEIGHT) -> ArmResult:
+        """Bring one arm back to the looking posture: straight up, then a joint move.
+
+        The rise goes as high towards :data:`LOOK_HEIGHT` as the IK follows the line
+        smoothly (:data:`RISE_JOINT_STEP`), at least to ``clear_of`` (m, the height the
+        joint move must start above to pass over every stack) if any such rise is
+        smooth; else the smooth part of the highest reachable one. A hand that stays
+        below ``clear_of`` (the right hand over the hand-over place reaches 0.61 m) first
+        moves straight out beyond the row (:data:`OUTWARD_Y`) at that height: a joint
+        move from there once swept its fingers through a tall stack. Everything is
+        planned before the arm moves.
+        """
         arms = self.arms
-        arms.kinematics.set_torso_lift(arms.io.torso_lift())
-        height = arms.kinematics.hand_pose(side, arms.reference)[0][2]
         arm = slice(0, 7) if side == SIDES[0] else slice(7, 14)
 
         def posture(arms: Arms) -> np.ndarray:
@@ -194,17 +203,47 @@ class BlocksScene(Workbench):
             target[arm] = look_posture()[arm]
             return target
 
-        phases = [MovePhase(posture)]
+        rise = self._rise(side, clear_of)
+        paths = [] if rise is None else [rise]
+        seed = arms.reference if rise is None else rise[-1]
+        if arms.kinematics.hand_pose(side, seed)[0][2] < clear_of:
+            out = self._outward(side, seed)
+            paths += [] if out is None else [out]
+        return run_phases(arms, [*map(MovePhase, paths), MovePhase(posture)], LOOK_BUDGET)
+
+    def _outward(self, side: str, seed: np.ndarray) -> np.ndarray | None:
+        """Waypoints ``(K, 14)`` moving the hand straight out to :data:`OUTWARD_Y` from its
+        pose at ``seed`` ``(14,)``, or None if the IK cannot follow the line smoothly."""
+        arms = self.arms
+        start = HandTarget(*arms.kinematics.hand_pose(side, seed))
+        outward = OUTWARD_Y if side == SIDES[0] else -OUTWARD_Y
+        end = HandTarget(np.array([start.position[0], outward, start.position[2]]), start.rotation)
+        try:
+            path = arms.solve_path(
+                [{side: t} for t in line_targets(start, end, arms.line_spacing)], seed=seed
+            )
+        except UnreachableTargetError:
+            return None
+        return path if len(smooth_prefix(seed, path)) == len(path) else None
+
+    def _rise(self, side: str, clear_of: float) -> np.ndarray | None:
+        """The waypoints ``(K, 14)`` of :meth:`look`'s rise, or None for no rise."""
+        arms = self.arms
+        arms.kinematics.set_torso_lift(arms.io.torso_lift())
+        height = arms.kinematics.hand_pose(side, arms.reference)[0][2]
+        fallback = None
         for top in np.arange(LOOK_HEIGHT, height, -RISE_STEP):
             try:
-                rise = arms.line_path(side, np.array([0.0, 0.0, top - height]))
+                path = arms.line_path(side, np.array([0.0, 0.0, top - height]))
             except UnreachableTargetError:
                 continue
-            rise = smooth_prefix(arms.reference, rise)
-            if len(rise):
-                phases.insert(0, MovePhase(rise))
-            break
-        return run_phases(arms, phases, LOOK_BUDGET)
+            smooth = smooth_prefix(arms.reference, path)
+            if len(smooth) == len(path):
+                return path
+            fallback = smooth if fallback is None else fallback
+            if top < clear_of:
+                break
+        return fallback if fallback is not None and len(fallback) else None
 
     def hand_reader(self, side: str) -> str:
         """Name of the RFID reader site in a hand."""

@@ -36,14 +36,22 @@ from perception.levelled_camera import LevelledCamera
 from perception.objects import ObjectDetector, SeenObject, Stacks, build_stacks, free_places
 from perception.rfid import RfidReader
 from robot_model.home import ROBOT_PREFIX
-from scenes.blocks_scene import BLOCK_EDGE, IMAGE_SIZE, BlocksScene, hand_over, work_region
+from scenes.blocks_scene import (
+    BLOCK_EDGE,
+    IMAGE_SIZE,
+    BlocksScene,
+    hand_over,
+    smooth_prefix,
+    work_region,
+)
 from scenes.stage import Percept
 from scenes.workbench import TABLE_HEIGHT
 from skills.arm.grasp import grasp, held_as_measured
-from skills.arm.ik import SIDES
+from skills.arm.ik import SIDES, HandTarget, line_targets
 from skills.arm.motion import MovePhase, run_phases
 from skills.arm.put import put
 from skills.arm.result import ArmFailure, ArmResult
+from skills.errors import UnreachableTargetError
 from skills.result import SkillResult, SkillStatus, refused_for
 from worlds.blocks import Blocks, BlocksConfig
 from worlds.blocks_layouts import TABLE, canonical
@@ -71,8 +79,8 @@ SQUARING_YAW = 0.15
 
 CARRY_CLEARANCE = 0.03
 """Height a carried block's bottom keeps above the tallest stack, metres."""
-LIFT_BUDGET = 2.0
-"""Simulated-time budget of lifting a grasped block clear, seconds."""
+CARRY_BUDGET = 4.0
+"""Simulated-time budget of lifting a grasped block clear and carrying it over, seconds."""
 
 
 FOREARM_REACH = 0.1
@@ -357,22 +365,45 @@ class BlocksStage:
                 return item
         raise FeatureNotSeenError(f"block {name!r} is not seen")
 
-    def _lift_clear(self, stacks: Stacks, side: str, block: SeenObject) -> ArmResult:
+    def _carry_over(
+        self, stacks: Stacks, side: str, block: SeenObject, destination: np.ndarray
+    ) -> ArmResult:
         """Lift the held ``block`` straight up until its bottom clears every stack by
-        :data:`CARRY_CLEARANCE` (the transfer of ``put`` then carries it across at
-        that height)."""
+        :data:`CARRY_CLEARANCE`, then carry it in a straight line at that height to above
+        ``destination`` ``(2,)`` (m). A joint move across (``put``'s transfer) sags in
+        between and once swept a carried block through a tall stack; the line is left to
+        that transfer only where the IK cannot follow it smoothly."""
         arms = self.scene.arms
         others = [[item for item in stack if item.name != block.name] for stack in stacks.stacks]
         tallest = max((stack[-1].top for stack in others if stack), default=TABLE_HEIGHT)
         arms.kinematics.set_torso_lift(arms.io.torso_lift())
-        hand = arms.kinematics.hand_pose(side, arms.reference)[0]
-        rise = tallest + 2 * block.half_size[2] + CARRY_CLEARANCE - hand[2]
-        if rise <= 0:
+        start = HandTarget(*arms.kinematics.hand_pose(side, arms.reference))
+        lifted = start.shifted(
+            [
+                0.0,
+                0.0,
+                max(0.0, tallest + 2 * block.half_size[2] + CARRY_CLEARANCE - start.position[2]),
+            ]
+        )
+        above = HandTarget(np.array([*destination, lifted.position[2]]), start.rotation)
+        paths, seed = [], arms.reference
+        for begin, end in ((start, lifted), (lifted, above)):
+            if np.linalg.norm(end.position - begin.position) < arms.line_spacing:
+                continue
+            targets = [{side: t} for t in line_targets(begin, end, arms.line_spacing)]
+            try:
+                path = arms.solve_path(targets, seed=seed)
+            except UnreachableTargetError:
+                break
+            if len(smooth_prefix(seed, path)) < len(path):
+                break
+            paths.append(path)
+            seed = path[-1]
+        if not paths:
             return ArmResult(SkillResult(SkillStatus.DONE, "", 0.0, 0))
-        phase = MovePhase(lambda arms: arms.line_path(side, np.array([0.0, 0.0, rise])), (side,))
-        return run_phases(arms, [phase], LIFT_BUDGET)
+        return run_phases(arms, [MovePhase(path, (side,)) for path in paths], CARRY_BUDGET)
 
-    def _grasp_balanced(self, side: str, block: SeenObject) -> list[ArmResult]:
+    def _grasp_balanced(self, stacks: Stacks, side: str, block: SeenObject) -> list[ArmResult]:
         """Grasp ``block`` (the wrist's better side first, :func:`wrist_sides`); if the
         grip is unbalanced (:data:`REGRIP_FORCE`), put it back where it stood, look again
         and grasp it once more."""
@@ -398,7 +429,7 @@ class BlocksStage:
         if steps[-1].done and min(arms.io.fingertip_forces(side)) < REGRIP_FORCE:
             steps.append(self._put(side, block.position, block.yaw))
             if steps[-1].done:
-                steps.append(self.scene.look(side))
+                steps.append(self.scene.look(side, _clear_of(stacks)))
             if steps[-1].done:
                 steps.append(attempt(self._seen(block.name)))
         return steps
@@ -429,7 +460,7 @@ class BlocksStage:
         """Grasp ``block`` with one hand, check its tag, measure it in the hand with the
         wrist camera (the put places it as measured), put it on ``surface`` at
         ``destination`` and park both arms in the looking posture."""
-        steps = self._grasp_balanced(side, block)
+        steps = self._grasp_balanced(stacks, side, block)
         if steps[-1].done:
             tag = self._readers[side].read(self.scene.data)
             if tag != block.name:
@@ -437,14 +468,22 @@ class BlocksStage:
                 return _total([s.result for s in steps], failed=reason)
             in_hand = self._wrists[side].measure(self.scene.data, block.name, block.half_size)
             self.scene.arms.held[side] = held_as_measured(in_hand.centre, in_hand.yaw)
-            steps.append(self._lift_clear(stacks, side, block))
+            steps.append(self._carry_over(stacks, side, block, destination))
         if steps[-1].done:
             centre = np.array([*destination, surface + block.half_size[2]])
             steps.append(self._put(side, centre, 0.0))
         if steps[-1].done:
-            steps.append(self.scene.look(side))
+            steps.append(self.scene.look(side, _clear_of(stacks)))
         failed = None if steps[-1].done else f"{side} hand: {steps[-1].result.reason}"
         return _total([s.result for s in steps], failed=failed)
+
+
+def _clear_of(stacks: Stacks) -> float:
+    """Height a hand must rise above before swinging across the table, metres: a block's
+    edge and the carry clearance above the tallest stack (a move may put one more block
+    on it)."""
+    tallest = max(stack[-1].top for stack in stacks.stacks)
+    return tallest + BLOCK_EDGE + CARRY_CLEARANCE
 
 
 def _total(results: list[SkillResult], failed: str | None = None) -> SkillResult:

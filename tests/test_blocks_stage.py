@@ -115,3 +115,12 @@ def test_a_moved_block_is_put_square_on_its_free_place_as_the_wrist_camera_measu
     assert np.linalg.norm(position[:2] - nearest) < 0.003
     yaw = np.arctan2(rotation[1, 0], rotation[0, 0])
     assert abs((yaw + np.pi / 4) % (np.pi / 2) - np.pi / 4) < np.deg2rad(2.0)
+
+
+def test_a_tall_stack_stays_standing_while_a_block_goes_through_the_hand_over_place(env):
+    env.reset(Blocks([["D", "B"], ["E"], ["G", "F", "C", "A"]]))
+    stage = env.stage
+    stage.sticker, stage.focus_block = "A", "B"  # A (right, on a 4-stack) goes onto B (left)
+    assert stage.act("MOVS").done
+    # the right hand's swing back from the hand-over place once knocked G, F and C over
+    assert stage.seen.names() == (("D", "B", "A"), ("E",), ("G", "F", "C"))

@@ -44,8 +44,8 @@ fixes it a fraction of a millimetre off-centre) keeps a light touch on the other
 SETTLED_TRAVEL: float = 0.0001
 """Largest finger travel in one control period for the gripper to count as settled, in m."""
 
-SETTLED_PERIODS: int = 10
-"""Consecutive settled control periods (100 ms) with both fingertips touching before the weld
+SETTLED_PERIODS: int = 5
+"""Consecutive settled control periods (50 ms) with both fingertips touching before the weld
 engages. A weld engaged in the first settled period, while the squeeze still rises, fixes the
 pinch unbalanced: the driven finger keeps pressing (4-5 N) and its coupled partner relaxes
 towards no contact (under 0.2 N), so a carry loses the touch and the hold."""
