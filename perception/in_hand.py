@@ -51,8 +51,10 @@ HEIGHT_TOLERANCE = 0.004
 by touch, so height errors cost nothing there)."""
 YAW_TOLERANCE = np.deg2rad(3.0)
 """Largest error of a measured in-hand yaw, radians."""
-FACE_NORMAL = np.deg2rad(20.0)
-"""Largest angle of a face pixel's normal from the face's axis, radians."""
+FACE_NORMAL = np.deg2rad(40.0)
+"""Largest angle of a face pixel's normal from the face's axis, radians (a cube's faces
+are a quarter turn apart; a block turned 25 degrees in the hand once showed only 17 near
+face pixels within 20 degrees)."""
 REACH = 0.05
 """Half extent of the box about the hand site where a held object's pixels lie, metres."""
 MIN_FACE_PIXELS = 20

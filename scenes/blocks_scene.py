@@ -54,9 +54,6 @@ roll) of the looking posture, radians; the right arm mirrors them. The hand is o
 the head camera's view, 0.70 m high, above the tallest stack the hands reach."""
 LOOK_HEIGHT = 0.70
 """Height a hand rises to, straight up, before swinging to the looking posture, m."""
-RISE_STEP = 0.03
-"""Step by which the rise before the swing to the looking posture is lowered when the
-hand cannot reach :data:`LOOK_HEIGHT`, metres."""
 LINE_SPACING = 0.03
 """Distance between the IK waypoints of the hands' straight moves here, metres (the arm
 skills' default is 1 cm: three times the IK solves for lines no straighter to the eye)."""
@@ -187,13 +184,11 @@ class BlocksScene(Workbench):
         """Bring one arm back to the looking posture: straight up, then a joint move.
 
         The rise goes as high towards :data:`LOOK_HEIGHT` as the IK follows the line
-        smoothly (:data:`RISE_JOINT_STEP`), at least to ``clear_of`` (m, the height the
-        joint move must start above to pass over every stack) if any such rise is
-        smooth; else the smooth part of the highest reachable one. A hand that stays
-        below ``clear_of`` (the right hand over the hand-over place reaches 0.61 m) first
-        moves straight out beyond the row (:data:`OUTWARD_Y`) at that height: a joint
-        move from there once swept its fingers through a tall stack. Everything is
-        planned before the arm moves.
+        smoothly (:data:`RISE_JOINT_STEP`). A hand that stays below ``clear_of`` (m, the
+        height the joint move must start above to pass over every stack; the right hand
+        over the hand-over place reaches 0.61 m) first moves straight out beyond the row
+        (:data:`OUTWARD_Y`) at that height: a joint move from there once swept its
+        fingers through a tall stack. Everything is planned before the arm moves.
         """
         arms = self.arms
         arm = slice(0, 7) if side == SIDES[0] else slice(7, 14)
@@ -203,7 +198,7 @@ class BlocksScene(Workbench):
             target[arm] = look_posture()[arm]
             return target
 
-        rise = self._rise(side, clear_of)
+        rise = self._rise(side)
         paths = [] if rise is None else [rise]
         seed = arms.reference if rise is None else rise[-1]
         if arms.kinematics.hand_pose(side, seed)[0][2] < clear_of:
@@ -226,24 +221,27 @@ class BlocksScene(Workbench):
             return None
         return path if len(smooth_prefix(seed, path)) == len(path) else None
 
-    def _rise(self, side: str, clear_of: float) -> np.ndarray | None:
-        """The waypoints ``(K, 14)`` of :meth:`look`'s rise, or None for no rise."""
+    def _rise(self, side: str) -> np.ndarray | None:
+        """The waypoints ``(K, 14)`` of :meth:`look`'s rise, or None for no rise: the line
+        towards :data:`LOOK_HEIGHT` as far as the IK reaches it without a joint step over
+        :data:`RISE_JOINT_STEP`."""
         arms = self.arms
         arms.kinematics.set_torso_lift(arms.io.torso_lift())
-        height = arms.kinematics.hand_pose(side, arms.reference)[0][2]
-        fallback = None
-        for top in np.arange(LOOK_HEIGHT, height, -RISE_STEP):
+        start = HandTarget(*arms.kinematics.hand_pose(side, arms.reference))
+        end = HandTarget(
+            np.array([*start.position[:2], max(LOOK_HEIGHT, start.position[2])]), start.rotation
+        )
+        waypoints, seed = [], arms.reference
+        for target in line_targets(start, end, arms.line_spacing):
             try:
-                path = arms.line_path(side, np.array([0.0, 0.0, top - height]))
+                solution = arms.solve({side: target}, seed=seed)
             except UnreachableTargetError:
-                continue
-            smooth = smooth_prefix(arms.reference, path)
-            if len(smooth) == len(path):
-                return path
-            fallback = smooth if fallback is None else fallback
-            if top < clear_of:
                 break
-        return fallback if fallback is not None and len(fallback) else None
+            if np.abs(solution - seed).max() > RISE_JOINT_STEP:
+                break
+            waypoints.append(solution)
+            seed = solution
+        return np.array(waypoints) if waypoints else None
 
     def hand_reader(self, side: str) -> str:
         """Name of the RFID reader site in a hand."""

@@ -8,6 +8,7 @@ parameter of the model, set from the torso encoder before each solve.
 """
 
 import dataclasses
+import functools
 
 import mink
 import mujoco
@@ -144,6 +145,15 @@ def top_down_rotation(yaw: float) -> np.ndarray:
 
 
 def _arm_only_model() -> mujoco.MjModel:
+    """A fresh compiled arm-only model (each ``ArmKinematics`` changes its own)."""
+    xml, assets = _arm_only_mjcf()
+    return mujoco.MjModel.from_xml_string(xml, assets)
+
+
+@functools.cache
+def _arm_only_mjcf() -> tuple[str, dict]:
+    """The arm-only model's XML and assets, built once (parsing the robot costs 0.2-0.6 s,
+    and every scene reset makes new ``Arms``)."""
     robot = load_robot()
     arm_joints = {f"{side}_{suffix}" for side in SIDES for suffix in ARM_JOINT_SUFFIXES}
     for joint in robot.find_all("joint"):
@@ -155,7 +165,7 @@ def _arm_only_model() -> mujoco.MjModel:
     for geom in robot.find_all("geom"):
         geom.contype, geom.conaffinity = 1, 1
     robot.option.flag.contact = "disable"
-    return mujoco.MjModel.from_xml_string(robot.to_xml_string(), robot.get_assets())
+    return robot.to_xml_string(), robot.get_assets()
 
 
 class ArmKinematics:
