@@ -33,7 +33,7 @@ from scenes.workbench import (
     build_workbench_mjcf,
 )
 from skills.arm.arms import Arms
-from skills.arm.ik import SIDES
+from skills.arm.ik import SIDES, HandTarget, line_targets
 from skills.arm.motion import MovePhase, run_phases
 from skills.arm.result import ArmResult
 from skills.errors import UnreachableTargetError
@@ -54,9 +54,17 @@ roll) of the looking posture, radians; the right arm mirrors them. The hand is o
 the head camera's view, 0.70 m high, above the tallest stack the hands reach."""
 LOOK_HEIGHT = 0.70
 """Height a hand rises to, straight up, before swinging to the looking posture, m."""
-RISE_STEP = 0.03
-"""Step by which the rise before the swing to the looking posture is lowered when the
-hand cannot reach :data:`LOOK_HEIGHT`, metres."""
+LINE_SPACING = 0.03
+"""Distance between the IK waypoints of the hands' straight moves here, metres (the arm
+skills' default is 1 cm: three times the IK solves for lines no straighter to the eye)."""
+RISE_JOINT_STEP = 0.3
+"""Largest joint change between two waypoints of the rise (:data:`LINE_SPACING` apart),
+radians: the rise stops before a waypoint where the IK turns the wrist over (such a flip
+once made the rise last 7.9 s and spend the budget)."""
+OUTWARD_Y = 0.40
+"""Distance from the base axis beyond the row (its last place is at 0.36 m) to which a
+hand that cannot rise above the stacks moves out before swinging to the looking posture,
+metres."""
 LOOK_BUDGET = 8.0
 """Simulated-time budget of going back to the looking posture, seconds."""
 MIRRORED_JOINTS = (1, 2, 4, 6)
@@ -100,6 +108,14 @@ def legend(names: Sequence[str]) -> ColourLegend:
     return ColourLegend(dict(zip(sorted(names), spread_colours(len(names)), strict=True)))
 
 
+def smooth_prefix(start: np.ndarray, path: np.ndarray) -> np.ndarray:
+    """The waypoints of ``path`` ``(K, 14)`` before its first joint step above
+    :data:`RISE_JOINT_STEP` (from ``start`` ``(14,)``, radians)."""
+    steps = np.abs(np.diff(np.vstack([start, path]), axis=0)).max(axis=1)
+    jumps = np.flatnonzero(steps > RISE_JOINT_STEP)
+    return path[: jumps[0]] if jumps.size else path
+
+
 class BlocksScene(Workbench):
     """The compiled table with one block per name, the robot looking at it.
 
@@ -140,6 +156,7 @@ class BlocksScene(Workbench):
         data.qpos[tilt.qposadr[0]] = HEAD_TILT
         data.ctrl[model.actuator(f"{ROBOT_PREFIX}head_tilt").id] = HEAD_TILT
         self._set_arm_joints(look_posture())
+        self.arms.line_spacing = LINE_SPACING
 
     def arrange(self, stacks: Sequence[Sequence[str]]) -> None:
         """Reset the scene with ``stacks`` on places spread along the table, left first.
@@ -163,13 +180,17 @@ class BlocksScene(Workbench):
         data.qvel[:] = 0.0
         mujoco.mj_forward(model, data)
 
-    def look(self, side: str) -> ArmResult:
-        """Bring one arm back to the looking posture: straight up towards
-        :data:`LOOK_HEIGHT` (clear of every stack; as high as the wrist's turn reaches),
-        then a joint move. The rise is planned before the arm moves."""
+    def look(self, side: str, clear_of: float = TABLE_HEIGHT) -> ArmResult:
+        """Bring one arm back to the looking posture: straight up, then a joint move.
+
+        The rise goes as high towards :data:`LOOK_HEIGHT` as the IK follows the line
+        smoothly (:data:`RISE_JOINT_STEP`). A hand that stays below ``clear_of`` (m, the
+        height the joint move must start above to pass over every stack; the right hand
+        over the hand-over place reaches 0.61 m) first moves straight out beyond the row
+        (:data:`OUTWARD_Y`) at that height: a joint move from there once swept its
+        fingers through a tall stack. Everything is planned before the arm moves.
+        """
         arms = self.arms
-        arms.kinematics.set_torso_lift(arms.io.torso_lift())
-        height = arms.kinematics.hand_pose(side, arms.reference)[0][2]
         arm = slice(0, 7) if side == SIDES[0] else slice(7, 14)
 
         def posture(arms: Arms) -> np.ndarray:
@@ -177,15 +198,50 @@ class BlocksScene(Workbench):
             target[arm] = look_posture()[arm]
             return target
 
-        phases = [MovePhase(posture)]
-        for top in np.arange(LOOK_HEIGHT, height, -RISE_STEP):
+        rise = self._rise(side)
+        paths = [] if rise is None else [rise]
+        seed = arms.reference if rise is None else rise[-1]
+        if arms.kinematics.hand_pose(side, seed)[0][2] < clear_of:
+            out = self._outward(side, seed)
+            paths += [] if out is None else [out]
+        return run_phases(arms, [*map(MovePhase, paths), MovePhase(posture)], LOOK_BUDGET)
+
+    def _outward(self, side: str, seed: np.ndarray) -> np.ndarray | None:
+        """Waypoints ``(K, 14)`` moving the hand straight out to :data:`OUTWARD_Y` from its
+        pose at ``seed`` ``(14,)``, or None if the IK cannot follow the line smoothly."""
+        arms = self.arms
+        start = HandTarget(*arms.kinematics.hand_pose(side, seed))
+        outward = OUTWARD_Y if side == SIDES[0] else -OUTWARD_Y
+        end = HandTarget(np.array([start.position[0], outward, start.position[2]]), start.rotation)
+        try:
+            path = arms.solve_path(
+                [{side: t} for t in line_targets(start, end, arms.line_spacing)], seed=seed
+            )
+        except UnreachableTargetError:
+            return None
+        return path if len(smooth_prefix(seed, path)) == len(path) else None
+
+    def _rise(self, side: str) -> np.ndarray | None:
+        """The waypoints ``(K, 14)`` of :meth:`look`'s rise, or None for no rise: the line
+        towards :data:`LOOK_HEIGHT` as far as the IK reaches it without a joint step over
+        :data:`RISE_JOINT_STEP`."""
+        arms = self.arms
+        arms.kinematics.set_torso_lift(arms.io.torso_lift())
+        start = HandTarget(*arms.kinematics.hand_pose(side, arms.reference))
+        end = HandTarget(
+            np.array([*start.position[:2], max(LOOK_HEIGHT, start.position[2])]), start.rotation
+        )
+        waypoints, seed = [], arms.reference
+        for target in line_targets(start, end, arms.line_spacing):
             try:
-                rise = arms.line_path(side, np.array([0.0, 0.0, top - height]))
+                solution = arms.solve({side: target}, seed=seed)
             except UnreachableTargetError:
-                continue
-            phases.insert(0, MovePhase(rise))
-            break
-        return run_phases(arms, phases, LOOK_BUDGET)
+                break
+            if np.abs(solution - seed).max() > RISE_JOINT_STEP:
+                break
+            waypoints.append(solution)
+            seed = solution
+        return np.array(waypoints) if waypoints else None
 
     def hand_reader(self, side: str) -> str:
         """Name of the RFID reader site in a hand."""

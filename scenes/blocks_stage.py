@@ -31,18 +31,27 @@ import mujoco
 import numpy as np
 
 from perception.errors import FeatureNotSeenError
+from perception.in_hand import WristCamera
 from perception.levelled_camera import LevelledCamera
 from perception.objects import ObjectDetector, SeenObject, Stacks, build_stacks, free_places
 from perception.rfid import RfidReader
 from robot_model.home import ROBOT_PREFIX
-from scenes.blocks_scene import BLOCK_EDGE, IMAGE_SIZE, BlocksScene, hand_over, work_region
+from scenes.blocks_scene import (
+    BLOCK_EDGE,
+    IMAGE_SIZE,
+    BlocksScene,
+    hand_over,
+    smooth_prefix,
+    work_region,
+)
 from scenes.stage import Percept
 from scenes.workbench import TABLE_HEIGHT
-from skills.arm.grasp import grasp
-from skills.arm.ik import SIDES
+from skills.arm.grasp import grasp, held_as_measured
+from skills.arm.ik import SIDES, HandTarget, line_targets
 from skills.arm.motion import MovePhase, run_phases
 from skills.arm.put import put
 from skills.arm.result import ArmFailure, ArmResult
+from skills.errors import UnreachableTargetError
 from skills.result import SkillResult, SkillStatus, refused_for
 from worlds.blocks import Blocks, BlocksConfig
 from worlds.blocks_layouts import TABLE, canonical
@@ -51,6 +60,10 @@ TAG_RANGE = 0.05
 """Read range of a hand's RFID reader: only the tag of the block in the hand, metres."""
 
 
+APPROACH_HEIGHT = 0.05
+"""Height above a grasp or a put where the hand's slow straight descent starts (and to
+which it lifts or retreats), metres: the open fingertips, 1 cm below the hand, stay 1 cm
+above a block's top (the arm skills' default is 7 cm; the transfers clear every stack)."""
 MOVE_BUDGET = 8.0
 """Simulated-time budget of each grasp and each put, seconds (a transfer from the
 looking posture is long)."""
@@ -66,15 +79,16 @@ SQUARING_YAW = 0.15
 
 CARRY_CLEARANCE = 0.03
 """Height a carried block's bottom keeps above the tallest stack, metres."""
-LIFT_BUDGET = 2.0
-"""Simulated-time budget of lifting a grasped block clear, seconds."""
+CARRY_BUDGET = 4.0
+"""Simulated-time budget of lifting a grasped block clear and carrying it over, seconds."""
 
 
 FOREARM_REACH = 0.1
 """How far outward of the hand a forearm reaching down passes over the row, metres."""
-REGRIP_FORCE = 2.0
-"""Least fingertip force of a balanced grip, newtons: a weaker finger means the block
-sits off-centre in the fingers, so it is put back and grasped again."""
+REGRIP_FORCE = 1.0
+"""Least fingertip force of a balanced grip, newtons (an even pinch reads 2-3 N on each
+fingertip): a weaker finger means the block sits off-centre in the fingers, so it is put
+back and grasped again."""
 
 
 class Refusal(enum.Enum):
@@ -146,15 +160,18 @@ class BlocksStage:
         self.focus_block = ""
         self.sticker: str | None = None
         self._readers: dict[str, RfidReader] = {}
+        self._wrists: dict[str, WristCamera] = {}
         self._last_look: Stacks | None = None
-        self._built: dict[tuple[str, ...], tuple[BlocksScene, ObjectDetector, dict]] = {}
+        self._built: dict[tuple[str, ...], tuple[BlocksScene, ObjectDetector, dict, dict]] = {}
         self.observer: Callable[[mujoco.MjData], None] | None = None
         """Called after every control period of a skill (videos record through it)."""
 
     def close(self) -> None:
         """Free the rendering contexts of every scene built."""
-        for _, detector, _ in self._built.values():
+        for _, detector, _, wrists in self._built.values():
             detector.close()
+            for wrist in wrists.values():
+                wrist.close()
         self._built.clear()
         self.scene = self.detector = None
 
@@ -170,12 +187,16 @@ class BlocksStage:
             readers = {
                 side: RfidReader(scene.model, scene.hand_reader(side), TAG_RANGE) for side in SIDES
             }
+            wrists = {
+                side: WristCamera(scene.model, ROBOT_PREFIX, side, scene.legend) for side in SIDES
+            }
             self._built[names] = (
                 scene,
                 ObjectDetector(camera, scene.legend, work_region()),
                 readers,
+                wrists,
             )
-        self.scene, self.detector, self._readers = self._built[names]
+        self.scene, self.detector, self._readers, self._wrists = self._built[names]
         self.scene.arrange(world.stacks)
         self._last_look = None
         self.scene.arms.runner.observer = self._observe
@@ -344,22 +365,45 @@ class BlocksStage:
                 return item
         raise FeatureNotSeenError(f"block {name!r} is not seen")
 
-    def _lift_clear(self, stacks: Stacks, side: str, block: SeenObject) -> ArmResult:
+    def _carry_over(
+        self, stacks: Stacks, side: str, block: SeenObject, destination: np.ndarray
+    ) -> ArmResult:
         """Lift the held ``block`` straight up until its bottom clears every stack by
-        :data:`CARRY_CLEARANCE` (the transfer of ``put`` then carries it across at
-        that height)."""
+        :data:`CARRY_CLEARANCE`, then carry it in a straight line at that height to above
+        ``destination`` ``(2,)`` (m). A joint move across (``put``'s transfer) sags in
+        between and once swept a carried block through a tall stack; the line is left to
+        that transfer only where the IK cannot follow it smoothly."""
         arms = self.scene.arms
         others = [[item for item in stack if item.name != block.name] for stack in stacks.stacks]
         tallest = max((stack[-1].top for stack in others if stack), default=TABLE_HEIGHT)
         arms.kinematics.set_torso_lift(arms.io.torso_lift())
-        hand = arms.kinematics.hand_pose(side, arms.reference)[0]
-        rise = tallest + 2 * block.half_size[2] + CARRY_CLEARANCE - hand[2]
-        if rise <= 0:
+        start = HandTarget(*arms.kinematics.hand_pose(side, arms.reference))
+        lifted = start.shifted(
+            [
+                0.0,
+                0.0,
+                max(0.0, tallest + 2 * block.half_size[2] + CARRY_CLEARANCE - start.position[2]),
+            ]
+        )
+        above = HandTarget(np.array([*destination, lifted.position[2]]), start.rotation)
+        paths, seed = [], arms.reference
+        for begin, end in ((start, lifted), (lifted, above)):
+            if np.linalg.norm(end.position - begin.position) < arms.line_spacing:
+                continue
+            targets = [{side: t} for t in line_targets(begin, end, arms.line_spacing)]
+            try:
+                path = arms.solve_path(targets, seed=seed)
+            except UnreachableTargetError:
+                break
+            if len(smooth_prefix(seed, path)) < len(path):
+                break
+            paths.append(path)
+            seed = path[-1]
+        if not paths:
             return ArmResult(SkillResult(SkillStatus.DONE, "", 0.0, 0))
-        phase = MovePhase(lambda arms: arms.line_path(side, np.array([0.0, 0.0, rise])), (side,))
-        return run_phases(arms, [phase], LIFT_BUDGET)
+        return run_phases(arms, [MovePhase(path, (side,)) for path in paths], CARRY_BUDGET)
 
-    def _grasp_balanced(self, side: str, block: SeenObject) -> list[ArmResult]:
+    def _grasp_balanced(self, stacks: Stacks, side: str, block: SeenObject) -> list[ArmResult]:
         """Grasp ``block`` (the wrist's better side first, :func:`wrist_sides`); if the
         grip is unbalanced (:data:`REGRIP_FORCE`), put it back where it stood, look again
         and grasp it once more."""
@@ -369,7 +413,14 @@ class BlocksStage:
             size = item.half_size
             return first_reachable(
                 lambda yaw: grasp(
-                    arms, side, item.position, yaw, size[0], size[2], budget_seconds=MOVE_BUDGET
+                    arms,
+                    side,
+                    item.position,
+                    yaw,
+                    size[0],
+                    size[2],
+                    budget_seconds=MOVE_BUDGET,
+                    approach_height=APPROACH_HEIGHT,
                 ),
                 wrist_sides(item.yaw),
             )
@@ -378,7 +429,7 @@ class BlocksStage:
         if steps[-1].done and min(arms.io.fingertip_forces(side)) < REGRIP_FORCE:
             steps.append(self._put(side, block.position, block.yaw))
             if steps[-1].done:
-                steps.append(self.scene.look(side))
+                steps.append(self.scene.look(side, _clear_of(stacks)))
             if steps[-1].done:
                 steps.append(attempt(self._seen(block.name)))
         return steps
@@ -387,7 +438,14 @@ class BlocksStage:
         """Put the held block with its centre at ``centre`` squared to ``yaw``."""
         arms = self.scene.arms
         return first_reachable(
-            lambda closing: put(arms, side, centre, closing, budget_seconds=MOVE_BUDGET),
+            lambda closing: put(
+                arms,
+                side,
+                centre,
+                closing,
+                budget_seconds=MOVE_BUDGET,
+                approach_height=APPROACH_HEIGHT,
+            ),
             wrist_sides(yaw),
         )
 
@@ -399,22 +457,33 @@ class BlocksStage:
         destination: np.ndarray,
         surface: float,
     ) -> SkillResult:
-        """Grasp ``block`` with one hand, check its tag, put it on ``surface`` at
+        """Grasp ``block`` with one hand, check its tag, measure it in the hand with the
+        wrist camera (the put places it as measured), put it on ``surface`` at
         ``destination`` and park both arms in the looking posture."""
-        steps = self._grasp_balanced(side, block)
+        steps = self._grasp_balanced(stacks, side, block)
         if steps[-1].done:
             tag = self._readers[side].read(self.scene.data)
             if tag != block.name:
                 reason = f"the {side} hand reads tag {tag!r}, the camera saw {block.name!r}"
                 return _total([s.result for s in steps], failed=reason)
-            steps.append(self._lift_clear(stacks, side, block))
+            in_hand = self._wrists[side].measure(self.scene.data, block.name, block.half_size)
+            self.scene.arms.held[side] = held_as_measured(in_hand.centre, in_hand.yaw)
+            steps.append(self._carry_over(stacks, side, block, destination))
         if steps[-1].done:
             centre = np.array([*destination, surface + block.half_size[2]])
             steps.append(self._put(side, centre, 0.0))
         if steps[-1].done:
-            steps.append(self.scene.look(side))
+            steps.append(self.scene.look(side, _clear_of(stacks)))
         failed = None if steps[-1].done else f"{side} hand: {steps[-1].result.reason}"
         return _total([s.result for s in steps], failed=failed)
+
+
+def _clear_of(stacks: Stacks) -> float:
+    """Height a hand must rise above before swinging across the table, metres: a block's
+    edge and the carry clearance above the tallest stack (a move may put one more block
+    on it)."""
+    tallest = max(stack[-1].top for stack in stacks.stacks)
+    return tallest + BLOCK_EDGE + CARRY_CLEARANCE
 
 
 def _total(results: list[SkillResult], failed: str | None = None) -> SkillResult:

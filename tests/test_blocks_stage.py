@@ -3,8 +3,10 @@
 import numpy as np
 import pytest
 
+from scenes.blocks_scene import look_posture
 from scenes.blocks_stage import BlocksStage, Refusal, grasp_yaw
 from scenes.physical_env import PhysicalEnv
+from skills.arm.grasp import grasp
 from skills.result import SkillStatus
 from worlds.blocks import Blocks, BlocksConfig
 
@@ -79,3 +81,46 @@ def test_the_left_hand_closes_just_above_zero_and_the_right_just_below_a_half_tu
     assert grasp_yaw(0.0, "right") == pytest.approx(np.pi - 0.01)
     assert grasp_yaw(0.05, "right") == pytest.approx(np.pi - 0.01)
     assert grasp_yaw(-0.4, "left") == pytest.approx(-0.4 + np.pi / 2)
+
+
+def test_a_right_hand_grasp_of_a_stacked_block_pinches_it_evenly(env):
+    env.reset(Blocks([["A"], ["B", "C", "D"]]))
+    stage = env.stage
+    top = stage.seen.stacks[1][-1]
+    arms = stage.scene.arms
+    # the wrist turned half round: the grasp whose weld once locked in a 4.2 N / 1.0 N pinch
+    result = grasp(arms, "right", top.position, np.pi - 0.01, top.half_size[0], top.half_size[2])
+    assert result.done
+    weaker, firmer = sorted(arms.io.fingertip_forces("right"))
+    assert weaker > 0.5 * firmer
+
+
+def test_a_right_hand_move_after_a_hand_over_comes_back_to_the_looking_posture_in_time(env):
+    env.reset(Blocks([["A"], ["B"]]))  # A left of the middle, B right of it
+    for action in ("PUT", "NEXT", "MOVS"):  # A goes onto B through the hand-over place
+        env.act(action)
+    # the right hand's rise after this put once flipped the wrist and spent the look's budget
+    assert env.act("MOVT").changed
+    assert env.state() == BlocksConfig(stacks=(("A",), ("B",)), focus="B")
+    np.testing.assert_allclose(env.stage.scene.arms.reference, look_posture(), atol=1e-6)
+
+
+def test_a_moved_block_is_put_square_on_its_free_place_as_the_wrist_camera_measured_it(env):
+    env.reset(Blocks([["A", "B"]]))
+    assert env.act("MOVT").changed
+    stage = env.stage
+    position, rotation = stage.scene.object_pose("B")
+    places = stage.scene.places
+    nearest = places[np.argmin(np.linalg.norm(places - position[:2], axis=1))]
+    assert np.linalg.norm(position[:2] - nearest) < 0.003
+    yaw = np.arctan2(rotation[1, 0], rotation[0, 0])
+    assert abs((yaw + np.pi / 4) % (np.pi / 2) - np.pi / 4) < np.deg2rad(2.0)
+
+
+def test_a_tall_stack_stays_standing_while_a_block_goes_through_the_hand_over_place(env):
+    env.reset(Blocks([["D", "B"], ["E"], ["G", "F", "C", "A"]]))
+    stage = env.stage
+    stage.sticker, stage.focus_block = "A", "B"  # A (right, on a 4-stack) goes onto B (left)
+    assert stage.act("MOVS").done
+    # the right hand's swing back from the hand-over place once knocked G, F and C over
+    assert stage.seen.names() == (("D", "B", "A"), ("E",), ("G", "F", "C"))
