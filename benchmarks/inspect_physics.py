@@ -9,7 +9,7 @@ Usage: ``MUJOCO_GL=egl python -m benchmarks.inspect_physics [--arrivals N] [--li
   pressing ``next`` (the conveyor's button event) runs the incoming belt until the box
   breaks the inspection light barrier. Measured: the distance of the arrived box's
   centre from its pick pose (ground truth, for the benchmark only), against
-  :data:`scenes.inspect_scene.ARRIVAL_TOLERANCE`; and, from the same start, a second
+  :data:`scenes.inspect_layout.ARRIVAL_TOLERANCE`; and, from the same start, a second
   run is bit-identical.
 * **Lids** (default 10, alternating contents): the right hand opens the inspection
   box's lid (hinge and lip from the head camera's box), the camera reads the cell,
@@ -31,21 +31,21 @@ from perception.box_inspection import CellView, read_cell
 from perception.levelled_camera import LevelledCamera
 from perception.objects import ObjectDetector
 from robot_model.home import ROBOT_PREFIX
-from scenes.inspect_scene import (
+from scenes.inspect_layout import (
     ARRIVAL_TOLERANCE,
     CELL_LOOK,
     IMAGE_SIZE,
     LEGEND,
     REGION,
-    ROBOT_POSITION,
-    InspectScene,
-    approach_lid,
     box_centre,
     hinge_and_lip,
     lid_angle,
     look_posture,
     slot,
 )
+from scenes.inspect_scene import InspectScene
+from scenes.inspect_skills import approach_lid
+from scenes.workbench import ROBOT_POSITION
 from skills.arm.lid import close_lid, open_lid
 from skills.arm.park import park
 
