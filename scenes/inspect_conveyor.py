@@ -27,6 +27,7 @@ from scenes.inspect_layout import (
     BELT_Y,
     BOX_HALF,
     BUTTONS,
+    OUT_X,
     PICK_X,
     PITCH,
     ROLLER_ARMATURE,
@@ -40,7 +41,7 @@ from scenes.workbench import ROBOT_POSITION
 
 def add_belt(worldbody: mjcf.Element, root: mjcf.RootElement, belt: str) -> None:
     y = BELT_Y[belt]
-    start = PICK_X - BOX_HALF[0] - 0.02
+    start = (PICK_X if belt == "in" else OUT_X) - BOX_HALF[0] - 0.02
     count = int((BELT_END - start) / ROLLER_SPACING) + 1
     for index in range(count):
         x = start + index * ROLLER_SPACING
@@ -97,8 +98,8 @@ def add_beams(worldbody: mjcf.Element, root: mjcf.RootElement) -> None:
     """The conveyor's three light barriers: ``in`` just behind the pick pose's front
     edge, ``ok_0`` and ``nok_0`` across the outgoing positions 0."""
     _add_beam(worldbody, root, "in", PICK_X - BOX_HALF[0] + BEAM_LEAD, -0.08, 1.0)
-    _add_beam(worldbody, root, "ok_0", PICK_X, 0.08, 1.0)
-    _add_beam(worldbody, root, "nok_0", PICK_X, -0.08, -1.0)
+    _add_beam(worldbody, root, "ok_0", OUT_X, 0.08, 1.0)
+    _add_beam(worldbody, root, "nok_0", OUT_X, -0.08, -1.0)
 
 
 @dataclass

@@ -4,8 +4,9 @@ The robot stands at the workbench pose (:mod:`scenes.workbench`, facing +x) befo
 parallel roller conveyors running along the base x axis at :data:`BELT_TOP`: the
 **incoming** belt on the base axis, whose near end is the inspection position
 (:data:`PICK_X`), the **Ok** belt on the left and the **NotOk** belt on the right, whose
-position 0 is beside the inspection position. Box positions along a belt are
-:data:`PITCH` apart. Everything here is in the robot's base frame at reset, metres.
+position 0 (:data:`OUT_X`) is a little nearer the robot than the inspection position.
+Box positions along a belt are :data:`PITCH` apart. Everything here is in the robot's
+base frame at reset, metres.
 """
 
 from __future__ import annotations
@@ -19,7 +20,10 @@ from perception.objects import ColourLegend, WorkRegion
 BELT_TOP = 0.40
 """Height of the rollers' tops above the floor, metres."""
 PICK_X = 0.42
-"""Base x of the inspection position and of the outgoing belts' position 0, metres."""
+"""Base x of the inspection position, metres."""
+OUT_X = 0.34
+"""Base x of the outgoing belts' position 0, metres: nearer the robot than the
+inspection position, where both hands reach a box on either outgoing belt."""
 PITCH = 0.22
 """Distance between neighbouring box positions along a belt, metres."""
 BELT_Y = {"in": 0.0, "ok": 0.16, "nok": -0.16}
@@ -39,18 +43,21 @@ ROLLER_ARMATURE = 0.002
 actuator's gain: a stop launched the boxes)."""
 ROLLER_GAIN = 2.0
 """Velocity gain of a roller's actuator, N m s / rad."""
-BOX_HALF = (0.06, 0.05, 0.04)
-"""Half extents of a box's body, metres."""
+BOX_HALF = (0.06, 0.05, 0.06)
+"""Half extents of a box's body, metres (12 cm tall: the palms of a two-handed carry,
+held above the rollers by the fingers beneath them, press the walls level with the
+box's centre of mass; on a lower box they pressed its top edge and it pivoted)."""
 LID_LIP = 0.03
 """Overhang of the lid beyond the box's near wall, metres."""
 LID_HALF_THICKNESS = 0.004
 """Half the thickness of a lid, metres."""
 WALL = 0.005
 """Thickness of a box's walls, metres."""
-ITEM_HALF = 0.02
-"""Half edge of the contents block, metres."""
-BOX_MASS = 1.0
-"""Mass of a box's body, kilograms."""
+ITEM_HALF = (0.02, 0.02, 0.04)
+"""Half extents of the contents block, metres."""
+BOX_MASS = 0.75
+"""Mass of a box's body, kilograms (a small tote with its contents; a lighter box tipped
+over backwards under the lid skill's push instead of its lid opening)."""
 MAX_BOXES = 6
 """Most boxes a scene holds."""
 BEAM_REACH = 0.10
@@ -58,6 +65,13 @@ BEAM_REACH = 0.10
 BEAM_LEAD = 0.0015
 """How far the inspection barrier stands behind the pick pose's front edge, metres: a
 box breaking it coasts on about this far while the rollers stop."""
+RETURN_SETBACK = 0.01
+"""How far short of the pick pose (towards the robot) a box carried back to the
+inspection position is set down, metres: a carry leaves a box up to about 7 mm beyond
+its target along x, and the box must break the inspection light barrier."""
+CARRY_TOLERANCE = 0.025
+"""Largest distance of a carried box's centre from its target, metres (measured 5-18 mm:
+the box slides a little between the palms)."""
 ARRIVAL_TOLERANCE = 0.005
 """Largest distance of an arrived box's centre from its pick pose, metres."""
 CONTROL_STEPS = 5
@@ -84,14 +98,14 @@ RGB = {
 """The printed colours the camera names things by."""
 LEGEND = ColourLegend(RGB)
 """The colour legend of the object detector."""
-REGION = WorkRegion(BELT_TOP, (PICK_X - 0.1, PICK_X + 0.12), (-0.26, 0.26))
+REGION = WorkRegion(BELT_TOP, (OUT_X - 0.1, PICK_X + 0.12), (-0.26, 0.26))
 """The belts' near ends as the detector's work region: position 0 of each belt, short
 of the queue (a queued box's lid would touch an open lid in the image)."""
 
 
 CELL_LOOK = CellLook(
     inspection=(PICK_X, BELT_Y["in"]),
-    outgoing=((PICK_X, BELT_Y["ok"]), (PICK_X, BELT_Y["nok"])),
+    outgoing=((OUT_X, BELT_Y["ok"]), (OUT_X, BELT_Y["nok"])),
     closed_top=BELT_TOP + 2 * BOX_HALF[2] + 2 * LID_HALF_THICKNESS,
 )
 """Where perception finds the cell's places (:func:`perception.box_inspection.read_cell`)."""
@@ -139,7 +153,8 @@ def look_posture() -> np.ndarray:
 
 def slot(belt: str, position: int) -> np.ndarray:
     """Return the base-frame ``(3,)`` centre of a box at ``position`` of ``belt``, metres."""
-    return np.array([PICK_X + position * PITCH, BELT_Y[belt], BELT_TOP + BOX_HALF[2]])
+    start = PICK_X if belt == "in" else OUT_X
+    return np.array([start + position * PITCH, BELT_Y[belt], BELT_TOP + BOX_HALF[2]])
 
 
 def hinge_and_lip(centre: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
