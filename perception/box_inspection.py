@@ -52,6 +52,8 @@ class CellView:
         contents: The contents seen inside the inspection box, or ``None``.
         inspection_box: The box seen at the inspection position, or ``None``.
         lid: That box's lid as seen (the highest lid over it), or ``None``.
+        outgoing_boxes: The box seen at each outgoing position 0 (in
+            :attr:`CellLook.outgoing`'s order), or ``None`` where none is seen.
     """
 
     box_at_inspection: bool
@@ -60,6 +62,7 @@ class CellView:
     contents: str | None
     inspection_box: SeenObject | None
     lid: SeenObject | None
+    outgoing_boxes: tuple[SeenObject | None, ...] = ()
 
     @property
     def lid_top(self) -> float | None:
@@ -83,7 +86,10 @@ def read_cell(objects: Sequence[SeenObject], look: CellLook) -> CellView:
     boxes = [item for item in objects if item.name == "box"]
     at_inspection = [b for b in boxes if _near(b, look.inspection, look.match_radius)]
     box = at_inspection[0] if at_inspection else None
-    outgoing = any(_near(b, place, look.match_radius) for b in boxes for place in look.outgoing)
+    outgoing = tuple(
+        next((b for b in boxes if _near(b, place, look.match_radius)), None)
+        for place in look.outgoing
+    )
     lid, contents = None, None
     if box is not None:
         lids = [item for item in objects if item.name == "lid" and box.covers(item.position)]
@@ -93,4 +99,5 @@ def read_cell(objects: Sequence[SeenObject], look: CellLook) -> CellView:
         ]
         contents = inside[0] if len(inside) == 1 else None
     lid_open = lid is not None and lid.top >= look.closed_top + look.open_rise
-    return CellView(box is not None, outgoing, lid_open, contents, box, lid)
+    at_outgoing = any(b is not None for b in outgoing)
+    return CellView(box is not None, at_outgoing, lid_open, contents, box, lid, outgoing)

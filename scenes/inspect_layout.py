@@ -24,8 +24,9 @@ PICK_X = 0.42
 OUT_X = 0.34
 """Base x of the outgoing belts' position 0, metres: nearer the robot than the
 inspection position, where both hands reach a box on either outgoing belt."""
-PITCH = 0.22
-"""Distance between neighbouring box positions along a belt, metres."""
+PITCH = 0.24
+"""Distance between neighbouring box positions along a belt, metres (a box at an outgoing
+position 1 stands clear of the inspection box's far end along x)."""
 BELT_Y = {"in": 0.0, "ok": 0.16, "nok": -0.16}
 """Base y of each belt's axis, metres."""
 BELT_END = PICK_X + 5.5 * PITCH
@@ -34,8 +35,10 @@ ROLLER_RADIUS = 0.015
 """Radius of a roller, metres."""
 ROLLER_SPACING = 0.04
 """Distance between neighbouring rollers, metres."""
-ROLLER_HALF_LENGTH = 0.06
-"""Half the length of a roller, metres."""
+ROLLER_HALF_LENGTH = 0.075
+"""Half the length of a roller, metres: a box put down up to :data:`CARRY_TOLERANCE`
+aside of its belt's axis still rests on the rollers' full width (one overhanging a
+roller's end was steered sideways off the belt as it ran)."""
 BELT_SPEED = 0.15
 """Surface speed of a running belt, metres per second."""
 ROLLER_ARMATURE = 0.002
@@ -80,6 +83,9 @@ BUTTONS = {"next": (0.32, -0.40), "rewind_ok": (0.32, 0.40), "rewind_nok": (0.24
 """Base ``(x, y)`` of each button of the panel, metres."""
 BUTTON_TOP = 0.42
 """Height of the buttons' caps above the floor, metres."""
+READY_HAND = (0.40, 0.22, 0.58)
+"""Left hand position of the cell's ready posture (the right one mirrored), metres: above
+the boxes at the outgoing positions 0 (the workbench's, 0.55 m high, swept them away)."""
 HEAD_TILT = 0.85
 """Head tilt of the robot looking at the belts, radians (down)."""
 LOOK_ARM = (0.1, 1.5, 0.0, -2.0, 0.0, 1.0, 0.0)
@@ -98,9 +104,10 @@ RGB = {
 """The printed colours the camera names things by."""
 LEGEND = ColourLegend(RGB)
 """The colour legend of the object detector."""
-REGION = WorkRegion(BELT_TOP, (OUT_X - 0.1, PICK_X + 0.12), (-0.26, 0.26))
+REGION = WorkRegion(BELT_TOP, (OUT_X - 0.1, PICK_X + BOX_HALF[0] + 0.015), (-0.26, 0.26))
 """The belts' near ends as the detector's work region: position 0 of each belt, short
-of the queue (a queued box's lid would touch an open lid in the image)."""
+of the queue and of the outgoing positions 1 (a box there merged with the inspection box
+into one object)."""
 
 
 CELL_LOOK = CellLook(

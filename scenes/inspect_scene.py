@@ -7,6 +7,8 @@ Here they are put together around the robot, which looks at the belts' near ends
 
 from __future__ import annotations
 
+from functools import partial
+
 import mujoco
 import numpy as np
 from dm_control import mjcf
@@ -22,11 +24,12 @@ from scenes.inspect_layout import (
     CONTROL_STEPS,
     HEAD_TILT,
     MAX_BOXES,
+    READY_HAND,
     RGB,
     look_posture,
     slot,
 )
-from scenes.workbench import ROBOT_POSITION, Workbench, build_workbench_mjcf
+from scenes.workbench import ROBOT_POSITION, Workbench, build_workbench_mjcf, ready_posture
 
 
 def _materials(root: mjcf.RootElement) -> None:
@@ -64,7 +67,9 @@ class InspectScene(Workbench):
         if not 1 <= boxes <= MAX_BOXES:
             raise ValueError(f"a cell holds 1 to {MAX_BOXES} boxes, got {boxes}")
         self.boxes = boxes
-        super().__init__(build_inspect_mjcf(boxes), (Conveyor,))
+        super().__init__(
+            build_inspect_mjcf(boxes), (Conveyor,), partial(ready_posture, hand=READY_HAND)
+        )
         self.conveyor: Conveyor = self.mechanisms[0]
 
     def reset(self) -> None:

@@ -4,22 +4,36 @@
 (:mod:`skills.arm.lid`); :func:`carry_box` carries a closed box between both palms from
 one belt place to another (:mod:`skills.arm.bimanual`), the base standing still: the
 outgoing belts' positions 0 lie nearer the robot than the inspection position, where
-both hands reach them.
+both hands reach them. :func:`work_lid` opens or closes the inspection box's lid as the
+camera sees it; :func:`press_button` presses a panel button and waits for the belts.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import replace
+from functools import partial
 
 import numpy as np
 
-from scenes.inspect_layout import BOX_HALF, look_posture
+from perception.box_inspection import CellView
+from scenes.fixtures import BUTTON_TRAVEL
+from scenes.inspect_layout import (
+    BOX_HALF,
+    BUTTON_TOP,
+    BUTTONS,
+    box_centre,
+    hinge_and_lip,
+    lid_angle,
+    look_posture,
+)
 from skills.arm.arms import Arms
 from skills.arm.bimanual import lift_box, put_box
 from skills.arm.ik import HandTarget, hand_rotation
-from skills.arm.lid import HAND_PITCH
+from skills.arm.lid import HAND_PITCH, close_lid, open_lid
 from skills.arm.motion import MovePhase, run_phases
 from skills.arm.park import park
+from skills.arm.press import press
 from skills.arm.result import ArmFailure, ArmResult, refused
 from skills.errors import UnreachableTargetError
 
@@ -67,14 +81,103 @@ def carry_box(arms: Arms, start: np.ndarray, target: np.ndarray) -> ArmResult:
         The first step that did not succeed (refused ``UNREACHABLE`` before moving, a
         failed lift or put), or the last one, with the simulated time of all of them.
     """
-    steps = [park(arms)]
-    if steps[-1].done:
-        steps.append(lift_box(arms, np.asarray(start, dtype=float), 0.0, BOX_HALF))
-    if steps[-1].done:
-        steps.append(put_box(arms, np.asarray(target, dtype=float), 0.0))
-    if steps[-1].done:
-        steps.append(park(arms, posture=look_posture()))
-    last = steps[-1]
-    seconds = sum(step.result.sim_seconds for step in steps)
-    count = sum(step.result.steps for step in steps)
+    start, target = np.asarray(start, dtype=float), np.asarray(target, dtype=float)
+    return _in_turn(
+        [
+            lambda: park(arms),
+            lambda: lift_box(arms, start, 0.0, BOX_HALF),
+            lambda: put_box(arms, target, 0.0),
+            lambda: park(arms, posture=look_posture()),
+        ]
+    )
+
+
+OPEN_ANGLE = 1.2
+"""Angle the lid skill opens a lid by, radians (the stiff hinge stops it a little short)."""
+LID_SIDE = "right"
+"""The hand that works the lids."""
+BELT_WAIT = 4.0
+"""Longest wait for the belts to stop after a press, seconds."""
+
+
+def work_lid(arms: Arms, view: CellView, opening: bool) -> ArmResult:
+    """Open (``opening``) or close the lid of the inspection box the camera sees.
+
+    The hinge and lip come from the box as seen (:func:`scenes.inspect_layout.box_centre`),
+    the closing angle from the lid's seen top; the arms park in the ready posture, the
+    hand approaches (:func:`approach_lid`), the lid skill swings the lid and the arms
+    spread to the looking posture.
+
+    Args:
+        arms: The arm controller.
+        view: The cell as seen, a box at the inspection position.
+        opening: Open the lid (else close it).
+
+    Raises:
+        perception.errors.FeatureNotSeenError: If no box is seen there.
+    """
+    hinge, lip = hinge_and_lip(box_centre(view))
+    if opening:
+        swing = partial(open_lid, arms, LID_SIDE, hinge, lip, OPEN_ANGLE)
+    else:
+        angle = min(lid_angle(view.lid_top), np.pi / 2)
+        swing = partial(close_lid, arms, LID_SIDE, hinge, lip, angle)
+    return _in_turn(
+        [
+            lambda: park(arms),
+            lambda: approach_lid(arms, lip, LID_SIDE),
+            swing,
+            lambda: park(arms, posture=look_posture()),
+        ]
+    )
+
+
+class _WaitPhase:
+    """Holds the arms until ``until()`` holds (the belts' running lamp goes out)."""
+
+    def __init__(self, until: Callable[[], bool]) -> None:
+        self.until = until
+
+    def begin(self, arms: Arms) -> None:
+        """Nothing to prepare."""
+
+    def step(self, arms: Arms, elapsed: float) -> bool:
+        """Hold still; done once the condition holds."""
+        arms.hold()
+        return self.until()
+
+
+def press_button(arms: Arms, button: str, belts_stopped: Callable[[], bool]) -> ArmResult:
+    """Press a panel button with the hand on its side and wait for the belts to stop.
+
+    Args:
+        arms: The arm controller.
+        button: One of :data:`scenes.inspect_layout.BUTTONS`.
+        belts_stopped: The panel's signal that no belt runs (the conveyor
+            controller's output, read over the robot's I/O line).
+    """
+    x, y = BUTTONS[button]
+    side = "left" if y > 0 else "right"
+    cap = np.array([x, y, BUTTON_TOP])
+    return _in_turn(
+        [
+            lambda: park(arms),
+            lambda: press(arms, side, cap, BUTTON_TRAVEL),
+            lambda: run_phases(arms, [_WaitPhase(belts_stopped)], BELT_WAIT),
+            lambda: park(arms, posture=look_posture()),
+        ]
+    )
+
+
+def _in_turn(steps: list[Callable[[], ArmResult]]) -> ArmResult:
+    """Run ``steps`` in turn until one does not succeed; its result (or the last one's)
+    with the simulated time and physics steps of all that ran."""
+    results = []
+    for step in steps:
+        results.append(step())
+        if not results[-1].done:
+            break
+    last = results[-1]
+    seconds = sum(result.result.sim_seconds for result in results)
+    count = sum(result.result.steps for result in results)
     return ArmResult(replace(last.result, sim_seconds=seconds, steps=count), last.failure)

@@ -149,16 +149,19 @@ def build_workbench_mjcf(
     return arena
 
 
-def ready_posture(kinematics: ArmKinematics) -> np.ndarray:
+def ready_posture(
+    kinematics: ArmKinematics, hand: tuple[float, float, float] = READY_HAND
+) -> np.ndarray:
     """Returns the ready posture: both hands above the table's near edge, pointing down.
 
     Args:
         kinematics: The arm model, at the workbench torso lift.
+        hand: The left hand's position, base frame, metres (the right one mirrored).
 
     Returns:
         Joint positions, shape (14,), in radians.
     """
-    x, y, z = READY_HAND
+    x, y, z = hand
     seed = np.array([-0.5, 0.0, 0.0, -1.2, 0.0, 1.7, 0.0] * 2)
     targets = {
         side: HandTarget(np.array([x, sign * y, z]), top_down_rotation(np.pi / 2))

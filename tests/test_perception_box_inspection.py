@@ -37,3 +37,10 @@ def test_a_box_only_at_an_outgoing_position_reads_in_empty_and_out_box():
     view = read_cell([seen("box", 0.43, -0.165, 0.48)], LOOK)
     assert view.features == (True, True, False, "unknown")
     assert view.inspection_box is None and view.lid is None
+
+
+def test_each_outgoing_position_reports_the_box_seen_there():
+    view = read_cell([seen("box", 0.43, -0.165, 0.48)], LOOK)
+    ok_box, nok_box = view.outgoing_boxes
+    assert ok_box is None
+    assert nok_box is not None and nok_box.position[1] == -0.165

@@ -1,0 +1,262 @@
+"""The inspect world (seed 5.8) acted out by the robot at the inspection cell.
+
+An :class:`InspectStage` owns the cell of one instance size (:mod:`scenes.inspect_scene`),
+the head camera's reading of the cell (:mod:`perception.box_inspection` on the one object
+detector) and the robot's record of which box is where (:mod:`scenes.inspect_record`).
+The physical actions, each from what the camera sees:
+
+* ``O`` / ``C``: the right hand opens / closes the lid of the box seen at the
+  inspection position (:func:`scenes.inspect_skills.work_lid`);
+* ``MOV_OK`` / ``MOV_NOK``: both hands carry the closed box seen there to the outgoing
+  belt's position 0 (:func:`scenes.inspect_skills.carry_box`);
+* ``NEXT``: a hand presses the ``next`` button and the robot waits for the belts;
+* ``RETURN_x`` / ``REWIND_x`` (reversing learning's undo moves): carry the box at belt
+  ``x``'s position 0 back to the inspection position / press ``rewind_x``.
+
+An action the world calls illegal is refused from what the sensors say (and the record,
+for the boxes down a line, which the camera does not see), before anything moves.
+
+What the descriptor sees: the four features come from the camera alone
+(:func:`worlds.box_inspection.inspect_features` over :class:`~perception.box_inspection.CellView`):
+a box's contents only through its open lid. The configuration also names each box's
+contents (the world's ``ok_boxes``); the stage takes them from the instance's manifest,
+the one thing the robot is told, and the camera's reading of an open box is
+cross-checked against it after every action (the ``contents seen`` quantity).
+"""
+
+from __future__ import annotations
+
+import enum
+from collections.abc import Callable, Mapping
+from types import MappingProxyType
+from typing import ClassVar
+
+import mujoco
+import numpy as np
+
+from perception.box_inspection import CellView, read_cell
+from perception.levelled_camera import LevelledCamera
+from perception.objects import ObjectDetector
+from robot_model.home import ROBOT_PREFIX
+from scenes.errors import BeyondSceneError, NoFocusActionsError
+from scenes.inspect_layout import (
+    CELL_LOOK,
+    IMAGE_SIZE,
+    LEGEND,
+    MAX_BOXES,
+    REGION,
+    RETURN_SETBACK,
+    box_centre,
+    slot,
+)
+from scenes.inspect_record import BELTS, Places, Record, track
+from scenes.inspect_scene import InspectScene
+from scenes.inspect_skills import carry_box, press_button, work_lid
+from scenes.stage import Percept
+from skills.result import SkillResult, SkillStatus, refused_for
+from worlds.box_inspection import Inspect, InspectConfig
+
+BELT_OF = {"OK": "ok", "NOK": "nok"}
+"""The outgoing belt an action's suffix names."""
+
+
+class Refusal(enum.Enum):
+    """Why an action was refused (nothing moved)."""
+
+    NO_BOX = "no box is seen at the inspection position"
+    LID_OPEN = "the inspection box's lid is seen open"
+    LID_CLOSED = "the inspection box's lid is seen closed"
+    INSPECTION_BUSY = "a box is seen at the inspection position"
+    NO_OUTGOING_BOX = "no box is seen at that belt's position 0"
+    OUTGOING_BUSY = "a box is seen at an outgoing position 0"
+    NOTHING_DOWN_THE_LINE = "the record holds no box down that belt"
+
+
+def places(view: CellView) -> Places:
+    """The places the camera sees filled."""
+    ok_box, nok_box = view.outgoing_boxes
+    return Places(view.box_at_inspection, ok_box is not None, nok_box is not None)
+
+
+class InspectStage:
+    """The robot at the inspection cell of an inspect instance."""
+
+    see_through: tuple[str, ...] = ()
+    """No material needs drawing translucent."""
+    video_cameras: tuple[str, ...] = ()
+    """No fixed scene camera: videos frame the cell from the robot's base."""
+    video_view: ClassVar[Mapping[str, float]] = MappingProxyType(
+        {"distance": 1.6, "elevation": -35.0, "azimuth": -150.0}
+    )
+    """The video camera's distance (m), elevation and azimuth (degrees): from beside and
+    behind the robot, looking down over its shoulder at the belts' near ends."""
+
+    def __init__(self) -> None:
+        self.scene: InspectScene | None = None
+        self.detector: ObjectDetector | None = None
+        self.world: Inspect | None = None
+        self.record: Record | None = None
+        self._view: CellView | None = None
+        self._built: dict[int, tuple[InspectScene, LevelledCamera, ObjectDetector]] = {}
+        self.observer: Callable[[mujoco.MjData], None] | None = None
+        """Called after every control period of a skill (videos record through it)."""
+
+    def close(self) -> None:
+        """Free the rendering contexts of every scene built."""
+        for _, camera, _ in self._built.values():
+            camera.close()
+        self._built.clear()
+        self.scene = self.detector = None
+
+    def check(self, world: Inspect) -> None:
+        """Check that the cell holds ``world``'s boxes.
+
+        Raises:
+            BeyondSceneError: If it has more than :data:`~scenes.inspect_layout.MAX_BOXES`.
+        """
+        if world.size() > MAX_BOXES:
+            raise BeyondSceneError(
+                f"inspect belts of {world.size()} boxes are beyond the MuJoCo cell (its "
+                f"incoming belt holds {MAX_BOXES}); valid: 1 to {MAX_BOXES} boxes"
+            )
+
+    def reset(self, world: Inspect) -> None:
+        """Queue ``world``'s boxes on the incoming belt, closed, the first at the
+        inspection position; the robot looks at the belts. A cell is built once per
+        number of boxes and reset afterwards.
+
+        Raises:
+            BeyondSceneError: If the cell cannot hold the boxes.
+        """
+        self.check(world)
+        count = world.size()
+        if count not in self._built:
+            scene = InspectScene(count)
+            camera = LevelledCamera(scene.model, ROBOT_PREFIX, "head_rgbd", *IMAGE_SIZE)
+            self._built[count] = (scene, camera, ObjectDetector(camera, LEGEND, REGION))
+        self.scene, _, self.detector = self._built[count]
+        self.scene.arrange(world.contents)
+        self.scene.arms.runner.observer = self._observe
+        self.world = world
+        self.record = Record.manifest(world.names)
+        self._view = None
+
+    def _observe(self, data: mujoco.MjData) -> None:
+        if self.observer is not None:
+            self.observer(data)
+
+    # ------------------------------------------------------------ perception
+    def sight(self) -> CellView:
+        """The camera's reading of the cell now (the last one while nothing has moved)."""
+        if self._view is None:
+            self._view = read_cell(self.detector.detect(self.scene.data), CELL_LOOK)
+        return self._view
+
+    def _config(self, view: CellView) -> InspectConfig:
+        record = self.record
+        return InspectConfig(
+            inspection=record.inspection if view.box_at_inspection else None,
+            lid_open=view.lid_open,
+            queue=record.queue,
+            ok_belt=record.belt("ok"),
+            nok_belt=record.belt("nok"),
+            ok_boxes=self.world.start().ok_boxes,
+        )
+
+    def perceive(self) -> Percept[InspectConfig]:
+        """Return the perceived configuration, the camera's quantities and the features."""
+        view = self.sight()
+        seen = places(view)
+        quantities = self._quantities(seen, view.lid_open, view.contents)
+        return Percept(self._config(view), quantities, view.features)
+
+    def expected(self, config: InspectConfig) -> Percept[InspectConfig]:
+        """Return what the robot should perceive in ``config``."""
+        seen = Places(
+            config.inspection is not None,
+            config.ok_belt[0] is not None,
+            config.nok_belt[0] is not None,
+        )
+        features = self.world.features(config)
+        contents = features[3] if features[2] else None
+        return Percept(config, self._quantities(seen, features[2], contents), features)
+
+    @staticmethod
+    def _quantities(seen: Places, lid_open: bool, contents: str | None) -> dict[str, object]:
+        return {
+            "box at inspection": seen.inspection,
+            "box at Ok position 0": seen.ok,
+            "box at NotOk position 0": seen.nok,
+            "lid open": lid_open,
+            "contents seen": contents,
+        }
+
+    # ----------------------------------------------------------- the actions
+    def focus(self, action: str) -> SkillResult:
+        """inspect has no focus actions.
+
+        Raises:
+            NoFocusActionsError: Always.
+        """
+        raise NoFocusActionsError(f"inspect has no focus action {action!r}")
+
+    def act(self, action: str) -> SkillResult:
+        """Run the skills of ``action`` or refuse it; then read the cell again."""
+        self.world.action(action)  # raises for an unknown action
+        view = self.sight()
+        kind, _, suffix = action.partition("_")
+        handlers = {
+            "O": lambda: self._lid(view, opening=True),
+            "C": lambda: self._lid(view, opening=False),
+            "MOV": lambda: self._move(view, BELT_OF.get(suffix, "")),
+            "RETURN": lambda: self._return(view, BELT_OF.get(suffix, "")),
+            "NEXT": lambda: self._press("next"),
+            "REWIND": lambda: self._rewind(view, BELT_OF.get(suffix, "")),
+        }
+        result = handlers[kind]()
+        if result.status is not SkillStatus.REFUSED:
+            self._view = None
+            self.record = track(self.record, action, places(view), places(self.sight()))
+        return result
+
+    def _lid(self, view: CellView, opening: bool) -> SkillResult:
+        if not view.box_at_inspection:
+            return refused_for(Refusal.NO_BOX)
+        if view.lid_open == opening:
+            return refused_for(Refusal.LID_OPEN if opening else Refusal.LID_CLOSED)
+        return work_lid(self.scene.arms, view, opening).result
+
+    def _move(self, view: CellView, belt: str) -> SkillResult:
+        if not view.box_at_inspection:
+            return refused_for(Refusal.NO_BOX)
+        if view.lid_open:
+            return refused_for(Refusal.LID_OPEN)
+        if places(view).zero(belt):
+            return refused_for(Refusal.OUTGOING_BUSY)
+        start = box_centre(view)
+        start[2] = slot("in", 0)[2]  # the box stands on the rollers
+        return carry_box(self.scene.arms, start, slot(belt, 0)).result
+
+    def _return(self, view: CellView, belt: str) -> SkillResult:
+        box = view.outgoing_boxes[BELTS.index(belt)]
+        if box is None:
+            return refused_for(Refusal.NO_OUTGOING_BOX)
+        if view.box_at_inspection:
+            return refused_for(Refusal.INSPECTION_BUSY)
+        start = np.array([*box.position[:2], slot(belt, 0)[2]])
+        target = slot("in", 0) - np.array([RETURN_SETBACK, 0.0, 0.0])
+        return carry_box(self.scene.arms, start, target).result
+
+    def _rewind(self, view: CellView, belt: str) -> SkillResult:
+        seen = places(view)
+        if seen.ok or seen.nok:
+            return refused_for(Refusal.OUTGOING_BUSY)
+        if view.lid_open:
+            return refused_for(Refusal.LID_OPEN)
+        if not self.record.down_line(belt):
+            return refused_for(Refusal.NOTHING_DOWN_THE_LINE)
+        return self._press(f"rewind_{belt}")
+
+    def _press(self, button: str) -> SkillResult:
+        conveyor = self.scene.conveyor
+        return press_button(self.scene.arms, button, lambda: conveyor.idle).result

@@ -1,0 +1,75 @@
+import numpy as np
+import pytest
+
+from scenes.errors import BeyondSceneError, NoFocusActionsError
+from scenes.inspect_stage import InspectStage
+from scenes.physical_env import PhysicalEnv
+from skills.result import SkillStatus
+from worlds.box_inspection import Inspect
+
+
+@pytest.fixture(scope="module")
+def env():
+    physical = PhysicalEnv(InspectStage(), np.random.default_rng(0))
+    yield physical
+    physical.close()
+
+
+def test_the_start_is_perceived_with_the_closed_boxs_contents_unseen(env):
+    env.reset(Inspect(["nok", "ok"]))
+    percept = env.stage.perceive()
+    assert percept.quantities["contents seen"] is None
+    assert percept.features == (False, False, False, "unknown")
+    assert env.state() == Inspect(["nok", "ok"]).start()
+
+
+def test_opening_the_lid_shows_the_contents_and_closing_hides_them(env):
+    env.reset(Inspect(["nok", "ok"]))
+    env.act("O")
+    assert env.stage.perceive().features == (False, False, True, "nok")
+    env.act("C")
+    assert env.stage.perceive().features == (False, False, False, "unknown")
+
+
+@pytest.mark.parametrize(
+    ("before", "action", "reason"),
+    [
+        ((), "C", "LID_CLOSED"),
+        (("O",), "MOV_OK", "LID_OPEN"),
+        ((), "REWIND_OK", "NOTHING_DOWN_THE_LINE"),
+        ((), "RETURN_NOK", "NO_OUTGOING_BOX"),
+    ],
+)
+def test_an_illegal_action_is_refused_from_what_the_sensors_say(env, before, action, reason):
+    env.reset(Inspect(["ok"]))
+    for step in before:
+        env.act(step)
+    result = env.stage.act(action)
+    assert result.status is SkillStatus.REFUSED
+    assert result.reason.startswith(reason)
+
+
+def test_a_box_carried_to_its_belt_and_sent_on_solves_the_instance_every_action_checked(env):
+    env.reset(Inspect(["ok"]))
+    assert env.act("MOV_OK").changed
+    assert env.stage.perceive().features == (True, True, False, "unknown")
+    assert env.act("NEXT").complete
+
+
+def test_the_carry_and_the_belts_run_bit_identically_from_the_same_reset(env):
+    runs = []
+    for _ in range(2):
+        env.reset(Inspect(["nok"]))
+        env.act("MOV_NOK")
+        runs.append(np.array(env.stage.scene.data.qpos))
+    assert np.array_equal(runs[0], runs[1])
+
+
+def test_more_boxes_than_the_incoming_belt_holds_are_beyond_the_scene(env):
+    with pytest.raises(BeyondSceneError, match="valid: 1 to 6 boxes"):
+        env.check(Inspect(["ok"] * 7))
+
+
+def test_inspect_has_no_focus_actions(env):
+    with pytest.raises(NoFocusActionsError):
+        env.stage.focus("NEXT")
