@@ -1,7 +1,7 @@
-"""The inspection cell on physics: belt arrival at the pick pose, lid skills seen by the camera.
+"""The inspection cell on physics: belt arrivals, lid skills, learning, held-out runs.
 
 Usage: ``MUJOCO_GL=egl python -m benchmarks.inspect_physics [--arrivals N] [--lids N]
-[--seed S]``.
+[--learn] [--held-out N] [--random N] [--seed S]``.
 
 * **Arrivals** (default 200): a cell of two boxes; the first is off the belts (as a
   carry leaves it), the queued one starts a random distance (uniform, up to
@@ -16,6 +16,15 @@ Usage: ``MUJOCO_GL=egl python -m benchmarks.inspect_physics [--arrivals N] [--li
   the hand closes it and the camera reads it again. Counted: perceived features equal
   to the truth (open with the contents seen, closed with them unseen); wall time of each
   lid action, perception included.
+* **Learn** (``--learn``): ``memory`` and ``reversing`` learning on both backends
+  (:func:`benchmarks.physics_runs.learn_on_both`): same policy, physical actions and
+  episodes, and the wall time per physical action.
+* **Held-out** (``--held-out N``): the memory-learned policy on ``N`` random instances of
+  1 to 6 boxes (sizes cycling 6, 5, ... 1) on physics, every action cross-checked.
+* **Random actions** (``--random N``): uniformly random task actions on random instances
+  of 1 to 6 boxes, every one cross-checked; mismatches counted.
+
+Learn, held-out and random runs have noisy sensors (:mod:`robot_model.noise`).
 """
 
 from __future__ import annotations
@@ -27,6 +36,7 @@ import time
 import mujoco
 import numpy as np
 
+from benchmarks.physics_runs import TimedEnv, held_out, learn_on_both, random_actions, wall_line
 from perception.box_inspection import CellView, read_cell
 from perception.levelled_camera import LevelledCamera
 from perception.objects import ObjectDetector
@@ -37,24 +47,19 @@ from scenes.inspect_layout import (
     IMAGE_SIZE,
     LEGEND,
     REGION,
-    box_centre,
-    hinge_and_lip,
-    lid_angle,
-    look_posture,
     slot,
 )
 from scenes.inspect_scene import InspectScene
-from scenes.inspect_skills import approach_lid
+from scenes.inspect_skills import work_lid
 from scenes.workbench import ROBOT_POSITION
-from skills.arm.lid import close_lid, open_lid
-from skills.arm.park import park
+from worlds.box_inspection import Inspect
 
 START_JITTER = 0.04
 """Largest offset of the queued box from its nominal place along the belt, metres."""
 SIDE_JITTER = 0.002
 """Largest offset of the queued box across the belt, metres."""
-OPEN_ANGLE = 1.2
-"""Angle the lid skill opens a lid by, radians."""
+MAX_BOXES = 6
+"""Largest held-out and random instance, boxes."""
 
 
 def _place(scene: InspectScene, body: str, position: np.ndarray) -> None:
@@ -106,19 +111,9 @@ def lids(runs: int) -> None:
     for run in range(runs):
         contents = ("ok", "nok")[run % 2]
         scene.arrange((contents, "ok"))
-        arms = scene.arms
         for opening in (True, False):
             began = time.perf_counter()
-            before = look()
-            hinge, lip = hinge_and_lip(box_centre(before))
-            park(arms)
-            approach_lid(arms, lip, "right")
-            if opening:
-                open_lid(arms, "right", hinge, lip, OPEN_ANGLE)
-            else:
-                angle = min(lid_angle(before.lid_top), np.pi / 2)
-                close_lid(arms, "right", hinge, lip, angle)
-            park(arms, posture=look_posture())
+            work_lid(scene.arms, look(), opening)
             seen = look()
             seconds.append(time.perf_counter() - began)
             truth = (False, False, True, contents) if opening else (False, False, False, "unknown")
@@ -136,6 +131,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--arrivals", type=int, default=200)
     parser.add_argument("--lids", type=int, default=10)
+    parser.add_argument("--learn", action="store_true")
+    parser.add_argument("--held-out", type=int, default=0)
+    parser.add_argument("--random", type=int, default=0)
     parser.add_argument("--seed", type=int, default=0)
     options = parser.parse_args()
     rng = np.random.default_rng(options.seed)
@@ -143,6 +141,20 @@ def main() -> None:
         arrivals(options.arrivals, rng)
     if options.lids:
         lids(options.lids)
+
+    def make() -> TimedEnv:
+        return TimedEnv("inspect", np.random.default_rng(options.seed))
+
+    def report(env: TimedEnv) -> None:
+        print(f"  {wall_line(env)}", flush=True)
+
+    if options.learn:
+        learn_on_both(Inspect, None, make, report)
+    if options.held_out:
+        sizes = [MAX_BOXES - k % MAX_BOXES for k in range(options.held_out)]
+        held_out(Inspect, None, sizes, rng, make, report)
+    if options.random:
+        random_actions(Inspect, None, options.random, (1, MAX_BOXES), rng, make, report)
 
 
 if __name__ == "__main__":

@@ -25,10 +25,11 @@ class TimedEnv(PhysicalEnv):
 
     Args:
         world: The registry name of the world.
+        noise: The generator of the sensor noise; ``None`` for ideal sensors.
     """
 
-    def __init__(self, world: str) -> None:
-        super().__init__(make_stage(world))
+    def __init__(self, world: str, noise: np.random.Generator | None = None) -> None:
+        super().__init__(make_stage(world), noise)
         self.seconds: list[float] = []
 
     def act(self, action: str) -> StepResult:

@@ -19,7 +19,7 @@ from perception.objects import ColourLegend, WorkRegion
 
 BELT_TOP = 0.40
 """Height of the rollers' tops above the floor, metres."""
-PICK_X = 0.42
+PICK_X = 0.44
 """Base x of the inspection position, metres."""
 OUT_X = 0.34
 """Base x of the outgoing belts' position 0, metres: nearer the robot than the
@@ -114,8 +114,12 @@ CELL_LOOK = CellLook(
     inspection=(PICK_X, BELT_Y["in"]),
     outgoing=((OUT_X, BELT_Y["ok"]), (OUT_X, BELT_Y["nok"])),
     closed_top=BELT_TOP + 2 * BOX_HALF[2] + 2 * LID_HALF_THICKNESS,
+    match_radius=0.05,
 )
-"""Where perception finds the cell's places (:func:`perception.box_inspection.read_cell`)."""
+"""Where perception finds the cell's places (:func:`perception.box_inspection.read_cell`).
+A box is at a place within 5 cm of it: a carried box lands up to 2.5 cm
+(:data:`CARRY_TOLERANCE`) from its target and a closed box's seen centre is about 1 cm
+off towards the wall the camera sees more of; places are 16 cm or more apart."""
 
 
 def box_centre(view: CellView) -> np.ndarray:

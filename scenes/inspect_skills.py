@@ -94,6 +94,9 @@ def carry_box(arms: Arms, start: np.ndarray, target: np.ndarray) -> ArmResult:
 
 OPEN_ANGLE = 1.2
 """Angle the lid skill opens a lid by, radians (the stiff hinge stops it a little short)."""
+CLOSE_REACH = 0.95
+"""Lid angle the hand reaches the edge of from the front, radians (a lid opened to about
+1.1 rad is out of its reach from above)."""
 LID_SIDE = "right"
 """The hand that works the lids."""
 BELT_WAIT = 4.0
@@ -121,7 +124,7 @@ def work_lid(arms: Arms, view: CellView, opening: bool) -> ArmResult:
         swing = partial(open_lid, arms, LID_SIDE, hinge, lip, OPEN_ANGLE)
     else:
         angle = min(lid_angle(view.lid_top), np.pi / 2)
-        swing = partial(close_lid, arms, LID_SIDE, hinge, lip, angle)
+        swing = partial(_close, arms, hinge, lip, angle)
     return _in_turn(
         [
             lambda: park(arms),
@@ -130,6 +133,16 @@ def work_lid(arms: Arms, view: CellView, opening: bool) -> ArmResult:
             lambda: park(arms, posture=look_posture()),
         ]
     )
+
+
+def _close(arms: Arms, hinge: np.ndarray, lip: np.ndarray, angle: float) -> ArmResult:
+    """Close a lid open by ``angle``; where the hand does not reach its edge that high,
+    come down on it at :data:`CLOSE_REACH` instead (the hand meets the lid above that and
+    pushes it down from there)."""
+    result = close_lid(arms, LID_SIDE, hinge, lip, angle)
+    if result.failure is ArmFailure.UNREACHABLE and angle > CLOSE_REACH:
+        result = close_lid(arms, LID_SIDE, hinge, lip, CLOSE_REACH)
+    return result
 
 
 class _WaitPhase:
