@@ -5,7 +5,9 @@ boxes (``box``), lids (``lid``) and contents (``ok``, ``nok``). :func:`read_cell
 places them: a box is *at* a place when its centre lies within
 :attr:`CellLook.match_radius` of it; the lid of the box at the inspection position is
 *open* when its top stands :attr:`CellLook.open_rise` above a closed lid's top
-(:attr:`CellLook.closed_top`: a closed lid lies flat on its box); contents are *seen*
+(:attr:`CellLook.closed_top`: a closed lid lies flat on its box), or when no lid is seen
+over the box at all (a lid opened to about 0.65 rad stands edge-on to the head camera; a
+closed one lies flat, face up, and is always seen); contents are *seen*
 when a contents object lies inside that box's footprint, which only an open lid
 allows. The features come from the world's own feature function,
 :func:`worlds.box_inspection.inspect_features`.
@@ -98,6 +100,6 @@ def read_cell(objects: Sequence[SeenObject], look: CellLook) -> CellView:
             item.name for item in objects if item.name in CONTENTS and box.covers(item.position)
         ]
         contents = inside[0] if len(inside) == 1 else None
-    lid_open = lid is not None and lid.top >= look.closed_top + look.open_rise
+    lid_open = box is not None and (lid is None or lid.top >= look.closed_top + look.open_rise)
     at_outgoing = any(b is not None for b in outgoing)
     return CellView(box is not None, at_outgoing, lid_open, contents, box, lid, outgoing)

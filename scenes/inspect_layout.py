@@ -24,9 +24,10 @@ PICK_X = 0.44
 OUT_X = 0.34
 """Base x of the outgoing belts' position 0, metres: nearer the robot than the
 inspection position, where both hands reach a box on either outgoing belt."""
-PITCH = 0.24
-"""Distance between neighbouring box positions along a belt, metres (a box at an outgoing
-position 1 stands clear of the inspection box's far end along x)."""
+PITCH = 0.30
+"""Distance between neighbouring box positions along a belt, metres (the lid's lip of a box
+at an outgoing position 1 stands clear of the camera's work region beyond the inspection
+box: at 0.24 m the two lids were seen as one)."""
 BELT_Y = {"in": 0.0, "ok": 0.16, "nok": -0.16}
 """Base y of each belt's axis, metres."""
 BELT_END = PICK_X + 5.5 * PITCH

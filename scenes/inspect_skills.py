@@ -123,7 +123,8 @@ def work_lid(arms: Arms, view: CellView, opening: bool) -> ArmResult:
     if opening:
         swing = partial(open_lid, arms, LID_SIDE, hinge, lip, OPEN_ANGLE)
     else:
-        angle = min(lid_angle(view.lid_top), np.pi / 2)
+        seen = CLOSE_REACH if view.lid_top is None else lid_angle(view.lid_top)
+        angle = min(seen, np.pi / 2)
         swing = partial(_close, arms, hinge, lip, angle)
     return _in_turn(
         [

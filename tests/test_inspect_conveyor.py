@@ -15,7 +15,7 @@ def test_next_brings_the_queued_box_to_the_pick_pose_by_the_light_barrier(scene)
     scene.arrange(("ok", "nok"))
     clear_inspection(scene)
     seconds = scene.run_conveyor("next")
-    assert 1.0 < seconds < 2.5
+    assert 1.5 < seconds < 3.0
     error = np.linalg.norm(position(scene, "box_1") - slot("in", 0))
     assert error < ARRIVAL_TOLERANCE
 

@@ -44,3 +44,10 @@ def test_each_outgoing_position_reports_the_box_seen_there():
     ok_box, nok_box = view.outgoing_boxes
     assert ok_box is None
     assert nok_box is not None and nok_box.position[1] == -0.165
+
+
+def test_a_box_with_no_lid_seen_over_it_reads_open():
+    objects = [seen("box", 0.42, 0.0, 0.48), seen("ok", 0.45, 0.0, 0.445, half=0.02)]
+    view = read_cell(objects, LOOK)
+    assert view.features == (False, False, True, "ok")
+    assert view.lid_top is None
