@@ -30,8 +30,6 @@ at an outgoing position 1 stands clear of the camera's work region beyond the in
 box: at 0.24 m the two lids were seen as one)."""
 BELT_Y = {"in": 0.0, "ok": 0.16, "nok": -0.16}
 """Base y of each belt's axis, metres."""
-BELT_END = PICK_X + 5.5 * PITCH
-"""Far end of every belt, base x, metres (room for six boxes)."""
 ROLLER_RADIUS = 0.015
 """Radius of a roller, metres."""
 ROLLER_SPACING = 0.04
@@ -64,6 +62,9 @@ BOX_MASS = 0.75
 over backwards under the lid skill's push instead of its lid opening)."""
 MAX_BOXES = 6
 """Most boxes a scene holds."""
+BELT_END = OUT_X + (MAX_BOXES + 0.5) * PITCH
+"""Far end of every belt, base x, metres: room for all the boxes down one outgoing belt
+(positions 1 to :data:`MAX_BOXES`)."""
 BEAM_REACH = 0.10
 """A light barrier is broken when its ray meets something nearer than this, metres."""
 BEAM_LEAD = 0.0015
