@@ -86,10 +86,10 @@ class InspectStage:
     video_cameras: tuple[str, ...] = ()
     """No fixed scene camera: videos frame the cell from the robot's base."""
     video_view: ClassVar[Mapping[str, float]] = MappingProxyType(
-        {"distance": 1.6, "elevation": -35.0, "azimuth": -150.0}
+        {"distance": 2.2, "elevation": -48.0, "azimuth": 145.0}
     )
-    """The video camera's distance (m), elevation and azimuth (degrees): from beside and
-    behind the robot, looking down over its shoulder at the belts' near ends."""
+    """The video camera's distance (m), elevation and azimuth (degrees): from beyond the
+    belts' far side, looking down across them at the robot, which faces the camera."""
 
     def __init__(self) -> None:
         self.scene: InspectScene | None = None
