@@ -164,6 +164,9 @@ class _WaitPhase:
 def press_button(arms: Arms, button: str, belts_stopped: Callable[[], bool]) -> ArmResult:
     """Press a panel button with the hand on its side and wait for the belts to stop.
 
+    The hand goes to the button straight from the looking posture (arms spread): through
+    the ready posture it swept an open lid of the inspection box over its contents.
+
     Args:
         arms: The arm controller.
         button: One of :data:`scenes.inspect_layout.BUTTONS`.
@@ -175,7 +178,6 @@ def press_button(arms: Arms, button: str, belts_stopped: Callable[[], bool]) -> 
     cap = np.array([x, y, BUTTON_TOP])
     return _in_turn(
         [
-            lambda: park(arms),
             lambda: press(arms, side, cap, BUTTON_TRAVEL),
             lambda: run_phases(arms, [_WaitPhase(belts_stopped)], BELT_WAIT),
             lambda: park(arms, posture=look_posture()),
