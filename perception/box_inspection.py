@@ -5,7 +5,9 @@ boxes (``box``), lids (``lid``) and contents (``ok``, ``nok``). :func:`read_cell
 places them: a box is *at* a place when its centre lies within
 :attr:`CellLook.match_radius` of it; the lid of the box at the inspection position is
 *open* when its top stands :attr:`CellLook.open_rise` above a closed lid's top
-(:attr:`CellLook.closed_top`: a closed lid lies flat on its box); contents are *seen*
+(:attr:`CellLook.closed_top`: a closed lid lies flat on its box), or when no lid is seen
+over the box at all (a lid opened to about 0.65 rad stands edge-on to the head camera; a
+closed one lies flat, face up, and is always seen); contents are *seen*
 when a contents object lies inside that box's footprint, which only an open lid
 allows. The features come from the world's own feature function,
 :func:`worlds.box_inspection.inspect_features`.
@@ -52,6 +54,8 @@ class CellView:
         contents: The contents seen inside the inspection box, or ``None``.
         inspection_box: The box seen at the inspection position, or ``None``.
         lid: That box's lid as seen (the highest lid over it), or ``None``.
+        outgoing_boxes: The box seen at each outgoing position 0 (in
+            :attr:`CellLook.outgoing`'s order), or ``None`` where none is seen.
     """
 
     box_at_inspection: bool
@@ -60,6 +64,7 @@ class CellView:
     contents: str | None
     inspection_box: SeenObject | None
     lid: SeenObject | None
+    outgoing_boxes: tuple[SeenObject | None, ...] = ()
 
     @property
     def lid_top(self) -> float | None:
@@ -83,7 +88,10 @@ def read_cell(objects: Sequence[SeenObject], look: CellLook) -> CellView:
     boxes = [item for item in objects if item.name == "box"]
     at_inspection = [b for b in boxes if _near(b, look.inspection, look.match_radius)]
     box = at_inspection[0] if at_inspection else None
-    outgoing = any(_near(b, place, look.match_radius) for b in boxes for place in look.outgoing)
+    outgoing = tuple(
+        next((b for b in boxes if _near(b, place, look.match_radius)), None)
+        for place in look.outgoing
+    )
     lid, contents = None, None
     if box is not None:
         lids = [item for item in objects if item.name == "lid" and box.covers(item.position)]
@@ -92,5 +100,6 @@ def read_cell(objects: Sequence[SeenObject], look: CellLook) -> CellView:
             item.name for item in objects if item.name in CONTENTS and box.covers(item.position)
         ]
         contents = inside[0] if len(inside) == 1 else None
-    lid_open = lid is not None and lid.top >= look.closed_top + look.open_rise
-    return CellView(box is not None, outgoing, lid_open, contents, box, lid)
+    lid_open = box is not None and (lid is None or lid.top >= look.closed_top + look.open_rise)
+    at_outgoing = any(b is not None for b in outgoing)
+    return CellView(box is not None, at_outgoing, lid_open, contents, box, lid, outgoing)
