@@ -1,7 +1,7 @@
 """No drift: the base's pose error over many random actions with sensor noise on.
 
 Usage: ``MUJOCO_GL=egl python -m benchmarks.drift [--worlds W,...] [--actions N]
-[--seed S] [--perceive] [--noise off] [--json]``.
+[--seed S] [--perceive] [--noise off] [--progress K] [--json]``.
 
 For every world with a MuJoCo scene (or ``--worlds``) it draws a random instance and
 performs ``--actions`` random physical actions of the world, one after the other in one
@@ -13,7 +13,8 @@ action, so these bound its real pose error from below, and an error past half a 
 would put it on another tile. ``--perceive`` runs every action through the physics env
 with the cross-check against the symbolic model (slower), and counts mismatches; without
 it the stage's skills run alone. Prints the error distribution (median, 99th percentile,
-max) per world.
+max) per world; ``--progress K`` also prints the figures so far every K actions (a long
+run's log then tells how far it got).
 """
 
 from __future__ import annotations
@@ -38,8 +39,11 @@ from worlds.registry import get_world
 SIZE = 6
 
 
-def drift_run(world: str, actions: int, seed: int, perceive: bool, noise: bool) -> dict[str, Any]:
-    """Perform ``actions`` random actions in a random instance of ``world``."""
+def drift_run(
+    world: str, actions: int, seed: int, perceive: bool, noise: bool, progress: int = 0
+) -> dict[str, Any]:
+    """Perform ``actions`` random actions in a random instance of ``world``; every
+    ``progress`` actions (0: never) print the figures so far."""
     rng = np.random.default_rng(seed)
     cls = get_world(world)
     instance = cls.random(rng, SIZE)
@@ -62,10 +66,20 @@ def drift_run(world: str, actions: int, seed: int, perceive: bool, noise: bool) 
                     break
         except SceneError as error:
             mismatches.append(f"action {index}: {error}")
+            if progress:
+                print(f"{world} mismatch {mismatches[-1]}", flush=True)
             env.reset(instance)  # start afresh: the robot was put down again
         position, heading = base_pose_error(scene.model, scene.data)
         positions.append(position)
         headings.append(heading)
+        if progress and len(positions) % progress == 0:
+            print(
+                f"{world} after {len(positions)} actions: mismatches {len(mismatches)}, "
+                f"position error {_distribution(positions)} m, "
+                f"heading error {_distribution(headings)} deg, "
+                f"{time.perf_counter() - began:.0f} s wall",
+                flush=True,
+            )
     env.close()
     wall = time.perf_counter() - began
     return {
@@ -102,11 +116,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--perceive", action="store_true", help="cross-check every action")
     parser.add_argument("--noise", choices=("on", "off"), default="on")
+    parser.add_argument("--progress", type=int, default=0, help="print figures every K actions")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
     worlds = args.worlds.split(",") if args.worlds else scene_worlds()
     rows = [
-        drift_run(w, args.actions, args.seed, args.perceive, args.noise == "on") for w in worlds
+        drift_run(w, args.actions, args.seed, args.perceive, args.noise == "on", args.progress)
+        for w in worlds
     ]
     if args.json:
         print(json.dumps(rows, indent=2))
