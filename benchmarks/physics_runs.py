@@ -25,10 +25,11 @@ class TimedEnv(PhysicalEnv):
 
     Args:
         world: The registry name of the world.
+        noise: The generator of the sensor noise; ``None`` for ideal sensors.
     """
 
-    def __init__(self, world: str) -> None:
-        super().__init__(make_stage(world))
+    def __init__(self, world: str, noise: np.random.Generator | None = None) -> None:
+        super().__init__(make_stage(world), noise)
         self.seconds: list[float] = []
 
     def act(self, action: str) -> StepResult:
@@ -117,10 +118,44 @@ def random_actions(
     A mismatch (or a failed skill) is counted and the run goes on with a new instance.
     """
     env = make()
-    mismatches, done = [], 0
+    done, mismatches = random_episodes(
+        env,
+        lambda: world.random(rng, int(rng.integers(sizes[0], sizes[1] + 1)), variant),
+        count,
+        rng,
+        episode_actions,
+    )
+    print(f"random {world.name} {variant}: {done} actions, {len(mismatches)} mismatches")
+    for mismatch in mismatches[:5]:
+        print(f"  {mismatch}")
+    report(env)
+    env.close()
+
+
+def random_episodes(
+    env: PhysicalEnv,
+    draw: Callable[[], World[Any]],
+    count: int,
+    rng: np.random.Generator,
+    episode_actions: int = 20,
+) -> tuple[int, list[str]]:
+    """Perform ``count`` random actions (physical and focus) on ``env``, every one
+    cross-checked, in episodes of ``episode_actions`` on instances from ``draw``.
+
+    A mismatch (or a failed skill) is counted and the run goes on with a new instance.
+
+    Returns:
+        The actions performed and the mismatch messages.
+    """
+    mismatches: list[str] = []
+    done = 0
     while done < count:
-        instance = world.random(rng, int(rng.integers(sizes[0], sizes[1] + 1)), variant)
-        env.reset(instance)
+        instance = draw()
+        try:
+            env.reset(instance)
+        except SceneError as error:
+            mismatches.append(f"reset of {instance.to_json()}: {error}")
+            continue
         names = [action.name for action in instance.actions]
         for _ in range(min(episode_actions, count - done)):
             action = names[int(rng.integers(len(names)))]
@@ -128,11 +163,7 @@ def random_actions(
             try:
                 env.act(action)
             except SceneError as error:
-                mismatches.append(str(error))
+                mismatches.append(f"{instance.to_json()}: {error}")
                 break
         print(f"  {done} random actions, {len(mismatches)} mismatches so far", flush=True)
-    print(f"random {world.name} {variant}: {done} actions, {len(mismatches)} mismatches")
-    for mismatch in mismatches[:5]:
-        print(f"  {mismatch}")
-    report(env)
-    env.close()
+    return done, mismatches

@@ -21,7 +21,13 @@ import numpy as np
 from perception.camera import CameraRenderer, camera_points
 from perception.colour import colour_mask
 from perception.errors import UnknownSensorError
-from perception.kinematics import Transform, camera_in_base, chain_joints, rotation_matrix
+from perception.kinematics import (
+    Transform,
+    camera_in_base,
+    chain_joints,
+    encoder_readings,
+    rotation_matrix,
+)
 from robot_model import noise
 from robot_model.noise import yaw_rotation
 
@@ -130,7 +136,7 @@ class HeadViews:
 
     def camera_pose(self, data: mujoco.MjData, camera: str) -> Transform:
         """Return the pose of ``camera`` (full name) in the base frame, from the encoders."""
-        joints = {joint: float(data.sensordata[index]) for joint, index in self._encoders.items()}
+        joints = encoder_readings(self.model, data, self._encoders)
         return camera_in_base(self.model, camera, self._base, joints)
 
     def points(self, data: mujoco.MjData, specs: Sequence[MarkerSpec]) -> dict[str, np.ndarray]:

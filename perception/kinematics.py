@@ -3,7 +3,8 @@
 A camera on the head sees points in its own frame; perception needs them in the base
 frame. The transform comes from the model's fixed body offsets and the joint readings
 of the chain between the base and the camera (head pan and tilt encoders, the torso
-lift), never from the simulator's world poses of the bodies.
+lift), never from the simulator's world poses of the bodies; the readings pass through
+the sensor noise in force (:func:`encoder_readings`).
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ import mujoco
 import numpy as np
 
 from perception.errors import UnknownSensorError
+from robot_model.noise import joint_readings
 
 
 @dataclass(frozen=True)
@@ -82,6 +84,26 @@ def _chain(model: mujoco.MjModel, camera: str, base_body: str) -> list[int]:
 def _joints(model: mujoco.MjModel, body: int) -> range:
     start = int(model.body_jntadr[body])
     return range(start, start + int(model.body_jntnum[body])) if start >= 0 else range(0)
+
+
+def encoder_readings(
+    model: mujoco.MjModel, data: mujoco.MjData, addresses: Mapping[str, int]
+) -> dict[str, float]:
+    """Return the encoder reading of each joint (radians or metres) as the sensors in
+    force report them.
+
+    Args:
+        model: The compiled model (joint types).
+        data: The simulation data.
+        addresses: Sensor-data address of each joint's encoder, by joint name.
+    """
+    names = list(addresses)
+    prismatic = np.array(
+        [model.jnt_type[model.joint(name).id] == mujoco.mjtJoint.mjJNT_SLIDE for name in names],
+        dtype=bool,
+    )
+    readings = joint_readings(data.sensordata[list(addresses.values())], prismatic)
+    return {name: float(value) for name, value in zip(names, readings, strict=True)}
 
 
 def camera_in_base(
@@ -154,5 +176,5 @@ class EncoderChain:
 
     def pose(self, data: mujoco.MjData) -> Transform:
         """Return the camera-to-base transform at the current encoder readings."""
-        joints = {joint: float(data.sensordata[index]) for joint, index in self._addresses.items()}
+        joints = encoder_readings(self.model, data, self._addresses)
         return camera_in_base(self.model, self.camera, self.base_body, joints)

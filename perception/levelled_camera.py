@@ -18,7 +18,13 @@ import numpy as np
 
 from perception.camera import CameraRenderer, camera_points
 from perception.errors import UnknownSensorError
-from perception.kinematics import Transform, camera_in_base, chain_joints, rotation_matrix
+from perception.kinematics import (
+    Transform,
+    camera_in_base,
+    chain_joints,
+    encoder_readings,
+    rotation_matrix,
+)
 
 
 @dataclass(frozen=True)
@@ -115,7 +121,7 @@ class LevelledCamera:
 
     def pose(self, data: mujoco.MjData) -> Transform:
         """Return the camera's pose in the levelled base frame, from encoders and IMU."""
-        joints = {joint: float(data.sensordata[a]) for joint, a in self._encoders.items()}
+        joints = encoder_readings(self.model, data, self._encoders)
         level = Transform(self.level(data), np.zeros(3))
         return level.compose(camera_in_base(self.model, self.camera, self._base, joints))
 

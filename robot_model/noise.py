@@ -3,15 +3,18 @@
 MuJoCo's sensors are ideal. A :class:`SensorNoise` turns each reading into what a real
 sensor of the stated datasheet magnitudes (:class:`NoiseSpec`, docs/noise.md) would
 report: wheel encoders quantised to their counts, an IMU whose heading drifts with its
-gyro's bias and white noise, range finders with Gaussian error, and RGB and depth
-images with pixel noise. Every draw comes from the model's own
-:class:`numpy.random.Generator`, in reading order, so a run is bit-identical for a given
-seed.
+gyro's bias and white noise, range finders with Gaussian error, RGB and depth images
+with pixel noise, joint encoders of the arms, head, torso and grippers with output
+noise and quantisation, and fingertip touch sensors with Gaussian force noise. Every
+draw comes from the model's own :class:`numpy.random.Generator`, in reading order, so a
+run is bit-identical for a given seed.
 
-The sensor-read layer (``skills.base.io.BaseIO``, ``perception.camera.CameraRenderer``
-and the head views' IMU levelling) asks :func:`active` for the model in force; the
-physics env makes its model active with :func:`sensing` while it runs a reset, an
-action or a perception, and ``None`` (ideal sensors) is the default everywhere else.
+The sensor-read layer (``skills.base.io.BaseIO``, ``skills.arm.io.ArmIO``,
+``perception.camera.CameraRenderer``, the camera chains' encoders
+(``perception.kinematics.encoder_readings``) and the head views' IMU levelling) asks
+:func:`active` for the model in force; the physics env makes its model active with
+:func:`sensing` while it runs a reset, an action or a perception, and ``None`` (ideal
+sensors) is the default everywhere else.
 """
 
 from __future__ import annotations
@@ -44,6 +47,12 @@ class NoiseSpec:
         depth_sigma: Standard deviation of a depth pixel, metres (a time-of-flight
             depth camera's random error).
         depth_sigma_relative: Further standard deviation per metre of depth, a fraction.
+        joint_encoder_counts: Counts per revolution of a joint's absolute encoder (arms,
+            head, and the drive screws of the torso lift and the grippers).
+        joint_encoder_sigma: Standard deviation of a joint encoder's output noise, rad.
+        screw_lead: Travel per turn of the screws driving the torso lift and the
+            gripper fingers, metres (their encoders turn with the screw).
+        touch_sigma: Standard deviation of a fingertip force reading, newtons.
     """
 
     encoder_counts: int = 4096
@@ -53,10 +62,17 @@ class NoiseSpec:
     rgb_sigma: float = 2.0
     depth_sigma: float = 0.017
     depth_sigma_relative: float = 0.001
+    joint_encoder_counts: int = 16384
+    joint_encoder_sigma: float = math.radians(0.06)
+    screw_lead: float = 0.004
+    touch_sigma: float = 1.0 / 320.0
 
     def __post_init__(self) -> None:
-        if self.encoder_counts < 1:
-            raise NoiseError(f"encoder_counts must be positive, got {self.encoder_counts}")
+        for name in ("encoder_counts", "joint_encoder_counts"):
+            if getattr(self, name) < 1:
+                raise NoiseError(f"{name} must be positive, got {getattr(self, name)}")
+        if self.screw_lead <= 0:
+            raise NoiseError(f"screw_lead must be positive, got {self.screw_lead}")
         for name in (
             "gyro_bias",
             "gyro_noise_density",
@@ -64,6 +80,8 @@ class NoiseSpec:
             "rgb_sigma",
             "depth_sigma",
             "depth_sigma_relative",
+            "joint_encoder_sigma",
+            "touch_sigma",
         ):
             if getattr(self, name) < 0:
                 raise NoiseError(f"{name} must not be negative, got {getattr(self, name)}")
@@ -142,6 +160,30 @@ class SensorNoise:
         count = 2.0 * math.pi / self.spec.encoder_counts
         return math.floor(angle / count) * count
 
+    def joint_encoder(self, position: np.ndarray, prismatic: np.ndarray) -> np.ndarray:
+        """Return joint encoder readings: output noise, then quantised to whole counts.
+
+        Args:
+            position: True joint positions, shape (n,): radians for a hinge, metres for
+                a slide.
+            prismatic: Shape (n,) booleans, True where the joint slides; a slide's encoder
+                turns with its drive screw (``spec.screw_lead`` per turn).
+
+        Returns:
+            The readings, shape (n,), in the joints' units.
+        """
+        spec = self.spec
+        scale = np.where(prismatic, spec.screw_lead / (2.0 * math.pi), 1.0)
+        angle = position / scale + self.rng.normal(0.0, spec.joint_encoder_sigma, position.shape)
+        count = 2.0 * math.pi / spec.joint_encoder_counts
+        return np.rint(angle / count) * count * scale
+
+    def touch(self, forces: np.ndarray) -> np.ndarray:
+        """Return fingertip force readings of ``forces`` (shape (n,), newtons), each with
+        Gaussian noise, never below 0."""
+        noise = self.rng.normal(0.0, self.spec.touch_sigma, forces.shape)
+        return np.maximum(forces + noise, 0.0)
+
     def imu_heading_error(self, time: float) -> float:
         """Advance the heading error to simulated ``time`` (seconds) and return it, radians."""
         elapsed = 0.0 if self._time is None else max(0.0, time - self._time)
@@ -189,6 +231,20 @@ def sensing(noise: SensorNoise | None) -> Iterator[None]:
         yield
     finally:
         _ACTIVE.reset(token)
+
+
+def joint_readings(position: np.ndarray, prismatic: np.ndarray) -> np.ndarray:
+    """Return joint encoder readings of ``position`` (shape (n,); radians for a hinge,
+    metres where ``prismatic``) as the sensors in force report them."""
+    model = active()
+    return position if model is None else model.joint_encoder(position, prismatic)
+
+
+def touch_readings(forces: np.ndarray) -> np.ndarray:
+    """Return fingertip force readings of ``forces`` (shape (n,), newtons) as the
+    sensors in force report them."""
+    model = active()
+    return forces if model is None else model.touch(forces)
 
 
 def yaw_rotation(angle: float) -> np.ndarray:

@@ -7,7 +7,15 @@ import math
 import numpy as np
 import pytest
 
-from robot_model.noise import NoiseError, NoiseSpec, SensorNoise, active, sensing
+from robot_model.noise import (
+    NoiseError,
+    NoiseSpec,
+    SensorNoise,
+    active,
+    joint_readings,
+    sensing,
+    touch_readings,
+)
 
 
 def test_encoders_read_whole_counts_of_the_stated_resolution() -> None:
@@ -35,6 +43,44 @@ def test_the_heading_error_drifts_with_simulated_time_until_corrected_or_restart
     noise.imu_heading_error(205.0)
     noise.restart()
     assert noise.imu_heading_error(0.0) == 0.0
+
+
+def test_joint_encoders_read_whole_counts_with_the_stated_output_noise() -> None:
+    noise = SensorNoise(np.random.default_rng(5))
+    count = 2 * math.pi / 16384
+    hinges = noise.joint_encoder(np.full(4000, 0.5), np.zeros(4000, dtype=bool))
+    np.testing.assert_allclose(hinges / count, np.rint(hinges / count), atol=1e-9)
+    assert hinges.std() == pytest.approx(math.radians(0.06), rel=0.1)
+    assert abs(hinges.mean() - 0.5) < 1e-4
+
+
+def test_a_sliding_joint_reads_the_counts_of_its_drive_screw() -> None:
+    spec = NoiseSpec(joint_encoder_sigma=0.0)
+    noise = SensorNoise(np.random.default_rng(6), spec)
+    step = spec.screw_lead / spec.joint_encoder_counts
+    reading = noise.joint_encoder(np.array([10.4 * step, 0.2]), np.array([True, False]))
+    assert reading[0] == pytest.approx(10 * step)
+    assert reading[1] == pytest.approx(round(0.2 / (2 * math.pi / 16384)) * 2 * math.pi / 16384)
+
+
+def test_fingertip_forces_get_the_stated_noise_and_never_read_below_zero() -> None:
+    noise = SensorNoise(np.random.default_rng(8))
+    pressed = noise.touch(np.full(4000, 2.0))
+    assert pressed.std() == pytest.approx(1 / 320, rel=0.1)
+    assert noise.touch(np.zeros(4000)).min() == 0.0
+
+
+def test_joint_and_touch_readings_are_exact_without_noise_and_noisy_inside_sensing() -> None:
+    position, forces = np.array([0.3, 0.01]), np.array([0.0, 1.5])
+    prismatic = np.array([False, True])
+    assert joint_readings(position, prismatic) is position
+    assert touch_readings(forces) is forces
+    with sensing(SensorNoise(np.random.default_rng(9))):
+        noisy = joint_readings(position, prismatic)
+        pressed = touch_readings(forces)
+    assert not np.array_equal(noisy, position)
+    np.testing.assert_allclose(noisy, position, atol=0.005)
+    assert pressed[1] != 1.5
 
 
 def test_images_get_pixel_noise_growing_with_depth() -> None:
@@ -68,3 +114,7 @@ def test_noise_is_in_force_only_inside_sensing() -> None:
 def test_a_negative_magnitude_is_refused() -> None:
     with pytest.raises(NoiseError, match="range_sigma"):
         NoiseSpec(range_sigma=-0.1)
+    with pytest.raises(NoiseError, match="joint_encoder_counts"):
+        NoiseSpec(joint_encoder_counts=0)
+    with pytest.raises(NoiseError, match="screw_lead"):
+        NoiseSpec(screw_lead=0.0)

@@ -6,8 +6,9 @@ import pytest
 
 from perception.errors import UnknownSensorError
 from perception.head_views import HeadViews
-from perception.kinematics import EncoderChain
+from perception.kinematics import EncoderChain, encoder_readings
 from robot_model.home import ROBOT_PREFIX
+from robot_model.noise import SensorNoise, sensing
 from scenes.two_rooms import HEAD_CAMERAS, compile_scene
 from worlds.two_rooms import TwoRooms
 
@@ -52,3 +53,20 @@ def test_an_encoder_chain_of_a_missing_camera_is_an_unknown_sensor():
     scene = compile_scene(TwoRooms("east-west", ((2, 2), (2, 2)), 0, (3, 1), (0, 0), "NE"))
     with pytest.raises(UnknownSensorError, match="no camera"):
         EncoderChain(scene.model, ROBOT_PREFIX + "chin_camera", ROBOT_PREFIX + "base")
+
+
+def test_encoder_readings_are_the_joints_positions_and_pass_through_the_noise_in_force():
+    scene = compile_scene(TwoRooms("east-west", ((2, 2), (2, 2)), 0, (3, 1), (0, 0), "NE"))
+    model, data = scene.model, scene.data
+    for joint, value in (("head_pan", -0.4), ("torso_lift", 0.1)):
+        data.qpos[model.joint(ROBOT_PREFIX + joint).qposadr[0]] = value
+    mujoco.mj_forward(model, data)
+    names = [ROBOT_PREFIX + "head_pan", ROBOT_PREFIX + "torso_lift"]
+    addresses = {name: int(model.sensor(name + "_encoder").adr[0]) for name in names}
+    exact = encoder_readings(model, data, addresses)
+    assert exact == pytest.approx(dict(zip(names, (-0.4, 0.1), strict=True)), abs=1e-9)
+    with sensing(SensorNoise(np.random.default_rng(0))):
+        noisy = encoder_readings(model, data, addresses)
+    assert noisy != exact
+    assert noisy[names[0]] == pytest.approx(-0.4, abs=0.005)
+    assert noisy[names[1]] == pytest.approx(0.1, abs=1e-5)

@@ -1,16 +1,23 @@
 """Sensor and actuator access of the two arms and grippers, by addresses resolved once.
 
 Everything an arm controller may know goes through this class: joint encoders, gripper finger
-encoders and fingertip touch sensors. It never reads body poses or contacts.
+encoders and fingertip touch sensors. It never reads body poses or contacts. Readings pass
+through the sensor noise in force (:func:`robot_model.noise.active`), if any.
 """
 
 import mujoco
 import numpy as np
 
+from robot_model.noise import joint_readings, touch_readings
 from robot_model.specs import ARM_JOINT_SUFFIXES
 from skills.arm.ik import SIDES
 from skills.base.io import actuator_id, sensor_address
 from skills.errors import SkillParameterError
+
+_HINGES = np.zeros(len(SIDES) * len(ARM_JOINT_SUFFIXES), dtype=bool)
+"""Every arm joint is a hinge."""
+_SLIDE = np.ones(1, dtype=bool)
+"""The torso lift and a gripper's finger slide."""
 
 
 class ArmIO:
@@ -59,21 +66,23 @@ class ArmIO:
 
     def joint_positions(self) -> np.ndarray:
         """Returns the arm joint encoder readings, shape (14,), in radians."""
-        return np.array(self.data.sensordata[self._encoders])
+        return joint_readings(self.data.sensordata[self._encoders], _HINGES)
 
     def torso_lift(self) -> float:
         """Returns the torso lift encoder reading, in metres."""
-        return float(self.data.sensordata[self._torso_encoder])
+        return self._slide(self._torso_encoder)
 
     def gripper_opening(self, side: str) -> float:
         """Returns the travel of one finger of a gripper from closed, in metres."""
-        return float(self.data.sensordata[self._gripper_encoders[side]])
+        return self._slide(self._gripper_encoders[side])
+
+    def _slide(self, address: int) -> float:
+        return float(joint_readings(self.data.sensordata[[address]], _SLIDE)[0])
 
     def fingertip_forces(self, side: str) -> tuple[float, float]:
         """Returns the normal forces on the two fingertip touch sensors of a hand, in newtons."""
-        a, b = self._touch[side]
-        sensordata = self.data.sensordata
-        return float(sensordata[a]), float(sensordata[b])
+        a, b = touch_readings(self.data.sensordata[list(self._touch[side])])
+        return float(a), float(b)
 
     def command_joints(self, ctrl: np.ndarray) -> None:
         """Sets the arm joint position commands, shape (14,), in radians (clipped to range)."""
