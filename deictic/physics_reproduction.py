@@ -20,6 +20,7 @@ import numpy as np
 
 from deictic.filming import film
 from deictic.jobs import LearnedRun, evaluate_job, job_seed, learn_job, merge_reports
+from deictic.outputs import OutputSet
 from deictic.runner import Job, run_jobs
 from learner.held_out_sets import held_out
 from learner.policy import Policy
@@ -176,9 +177,13 @@ def film_runs(settings: Settings, policies: list[tuple[Policy, str]]) -> list[di
 
 
 def film_job(policy: Policy, instance: World, out: Path, noise: bool, seed: int) -> dict:
-    """Film ``policy`` on ``instance`` into ``out``; return what was filmed."""
+    """Film ``policy`` on ``instance`` into ``out`` (through a temporary file beside it,
+    renamed into place when the film is complete; a film of an earlier run is replaced);
+    return what was filmed."""
     rng = np.random.default_rng(job_seed(seed, f"film {policy.world}")) if noise else None
-    run, frames = film(policy, instance, out, (320, 240), noise=rng)
+    with OutputSet.single_file(out, force=True) as outputs:
+        run, frames = film(policy, instance, outputs.temporary(out.name), (320, 240), noise=rng)
+        outputs.commit()
     return {"world": policy.world, "file": str(out), "frames": frames, "solved": run.solved}
 
 

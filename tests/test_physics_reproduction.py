@@ -3,12 +3,15 @@
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 
 import pytest
 
+from deictic import physics_reproduction
 from deictic.cli import main
 from deictic.jobs import LearnedRun, learn_job
 from deictic.physics_reproduction import (
+    film_job,
     format_report,
     held_out_sample,
     learning_row,
@@ -88,3 +91,40 @@ def test_the_held_out_sample_is_drawn_by_the_seed_without_repeats() -> None:
 def test_bad_physics_arguments_are_one_line_errors(argv, message, capsys) -> None:
     assert main(["reproduce", "--backend", "mujoco", *argv]) == 2
     assert capsys.readouterr().err == f"deictic: error: {message}\n"
+
+
+class _FakeRun:
+    solved = True
+
+
+def test_a_film_is_written_beside_its_place_and_renamed_only_when_complete(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, symbolic_run: LearnedRun
+) -> None:
+    out = tmp_path / "two_rooms.mp4"
+    out.write_bytes(b"earlier film")
+    written = []
+
+    def fake_film(policy, instance, path, size, noise):
+        assert path != out and path.parent == tmp_path
+        assert out.read_bytes() == b"earlier film"
+        path.write_bytes(b"new film")
+        written.append(path)
+        return _FakeRun(), 3
+
+    monkeypatch.setattr(physics_reproduction, "film", fake_film)
+    instance = held_out_sample(TwoRooms, "default", 1, 0)[0]
+    policy = symbolic_run.result.policy
+    row = film_job(policy, instance, out, noise=False, seed=0)
+    assert row == {"world": "two_rooms", "file": str(out), "frames": 3, "solved": True}
+    assert out.read_bytes() == b"new film"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["two_rooms.mp4"]
+
+    def failing_film(policy, instance, path, size, noise):
+        path.write_bytes(b"half a film")
+        raise RuntimeError("the robot stopped")
+
+    monkeypatch.setattr(physics_reproduction, "film", failing_film)
+    with pytest.raises(RuntimeError, match="stopped"):
+        film_job(policy, instance, out, noise=False, seed=0)
+    assert out.read_bytes() == b"new film"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["two_rooms.mp4"]
