@@ -9,9 +9,9 @@ and performs ``--actions`` random actions (physical and focus) in episodes of
 ``--episode-actions``, through the physics env with the robot's sensors noisy
 (:mod:`robot_model.noise`: base, IMU, range, cameras, RFID, the arm, head, torso and
 gripper encoders and the fingertip touch sensors). Every reset and action is
-cross-checked against the symbolic model; a mismatch (or failed skill) is counted,
-printed, and the run goes on with a new instance. Prints per world the actions, the
-mismatches and the wall time; exits 1 if any world had a mismatch.
+cross-checked against the symbolic model; a mismatch (or a failed skill, or a skill
+error) is counted, printed, and the run goes on with a new instance. Prints per world
+the actions, the mismatches and the wall time; exits 1 if any world had a mismatch.
 """
 
 from __future__ import annotations
@@ -62,8 +62,6 @@ def agreement(world: str, actions: int, episode: int, seed: int, noise: bool) ->
         f"{time.perf_counter() - began:.0f} s wall; {wall_line(env)}",
         flush=True,
     )
-    for mismatch in mismatches:
-        print(f"  mismatch: {mismatch}", flush=True)
     env.close()
     return len(mismatches)
 

@@ -16,6 +16,7 @@ from learner.options import LearnOptions
 from scenes.errors import SceneError
 from scenes.physical_env import PhysicalEnv
 from scenes.registry import make_stage
+from skills.errors import SkillError
 from worlds.base import World
 from worlds.env import StepResult, SymbolicEnv
 
@@ -142,7 +143,8 @@ def random_episodes(
     """Perform ``count`` random actions (physical and focus) on ``env``, every one
     cross-checked, in episodes of ``episode_actions`` on instances from ``draw``.
 
-    A mismatch (or a failed skill) is counted and the run goes on with a new instance.
+    A mismatch, a failed skill or a skill error (such as an unreachable arm target) is
+    counted, printed, and the run goes on with a new instance.
 
     Returns:
         The actions performed and the mismatch messages.
@@ -151,19 +153,17 @@ def random_episodes(
     done = 0
     while done < count:
         instance = draw()
+        where = f"reset of {instance.to_json()}"
         try:
             env.reset(instance)
-        except SceneError as error:
-            mismatches.append(f"reset of {instance.to_json()}: {error}")
-            continue
-        names = [action.name for action in instance.actions]
-        for _ in range(min(episode_actions, count - done)):
-            action = names[int(rng.integers(len(names)))]
-            done += 1
-            try:
+            names = [action.name for action in instance.actions]
+            for _ in range(min(episode_actions, count - done)):
+                action = names[int(rng.integers(len(names)))]
+                where = f"{instance.to_json()}, action {done}"
+                done += 1
                 env.act(action)
-            except SceneError as error:
-                mismatches.append(f"{instance.to_json()}: {error}")
-                break
+        except (SceneError, SkillError) as error:
+            mismatches.append(f"{where}: {type(error).__name__}: {error}")
+            print(f"  mismatch {mismatches[-1]}", flush=True)
         print(f"  {done} random actions, {len(mismatches)} mismatches so far", flush=True)
     return done, mismatches

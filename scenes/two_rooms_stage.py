@@ -7,6 +7,7 @@ compares what it perceives with the symbolic prediction.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 import mujoco
@@ -26,6 +27,7 @@ from scenes.two_rooms import (
     same_rooms,
 )
 from skills.base.mobile_base import MobileBase, make_mobile_base
+from skills.base.tag_fix import FloorTags
 from skills.result import SkillResult
 from worlds.grid import HEADINGS
 from worlds.two_rooms import TwoRooms, TwoRoomsConfig
@@ -102,7 +104,21 @@ class TwoRoomsStage:
             heading_degrees(world.heading),
             TURN_STEP,
             observer=self._observe,
+            tags=FloorTags(self._read_tile, self._tag_radius()),
         )
+
+    def _read_tile(self) -> tuple[int, int] | None:
+        """The arena tile whose tag the base's reader reads, or ``None``."""
+        tile = self._tags.get(self.perception.tile_reader.read(self.scene.data))
+        return None if tile is None else self.scene.placement.arena_tile(tile)
+
+    def _tag_radius(self) -> float:
+        """The base reader's read range on the floor around a tile tag, metres (from the
+        reader's range and its height above the tags, the robot's and the floor's design)."""
+        reader = self.perception.tile_reader
+        model = self.scene.model
+        height = model.site_pos[reader.reader][2] - model.site_pos[reader.tag_sites[0]][2]
+        return math.sqrt(reader.read_range**2 - height**2)
 
     def _observe(self, data: mujoco.MjData) -> None:
         if self.observer is not None:

@@ -5,8 +5,9 @@ the turn step (45 degrees in an eight-direction world, 90 in a four-direction on
 the centre of the next tile in the heading direction (a diagonal tile is ``sqrt(2)`` tiles
 away); L and R turn by one step. Every motion targets the nominal pose in the odometry frame, so
 tracking errors of one action do not add up over the next ones; after every action the odometry
-is corrected from the walls the range finders see (:mod:`skills.base.landmarks`), so neither
-does the odometry's own drift.
+is corrected from the walls the range finders see (:mod:`skills.base.landmarks`) and, when the
+floor's tags are known, along the way from the tags an F passes (:mod:`skills.base.tag_fix`),
+so neither does the odometry's own drift.
 """
 
 import math
@@ -17,6 +18,7 @@ from skills.base.drive import DriveStraight
 from skills.base.io import BaseIO
 from skills.base.landmarks import relocalise
 from skills.base.odometry import Odometry, wrap_angle
+from skills.base.tag_fix import FloorTags, TagWatch, along_error, correct_along
 from skills.base.turn import TurnInPlace
 from skills.errors import SkillParameterError
 from skills.result import SkillOutcome, SkillResult, SkillStatus
@@ -133,6 +135,7 @@ class BaseActions:
         heading_deg: Nominal heading, in degrees counter-clockwise from world +x; a multiple of
             ``turn_step_deg``.
         turn_step_deg: Angle of one L or R, 45 (eight directions) or 90 (four directions).
+        tags: The floor's RFID tags as the base reads them (``None``: not used).
 
     Raises:
         SkillParameterError: If the turn step or the heading is not allowed.
@@ -145,6 +148,7 @@ class BaseActions:
         tile: tuple[int, int],
         heading_deg: float,
         turn_step_deg: float,
+        tags: FloorTags | None = None,
     ) -> None:
         if turn_step_deg not in (45.0, 90.0):
             raise SkillParameterError(f"turn_step_deg must be 45 or 90, got {turn_step_deg}")
@@ -157,6 +161,10 @@ class BaseActions:
         self.tile = tile
         self.heading_deg = heading_deg % 360.0
         self.turn_step_deg = turn_step_deg
+        self.tags = tags
+        self.last_tag_correction: float | None = None
+        """Along-track correction of the last F from the floor tags, metres (``None``:
+        none measured)."""
 
     def act(self, action: str) -> SkillResult:
         """Executes one action by name and updates the nominal pose if it succeeds.
@@ -187,7 +195,16 @@ class BaseActions:
             skill = TurnInPlace(
                 self.runner.base_io, self.odometry, angle, hold_point=tile_centre(*self.tile)
             )
+        watch = None
+        if action == "F" and self.tags is not None:
+            skill = watch = TagWatch(skill, self.tags.read_tile, self.odometry)
         result = self.runner.run(skill)
+        self.last_tag_correction = None
+        if result.done and watch is not None:
+            start, end = tile_centre(*self.tile), tile_centre(*tile)
+            error = along_error(watch.crossings, start, end, (self.tile, tile), self.tags.radius)
+            if error is not None:
+                self.last_tag_correction = correct_along(self.odometry, error, start, end)
         if result.done:
             self.tile, self.heading_deg = tile, heading_deg
         if result.status is not SkillStatus.FAILED:

@@ -10,6 +10,7 @@ from robot_model.tiles import tile_centre
 from skills.base.actions import BaseActions
 from skills.base.io import BaseIO
 from skills.base.odometry import Odometry
+from skills.base.tag_fix import FloorTags
 from skills.runner import SkillRunner
 
 
@@ -42,6 +43,7 @@ def make_mobile_base(
     turn_step_deg: float,
     prefix: str = ROBOT_PREFIX,
     observer: Callable[[mujoco.MjData], None] | None = None,
+    tags: FloorTags | None = None,
 ) -> MobileBase:
     """Builds the skill stack of a robot known to stand on ``tile`` facing ``heading_deg``.
 
@@ -56,6 +58,8 @@ def make_mobile_base(
         turn_step_deg: Angle of one L or R, 45 or 90 degrees.
         prefix: Name prefix of the robot's elements in the model.
         observer: Passed to the ``SkillRunner``.
+        tags: The floor's RFID tags, for the F's along-track correction (``None``: not
+            used).
 
     Returns:
         The assembled stack.
@@ -63,5 +67,5 @@ def make_mobile_base(
     base_io = BaseIO(model, data, prefix)
     odometry = Odometry(base_io, *tile_centre(*tile))
     runner = SkillRunner(model, data, base_io, observer=observer)
-    actions = BaseActions(runner, odometry, tile, heading_deg, turn_step_deg)
+    actions = BaseActions(runner, odometry, tile, heading_deg, turn_step_deg, tags)
     return MobileBase(model, data, base_io, odometry, runner, actions)
