@@ -50,6 +50,8 @@ class NoiseSpec:
         joint_encoder_counts: Counts per revolution of a joint's absolute encoder (arms,
             head, and the drive screws of the torso lift and the grippers).
         joint_encoder_sigma: Standard deviation of a joint encoder's output noise, rad.
+        joint_encoder_samples: Encoder samples averaged into one reading (the encoder's
+            sampling rate over a control period).
         screw_lead: Travel per turn of the screws driving the torso lift and the
             gripper fingers, metres (their encoders turn with the screw).
         touch_sigma: Standard deviation of a fingertip force reading, newtons.
@@ -64,11 +66,12 @@ class NoiseSpec:
     depth_sigma_relative: float = 0.001
     joint_encoder_counts: int = 16384
     joint_encoder_sigma: float = math.radians(0.06)
+    joint_encoder_samples: int = 100
     screw_lead: float = 0.004
     touch_sigma: float = 1.0 / 320.0
 
     def __post_init__(self) -> None:
-        for name in ("encoder_counts", "joint_encoder_counts"):
+        for name in ("encoder_counts", "joint_encoder_counts", "joint_encoder_samples"):
             if getattr(self, name) < 1:
                 raise NoiseError(f"{name} must be positive, got {getattr(self, name)}")
         if self.screw_lead <= 0:
@@ -161,7 +164,8 @@ class SensorNoise:
         return math.floor(angle / count) * count
 
     def joint_encoder(self, position: np.ndarray, prismatic: np.ndarray) -> np.ndarray:
-        """Return joint encoder readings: output noise, then quantised to whole counts.
+        """Return joint encoder readings: the mean of ``spec.joint_encoder_samples``
+        samples, each with output noise and quantised to whole counts.
 
         Args:
             position: True joint positions, shape (n,): radians for a hinge, metres for
@@ -174,9 +178,11 @@ class SensorNoise:
         """
         spec = self.spec
         scale = np.where(prismatic, spec.screw_lead / (2.0 * math.pi), 1.0)
-        angle = position / scale + self.rng.normal(0.0, spec.joint_encoder_sigma, position.shape)
         count = 2.0 * math.pi / spec.joint_encoder_counts
-        return np.rint(angle / count) * count * scale
+        shape = (*position.shape, spec.joint_encoder_samples)
+        noise = self.rng.normal(0.0, spec.joint_encoder_sigma / count, shape)
+        counts = np.rint((position / scale / count)[..., None] + noise)
+        return counts.mean(axis=-1) * count * scale
 
     def touch(self, forces: np.ndarray) -> np.ndarray:
         """Return fingertip force readings of ``forces`` (shape (n,), newtons), each with

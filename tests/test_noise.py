@@ -45,13 +45,21 @@ def test_the_heading_error_drifts_with_simulated_time_until_corrected_or_restart
     assert noise.imu_heading_error(0.0) == 0.0
 
 
-def test_joint_encoders_read_whole_counts_with_the_stated_output_noise() -> None:
-    noise = SensorNoise(np.random.default_rng(5))
+def test_one_joint_encoder_sample_reads_whole_counts_with_the_stated_output_noise() -> None:
+    noise = SensorNoise(np.random.default_rng(5), NoiseSpec(joint_encoder_samples=1))
     count = 2 * math.pi / 16384
     hinges = noise.joint_encoder(np.full(4000, 0.5), np.zeros(4000, dtype=bool))
     np.testing.assert_allclose(hinges / count, np.rint(hinges / count), atol=1e-9)
-    assert hinges.std() == pytest.approx(math.radians(0.06), rel=0.1)
+    assert hinges.std() == pytest.approx(math.hypot(math.radians(0.06), count / 12**0.5), rel=0.1)
     assert abs(hinges.mean() - 0.5) < 1e-4
+
+
+def test_a_joint_reading_averages_its_samples() -> None:
+    noise = SensorNoise(np.random.default_rng(10))
+    hinges = noise.joint_encoder(np.full(4000, 0.5), np.zeros(4000, dtype=bool))
+    single = math.hypot(math.radians(0.06), 2 * math.pi / 16384 / 12**0.5)
+    assert hinges.std() == pytest.approx(single / 10, rel=0.1)
+    assert abs(hinges.mean() - 0.5) < 1e-5
 
 
 def test_a_sliding_joint_reads_the_counts_of_its_drive_screw() -> None:
@@ -116,5 +124,7 @@ def test_a_negative_magnitude_is_refused() -> None:
         NoiseSpec(range_sigma=-0.1)
     with pytest.raises(NoiseError, match="joint_encoder_counts"):
         NoiseSpec(joint_encoder_counts=0)
+    with pytest.raises(NoiseError, match="joint_encoder_samples"):
+        NoiseSpec(joint_encoder_samples=0)
     with pytest.raises(NoiseError, match="screw_lead"):
         NoiseSpec(screw_lead=0.0)
