@@ -16,13 +16,17 @@ The trial then goes on for :data:`FOLLOW_UP` more random actions. A fault is
 a failed skill, or a skill error such as MuJoCo's instability warning). Whether it
 *changed* the configuration is judged from the simulation state, which the robot never
 reads: the base more than :data:`POSE_TOLERANCE` from a tile centre or
-:data:`HEADING_TOLERANCE` from a grid heading, or a knocked object moved more than
-:data:`OBJECT_TOLERANCE`; a sensor fault changes nothing physical. A *silent* fault
+:data:`HEADING_TOLERANCE` from a grid heading, or a knocked object more than
+:data:`OBJECT_TOLERANCE` from where it is at the end of the same action in a twin of
+the trial without the knock (the same instance, actions and sensor noise; physics is
+bit-identical, so the twin is where the object would be: a held object carried on, a
+placed one still in place); a sensor fault changes nothing physical. A *silent* fault
 changed the configuration and was not detected.
 """
 
 from __future__ import annotations
 
+import copy
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -109,8 +113,10 @@ class Injector:
         rng: The trial's generator.
     """
 
-    def __init__(self, env: PhysicalEnv, kind: str, rng: np.random.Generator) -> None:
-        self.env, self.kind, self.rng = env, kind, rng
+    def __init__(
+        self, env: PhysicalEnv, kind: str, rng: np.random.Generator, strike: bool = True
+    ) -> None:
+        self.env, self.kind, self.rng, self.strike = env, kind, rng, strike
         scene = env.stage.scene
         self.model, self.data = scene.model, scene.data
         self.period = 0
@@ -124,7 +130,6 @@ class Injector:
         )
         objects = movable_bodies(self.model)
         self.target = objects[int(rng.integers(len(objects)))] if objects else None
-        self.target_start = None if self.target is None else self.data.xpos[self.target].copy()
 
     @property
     def possible(self) -> bool:
@@ -154,7 +159,7 @@ class Injector:
     def observe(self, data: mujoco.MjData) -> None:
         """Apply the physical faults during the faulted action."""
         self.period += 1
-        active = self.start <= self.period < self.start + 10
+        active = self.strike and self.start <= self.period < self.start + 10
         self.struck = self.struck or active or self.kind == "stuck_wheel"
         if self.kind == "push":
             data.xfrc_applied[self.base, :3] = self.force if active else 0.0
@@ -169,12 +174,10 @@ class Injector:
         self.env.noise.clear_faults()
 
     def changed(self) -> bool:
-        """Whether the configuration changed physically (see the module docstring)."""
+        """Whether a fault on the base or a sensor changed the configuration physically
+        (a knock is judged against its twin: :func:`run_trial`)."""
         if self.kind in ("blind_camera", "misread_rfid"):
             return False
-        if self.kind == "knock":
-            moved = np.linalg.norm(self.data.xpos[self.target] - self.target_start)
-            return bool(moved > OBJECT_TOLERANCE)
         position, heading = base_pose_error(self.model, self.data)
         return position > POSE_TOLERANCE or heading > HEADING_TOLERANCE
 
@@ -182,39 +185,64 @@ class Injector:
 def run_trial(
     env: PhysicalEnv, instance: World[Any], kind: str, rng: np.random.Generator
 ) -> FaultOutcome:
-    """Run one fault trial on ``instance`` (see the module docstring)."""
+    """Run one fault trial on ``instance`` (see the module docstring); a knock that
+    struck is run again afterwards as a twin without the knock, from copies of the
+    generator and the sensor noise, to find where the object would be."""
+    twin = (copy.deepcopy(rng), copy.deepcopy(env.noise)) if kind == "knock" else None
+    injector, error = _faulted_action(env, instance, kind, rng, strike=True)
+    if injector is None:
+        return FaultOutcome(kind, False, False, False)
+    struck = injector.injected
+    knocked = injector.data.xpos[injector.target].copy() if twin is not None else None
+    if error is None and struck:
+        try:
+            for _ in range(FOLLOW_UP):
+                env.act(_random_action(instance, rng))
+        except (SceneError, SkillError) as caught:
+            error = str(caught)
+    if twin is None or not struck:
+        return FaultOutcome(kind, struck, error is not None, struck and injector.changed(), error)
+    noise, env.noise = env.noise, twin[1]
+    try:
+        shadow, _ = _faulted_action(env, instance, kind, twin[0], strike=False)
+    finally:
+        env.noise = noise
+    untouched = shadow.data.xpos[shadow.target]
+    changed = bool(np.linalg.norm(knocked - untouched) > OBJECT_TOLERANCE)
+    return FaultOutcome(kind, True, error is not None, changed, error)
+
+
+def _random_action(instance: World[Any], rng: np.random.Generator) -> str:
     names = [a.name for a in instance.actions if a.kind == "physical"]
+    return names[int(rng.integers(len(names)))]
 
-    def random_action() -> str:
-        return names[int(rng.integers(len(names)))]
 
+def _faulted_action(
+    env: PhysicalEnv, instance: World[Any], kind: str, rng: np.random.Generator, strike: bool
+) -> tuple[Injector | None, str | None]:
+    """Reset, perform the warm-up actions, then one action with the fault armed (struck
+    only if ``strike``); return the injector (``None`` if the fault cannot strike in
+    this scene) and the typed error the faulted action raised, if any."""
     env.reset(instance)
     for _ in range(int(rng.integers(WARM_UP + 1))):
-        env.act(random_action())
-    injector = Injector(env, kind, rng)
+        env.act(_random_action(instance, rng))
+    injector = Injector(env, kind, rng, strike)
     if not injector.possible:
-        return FaultOutcome(kind, False, False, False)
+        return None, None
     stage = env.stage
     previous: Callable[[mujoco.MjData], None] | None = stage.observer
     stage.observer = injector.observe
-    injector.arm()
+    if strike:
+        injector.arm()
     error = None
     try:
-        env.act(random_action())
+        env.act(_random_action(instance, rng))
     except (SceneError, SkillError) as caught:
         error = str(caught)
     finally:
         stage.observer = previous
-    struck = injector.injected
     injector.clear()
-    if error is not None or not struck:
-        return FaultOutcome(kind, struck, error is not None, injector.changed(), error)
-    try:
-        for _ in range(FOLLOW_UP):
-            env.act(random_action())
-    except (SceneError, SkillError) as error:
-        return FaultOutcome(kind, True, True, injector.changed(), str(error))
-    return FaultOutcome(kind, True, False, injector.changed())
+    return injector, error
 
 
 def fault_trials_job(world: str, trials: list[int], seed: int) -> list[FaultOutcome]:
