@@ -189,7 +189,7 @@ def run_trial(
     struck is run again afterwards as a twin without the knock, from copies of the
     generator and the sensor noise, to find where the object would be."""
     twin = (copy.deepcopy(rng), copy.deepcopy(env.noise)) if kind == "knock" else None
-    injector, error = _faulted_action(env, instance, kind, rng, strike=True)
+    injector, error = faulted_action(env, instance, kind, rng, strike=True)
     if injector is None:
         return FaultOutcome(kind, False, False, False)
     struck = injector.injected
@@ -204,7 +204,7 @@ def run_trial(
         return FaultOutcome(kind, struck, error is not None, struck and injector.changed(), error)
     noise, env.noise = env.noise, twin[1]
     try:
-        shadow, _ = _faulted_action(env, instance, kind, twin[0], strike=False)
+        shadow, _ = faulted_action(env, instance, kind, twin[0], strike=False)
     finally:
         env.noise = noise
     untouched = shadow.data.xpos[shadow.target]
@@ -217,7 +217,7 @@ def _random_action(instance: World[Any], rng: np.random.Generator) -> str:
     return names[int(rng.integers(len(names)))]
 
 
-def _faulted_action(
+def faulted_action(
     env: PhysicalEnv, instance: World[Any], kind: str, rng: np.random.Generator, strike: bool
 ) -> tuple[Injector | None, str | None]:
     """Reset, perform the warm-up actions, then one action with the fault armed (struck

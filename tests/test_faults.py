@@ -2,7 +2,13 @@
 
 from __future__ import annotations
 
-from scenes.faults import KINDS, FaultOutcome, fault_trials_job
+import copy
+
+import numpy as np
+
+from scenes.faults import KINDS, FaultOutcome, fault_trials_job, faulted_action
+from scenes.registry import make_env
+from worlds.blocks import Blocks
 
 
 def test_one_trial_of_each_kind_on_two_rooms_is_never_silent() -> None:
@@ -19,3 +25,19 @@ def test_a_change_nobody_noticed_is_silent_and_a_caught_one_is_not() -> None:
     assert FaultOutcome("push", True, False, True).silent
     assert not FaultOutcome("push", True, True, True, "after F: tile perceived ...").silent
     assert not FaultOutcome("push", False, False, True).silent
+
+
+def test_a_trial_run_again_from_copies_of_its_generators_is_bit_identical() -> None:
+    """The twin a knock is judged against (scenes.faults.run_trial) is where the objects
+    would be without the knock: the same trial without a fault, bit for bit."""
+    env = make_env("blocks", np.random.default_rng(1))
+    rng = np.random.default_rng(5)
+    instance = Blocks.random(rng, 4)
+    copies = copy.deepcopy(rng), copy.deepcopy(env.noise)
+    first, _ = faulted_action(env, instance, "knock", rng, strike=False)
+    positions = first.data.xpos.copy()
+    env.noise = copies[1]
+    second, _ = faulted_action(env, instance, "knock", copies[0], strike=False)
+    assert second.target == first.target
+    assert np.array_equal(second.data.xpos, positions)
+    env.close()
