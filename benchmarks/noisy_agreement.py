@@ -11,7 +11,8 @@ and performs ``--actions`` random actions (physical and focus) in episodes of
 gripper encoders and the fingertip touch sensors). Every reset and action is
 cross-checked against the symbolic model; a mismatch (or a failed skill, or a skill
 error) is counted, printed, and the run goes on with a new instance. Prints per world
-the actions, the mismatches and the wall time; exits 1 if any world had a mismatch.
+the actions, the mismatches and the wall time (a world stopped by an unexpected error
+is reported and the next one runs); exits 1 if any world had a mismatch.
 """
 
 from __future__ import annotations
@@ -76,11 +77,17 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--noise", choices=("on", "off"), default="on")
     args = parser.parse_args(argv)
     worlds = args.worlds.split(",") if args.worlds else scene_worlds()
-    found = [
-        agreement(w, args.actions, args.episode_actions, args.seed, args.noise == "on")
-        for w in worlds
-    ]
-    return 1 if any(found) else 0
+    failed = False
+    for world in worlds:
+        try:
+            found = agreement(
+                world, args.actions, args.episode_actions, args.seed, args.noise == "on"
+            )
+        except Exception as error:  # a world's crash is reported, the rest run
+            print(f"{world}: stopped by {type(error).__name__}: {error}", flush=True)
+            found = 1
+        failed = failed or bool(found)
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":
