@@ -1,7 +1,10 @@
 """Fault injection on the physics backend: does the cross-check catch what goes wrong?
 
 A trial resets a random instance, performs a few random actions, then one random action
-during which (or right after which) one fault strikes:
+during which (or right after which) one fault strikes (a push or knock whose moment comes
+after the action has ended strikes the robot at rest right after it, for the same 0.1 s,
+followed by :data:`SETTLE_PERIODS` control periods with the servos holding their last
+commands; the next action's cross-check then has to see what it did):
 
 * ``push``: a horizontal force of 50 to 400 N on the base for 0.1 s;
 * ``knock``: an impulse on a movable object of the scene (one the robot does not carry
@@ -18,10 +21,10 @@ a failed skill, or a skill error such as MuJoCo's instability warning). Whether 
 reads: the base more than :data:`POSE_TOLERANCE` from a tile centre or
 :data:`HEADING_TOLERANCE` from a grid heading, or a knocked object more than
 :data:`OBJECT_TOLERANCE` from where it is at the end of the same action in a twin of
-the trial without the knock (the same instance, actions and sensor noise; physics is
-bit-identical, so the twin is where the object would be: a held object carried on, a
-placed one still in place); a sensor fault changes nothing physical. A *silent* fault
-changed the configuration and was not detected.
+the trial without the knock (the same instance, actions and sensor noise; the skills
+are deterministic, so the twin is where the object would be, to well under a millimetre:
+a held object carried on, a placed one still in place); a sensor fault changes nothing
+physical. A *silent* fault changed the configuration and was not detected.
 """
 
 from __future__ import annotations
@@ -40,6 +43,7 @@ from robot_model.specs import TILE_SIZE
 from scenes.errors import SceneError
 from scenes.physical_env import PhysicalEnv
 from skills.errors import SkillError
+from skills.runner import DEFAULT_CONTROL_STEPS
 from worlds.base import World
 
 KINDS = ("push", "knock", "stuck_wheel", "blind_camera", "misread_rfid")
@@ -53,6 +57,10 @@ POSE_TOLERANCE = 0.2
 (the RFID reader's range)."""
 HEADING_TOLERANCE = 15.0
 """Heading distance from the 45-degree grid beyond which it is lost, degrees."""
+STRIKE_PERIODS = 10
+"""Control periods a push or a knock lasts (0.1 s)."""
+SETTLE_PERIODS = 50
+"""Control periods the scene runs after a push or knock at rest (0.5 s)."""
 OBJECT_TOLERANCE = 0.05
 """Displacement of a knocked object beyond which it has left its place, metres."""
 
@@ -159,14 +167,28 @@ class Injector:
     def observe(self, data: mujoco.MjData) -> None:
         """Apply the physical faults during the faulted action."""
         self.period += 1
-        active = self.strike and self.start <= self.period < self.start + 10
+        active = self.strike and self.start <= self.period < self.start + STRIKE_PERIODS
         self.struck = self.struck or active or self.kind == "stuck_wheel"
-        if self.kind == "push":
-            data.xfrc_applied[self.base, :3] = self.force if active else 0.0
-        elif self.kind == "knock" and self.target is not None:
-            data.xfrc_applied[self.target, :3] = self.force * 0.05 if active else 0.0
-        elif self.kind == "stuck_wheel":
+        self._apply(active)
+        if self.kind == "stuck_wheel":
             data.ctrl[self.wheel] = 0.0
+
+    def _apply(self, active: bool) -> None:
+        """Apply (or lift) a push's or a knock's force."""
+        if self.kind == "push":
+            self.data.xfrc_applied[self.base, :3] = self.force if active else 0.0
+        elif self.kind == "knock" and self.target is not None:
+            self.data.xfrc_applied[self.target, :3] = self.force * 0.05 if active else 0.0
+
+    def strike_at_rest(self) -> None:
+        """Strike a push or knock whose moment came after the action ended, at rest
+        (the twin runs the same periods without the force)."""
+        if self.kind not in ("push", "knock") or self.period >= self.start:
+            return
+        for period in range(STRIKE_PERIODS + SETTLE_PERIODS):
+            self._apply(self.strike and period < STRIKE_PERIODS)
+            mujoco.mj_step(self.model, self.data, nstep=DEFAULT_CONTROL_STEPS)
+        self.struck = self.strike
 
     def clear(self) -> None:
         """Remove every applied force and disarm a sensor fault that did not strike."""
@@ -241,6 +263,8 @@ def faulted_action(
         error = str(caught)
     finally:
         stage.observer = previous
+    if error is None:
+        injector.strike_at_rest()
     injector.clear()
     return injector, error
 

@@ -6,7 +6,13 @@ import copy
 
 import numpy as np
 
-from scenes.faults import KINDS, FaultOutcome, fault_trials_job, faulted_action
+from scenes.faults import (
+    KINDS,
+    OBJECT_TOLERANCE,
+    FaultOutcome,
+    fault_trials_job,
+    faulted_action,
+)
 from scenes.registry import make_env
 from worlds.blocks import Blocks
 
@@ -27,9 +33,11 @@ def test_a_change_nobody_noticed_is_silent_and_a_caught_one_is_not() -> None:
     assert not FaultOutcome("push", False, False, True).silent
 
 
-def test_a_trial_run_again_from_copies_of_its_generators_is_bit_identical() -> None:
+def test_a_trial_run_again_from_copies_of_its_generators_puts_every_body_where_it_was() -> None:
     """The twin a knock is judged against (scenes.faults.run_trial) is where the objects
-    would be without the knock: the same trial without a fault, bit for bit."""
+    would be without the knock: the same trial without a fault puts every body within a
+    millimetre of where it was (the stage's reset leaves the solver's warm start of the
+    previous run, so not bit for bit), fifty times finer than the knock's tolerance."""
     env = make_env("blocks", np.random.default_rng(1))
     rng = np.random.default_rng(5)
     instance = Blocks.random(rng, 4)
@@ -39,5 +47,5 @@ def test_a_trial_run_again_from_copies_of_its_generators_is_bit_identical() -> N
     env.noise = copies[1]
     second, _ = faulted_action(env, instance, "knock", copies[0], strike=False)
     assert second.target == first.target
-    assert np.array_equal(second.data.xpos, positions)
+    assert np.abs(second.data.xpos - positions).max() < OBJECT_TOLERANCE / 50
     env.close()
