@@ -1,14 +1,15 @@
 """Agreement with noise on: random actions on every staged world, every one cross-checked.
 
 Usage: ``MUJOCO_GL=egl python -m benchmarks.noisy_agreement [--worlds W,...]
-[--actions N] [--episode-actions K] [--seed S] [--noise off]``.
+[--actions N] [--episode-actions K] [--max-size M] [--seed S] [--noise off]``.
 
 For every world with a MuJoCo scene (or ``--worlds``) it draws instances from the
-world's held-out set (:func:`learner.held_out_sets.held_out`, each variant in turn),
-and performs ``--actions`` random actions (physical and focus) in episodes of
-``--episode-actions``, through the physics env with the robot's sensors noisy
-(:mod:`robot_model.noise`: base, IMU, range, cameras, RFID, the arm, head, torso and
-gripper encoders and the fingertip touch sensors). Every reset and action is
+world's held-out set (:func:`learner.held_out_sets.held_out`, each variant in turn;
+those the scene takes, and with ``--max-size`` those of at most that
+:meth:`~worlds.base.World.size`), and performs ``--actions`` random actions (physical
+and focus) in episodes of ``--episode-actions``, through the physics env with the
+robot's sensors noisy (:mod:`robot_model.noise`: base, IMU, range, cameras, RFID, the
+arm, head, torso and gripper encoders and the fingertip touch sensors). Every reset and action is
 cross-checked against the symbolic model; a mismatch (or a failed skill, or a skill
 error) is counted, printed, and the run goes on with a new instance. Prints per world
 the actions, the mismatches and the wall time (a world stopped by an unexpected error
@@ -31,14 +32,17 @@ from worlds.base import World
 from worlds.registry import get_world
 
 
-def pool(world: str, seed: int) -> list[World]:
-    """Return the held-out instances of every variant of ``world`` that its scene takes."""
+def pool(world: str, seed: int, max_size: int | None = None) -> list[World]:
+    """Return the held-out instances of every variant of ``world`` that its scene takes
+    (of at most ``max_size``, if given)."""
     cls = get_world(world)
     env = TimedEnv(world)
     chosen = []
     for variant in cls.variants:
         for part in held_out(cls, variant, seed=seed):
             for instance in part.instances:
+                if max_size is not None and instance.size() > max_size:
+                    continue
                 try:
                     env.check(instance)
                 except BeyondSceneError:
@@ -48,10 +52,12 @@ def pool(world: str, seed: int) -> list[World]:
     return chosen
 
 
-def agreement(world: str, actions: int, episode: int, seed: int, noise: bool) -> int:
+def agreement(
+    world: str, actions: int, episode: int, seed: int, noise: bool, max_size: int | None = None
+) -> int:
     """Run and print one world's random actions; return its mismatch count."""
     rng = np.random.default_rng(seed)
-    instances = pool(world, seed)
+    instances = pool(world, seed, max_size)
     env = TimedEnv(world, np.random.default_rng(seed + 1) if noise else None)
     began = time.perf_counter()
     done, mismatches = random_episodes(
@@ -73,6 +79,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--worlds", help="comma-separated worlds (default: every scene)")
     parser.add_argument("--actions", type=int, default=60)
     parser.add_argument("--episode-actions", type=int, default=12)
+    parser.add_argument("--max-size", type=int, help="largest instance size drawn")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--noise", choices=("on", "off"), default="on")
     args = parser.parse_args(argv)
@@ -81,7 +88,12 @@ def main(argv: list[str] | None = None) -> int:
     for world in worlds:
         try:
             found = agreement(
-                world, args.actions, args.episode_actions, args.seed, args.noise == "on"
+                world,
+                args.actions,
+                args.episode_actions,
+                args.seed,
+                args.noise == "on",
+                args.max_size,
             )
         except Exception as error:  # a world's crash is reported, the rest run
             print(f"{world}: stopped by {type(error).__name__}: {error}", flush=True)
