@@ -4,7 +4,8 @@
 a physical action through the stage's skills, or a focus action through its gaze;
 ``state`` and ``descriptor`` come from perception. After every reset and every action
 the perceived configuration, quantities and features are compared with the symbolic
-world's prediction; a difference stops the run with a
+world's prediction (a stage that keeps its last look while its skills move nothing is
+asked to look afresh first: ``look_afresh``); a difference stops the run with a
 :class:`~scenes.errors.PerceptionMismatchError` naming each differing quantity. Given a
 generator, the env's robot has noisy sensors (:mod:`robot_model.noise`) in everything it
 runs.
@@ -127,6 +128,9 @@ class PhysicalEnv:
         return StepResult(cost=spec.cost, changed=after != before, complete=world.is_goal(after))
 
     def _check(self, what: str, predicted: Hashable) -> None:
+        look_afresh = getattr(self.stage, "look_afresh", None)
+        if look_afresh is not None:
+            look_afresh()  # the cross-check sees the scene as it is now
         try:
             perceived = self.stage.perceive()
         except PerceptionError as error:

@@ -124,6 +124,12 @@ class Stage(Protocol[ConfigT]):
     def perceive(self) -> Percept[ConfigT]:
         """Perceive the configuration, its quantities and the features from sensors.
 
+        A stage may keep what it saw while its own skills moved nothing (a refused
+        action); it then should also have an optional ``look_afresh()`` method that
+        drops such a look, which the physics env calls before every cross-check
+        (:class:`~scenes.physical_env.PhysicalEnv`), since something else (a knock,
+        a person) may have moved the scene meanwhile.
+
         Raises:
             perception.errors.PerceptionError: When a quantity cannot be sensed.
         """

@@ -163,3 +163,16 @@ def test_rooms_beyond_what_the_cameras_resolve_are_refused_naming_the_limit() ->
     rooms = TwoRooms("east-west", ((29, 3), (3, 3)), 0, (30, 0), (0, 0), "E")
     with pytest.raises(BeyondSceneError, match=r"side of 29 tiles .* valid: sides up to 28 tiles"):
         make_env("two_rooms").reset(rooms)
+
+
+def test_a_stage_that_keeps_its_last_look_is_asked_to_look_afresh_before_every_check():
+    class _CachingStage(_RecordingStage):
+        def look_afresh(self) -> None:
+            self.calls.append("look afresh")
+
+    stage = _CachingStage()
+    env = PhysicalEnv(stage)
+    env.reset(Blocks.training_examples()[0])
+    env.act("NEXT")
+    env.act("MOVS")
+    assert stage.calls == ["look afresh", "focus NEXT", "look afresh", "act MOVS", "look afresh"]
