@@ -18,13 +18,15 @@ The trial then goes on for :data:`FOLLOW_UP` more random actions. A fault is
 *detected* when the env raises a typed error (a perception mismatch naming what differs,
 a failed skill, or a skill error such as MuJoCo's instability warning). Whether it
 *changed* the configuration is judged from the simulation state, which the robot never
-reads: the base more than :data:`POSE_TOLERANCE` from a tile centre or
-:data:`HEADING_TOLERANCE` from a grid heading, or a knocked object more than
-:data:`OBJECT_TOLERANCE` from where it is at the end of the same action in a twin of
-the trial without the knock (the same instance, actions and sensor noise; the skills
-are deterministic, so the twin is where the object would be, to well under a millimetre:
-a held object carried on, a placed one still in place); a sensor fault changes nothing
-physical. A *silent* fault changed the configuration and was not detected.
+reads, against a twin of the trial without the fault (the same instance, actions and
+sensor noise, run afterwards from copies of the generators; the skills are
+deterministic, so the twin is where the scene would be, to well under a millimetre):
+the base more than :data:`POSE_TOLERANCE` or :data:`HEADING_TOLERANCE` from the twin's
+base after the same actions (a push the drive recovered from changes nothing), or a
+knocked object more than :data:`OBJECT_TOLERANCE` from the twin's (a held object carried
+on, or a block the robot moved on, counts only for what the knock did to it); a sensor
+fault changes nothing physical. A *silent* fault changed the configuration and was not
+detected.
 """
 
 from __future__ import annotations
@@ -53,10 +55,10 @@ WARM_UP = 3
 FOLLOW_UP = 2
 """Random actions after the faulted one."""
 POSE_TOLERANCE = 0.2
-"""Base distance from a tile centre beyond which its tile is no longer certain, metres
-(the RFID reader's range)."""
+"""Base distance from the twin's beyond which its place is no longer certain, metres (the
+RFID reader's range)."""
 HEADING_TOLERANCE = 15.0
-"""Heading distance from the 45-degree grid beyond which it is lost, degrees."""
+"""Heading distance from the twin's beyond which it is lost, degrees."""
 STRIKE_PERIODS = 10
 """Control periods a push or a knock lasts (0.1 s)."""
 SETTLE_PERIODS = 50
@@ -195,42 +197,62 @@ class Injector:
         self.data.xfrc_applied[:] = 0.0
         self.env.noise.clear_faults()
 
-    def changed(self) -> bool:
-        """Whether a fault on the base or a sensor changed the configuration physically
-        (a knock is judged against its twin: :func:`run_trial`)."""
-        if self.kind in ("blind_camera", "misread_rfid"):
-            return False
-        position, heading = base_pose_error(self.model, self.data)
-        return position > POSE_TOLERANCE or heading > HEADING_TOLERANCE
+    def where(self) -> np.ndarray:
+        """The base's ``(x, y, heading)`` (metres, degrees) and the knock target's
+        position (metres; zeros without a target), from the simulation state."""
+        rotation = self.data.xmat[self.base].reshape(3, 3)
+        heading = math.degrees(math.atan2(rotation[1, 0], rotation[0, 0]))
+        target = np.zeros(3) if self.target is None else self.data.xpos[self.target]
+        return np.array([*self.data.xpos[self.base][:2], heading, *target])
+
+    def changed(self, faulted: np.ndarray, twin: np.ndarray) -> bool:
+        """Whether this kind of fault left the scene (:meth:`where`) away from its twin's."""
+        if self.kind == "knock":
+            return bool(np.linalg.norm(faulted[3:] - twin[3:]) > OBJECT_TOLERANCE)
+        turn = abs((faulted[2] - twin[2] + 180.0) % 360.0 - 180.0)
+        moved = float(np.linalg.norm(faulted[:2] - twin[:2]))
+        return moved > POSE_TOLERANCE or turn > HEADING_TOLERANCE
+
+
+PHYSICAL = ("push", "knock", "stuck_wheel")
+"""The fault kinds that move something (judged against a twin)."""
 
 
 def run_trial(
     env: PhysicalEnv, instance: World[Any], kind: str, rng: np.random.Generator
 ) -> FaultOutcome:
-    """Run one fault trial on ``instance`` (see the module docstring); a knock that
-    struck is run again afterwards as a twin without the knock, from copies of the
-    generator and the sensor noise, to find where the object would be."""
-    twin = (copy.deepcopy(rng), copy.deepcopy(env.noise)) if kind == "knock" else None
+    """Run one fault trial on ``instance`` (see the module docstring); a physical fault
+    that struck is run again afterwards as a twin without the fault, from copies of the
+    generator and the sensor noise, as far as the faulted trial went."""
+    twin = (copy.deepcopy(rng), copy.deepcopy(env.noise)) if kind in PHYSICAL else None
     injector, error = faulted_action(env, instance, kind, rng, strike=True)
     if injector is None:
         return FaultOutcome(kind, False, False, False)
     struck = injector.injected
-    knocked = injector.data.xpos[injector.target].copy() if twin is not None else None
+    follow_ups = 0
     if error is None and struck:
         try:
             for _ in range(FOLLOW_UP):
+                follow_ups += 1
                 env.act(_random_action(instance, rng))
         except (SceneError, SkillError) as caught:
             error = str(caught)
     if twin is None or not struck:
-        return FaultOutcome(kind, struck, error is not None, struck and injector.changed(), error)
+        return FaultOutcome(kind, struck, error is not None, False, error)
+    faulted = injector.where()
     noise, env.noise = env.noise, twin[1]
+    shadow = None
     try:
-        shadow, _ = faulted_action(env, instance, kind, twin[0], strike=False)
+        shadow, twin_error = faulted_action(env, instance, kind, twin[0], strike=False)
+        if twin_error is None:
+            for _ in range(follow_ups):
+                env.act(_random_action(instance, twin[0]))
+    except (SceneError, SkillError):
+        pass  # the fault-free run stops here too: compare where it stopped
     finally:
         env.noise = noise
-    untouched = shadow.data.xpos[shadow.target]
-    changed = bool(np.linalg.norm(knocked - untouched) > OBJECT_TOLERANCE)
+    # a twin that could not even start counts as changed: a miss then shows as silent
+    changed = shadow is None or injector.changed(faulted, shadow.where())
     return FaultOutcome(kind, True, error is not None, changed, error)
 
 
