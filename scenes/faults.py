@@ -211,7 +211,7 @@ class Injector:
             return bool(np.linalg.norm(faulted[3:] - twin[3:]) > OBJECT_TOLERANCE)
         turn = abs((faulted[2] - twin[2] + 180.0) % 360.0 - 180.0)
         moved = float(np.linalg.norm(faulted[:2] - twin[:2]))
-        return moved > POSE_TOLERANCE or turn > HEADING_TOLERANCE
+        return bool(moved > POSE_TOLERANCE or turn > HEADING_TOLERANCE)
 
 
 PHYSICAL = ("push", "knock", "stuck_wheel")
