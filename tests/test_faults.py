@@ -7,14 +7,18 @@ import copy
 import numpy as np
 
 from scenes.faults import (
+    HEADING_TOLERANCE,
     KINDS,
     OBJECT_TOLERANCE,
+    POSE_TOLERANCE,
     FaultOutcome,
+    Injector,
     fault_trials_job,
     faulted_action,
 )
 from scenes.registry import make_env
 from worlds.blocks import Blocks
+from worlds.two_rooms import TwoRooms
 
 
 def test_one_trial_of_each_kind_on_two_rooms_is_never_silent() -> None:
@@ -48,4 +52,17 @@ def test_a_trial_run_again_from_copies_of_its_generators_puts_every_body_where_i
     second, _ = faulted_action(env, instance, "knock", copies[0], strike=False)
     assert second.target == first.target
     assert np.abs(second.data.xpos - positions).max() < OBJECT_TOLERANCE / 50
+    env.close()
+
+
+def test_a_base_away_from_its_twin_beyond_the_tolerance_has_changed_as_a_plain_bool() -> None:
+    env = make_env("two_rooms", np.random.default_rng(0))
+    env.reset(TwoRooms("east-west", ((2, 2), (2, 2)), 0, (3, 1), (0, 0), "E"))
+    injector = Injector(env, "push", np.random.default_rng(1))
+    here = injector.where()
+    assert injector.changed(here, here) is False
+    pushed = here + np.array([POSE_TOLERANCE + 0.01, 0.0, 0.0, 0.0, 0.0, 0.0])
+    turned = here + np.array([0.0, 0.0, HEADING_TOLERANCE + 1.0, 0.0, 0.0, 0.0])
+    assert injector.changed(pushed, here) is True
+    assert injector.changed(turned, here) is True
     env.close()
