@@ -16,6 +16,7 @@ from learner.options import LearnOptions
 from scenes.errors import SceneError
 from scenes.physical_env import PhysicalEnv
 from scenes.registry import make_stage
+from skills.errors import SkillError
 from worlds.base import World
 from worlds.env import StepResult, SymbolicEnv
 
@@ -118,22 +119,51 @@ def random_actions(
     A mismatch (or a failed skill) is counted and the run goes on with a new instance.
     """
     env = make()
-    mismatches, done = [], 0
-    while done < count:
-        instance = world.random(rng, int(rng.integers(sizes[0], sizes[1] + 1)), variant)
-        env.reset(instance)
-        names = [action.name for action in instance.actions]
-        for _ in range(min(episode_actions, count - done)):
-            action = names[int(rng.integers(len(names)))]
-            done += 1
-            try:
-                env.act(action)
-            except SceneError as error:
-                mismatches.append(str(error))
-                break
-        print(f"  {done} random actions, {len(mismatches)} mismatches so far", flush=True)
+    done, mismatches = random_episodes(
+        env,
+        lambda: world.random(rng, int(rng.integers(sizes[0], sizes[1] + 1)), variant),
+        count,
+        rng,
+        episode_actions,
+    )
     print(f"random {world.name} {variant}: {done} actions, {len(mismatches)} mismatches")
     for mismatch in mismatches[:5]:
         print(f"  {mismatch}")
     report(env)
     env.close()
+
+
+def random_episodes(
+    env: PhysicalEnv,
+    draw: Callable[[], World[Any]],
+    count: int,
+    rng: np.random.Generator,
+    episode_actions: int = 20,
+) -> tuple[int, list[str]]:
+    """Perform ``count`` random actions (physical and focus) on ``env``, every one
+    cross-checked, in episodes of ``episode_actions`` on instances from ``draw``.
+
+    A mismatch, a failed skill or a skill error (such as an unreachable arm target) is
+    counted, printed, and the run goes on with a new instance.
+
+    Returns:
+        The actions performed and the mismatch messages.
+    """
+    mismatches: list[str] = []
+    done = 0
+    while done < count:
+        instance = draw()
+        where = f"reset of {instance.to_json()}"
+        try:
+            env.reset(instance)
+            names = [action.name for action in instance.actions]
+            for _ in range(min(episode_actions, count - done)):
+                action = names[int(rng.integers(len(names)))]
+                where = f"{instance.to_json()}, action {done}"
+                done += 1
+                env.act(action)
+        except (SceneError, SkillError) as error:
+            mismatches.append(f"{where}: {type(error).__name__}: {error}")
+            print(f"  mismatch {mismatches[-1]}", flush=True)
+        print(f"  {done} random actions, {len(mismatches)} mismatches so far", flush=True)
+    return done, mismatches

@@ -1,7 +1,10 @@
 """Fault injection on the physics backend: does the cross-check catch what goes wrong?
 
 A trial resets a random instance, performs a few random actions, then one random action
-during which (or right after which) one fault strikes:
+during which (or right after which) one fault strikes (a push or knock whose moment comes
+after the action has ended strikes the robot at rest right after it, for the same 0.1 s,
+followed by :data:`SETTLE_PERIODS` control periods with the servos holding their last
+commands; the next action's cross-check then has to see what it did):
 
 * ``push``: a horizontal force of 50 to 400 N on the base for 0.1 s;
 * ``knock``: an impulse on a movable object of the scene (one the robot does not carry
@@ -15,14 +18,20 @@ The trial then goes on for :data:`FOLLOW_UP` more random actions. A fault is
 *detected* when the env raises a typed error (a perception mismatch naming what differs,
 a failed skill, or a skill error such as MuJoCo's instability warning). Whether it
 *changed* the configuration is judged from the simulation state, which the robot never
-reads: the base more than :data:`POSE_TOLERANCE` from a tile centre or
-:data:`HEADING_TOLERANCE` from a grid heading, or a knocked object moved more than
-:data:`OBJECT_TOLERANCE`; a sensor fault changes nothing physical. A *silent* fault
-changed the configuration and was not detected.
+reads, against a twin of the trial without the fault (the same instance, actions and
+sensor noise, run afterwards from copies of the generators; the skills are
+deterministic, so the twin is where the scene would be, to well under a millimetre):
+the base more than :data:`POSE_TOLERANCE` or :data:`HEADING_TOLERANCE` from the twin's
+base after the same actions (a push the drive recovered from changes nothing), or a
+knocked object more than :data:`OBJECT_TOLERANCE` from the twin's (a held object carried
+on, or a block the robot moved on, counts only for what the knock did to it); a sensor
+fault changes nothing physical. A *silent* fault changed the configuration and was not
+detected.
 """
 
 from __future__ import annotations
 
+import copy
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -36,6 +45,7 @@ from robot_model.specs import TILE_SIZE
 from scenes.errors import SceneError
 from scenes.physical_env import PhysicalEnv
 from skills.errors import SkillError
+from skills.runner import DEFAULT_CONTROL_STEPS
 from worlds.base import World
 
 KINDS = ("push", "knock", "stuck_wheel", "blind_camera", "misread_rfid")
@@ -45,10 +55,14 @@ WARM_UP = 3
 FOLLOW_UP = 2
 """Random actions after the faulted one."""
 POSE_TOLERANCE = 0.2
-"""Base distance from a tile centre beyond which its tile is no longer certain, metres
-(the RFID reader's range)."""
+"""Base distance from the twin's beyond which its place is no longer certain, metres (the
+RFID reader's range)."""
 HEADING_TOLERANCE = 15.0
-"""Heading distance from the 45-degree grid beyond which it is lost, degrees."""
+"""Heading distance from the twin's beyond which it is lost, degrees."""
+STRIKE_PERIODS = 10
+"""Control periods a push or a knock lasts (0.1 s)."""
+SETTLE_PERIODS = 50
+"""Control periods the scene runs after a push or knock at rest (0.5 s)."""
 OBJECT_TOLERANCE = 0.05
 """Displacement of a knocked object beyond which it has left its place, metres."""
 
@@ -109,8 +123,10 @@ class Injector:
         rng: The trial's generator.
     """
 
-    def __init__(self, env: PhysicalEnv, kind: str, rng: np.random.Generator) -> None:
-        self.env, self.kind, self.rng = env, kind, rng
+    def __init__(
+        self, env: PhysicalEnv, kind: str, rng: np.random.Generator, strike: bool = True
+    ) -> None:
+        self.env, self.kind, self.rng, self.strike = env, kind, rng, strike
         scene = env.stage.scene
         self.model, self.data = scene.model, scene.data
         self.period = 0
@@ -124,7 +140,6 @@ class Injector:
         )
         objects = movable_bodies(self.model)
         self.target = objects[int(rng.integers(len(objects)))] if objects else None
-        self.target_start = None if self.target is None else self.data.xpos[self.target].copy()
 
     @property
     def possible(self) -> bool:
@@ -154,67 +169,126 @@ class Injector:
     def observe(self, data: mujoco.MjData) -> None:
         """Apply the physical faults during the faulted action."""
         self.period += 1
-        active = self.start <= self.period < self.start + 10
+        active = self.strike and self.start <= self.period < self.start + STRIKE_PERIODS
         self.struck = self.struck or active or self.kind == "stuck_wheel"
-        if self.kind == "push":
-            data.xfrc_applied[self.base, :3] = self.force if active else 0.0
-        elif self.kind == "knock" and self.target is not None:
-            data.xfrc_applied[self.target, :3] = self.force * 0.05 if active else 0.0
-        elif self.kind == "stuck_wheel":
+        self._apply(active)
+        if self.kind == "stuck_wheel":
             data.ctrl[self.wheel] = 0.0
+
+    def _apply(self, active: bool) -> None:
+        """Apply (or lift) a push's or a knock's force."""
+        if self.kind == "push":
+            self.data.xfrc_applied[self.base, :3] = self.force if active else 0.0
+        elif self.kind == "knock" and self.target is not None:
+            self.data.xfrc_applied[self.target, :3] = self.force * 0.05 if active else 0.0
+
+    def strike_at_rest(self) -> None:
+        """Strike a push or knock whose moment came after the action ended, at rest
+        (the twin runs the same periods without the force)."""
+        if self.kind not in ("push", "knock") or self.period >= self.start:
+            return
+        for period in range(STRIKE_PERIODS + SETTLE_PERIODS):
+            self._apply(self.strike and period < STRIKE_PERIODS)
+            mujoco.mj_step(self.model, self.data, nstep=DEFAULT_CONTROL_STEPS)
+        self.struck = self.strike
 
     def clear(self) -> None:
         """Remove every applied force and disarm a sensor fault that did not strike."""
         self.data.xfrc_applied[:] = 0.0
         self.env.noise.clear_faults()
 
-    def changed(self) -> bool:
-        """Whether the configuration changed physically (see the module docstring)."""
-        if self.kind in ("blind_camera", "misread_rfid"):
-            return False
+    def where(self) -> np.ndarray:
+        """The base's ``(x, y, heading)`` (metres, degrees) and the knock target's
+        position (metres; zeros without a target), from the simulation state."""
+        rotation = self.data.xmat[self.base].reshape(3, 3)
+        heading = math.degrees(math.atan2(rotation[1, 0], rotation[0, 0]))
+        target = np.zeros(3) if self.target is None else self.data.xpos[self.target]
+        return np.array([*self.data.xpos[self.base][:2], heading, *target])
+
+    def changed(self, faulted: np.ndarray, twin: np.ndarray) -> bool:
+        """Whether this kind of fault left the scene (:meth:`where`) away from its twin's."""
         if self.kind == "knock":
-            moved = np.linalg.norm(self.data.xpos[self.target] - self.target_start)
-            return bool(moved > OBJECT_TOLERANCE)
-        position, heading = base_pose_error(self.model, self.data)
-        return position > POSE_TOLERANCE or heading > HEADING_TOLERANCE
+            return bool(np.linalg.norm(faulted[3:] - twin[3:]) > OBJECT_TOLERANCE)
+        turn = abs((faulted[2] - twin[2] + 180.0) % 360.0 - 180.0)
+        moved = float(np.linalg.norm(faulted[:2] - twin[:2]))
+        return bool(moved > POSE_TOLERANCE or turn > HEADING_TOLERANCE)
+
+
+PHYSICAL = ("push", "knock", "stuck_wheel")
+"""The fault kinds that move something (judged against a twin)."""
 
 
 def run_trial(
     env: PhysicalEnv, instance: World[Any], kind: str, rng: np.random.Generator
 ) -> FaultOutcome:
-    """Run one fault trial on ``instance`` (see the module docstring)."""
+    """Run one fault trial on ``instance`` (see the module docstring); a physical fault
+    that struck is run again afterwards as a twin without the fault, from copies of the
+    generator and the sensor noise, as far as the faulted trial went."""
+    twin = (copy.deepcopy(rng), copy.deepcopy(env.noise)) if kind in PHYSICAL else None
+    injector, error = faulted_action(env, instance, kind, rng, strike=True)
+    if injector is None:
+        return FaultOutcome(kind, False, False, False)
+    struck = injector.injected
+    follow_ups = 0
+    if error is None and struck:
+        try:
+            for _ in range(FOLLOW_UP):
+                follow_ups += 1
+                env.act(_random_action(instance, rng))
+        except (SceneError, SkillError) as caught:
+            error = str(caught)
+    if twin is None or not struck:
+        return FaultOutcome(kind, struck, error is not None, False, error)
+    faulted = injector.where()
+    noise, env.noise = env.noise, twin[1]
+    shadow = None
+    try:
+        shadow, twin_error = faulted_action(env, instance, kind, twin[0], strike=False)
+        if twin_error is None:
+            for _ in range(follow_ups):
+                env.act(_random_action(instance, twin[0]))
+    except (SceneError, SkillError):
+        pass  # the fault-free run stops here too: compare where it stopped
+    finally:
+        env.noise = noise
+    # a twin that could not even start counts as changed: a miss then shows as silent
+    changed = shadow is None or injector.changed(faulted, shadow.where())
+    return FaultOutcome(kind, True, error is not None, changed, error)
+
+
+def _random_action(instance: World[Any], rng: np.random.Generator) -> str:
     names = [a.name for a in instance.actions if a.kind == "physical"]
+    return names[int(rng.integers(len(names)))]
 
-    def random_action() -> str:
-        return names[int(rng.integers(len(names)))]
 
+def faulted_action(
+    env: PhysicalEnv, instance: World[Any], kind: str, rng: np.random.Generator, strike: bool
+) -> tuple[Injector | None, str | None]:
+    """Reset, perform the warm-up actions, then one action with the fault armed (struck
+    only if ``strike``); return the injector (``None`` if the fault cannot strike in
+    this scene) and the typed error the faulted action raised, if any."""
     env.reset(instance)
     for _ in range(int(rng.integers(WARM_UP + 1))):
-        env.act(random_action())
-    injector = Injector(env, kind, rng)
+        env.act(_random_action(instance, rng))
+    injector = Injector(env, kind, rng, strike)
     if not injector.possible:
-        return FaultOutcome(kind, False, False, False)
+        return None, None
     stage = env.stage
     previous: Callable[[mujoco.MjData], None] | None = stage.observer
     stage.observer = injector.observe
-    injector.arm()
+    if strike:
+        injector.arm()
     error = None
     try:
-        env.act(random_action())
+        env.act(_random_action(instance, rng))
     except (SceneError, SkillError) as caught:
         error = str(caught)
     finally:
         stage.observer = previous
-    struck = injector.injected
+    if error is None:
+        injector.strike_at_rest()
     injector.clear()
-    if error is not None or not struck:
-        return FaultOutcome(kind, struck, error is not None, injector.changed(), error)
-    try:
-        for _ in range(FOLLOW_UP):
-            env.act(random_action())
-    except (SceneError, SkillError) as error:
-        return FaultOutcome(kind, True, True, injector.changed(), str(error))
-    return FaultOutcome(kind, True, False, injector.changed())
+    return injector, error
 
 
 def fault_trials_job(world: str, trials: list[int], seed: int) -> list[FaultOutcome]:
