@@ -229,6 +229,14 @@ class BlocksStage:
         self._last_look = stacks
         return stacks
 
+    def look_afresh(self) -> None:
+        """Drop the last look: the next :meth:`look` renders the camera again.
+
+        The physics env calls this before every cross-check, so a block knocked or moved
+        by anything but the robot's own skills is seen (:class:`~scenes.stage.Stage`).
+        """
+        self._last_look = None
+
     @property
     def seen(self) -> Stacks:
         """The stacks of the last look (looking now if anything moved since)."""

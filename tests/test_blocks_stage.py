@@ -124,3 +124,18 @@ def test_a_tall_stack_stays_standing_while_a_block_goes_through_the_hand_over_pl
     assert stage.act("MOVS").done
     # the right hand's swing back from the hand-over place once knocked G, F and C over
     assert stage.seen.names() == (("D", "B", "A"), ("E",), ("G", "F", "C"))
+
+
+def test_the_cross_check_after_a_refused_move_looks_at_the_table_afresh(env, monkeypatch):
+    env.reset(Blocks([["A"], ["B", "C"]]))
+    detect = env.stage.detector.detect
+    looks: list[float] = []
+
+    def counted(data):
+        looks.append(data.time)
+        return detect(data)
+
+    monkeypatch.setattr(env.stage.detector, "detect", counted)
+    assert env.stage.look() is env.stage.look() and looks == []  # the reset's look is kept
+    assert env.act("MOVT").changed is False  # the focus stack is the single block A
+    assert len(looks) >= 1  # a knock meanwhile would have been seen
