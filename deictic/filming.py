@@ -2,9 +2,10 @@
 sub-policy and energy on each frame.
 
 The policy runs on the physics backend (every action by the robot's skills, every
-descriptor from its perception, checked against the symbolic model). A camera follows
-the robot. The captions come from the same run on the symbolic model, which the
-cross-check holds equal to the physical one.
+descriptor from its perception, checked against the symbolic model). The stage's video
+camera films it: the scene camera that frames the work (the table of name tags, the board
+of binary_add), else a camera following the robot. The captions come from the same run
+on the symbolic model, which the cross-check holds equal to the physical one.
 """
 
 from __future__ import annotations

@@ -41,6 +41,7 @@ from scenes.ink_board import (
 from scenes.workbench import (
     ROBOT_POSITION,
     Workbench,
+    add_video_camera,
     build_workbench_mjcf,
     ready_posture,
 )
@@ -64,6 +65,9 @@ ERASER_UP_STANDOFF = 0.1
 """Distance of the raised eraser's pad in front of the board, metres."""
 BOARD_NORMAL = np.array([1.0, 0.0, 0.0])
 """The board's normal (into it) in the base frame at reset."""
+VIDEO_CAMERA = "board_view"
+"""The scene camera of videos: behind the robot's left shoulder, looking past its head at
+the board and the marker hand."""
 MARKER_SIDE, ERASER_SIDE = SIDES[1], SIDES[0]
 """The marker is in the right hand, the eraser in the left."""
 
@@ -138,12 +142,11 @@ class BinaryAddScene:
         self.spec = board_spec(width)
         spec = self.spec
         arena = build_workbench_mjcf(table=False, board=spec)
-        arena.worldbody.add(
-            "camera",
-            name="board_view",
-            pos=ROBOT_POSITION + np.array([-0.9, -0.9, 1.5]),
-            xyaxes=(0.707, -0.707, 0.0, 0.35, 0.35, 0.87),
-            fovy=45,
+        add_video_camera(
+            arena.worldbody,
+            VIDEO_CAMERA,
+            (-0.2, spec.left_y + 0.7, 1.35),
+            (spec.surface_x, (spec.left_y + RIGHT_COLUMN_Y) / 2, spec.top_z - 0.15),
         )
         self.workbench = Workbench(
             arena, (lambda model: InkBoard(model, spec, ROBOT_POSITION),), self._posture

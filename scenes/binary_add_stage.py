@@ -38,6 +38,7 @@ from scenes.binary_add import (
     ERASER_SIDE,
     MARKER_SIDE,
     RESULT_ROW,
+    VIDEO_CAMERA,
     BinaryAddScene,
     resting_target,
 )
@@ -83,8 +84,8 @@ class BinaryAddStage:
 
     see_through: tuple[str, ...] = ()
     """Nothing is drawn translucent in videos."""
-    video_cameras: tuple[str, ...] = ("board_view",)
-    """The scene camera behind the robot's right shoulder."""
+    video_cameras: tuple[str, ...] = (VIDEO_CAMERA,)
+    """The camera behind the robot's left shoulder, looking at the board."""
 
     def __init__(self) -> None:
         self._scenes: dict[int, tuple[BinaryAddScene, InkReader]] = {}

@@ -2,9 +2,10 @@
 
 :class:`FilmingEnv` wraps a :class:`~scenes.physical_env.PhysicalEnv`: every control
 period of a skill may become a frame (real time at 20 fps), with the caption of the
-action being performed drawn on it, and a camera that follows the robot. The captions
-are given by the caller (the app computes them from the symbolic run, which the
-cross-check holds equal to the physical one).
+action being performed drawn on it, from the stage's video camera
+(:func:`scenes.video.stage_camera`: the scene camera that frames the work, or one
+following the robot). The captions are given by the caller (the app computes them from
+the symbolic run, which the cross-check holds equal to the physical one).
 """
 
 from __future__ import annotations
@@ -60,19 +61,13 @@ class FilmingEnv:
         return self.env.world
 
     def reset(self, instance: World[Any]) -> None:
-        """Reset the physical env, point the camera at the robot, hold the first frame."""
-        from robot_model.home import ROBOT_PREFIX
-        from scenes.video import FollowCamera
+        """Reset the physical env, take the stage's video camera, hold the first frame."""
+        from scenes.video import stage_camera
 
         self.env.reset(instance)
-        scene = self.env.stage.scene
-        self.camera = FollowCamera(
-            scene.model,
-            ROBOT_PREFIX + "base",
-            *self.size,
-            see_through=self.env.stage.see_through,
-            **getattr(self.env.stage, "video_view", {}),
-        )
+        if self.camera is not None:
+            self.camera.close()
+        self.camera = stage_camera(self.env.stage, *self.size)
         self.env.stage.observer = self._observe
         self.hold(self.caption)
 

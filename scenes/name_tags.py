@@ -30,6 +30,7 @@ from scenes.workbench import (
     TABLE_X,
     FreeObject,
     Workbench,
+    add_video_camera,
     build_workbench_mjcf,
     ready_posture,
 )
@@ -43,7 +44,7 @@ FACING_Y = 0.01
 """Base-frame y of the facing place's centre when the robot stands at its station, m."""
 TAG_HALF_SIZE = (0.025, 0.015, 0.01)
 """Half extents of a tag, across the row (x), along it (y) and up, m: the fingers close
-on its two ends, across the row, clear of the neighbours."""
+on its long faces, along the row, and open clear of the neighbours."""
 STATION_TAG_PREFIX = "rfid_station_"
 """Site-name prefix of the stations' floor tags."""
 TAG_PREFIX = "rfid_tag_"
@@ -54,6 +55,9 @@ CARRY_HAND = (0.3, 0.3, 0.55)
 """Left hand position of the carry posture (the right one mirrored), base frame, metres."""
 OVER_PLACE_HAND = (PLACE_X, FACING_Y, 0.55)
 """Hand position over the facing place where grasps and puts start, base frame, metres."""
+VIDEO_CAMERA = "table_view"
+"""The scene camera of videos: beyond the table's far left corner, looking down at the row
+and at the robot behind it."""
 TABLE_MARGIN = 0.035
 """Table beyond the outermost places' centres, metres: it ends 2 cm past the end tags, so
 the robot sees where the row ends."""
@@ -74,7 +78,7 @@ def work_region(places: int) -> WorkRegion:
     )
 
 
-def place_y(place: int) -> float:
+def place_y(place: float) -> float:
     """Return the base-frame y of ``place`` for a robot at station 0, metres."""
     return FACING_Y - place * PLACE_SPACING
 
@@ -137,12 +141,12 @@ class NameTagsScene:
                 size=(0.01, 0.001),
                 rgba=(0.9, 0.9, 0.2, 1),
             )
-        arena.worldbody.add(
-            "camera",
-            name="table_view",
-            pos=ROBOT_POSITION + np.array([-0.9, 0.6, 1.5]),
-            xyaxes=(-0.55, -0.83, 0.0, 0.45, -0.3, 0.84),
-            fovy=50,
+        middle = place_y((self.places - 1) / 2)
+        add_video_camera(
+            arena.worldbody,
+            VIDEO_CAMERA,
+            (TABLE_X[1] + 0.8, middle + 0.8, 1.35),
+            (PLACE_X - 0.15, middle, TABLE_HEIGHT + 0.15),
         )
         self.workbench = Workbench(arena, posture=carry_posture)
         arms = self.workbench.arms

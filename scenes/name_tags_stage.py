@@ -46,6 +46,7 @@ from scenes.name_tags import (
     STATION_TAG_PREFIX,
     TAG_HALF_SIZE,
     TAG_PREFIX,
+    VIDEO_CAMERA,
     NameTagsScene,
     work_region,
 )
@@ -89,6 +90,10 @@ PUT_BUDGET = 6.0
 """Simulated-time budget of putting a tag down, seconds."""
 VIEW_SPAN = 0.45
 """Farthest place from the facing one, along the row, the head camera sees whole, metres."""
+CLOSING_YAW = np.pi / 2
+"""Direction the fingers close along on a tag lying on its place, radians about the base's
++z: along the row, across the tag's narrow width (on its long faces; held by its two small
+ends it pivoted between the fingertips and came loose while carried)."""
 SIDES = {"L": "left", "R": "right"}
 
 
@@ -112,8 +117,8 @@ class NameTagsStage:
 
     see_through: tuple[str, ...] = ()
     """Nothing is drawn translucent in videos."""
-    video_cameras: tuple[str, ...] = ("table_view",)
-    """The scene camera behind the robot's left shoulder."""
+    video_cameras: tuple[str, ...] = (VIDEO_CAMERA,)
+    """The camera beyond the table, looking at the row and the robot."""
 
     def __init__(self) -> None:
         self._scenes: dict[tuple[str, ...], tuple[NameTagsScene, ObjectDetector]] = {}
@@ -266,14 +271,11 @@ class NameTagsStage:
             if side not in free:
                 return refused_as(Refusal.HANDS_FULL, f"no free hand for {action}")
             seen = places[facing]
-            closing = seen.yaw + np.pi / 2  # on the ends, along the long axis
-            picked = _then(
+            picked = _then(  # across the narrow width: on the long faces, fingers along the row
                 self._over_place(side),
                 lambda: (
-                    (
-                        grasp(
-                            arms, side, seen.position, closing, seen.half_size[1], seen.half_size[2]
-                        )
+                    grasp(
+                        arms, side, seen.position, seen.yaw, seen.half_size[0], seen.half_size[2]
                     ).result
                 ),
             )
@@ -335,7 +337,7 @@ def _place(arms: Arms, side: str, position: np.ndarray) -> ArmResult:
     its two ends pivots under that press and slips out of one finger, so the tag is let go
     just above the table instead (it drops ``RELEASE_HEIGHT``).
     """
-    target = object_to_hand(arms, side, position + RELEASE_HEIGHT * UP, np.pi)
+    target = object_to_hand(arms, side, position + RELEASE_HEIGHT * UP, CLOSING_YAW)
     try:
         above = target.shifted(APPROACH_HEIGHT * UP)
         transfer = arms.transfer(side, above)

@@ -1,4 +1,5 @@
-"""Offscreen H.264 videos of a scene: a camera following the robot, text overlays.
+"""Offscreen H.264 videos of a scene: a stage's framing camera or one following the robot,
+text overlays.
 
 The video camera is not perception: it may follow the robot's body. Frames keep
 shadows; text is drawn with OpenCV and the MP4 is written as H.264 ``yuv420p``
@@ -10,44 +11,44 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 import cv2
 import imageio_ffmpeg
 import mujoco
 import numpy as np
 
+from robot_model.home import ROBOT_PREFIX
 from scenes.errors import SceneError
+from scenes.stage import Stage
 
 FPS = 20
 """Frames per second of the videos."""
 SEE_THROUGH_ALPHA = 0.3
-"""Opacity of the materials a :class:`FollowCamera` draws translucent."""
+"""Opacity of the materials a :class:`VideoCamera` draws translucent."""
 
 
-class FollowCamera:
-    """Renders a scene from a camera that keeps the robot's base in view.
+class VideoCamera:
+    """Renders video frames of a scene from one MuJoCo camera (shadows on).
 
     Args:
         model: The compiled scene.
-        body: Name of the body to follow.
+        camera: The camera to render from (tracking, fixed or free).
         width: Frame width, pixels (a multiple of 16).
         height: Frame height, pixels (a multiple of 16).
-        distance: Camera distance from the body, metres.
-        elevation: Camera elevation, degrees (negative looks down).
-        azimuth: Camera azimuth, degrees.
         see_through: Materials drawn translucent (alpha :data:`SEE_THROUGH_ALPHA`) in
             the video only, so that what hangs over the robot does not hide it.
+
+    Raises:
+        SceneError: If the frame size is not a positive multiple of 16.
     """
 
     def __init__(
         self,
         model: mujoco.MjModel,
-        body: str,
+        camera: mujoco.MjvCamera,
         width: int = 640,
         height: int = 480,
-        distance: float = 7.0,
-        elevation: float = -76.0,
-        azimuth: float = 90.0,
         see_through: Sequence[str] = (),
     ) -> None:
         if width % 16 or height % 16 or width <= 0 or height <= 0:
@@ -57,11 +58,7 @@ class FollowCamera:
         self._renderer = mujoco.Renderer(model, height, width)
         self._options = mujoco.MjvOption()
         self._options.flags[mujoco.mjtVisFlag.mjVIS_RANGEFINDER] = False
-        self._camera = mujoco.MjvCamera()
-        self._camera.type = mujoco.mjtCamera.mjCAMERA_TRACKING
-        self._camera.trackbodyid = model.body(body).id
-        self._camera.distance, self._camera.elevation = distance, elevation
-        self._camera.azimuth = azimuth
+        self._camera = camera
         self._see_through = [model.material(name).id for name in see_through]
 
     def close(self) -> None:
@@ -79,6 +76,77 @@ class FollowCamera:
         flags = self._renderer.scene.flags
         flags[mujoco.mjtRndFlag.mjRND_SHADOW] = True
         return self._renderer.render().copy()
+
+
+class FollowCamera(VideoCamera):
+    """Renders a scene from a camera that keeps the robot's base in view.
+
+    Args:
+        model: The compiled scene.
+        body: Name of the body to follow.
+        width: Frame width, pixels (a multiple of 16).
+        height: Frame height, pixels (a multiple of 16).
+        distance: Camera distance from the body, metres.
+        elevation: Camera elevation, degrees (negative looks down).
+        azimuth: Camera azimuth, degrees.
+        see_through: Materials drawn translucent (see :class:`VideoCamera`).
+    """
+
+    def __init__(
+        self,
+        model: mujoco.MjModel,
+        body: str,
+        width: int = 640,
+        height: int = 480,
+        distance: float = 7.0,
+        elevation: float = -76.0,
+        azimuth: float = 90.0,
+        see_through: Sequence[str] = (),
+    ) -> None:
+        camera = mujoco.MjvCamera()
+        camera.type = mujoco.mjtCamera.mjCAMERA_TRACKING
+        camera.trackbodyid = model.body(body).id
+        camera.distance, camera.elevation = distance, elevation
+        camera.azimuth = azimuth
+        super().__init__(model, camera, width, height, see_through)
+
+
+class SceneCamera(VideoCamera):
+    """Renders a scene from one of its own (fixed) cameras.
+
+    Args:
+        model: The compiled scene.
+        name: The scene camera's name.
+        width: Frame width, pixels (a multiple of 16).
+        height: Frame height, pixels (a multiple of 16).
+        see_through: Materials drawn translucent (see :class:`VideoCamera`).
+    """
+
+    def __init__(
+        self,
+        model: mujoco.MjModel,
+        name: str,
+        width: int = 640,
+        height: int = 480,
+        see_through: Sequence[str] = (),
+    ) -> None:
+        camera = mujoco.MjvCamera()
+        camera.type = mujoco.mjtCamera.mjCAMERA_FIXED
+        camera.fixedcamid = model.camera(name).id
+        super().__init__(model, camera, width, height, see_through)
+
+
+def stage_camera(stage: Stage[Any], width: int, height: int) -> VideoCamera:
+    """Return the video camera of a stage's current scene: its first ``video_cameras``
+    entry, the camera that frames the work; with none, a camera following the robot's base
+    from the stage's ``video_view`` (distance, elevation, azimuth) if it has one."""
+    scene, see_through = stage.scene, stage.see_through
+    if stage.video_cameras:
+        return SceneCamera(scene.model, stage.video_cameras[0], width, height, see_through)
+    view = getattr(stage, "video_view", {})
+    return FollowCamera(
+        scene.model, ROBOT_PREFIX + "base", width, height, see_through=see_through, **view
+    )
 
 
 def overlay(frame: np.ndarray, lines: Sequence[str]) -> np.ndarray:

@@ -149,6 +149,36 @@ def build_workbench_mjcf(
     return arena
 
 
+def add_video_camera(
+    worldbody: mjcf.Element,
+    name: str,
+    position: tuple[float, float, float],
+    target: tuple[float, float, float],
+    fovy: float = 45.0,
+) -> None:
+    """Adds a fixed scene camera for videos, looking from ``position`` at ``target``.
+
+    Args:
+        worldbody: The scene's worldbody.
+        name: The camera's name (a stage lists it in ``video_cameras``).
+        position: Camera position in the base frame at reset, metres.
+        target: Point it looks at, base frame at reset, metres (not straight below it).
+        fovy: Vertical field of view, degrees.
+    """
+    forward = np.asarray(target, dtype=float) - np.asarray(position, dtype=float)
+    forward /= np.linalg.norm(forward)
+    right = np.cross(forward, [0.0, 0.0, 1.0])
+    right /= np.linalg.norm(right)
+    up = np.cross(right, forward)
+    worldbody.add(
+        "camera",
+        name=name,
+        pos=ROBOT_POSITION + np.asarray(position, dtype=float),
+        xyaxes=(*right, *up),
+        fovy=fovy,
+    )
+
+
 def ready_posture(kinematics: ArmKinematics) -> np.ndarray:
     """Returns the ready posture: both hands above the table's near edge, pointing down.
 

@@ -4,6 +4,7 @@ import pytest
 
 from scenes.name_tags_stage import Refusal
 from scenes.registry import make_env
+from skills.arm.grasp_assist import TOUCH_THRESHOLD
 from skills.result import SkillStatus
 from tests.physics_checks import trajectory
 from worlds.env import SymbolicEnv
@@ -44,3 +45,24 @@ def test_an_episode_run_twice_is_bit_identical_in_the_same_and_in_a_new_stage(en
     other = make_env("name_tags")
     assert trajectory(other, world, actions) == once
     other.close()
+
+
+def test_both_fingertips_stay_pressed_on_carried_tags_while_the_base_drives(env):
+    env.reset(NameTags(["Dan", "Cal", "Bob", "Ann"]))
+    stage = env.stage
+    arms = stage.scene.workbench.arms
+    for action in ("G", "R", "G"):
+        assert env.act(action).changed
+    weakest = dict.fromkeys(("left", "right"), float("inf"))
+
+    def press(data):
+        for side in weakest:
+            weakest[side] = min(weakest[side], *arms.io.fingertip_forces(side))
+
+    stage.observer = press
+    try:
+        for action in ("R", "L", "L"):
+            assert env.act(action).changed, action
+    finally:
+        stage.observer = None
+    assert min(weakest.values()) >= TOUCH_THRESHOLD, weakest

@@ -1,13 +1,18 @@
-"""Video frames: a camera following the robot, text overlays, H.264 files."""
+"""Video frames: the stage's camera (framing the work, or following the robot), text
+overlays, H.264 files."""
 
 import cv2
+import mujoco
 import numpy as np
 import pytest
 
 from robot_model.home import ROBOT_PREFIX
 from scenes.errors import SceneError
+from scenes.registry import make_stage
 from scenes.two_rooms import compile_scene
-from scenes.video import FollowCamera, Mp4Writer, overlay
+from scenes.video import FollowCamera, Mp4Writer, SceneCamera, overlay, stage_camera
+from worlds.binary_add import BinaryAdd
+from worlds.name_tags import NameTags
 from worlds.two_rooms import TwoRooms
 
 
@@ -31,3 +36,51 @@ def test_overlays_darken_a_band_and_the_writer_makes_a_playable_mp4(tmp_path):
     writer.close()
     video = cv2.VideoCapture(str(tmp_path / "clip.mp4"))
     assert int(video.get(cv2.CAP_PROP_FRAME_COUNT)) == 10
+
+
+def _seen(model, data, camera: str) -> set[str]:
+    """Names of the geoms the scene camera ``camera`` sees, and of their bodies."""
+    renderer = mujoco.Renderer(model, 120, 160)
+    renderer.enable_segmentation_rendering()
+    renderer.update_scene(data, camera)
+    ids = renderer.render()[..., 0]
+    renderer.close()
+    geoms = {int(i) for i in np.unique(ids) if i >= 0}
+    return {model.geom(g).name for g in geoms} | {
+        model.body(int(model.geom_bodyid[g])).name for g in geoms
+    }
+
+
+@pytest.mark.parametrize(
+    ("world", "instance", "work"),
+    [
+        ("name_tags", NameTags(["Dan", "Cal", "Bob", "Ann", "Eve", "Fay", "Gus"]), None),
+        ("binary_add", BinaryAdd("110110", "101011", "compound"), {"whiteboard", "marker"}),
+    ],
+)
+def test_the_stage_camera_is_the_scene_camera_that_sees_the_work_and_both_hands(
+    world, instance, work
+):
+    stage = make_stage(world)
+    stage.reset(instance)
+    model, data = stage.scene.model, stage.scene.data
+    camera = stage_camera(stage, 64, 48)
+    frame = camera.render(data)
+    camera.close()
+    fixed = SceneCamera(model, stage.video_cameras[0], 64, 48)
+    assert np.array_equal(frame, fixed.render(data))
+    fixed.close()
+    seen = _seen(model, data, stage.video_cameras[0])
+    assert (work or {f"tag_{name}" for name in instance.names}) <= seen
+    hands = {side: any(f"{side}_wrist" in name for name in seen) for side in ("left", "right")}
+    assert hands == {"left": True, "right": True}
+    stage.close()
+
+
+def test_a_stage_without_scene_cameras_is_filmed_following_the_robot():
+    stage = make_stage("two_rooms")
+    stage.reset(TwoRooms("east-west", ((2, 2), (2, 2)), 0, (3, 1), (0, 0), "E"))
+    camera = stage_camera(stage, 64, 48)
+    assert isinstance(camera, FollowCamera)
+    camera.close()
+    stage.close()
