@@ -36,8 +36,15 @@ class Transform:
         )
 
     def apply(self, points: np.ndarray) -> np.ndarray:
-        """Transform ``(n, 3)`` points."""
-        return points @ self.rotation.T + self.translation
+        """Transform ``(n, 3)`` points (or any ``(..., 3)``).
+
+        Written out per axis rather than as ``points @ rotation.T``: for a head image's
+        cloud (76,800 points) that product goes through multi-threaded OpenBLAS, which took
+        0.11 s on a busy 2-core machine against 0.01 s for these element-wise sums.
+        """
+        x, y, z = points[..., 0], points[..., 1], points[..., 2]
+        rows = zip(self.rotation, self.translation, strict=True)
+        return np.stack([r[0] * x + r[1] * y + r[2] * z + t for r, t in rows], axis=-1)
 
 
 def rotation_matrix(quaternion: np.ndarray) -> np.ndarray:

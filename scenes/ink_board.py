@@ -344,15 +344,17 @@ class InkBoard:
 
     def update(self, data: mujoco.MjData) -> None:
         """Adds ink under tip contacts and clears it under the pad in contact."""
+        contacts = data.contact  # arrays over the active contacts, read without a Python loop
+        pairs = np.stack([contacts.geom1, contacts.geom2], axis=-1)
+        on_board = np.flatnonzero((pairs == self._board).any(axis=-1))
+        if not on_board.size:
+            return
         before = self.ink.copy()
-        for contact in data.contact[: data.ncon]:
-            pair = (contact.geom1, contact.geom2)
-            if self._board not in pair:
-                continue
-            if self._tip in pair:
-                distance = np.linalg.norm(self._pixel_centres - contact.pos, axis=-1)
+        for index in on_board:
+            if self._tip in pairs[index]:
+                distance = np.linalg.norm(self._pixel_centres - contacts.pos[index], axis=-1)
                 self.ink |= distance <= max(TIP_RADIUS, PIXEL_SIZE / 2)
-            elif self._pad in pair:
+            elif self._pad in pairs[index]:
                 self.ink &= ~self._under_pad(data)
         changed = before != self.ink
         if changed.any():

@@ -180,7 +180,5 @@ class GraspAssist:
 
     def _overloaded(self, weld: int) -> bool:
         data = self.data
-        rows = np.flatnonzero(
-            (data.efc_type == mujoco.mjtConstraint.mjCNSTR_EQUALITY) & (data.efc_id == weld)
-        )
+        rows = np.flatnonzero(data.efc_id[: data.ne] == weld)  # equality rows come first
         return bool(rows.size) and float(np.linalg.norm(data.efc_force[rows[:3]])) > BREAK_FORCE
