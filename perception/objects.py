@@ -90,12 +90,14 @@ class ColourLegend:
     @property
     def hues(self) -> dict[str, tuple[int, int]]:
         """Name -> ``(hue, saturation)`` in OpenCV units."""
-        found = {}
-        for name, rgb in self.colours.items():
-            pixel = np.array([[[round(255 * c) for c in rgb[:3]]]], dtype=np.uint8)
-            hue, saturation, _ = cv2.cvtColor(pixel, cv2.COLOR_RGB2HSV)[0, 0]
-            found[name] = (int(hue), int(saturation))
-        return found
+        return {name: hue_and_saturation(rgb) for name, rgb in self.colours.items()}
+
+
+def hue_and_saturation(rgb: Sequence[float]) -> tuple[int, int]:
+    """Return the ``(hue, saturation)`` of an RGB colour (0..1) in OpenCV units."""
+    pixel = np.array([[[round(255 * c) for c in rgb[:3]]]], dtype=np.uint8)
+    hue, saturation, _ = cv2.cvtColor(pixel, cv2.COLOR_RGB2HSV)[0, 0]
+    return int(hue), int(saturation)
 
 
 def hue_distance(first: np.ndarray | int, second: np.ndarray | int) -> np.ndarray | int:
@@ -104,17 +106,27 @@ def hue_distance(first: np.ndarray | int, second: np.ndarray | int) -> np.ndarra
     return np.minimum(difference, 180 - difference)
 
 
-def spread_colours(count: int) -> list[tuple[float, float, float]]:
+def spread_colours(
+    count: int, avoid: Sequence[float] | None = None
+) -> list[tuple[float, float, float]]:
     """Return ``count`` fully saturated RGB colours with evenly spread hues.
+
+    Args:
+        count: How many colours.
+        avoid: An RGB colour (0..1) the camera also sees near the objects (the robot's
+            own paint): the spread is turned so that its hue lies midway between two of
+            the colours, as far from both as the spread allows. ``None``: hue 0 first.
 
     Raises:
         ValueError: If more colours are asked for than :data:`HUE_TOLERANCE` separates.
     """
     if count > 180 // (2 * HUE_TOLERANCE + 2):
         raise ValueError(f"at most {180 // (2 * HUE_TOLERANCE + 2)} colours, asked for {count}")
+    start = 0.0 if avoid is None else hue_and_saturation(avoid)[0] + 90 / count
     colours = []
     for index in range(count):
-        hsv = np.array([[[round(180 * index / count), 255, 230]]], dtype=np.uint8)
+        hue = round(start + 180 * index / count) % 180
+        hsv = np.array([[[hue, 255, 230]]], dtype=np.uint8)
         rgb = cv2.cvtColor(hsv, cv2.COLOR_HSV2RGB)[0, 0] / 255.0
         colours.append(tuple(float(c) for c in rgb))
     return colours

@@ -98,3 +98,7 @@ TURN_MAX_ACCELERATION: float = 6.0
 
 TURN_MAX_JERK: float = 40.0
 """Yaw jerk limit of the turn skill, in rad/s^3."""
+
+ACCENT_RGB: tuple[float, float, float] = (0.15, 0.45, 0.80)
+"""Colour of the robot's ``accent`` paint (shoulder, elbow and wrist spheres), RGB 0..1: a
+scene's colour code keeps clear of its hue, since the head camera sees the hands."""

@@ -24,6 +24,7 @@ import numpy as np
 
 from perception.objects import ColourLegend, WorkRegion, spread_colours
 from robot_model.home import ROBOT_PREFIX
+from robot_model.specs import ACCENT_RGB
 from scenes.workbench import (
     ROBOT_POSITION,
     TABLE_HEIGHT,
@@ -64,9 +65,12 @@ the robot sees where the row ends."""
 
 
 def legend(names: tuple[str, ...]) -> ColourLegend:
-    """Return the colour code of ``names`` (alphabetical names, evenly spread hues)."""
+    """Return the colour code of ``names`` (alphabetical names, evenly spread hues, kept
+    clear of the robot's accent paint: its wrists hang over the row, in the head camera's
+    view, and a tag of their blue took them for part of itself)."""
     ordered = sorted(names)
-    return ColourLegend(dict(zip(ordered, spread_colours(len(ordered)), strict=True)))
+    colours = spread_colours(len(ordered), avoid=ACCENT_RGB)
+    return ColourLegend(dict(zip(ordered, colours, strict=True)))
 
 
 def work_region(places: int) -> WorkRegion:

@@ -66,3 +66,10 @@ def test_both_fingertips_stay_pressed_on_carried_tags_while_the_base_drives(env)
     finally:
         stage.observer = None
     assert min(weakest.values()) >= TOUCH_THRESHOLD, weakest
+
+
+@pytest.mark.parametrize("count", [5, 7])
+def test_a_row_of_five_or_seven_tags_is_seen_whole_beside_the_robots_blue_wrists(env, count):
+    world = NameTags(["Gus", "Fay", "Eve", "Dan", "Cal", "Bob", "Ann"][:count])
+    env.reset(world)
+    assert env.stage.perceive().config.table == tuple(world.names)

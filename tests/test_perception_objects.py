@@ -13,6 +13,9 @@ from perception.objects import (
     WorkRegion,
     build_stacks,
     free_places,
+    hue_and_saturation,
+    hue_distance,
+    spread_colours,
 )
 from tests.pan_tilt_head import COLOURS, NAMES, TABLE_TOP, pan_tilt_scene
 
@@ -112,3 +115,14 @@ def test_a_legend_with_two_alike_colours_is_refused():
         ColourLegend({"A": (1.0, 0.0, 0.0), "B": (1.0, 0.05, 0.0)})
     with pytest.raises(ValueError, match="too pale"):
         ColourLegend({"A": (0.6, 0.5, 0.5)})
+
+
+@pytest.mark.parametrize("count", range(2, 13))
+def test_spread_colours_keep_an_avoided_hue_midway_between_two_of_them(count):
+    avoided = hue_and_saturation((0.15, 0.45, 0.80))[0]
+    hues = [
+        hue_and_saturation(colour)[0] for colour in spread_colours(count, avoid=(0.15, 0.45, 0.80))
+    ]
+    nearest = min(hue_distance(hue, avoided) for hue in hues)
+    assert nearest >= 90 // count - 1
+    assert hue_and_saturation(spread_colours(count)[0])[0] == 0

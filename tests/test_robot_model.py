@@ -45,6 +45,8 @@ def test_specs_agree_with_the_compiled_model() -> None:
     )
     assert model.actuator_ctrlrange[model.actuator("left_wheel").id][1] == specs.MAX_WHEEL_SPEED
     assert 0.0 < specs.WHEEL_RADIUS - specs.ROLLING_RADIUS < 1e-4
+    accent = model.mat_rgba[model.material("accent").id, :3]
+    assert np.allclose(accent, specs.ACCENT_RGB)
 
 
 def _horizontal_extent(model: mujoco.MjModel, data: mujoco.MjData, geom: int) -> float:
