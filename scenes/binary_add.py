@@ -145,8 +145,9 @@ class BinaryAddScene:
         add_video_camera(
             arena.worldbody,
             VIDEO_CAMERA,
-            (-0.2, spec.left_y + 0.7, 1.35),
-            (spec.surface_x, (spec.left_y + RIGHT_COLUMN_Y) / 2, spec.top_z - 0.15),
+            (-0.1, spec.left_y + 0.75, 1.3),
+            (spec.surface_x, (spec.left_y + RIGHT_COLUMN_Y) / 2 - 0.05, spec.top_z - 0.17),
+            fovy=34.0,
         )
         self.workbench = Workbench(
             arena, (lambda model: InkBoard(model, spec, ROBOT_POSITION),), self._posture
