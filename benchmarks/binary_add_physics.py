@@ -1,7 +1,8 @@
 """binary_add on the MuJoCo backend: learning, held-out sums, random actions, digits read.
 
 Usage: ``MUJOCO_GL=egl python -m benchmarks.binary_add_physics [--learn]
-[--held-out N] [--random N] [--variants compound,carry] [--seed S]``.
+[--held-out N] [--random N] [--variants compound,carry] [--algos memory,reversing]
+[--seed S]``.
 
 * ``--learn``: learns with ``memory`` and ``reversing`` on both backends for each variant
   and prints whether policy, physical actions and episodes agree, and the wall time.
@@ -74,6 +75,7 @@ def main() -> None:
     parser.add_argument("--held-out", type=int, default=0)
     parser.add_argument("--random", type=int, default=0)
     parser.add_argument("--variants", default="compound,carry")
+    parser.add_argument("--algos", default="memory,reversing", help="learners of --learn")
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
     rng = np.random.default_rng(args.seed)
@@ -81,7 +83,7 @@ def main() -> None:
     began = time.perf_counter()
     if args.learn:
         for variant in variants:
-            learn_on_both(BinaryAdd, variant, WritingEnv, report)
+            learn_on_both(BinaryAdd, variant, WritingEnv, report, tuple(args.algos.split(",")))
     if args.held_out:
         for variant in variants:
             sizes = [5 + index % 2 for index in range(args.held_out)]

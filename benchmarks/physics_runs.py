@@ -30,12 +30,16 @@ class TimedEnv(PhysicalEnv):
     def __init__(self, world: str) -> None:
         super().__init__(make_stage(world))
         self.seconds: list[float] = []
+        self.moving: list[float] = []
+        """Wall seconds of the actions that changed the configuration (the robot moved)."""
 
     def act(self, action: str) -> StepResult:
         """Time one action, skills and perception together."""
         began = time.perf_counter()
         outcome = super().act(action)
         self.seconds.append(time.perf_counter() - began)
+        if outcome.changed:
+            self.moving.append(self.seconds[-1])
         return outcome
 
 
@@ -47,15 +51,20 @@ def wall_line(env: TimedEnv) -> str:
     return (
         f"{len(seconds)} actions, wall per action median {statistics.median(seconds):.2f} s, "
         f"p90 {seconds[int(0.9 * len(seconds))]:.2f} s, simulated "
-        f"{env.counters.sim_seconds / len(seconds):.2f} s per action"
+        f"{env.counters.sim_seconds / len(seconds):.2f} s per action; {len(env.moving)} "
+        f"moving actions, wall median {statistics.median(env.moving or [float('nan')]):.2f} s"
     )
 
 
 def learn_on_both(
-    world: type[World[Any]], variant: str | None, make: Callable[[], TimedEnv], report: Callable
+    world: type[World[Any]],
+    variant: str | None,
+    make: Callable[[], TimedEnv],
+    report: Callable,
+    algos: tuple[str, ...] = ("memory", "reversing"),
 ) -> None:
-    """Learn with memory and reversing on both backends; report agreement and times."""
-    for algo in ("memory", "reversing"):
+    """Learn with ``algos`` on both backends; report agreement and times."""
+    for algo in algos:
         options = LearnOptions(algo=algo)
         symbolic = learn(world, variant, options)
         env = make()
