@@ -46,13 +46,18 @@ SUPPORT_GAP = 0.012
 SURFACE_CLEARANCE = 0.004
 """Points less than this above the work surface are the surface, metres."""
 TOP_BAND = 0.005
-"""Points less than this below an object's highest point are its top face, metres."""
+"""Points within this of an object's top (its highest points but the stray ones) are its top
+face, metres."""
 HUE_TOLERANCE = 6
 """Largest distance of a pixel's hue from a legend hue (OpenCV units, 0..179)."""
 MIN_SATURATION = 150
 """Least saturation of an object's pixel (OpenCV units, 0..255)."""
 LEVEL_NORMAL = np.deg2rad(15.0)
 """Largest tilt of a surface normal from vertical on a top face, radians."""
+STRAY_PIXELS = 3
+"""Highest points of an object's pixels passed over in finding its top: at an occluder's
+edge a pixel blends the object's colour with the occluder's (a dark red on the black
+fingertip in front of a red tag) and, with the occluder's depth, would lift the top."""
 MIN_PIXELS = 6
 """Fewest pixels of a region that make an object."""
 _OPENING = np.ones((3, 3), np.uint8)
@@ -276,13 +281,14 @@ class ObjectDetector:
     def _measure_object(
         self, name: str, points: np.ndarray, normals: np.ndarray, capture: Capture
     ) -> SeenObject:
-        top = float(points[:, 2].max())
-        bottom = float(points[:, 2].min())
+        heights = np.sort(points[:, 2])
+        top = float(heights[-1 - min(STRAY_PIXELS, len(heights) - 1)])
+        bottom = float(heights[0])
         distance = float(np.median(np.linalg.norm(points - capture.camera_position, axis=1)))
         pixel = distance * capture.pixel_size
         if bottom <= self.region.height + SURFACE_CLEARANCE + 2 * pixel:
             bottom = self.region.height  # the foreground cut hides the lowest rows
-        band = points[:, 2] >= top - TOP_BAND
+        band = np.abs(points[:, 2] - top) <= TOP_BAND
         upward = np.abs(normals[:, 2]) >= np.cos(LEVEL_NORMAL)
         top_visible = int((band & upward).sum()) >= MIN_TOP_PIXELS
         if top_visible:

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from perception.levelled_camera import LevelledCamera
+from perception.levelled_camera import Capture, LevelledCamera
 from perception.objects import (
     POSITION_TOLERANCE,
     SIZE_TOLERANCE,
@@ -126,3 +126,24 @@ def test_spread_colours_keep_an_avoided_hue_midway_between_two_of_them(count):
     nearest = min(hue_distance(hue, avoided) for hue in hues)
     assert nearest >= 90 // count - 1
     assert hue_and_saturation(spread_colours(count)[0])[0] == 0
+
+
+def test_a_few_stray_pixels_of_an_occluders_edge_do_not_lift_an_objects_top():
+    """A 2 cm high red plate seen from above, and at its edge one dark-red pixel 12 cm higher
+    (a fingertip's edge in front, blended with the plate's colour): the plate's top and
+    centre stay the plate's."""
+    size, spacing, table = 40, 0.002, 0.4
+    rows, columns = np.mgrid[0:size, 0:size]
+    points = np.stack([0.3 + rows * spacing, columns * spacing, np.full(rows.shape, table)], -1)
+    rgb = np.full((size, size, 3), 120, np.uint8)
+    plate = (slice(10, 25), slice(10, 20))
+    points[(*plate, 2)] = table + 0.02
+    rgb[plate] = (230, 0, 0)
+    points[11, 19, 2] = table + 0.12
+    rgb[11, 19] = (120, 0, 0)
+    capture = Capture(rgb, points, np.ones((size, size), bool), np.array([0.0, 0.0, 1.2]), 0.003)
+    legend = ColourLegend({"red": (0.9, 0.0, 0.0)})
+    detector = ObjectDetector(None, legend, WorkRegion(table, (0.25, 0.45), (-0.1, 0.1)))
+    (plate_seen,) = detector.measure(capture)
+    assert plate_seen.top == pytest.approx(table + 0.02)
+    assert plate_seen.position[:2] == pytest.approx((0.3 + 17 * spacing, 14.5 * spacing), abs=1e-3)
