@@ -50,10 +50,15 @@ STATION_TAG_PREFIX = "rfid_station_"
 """Site-name prefix of the stations' floor tags."""
 TAG_PREFIX = "rfid_tag_"
 """Site-name prefix of the name tags' RFID tags."""
+STRAIGHT_VIEW = 0.36
+"""Farthest place from the facing one, along the row, that the head camera sees whole
+looking straight ahead, metres."""
 HEAD_TILT = 0.7
 """Head tilt at this table, radians down: the head camera sees the row of places."""
-CARRY_HAND = (0.3, 0.3, 0.55)
-"""Left hand position of the carry posture (the right one mirrored), base frame, metres."""
+CARRY_HAND = (0.2, 0.4, 0.55)
+"""Left hand position of the carry posture (the right one mirrored), base frame, metres:
+behind and below every line of sight from the head camera to the row (at 0.3 m ahead and
+0.3 m out, the right hand and the tag in it hid the far end of a seven-tag row)."""
 OVER_PLACE_HAND = (PLACE_X, FACING_Y, 0.55)
 """Hand position over the facing place where grasps and puts start, base frame, metres."""
 VIDEO_CAMERA = "table_view"
@@ -85,6 +90,17 @@ def work_region(places: int) -> WorkRegion:
 def place_y(place: float) -> float:
     """Return the base-frame y of ``place`` for a robot at station 0, metres."""
     return FACING_Y - place * PLACE_SPACING
+
+
+def head_pan(places: int, station: int) -> float:
+    """The head pan (radians, + to the left) at ``station`` for a row of ``places``: straight
+    ahead while the row's ends lie within ``STRAIGHT_VIEW`` of the facing place, else
+    towards the row's middle, so the whole row stays in view (looking straight ahead, the
+    far end tag of seven lay across the image's edge)."""
+    if max(station, places - 1 - station) * PLACE_SPACING <= STRAIGHT_VIEW:
+        return 0.0
+    middle = place_y((places - 1) / 2) - place_y(station) + FACING_Y
+    return float(np.arctan2(middle, PLACE_X))
 
 
 def carry_posture(kinematics: ArmKinematics) -> np.ndarray:
@@ -185,9 +201,9 @@ class NameTagsScene:
             raise ValueError(f"this scene holds the tags {self.names}, not {order}")
         self.workbench.reset()
         model, data = self.model, self.data
-        tilt = model.joint(f"{ROBOT_PREFIX}head_tilt")
-        data.qpos[tilt.qposadr[0]] = HEAD_TILT
-        data.ctrl[model.actuator(f"{ROBOT_PREFIX}head_tilt").id] = HEAD_TILT
+        for joint, angle in (("head_tilt", HEAD_TILT), ("head_pan", head_pan(self.places, 0))):
+            data.qpos[model.joint(f"{ROBOT_PREFIX}{joint}").qposadr[0]] = angle
+            data.ctrl[model.actuator(f"{ROBOT_PREFIX}{joint}").id] = angle
         for index, name in enumerate(order):
             address = model.joint(f"tag_{name}").qposadr[0]
             position = ROBOT_POSITION + np.array(

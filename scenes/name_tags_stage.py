@@ -48,6 +48,7 @@ from scenes.name_tags import (
     TAG_PREFIX,
     VIDEO_CAMERA,
     NameTagsScene,
+    head_pan,
     work_region,
 )
 from scenes.stage import Percept
@@ -299,7 +300,8 @@ class NameTagsStage:
         return run_phases(arms, [MovePhase(target, holding=holding)], PUT_BUDGET).result
 
     def _drive(self, step: int) -> SkillResult:
-        """Drive to the next station: quarter turn, one spacing straight, turn back."""
+        """Drive to the next station: quarter turn, one spacing straight, turn back; the head
+        pans meanwhile to keep the row's middle in view (``head_pan``)."""
         base = self._base
         odometry = base.odometry
         origin = self._station_point(self._station)
@@ -312,6 +314,9 @@ class NameTagsStage:
             lambda: DriveStraight(base.base_io, odometry, PLACE_SPACING, origin, heading),
             lambda: TurnInPlace(base.base_io, odometry, wrap_angle(-odometry.heading), target),
         ]
+        model = self.scene.model
+        pan = head_pan(self.scene.places, self._station + step)  # the head turns meanwhile
+        self.scene.data.ctrl[model.actuator(f"{self.scene.prefix}head_pan").id] = pan
         seconds, steps = 0.0, 0
         for skill in skills:
             result = base.runner.run(skill())
