@@ -46,13 +46,18 @@ SUPPORT_GAP = 0.012
 SURFACE_CLEARANCE = 0.004
 """Points less than this above the work surface are the surface, metres."""
 TOP_BAND = 0.005
-"""Points less than this below an object's highest point are its top face, metres."""
+"""Points within this of an object's top (its highest points but the stray ones) are its top
+face, metres."""
 HUE_TOLERANCE = 6
 """Largest distance of a pixel's hue from a legend hue (OpenCV units, 0..179)."""
 MIN_SATURATION = 150
 """Least saturation of an object's pixel (OpenCV units, 0..255)."""
 LEVEL_NORMAL = np.deg2rad(15.0)
 """Largest tilt of a surface normal from vertical on a top face, radians."""
+STRAY_PIXELS = 3
+"""Highest points of an object's pixels passed over in finding its top: at an occluder's
+edge a pixel blends the object's colour with the occluder's (a dark red on the black
+fingertip in front of a red tag) and, with the occluder's depth, would lift the top."""
 MIN_PIXELS = 6
 """Fewest pixels of a region that make an object."""
 _OPENING = np.ones((3, 3), np.uint8)
@@ -90,12 +95,14 @@ class ColourLegend:
     @property
     def hues(self) -> dict[str, tuple[int, int]]:
         """Name -> ``(hue, saturation)`` in OpenCV units."""
-        found = {}
-        for name, rgb in self.colours.items():
-            pixel = np.array([[[round(255 * c) for c in rgb[:3]]]], dtype=np.uint8)
-            hue, saturation, _ = cv2.cvtColor(pixel, cv2.COLOR_RGB2HSV)[0, 0]
-            found[name] = (int(hue), int(saturation))
-        return found
+        return {name: hue_and_saturation(rgb) for name, rgb in self.colours.items()}
+
+
+def hue_and_saturation(rgb: Sequence[float]) -> tuple[int, int]:
+    """Return the ``(hue, saturation)`` of an RGB colour (0..1) in OpenCV units."""
+    pixel = np.array([[[round(255 * c) for c in rgb[:3]]]], dtype=np.uint8)
+    hue, saturation, _ = cv2.cvtColor(pixel, cv2.COLOR_RGB2HSV)[0, 0]
+    return int(hue), int(saturation)
 
 
 def hue_distance(first: np.ndarray | int, second: np.ndarray | int) -> np.ndarray | int:
@@ -104,17 +111,27 @@ def hue_distance(first: np.ndarray | int, second: np.ndarray | int) -> np.ndarra
     return np.minimum(difference, 180 - difference)
 
 
-def spread_colours(count: int) -> list[tuple[float, float, float]]:
+def spread_colours(
+    count: int, avoid: Sequence[float] | None = None
+) -> list[tuple[float, float, float]]:
     """Return ``count`` fully saturated RGB colours with evenly spread hues.
+
+    Args:
+        count: How many colours.
+        avoid: An RGB colour (0..1) the camera also sees near the objects (the robot's
+            own paint): the spread is turned so that its hue lies midway between two of
+            the colours, as far from both as the spread allows. ``None``: hue 0 first.
 
     Raises:
         ValueError: If more colours are asked for than :data:`HUE_TOLERANCE` separates.
     """
     if count > 180 // (2 * HUE_TOLERANCE + 2):
         raise ValueError(f"at most {180 // (2 * HUE_TOLERANCE + 2)} colours, asked for {count}")
+    start = 0.0 if avoid is None else hue_and_saturation(avoid)[0] + 90 / count
     colours = []
     for index in range(count):
-        hsv = np.array([[[round(180 * index / count), 255, 230]]], dtype=np.uint8)
+        hue = round(start + 180 * index / count) % 180
+        hsv = np.array([[[hue, 255, 230]]], dtype=np.uint8)
         rgb = cv2.cvtColor(hsv, cv2.COLOR_HSV2RGB)[0, 0] / 255.0
         colours.append(tuple(float(c) for c in rgb))
     return colours
@@ -264,13 +281,14 @@ class ObjectDetector:
     def _measure_object(
         self, name: str, points: np.ndarray, normals: np.ndarray, capture: Capture
     ) -> SeenObject:
-        top = float(points[:, 2].max())
-        bottom = float(points[:, 2].min())
+        heights = np.sort(points[:, 2])
+        top = float(heights[-1 - min(STRAY_PIXELS, len(heights) - 1)])
+        bottom = float(heights[0])
         distance = float(np.median(np.linalg.norm(points - capture.camera_position, axis=1)))
         pixel = distance * capture.pixel_size
         if bottom <= self.region.height + SURFACE_CLEARANCE + 2 * pixel:
             bottom = self.region.height  # the foreground cut hides the lowest rows
-        band = points[:, 2] >= top - TOP_BAND
+        band = np.abs(points[:, 2] - top) <= TOP_BAND
         upward = np.abs(normals[:, 2]) >= np.cos(LEVEL_NORMAL)
         top_visible = int((band & upward).sum()) >= MIN_TOP_PIXELS
         if top_visible:

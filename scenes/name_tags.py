@@ -24,12 +24,14 @@ import numpy as np
 
 from perception.objects import ColourLegend, WorkRegion, spread_colours
 from robot_model.home import ROBOT_PREFIX
+from robot_model.specs import ACCENT_RGB
 from scenes.workbench import (
     ROBOT_POSITION,
     TABLE_HEIGHT,
     TABLE_X,
     FreeObject,
     Workbench,
+    add_video_camera,
     build_workbench_mjcf,
     ready_posture,
 )
@@ -43,26 +45,37 @@ FACING_Y = 0.01
 """Base-frame y of the facing place's centre when the robot stands at its station, m."""
 TAG_HALF_SIZE = (0.025, 0.015, 0.01)
 """Half extents of a tag, across the row (x), along it (y) and up, m: the fingers close
-on its two ends, across the row, clear of the neighbours."""
+on its long faces, along the row, and open clear of the neighbours."""
 STATION_TAG_PREFIX = "rfid_station_"
 """Site-name prefix of the stations' floor tags."""
 TAG_PREFIX = "rfid_tag_"
 """Site-name prefix of the name tags' RFID tags."""
+STRAIGHT_VIEW = 0.36
+"""Farthest place from the facing one, along the row, that the head camera sees whole
+looking straight ahead, metres."""
 HEAD_TILT = 0.7
 """Head tilt at this table, radians down: the head camera sees the row of places."""
-CARRY_HAND = (0.3, 0.3, 0.55)
-"""Left hand position of the carry posture (the right one mirrored), base frame, metres."""
+CARRY_HAND = (0.2, 0.4, 0.55)
+"""Left hand position of the carry posture (the right one mirrored), base frame, metres:
+behind and below every line of sight from the head camera to the row (at 0.3 m ahead and
+0.3 m out, the right hand and the tag in it hid the far end of a seven-tag row)."""
 OVER_PLACE_HAND = (PLACE_X, FACING_Y, 0.55)
 """Hand position over the facing place where grasps and puts start, base frame, metres."""
+VIDEO_CAMERA = "table_view"
+"""The scene camera of videos: beyond the table's far left corner, looking down at the row
+and at the robot behind it."""
 TABLE_MARGIN = 0.035
 """Table beyond the outermost places' centres, metres: it ends 2 cm past the end tags, so
 the robot sees where the row ends."""
 
 
 def legend(names: tuple[str, ...]) -> ColourLegend:
-    """Return the colour code of ``names`` (alphabetical names, evenly spread hues)."""
+    """Return the colour code of ``names`` (alphabetical names, evenly spread hues, kept
+    clear of the robot's accent paint: its wrists hang over the row, in the head camera's
+    view, and a tag of their blue took them for part of itself)."""
     ordered = sorted(names)
-    return ColourLegend(dict(zip(ordered, spread_colours(len(ordered)), strict=True)))
+    colours = spread_colours(len(ordered), avoid=ACCENT_RGB)
+    return ColourLegend(dict(zip(ordered, colours, strict=True)))
 
 
 def work_region(places: int) -> WorkRegion:
@@ -74,9 +87,20 @@ def work_region(places: int) -> WorkRegion:
     )
 
 
-def place_y(place: int) -> float:
+def place_y(place: float) -> float:
     """Return the base-frame y of ``place`` for a robot at station 0, metres."""
     return FACING_Y - place * PLACE_SPACING
+
+
+def head_pan(places: int, station: int) -> float:
+    """The head pan (radians, + to the left) at ``station`` for a row of ``places``: straight
+    ahead while the row's ends lie within ``STRAIGHT_VIEW`` of the facing place, else
+    towards the row's middle, so the whole row stays in view (looking straight ahead, the
+    far end tag of seven lay across the image's edge)."""
+    if max(station, places - 1 - station) * PLACE_SPACING <= STRAIGHT_VIEW:
+        return 0.0
+    middle = place_y((places - 1) / 2) - place_y(station) + FACING_Y
+    return float(np.arctan2(middle, PLACE_X))
 
 
 def carry_posture(kinematics: ArmKinematics) -> np.ndarray:
@@ -137,12 +161,12 @@ class NameTagsScene:
                 size=(0.01, 0.001),
                 rgba=(0.9, 0.9, 0.2, 1),
             )
-        arena.worldbody.add(
-            "camera",
-            name="table_view",
-            pos=ROBOT_POSITION + np.array([-0.9, 0.6, 1.5]),
-            xyaxes=(-0.55, -0.83, 0.0, 0.45, -0.3, 0.84),
-            fovy=50,
+        middle = place_y((self.places - 1) / 2)
+        add_video_camera(
+            arena.worldbody,
+            VIDEO_CAMERA,
+            (TABLE_X[1] + 0.8, middle + 0.8, 1.35),
+            (PLACE_X - 0.15, middle, TABLE_HEIGHT + 0.15),
         )
         self.workbench = Workbench(arena, posture=carry_posture)
         arms = self.workbench.arms
@@ -177,9 +201,9 @@ class NameTagsScene:
             raise ValueError(f"this scene holds the tags {self.names}, not {order}")
         self.workbench.reset()
         model, data = self.model, self.data
-        tilt = model.joint(f"{ROBOT_PREFIX}head_tilt")
-        data.qpos[tilt.qposadr[0]] = HEAD_TILT
-        data.ctrl[model.actuator(f"{ROBOT_PREFIX}head_tilt").id] = HEAD_TILT
+        for joint, angle in (("head_tilt", HEAD_TILT), ("head_pan", head_pan(self.places, 0))):
+            data.qpos[model.joint(f"{ROBOT_PREFIX}{joint}").qposadr[0]] = angle
+            data.ctrl[model.actuator(f"{ROBOT_PREFIX}{joint}").id] = angle
         for index, name in enumerate(order):
             address = model.joint(f"tag_{name}").qposadr[0]
             position = ROBOT_POSITION + np.array(
