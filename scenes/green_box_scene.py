@@ -134,40 +134,72 @@ def box_name(index: int) -> str:
     return f"box{index}"
 
 
+def add_pallet(arena: mjcf.RootElement, index: int, x: float, y: float, yaw: float = 0.0) -> None:
+    """Add pallet ``index``: a stand, a deck with a load cell (touch sensor ``load<index>``)
+    and its centre at world ``(x, y)``, turned by ``yaw`` radians about +z."""
+    turn = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
+    world = arena.worldbody
+    world.add(
+        "geom",
+        name=f"stand{index}",
+        type="box",
+        pos=(x, y, STAND_HEIGHT / 2),
+        quat=turn,
+        size=(DECK_HALF - 0.01, DECK_HALF - 0.01, STAND_HEIGHT / 2),
+        rgba=(0.35, 0.35, 0.38, 1),
+    )
+    deck = world.add("body", name=f"pallet{index}", pos=(x, y, STAND_HEIGHT), quat=turn)
+    deck.add(
+        "geom",
+        name=f"deck{index}",
+        type="box",
+        pos=(0, 0, DECK_THICKNESS / 2),
+        size=(DECK_HALF, DECK_HALF, DECK_THICKNESS / 2),
+        rgba=(0.62, 0.48, 0.30, 1),
+    )
+    deck.add(
+        "site",
+        name=f"load{index}",
+        type="box",
+        pos=(0, 0, DECK_THICKNESS),
+        size=(DECK_HALF, DECK_HALF, 0.004),
+        rgba=(0, 0, 0, 0),
+    )
+    arena.sensor.add("touch", name=f"load{index}", site=f"load{index}")
+
+
+def add_box(
+    arena: mjcf.RootElement, index: int, half: float, colour: tuple[float, float, float], tag: str
+) -> None:
+    """Add box ``index`` (free, parked high until reset): a cube of half edge ``half`` m
+    and :data:`BOX_MASS`, printed ``colour``, an RFID tag with value ``tag`` at its centre."""
+    body = arena.worldbody.add("body", name=box_name(index), pos=(0, 0, half + 2.0 + index))
+    body.add("freejoint", name=box_name(index))
+    body.add(
+        "geom",
+        name=box_name(index),
+        type="box",
+        size=(half, half, half),
+        mass=BOX_MASS,
+        rgba=(*colour, 1),
+        friction=(1.0, 0.01, 0.001),
+        condim=4,
+    )
+    body.add("site", name=f"{TAG_PREFIX}{box_name(index)}:{tag}", size=(0.004,))
+
+
+def add_assists(arena: mjcf.RootElement, boxes: int) -> None:
+    """Add the grasp assist's welds between the robot's hands and ``boxes`` boxes."""
+    robot = arena.find("attachment_frame", ROBOT_PREFIX.rstrip("/")).find_all("body")[0].root
+    add_assist_welds(arena, robot, [box_name(i) for i in range(boxes)])
+
+
 def _build(pallets: Sequence[str]) -> mjcf.RootElement:
     arena = build_arena(4, 1, robot_tile=(0, 0), outer_walls=False)
     arena.size.nconmax = 400
-    world = arena.worldbody
-    boxes = []
-    for index, stack in enumerate(pallets):
-        x, y = pallet_xy(index)
-        world.add(
-            "geom",
-            name=f"stand{index}",
-            type="box",
-            pos=(x, y, STAND_HEIGHT / 2),
-            size=(DECK_HALF - 0.01, DECK_HALF - 0.01, STAND_HEIGHT / 2),
-            rgba=(0.35, 0.35, 0.38, 1),
-        )
-        deck = world.add("body", name=f"pallet{index}", pos=(x, y, STAND_HEIGHT))
-        deck.add(
-            "geom",
-            name=f"deck{index}",
-            type="box",
-            pos=(0, 0, DECK_THICKNESS / 2),
-            size=(DECK_HALF, DECK_HALF, DECK_THICKNESS / 2),
-            rgba=(0.62, 0.48, 0.30, 1),
-        )
-        deck.add(
-            "site",
-            name=f"load{index}",
-            type="box",
-            pos=(0, 0, DECK_THICKNESS),
-            size=(DECK_HALF, DECK_HALF, 0.004),
-            rgba=(0, 0, 0, 0),
-        )
-        arena.sensor.add("touch", name=f"load{index}", site=f"load{index}")
-        world.add(
+    for index in range(len(pallets)):
+        add_pallet(arena, index, *pallet_xy(index))
+        arena.worldbody.add(
             "site",
             name=f"{PLACE_TAG_PREFIX}{index}",
             type="cylinder",
@@ -175,26 +207,83 @@ def _build(pallets: Sequence[str]) -> mjcf.RootElement:
             size=(0.03, 0.001),
             rgba=(0.9, 0.9, 0.9, 1),
         )
-        for colour in stack:
-            boxes.append(colour)
-    half = BOX_EDGE / 2
-    for index, colour in enumerate(boxes):
-        body = world.add("body", name=box_name(index), pos=(0, 0, half + 2.0 + index))
-        body.add("freejoint", name=box_name(index))
-        body.add(
-            "geom",
-            name=box_name(index),
-            type="box",
-            size=(half, half, half),
-            mass=BOX_MASS,
-            rgba=(*LEGEND.colours[colour], 1),
-            friction=(1.0, 0.01, 0.001),
-            condim=4,
-        )
-        body.add("site", name=f"{TAG_PREFIX}{box_name(index)}:{colour}", size=(0.004,))
-    robot = arena.find("attachment_frame", ROBOT_PREFIX.rstrip("/")).find_all("body")[0].root
-    add_assist_welds(arena, robot, [box_name(i) for i in range(len(boxes))])
+    colours = "".join(pallets)
+    for index, colour in enumerate(colours):
+        add_box(arena, index, BOX_EDGE / 2, LEGEND.colours[colour], colour)
+    add_assists(arena, len(colours))
     return arena
+
+
+def reset_looking(
+    model: mujoco.MjModel,
+    data: mujoco.MjData,
+    base: tuple[float, float, float],
+    boxes: Sequence[Sequence[float]],
+    ready: np.ndarray | None,
+) -> tuple[Arms, np.ndarray]:
+    """Reset a pallet scene: the base at ``base`` (world ``x``, ``y`` in metres, heading
+    in radians), box ``i`` at ``boxes[i]`` (world position and quaternion, ``(7,)``), the
+    torso lifted, the head on the faced pallet, the arms looking; then settle.
+
+    This is the only time poses are written.
+
+    Args:
+        model: The compiled scene.
+        data: Its simulation state.
+        base: The base pose.
+        boxes: Every box's free-joint pose.
+        ready: The arms' nominal posture, ``None`` to compute it.
+
+    Returns:
+        The arm controller and the nominal posture (to pass to the next reset).
+    """
+    mujoco.mj_resetData(model, data)
+    x, y, heading = base
+    address = model.jnt_qposadr[list(model.jnt_type).index(mujoco.mjtJoint.mjJNT_FREE)]
+    turn = (math.cos(heading / 2), 0.0, 0.0, math.sin(heading / 2))
+    data.qpos[address : address + 7] = (x, y, 0.0, *turn)
+    reset_to_home(model, data, ROBOT_PREFIX)
+    posture = (("torso_lift", TORSO_LIFT), ("head_pan", HEAD_PAN), ("head_tilt", HEAD_TILT))
+    for joint, value in posture:
+        data.qpos[model.joint(ROBOT_PREFIX + joint).qposadr[0]] = value
+        data.ctrl[model.actuator(ROBOT_PREFIX + joint).id] = value
+    for index, pose in enumerate(boxes):
+        adr = model.joint(box_name(index)).qposadr[0]
+        data.qpos[adr : adr + 7] = pose
+    mujoco.mj_forward(model, data)
+    arms = Arms(model, data, ROBOT_PREFIX)
+    names = arms.kinematics.model
+    for index, angle in enumerate(look_posture()):
+        data.qpos[model.joint(ROBOT_PREFIX + names.joint(index).name).qposadr[0]] = angle
+    mujoco.mj_forward(model, data)
+    arms.reference = arms.io.joint_positions()
+    ready = ready_posture(arms.kinematics) if ready is None else ready
+    arms.nominal_posture = ready
+    arms.hold()
+    for _ in range(round(SETTLE_SECONDS / model.opt.timestep)):
+        mujoco.mj_step(model, data)
+    return arms, ready
+
+
+def world_to_base(odometry: Odometry, xy: Sequence[float], z: float) -> np.ndarray:
+    """World point ``(x, y)`` at height ``z`` in the base frame by odometry, ``(3,)`` m."""
+    dx, dy = np.subtract(xy, (odometry.x, odometry.y))
+    cos, sin = math.cos(odometry.heading), math.sin(odometry.heading)
+    return np.array([cos * dx + sin * dy, -sin * dx + cos * dy, z])
+
+
+def look(arms: Arms) -> ArmResult:
+    """Bring the working arm to the looking posture, rising clear of the stacks first
+    (a held box hangs beside the head camera's view of the faced pallet, above the
+    stacks, and must stay held)."""
+    holding = (WORK_SIDE,) if arms.held[WORK_SIDE] is not None else ()
+    arms.kinematics.set_torso_lift(arms.io.torso_lift())
+    rise = CLEAR_HEIGHT - arms.kinematics.hand_pose(WORK_SIDE, arms.reference)[0][2]
+    phases = [MovePhase(lambda a: _with_arm(a.reference, look_posture()), holding=holding)]
+    if rise > 0:
+        up = np.array([0.0, 0.0, rise])
+        phases.insert(0, MovePhase(lambda a: a.line_path(WORK_SIDE, up), holding=holding))
+    return run_phases(arms, phases, POSTURE_BUDGET)
 
 
 class GreenBoxScene:
@@ -220,7 +309,6 @@ class GreenBoxScene:
         arena = _build(self.pallets)
         self.model = mujoco.MjModel.from_xml_string(arena.to_xml_string(), arena.get_assets())
         self.data = mujoco.MjData(self.model)
-        self._free = mujoco.mjtJoint.mjJNT_FREE
         self._ready: np.ndarray | None = None
         self.arms: Arms | None = None
         self.odometry: Odometry | None = None
@@ -231,40 +319,18 @@ class GreenBoxScene:
 
         This is the only time poses are written.
         """
-        model, data = self.model, self.data
-        mujoco.mj_resetData(model, data)
         x, y = stop_xy(robot_at)
-        address = model.jnt_qposadr[list(model.jnt_type).index(self._free)]
-        data.qpos[address : address + 7] = (x, y, 0.0, 1.0, 0.0, 0.0, 0.0)
-        reset_to_home(model, data, ROBOT_PREFIX)
-        posture = (("torso_lift", TORSO_LIFT), ("head_pan", HEAD_PAN), ("head_tilt", HEAD_TILT))
-        for joint, value in posture:
-            data.qpos[model.joint(ROBOT_PREFIX + joint).qposadr[0]] = value
-            data.ctrl[model.actuator(ROBOT_PREFIX + joint).id] = value
-        box = 0
+        poses = []
         for index, stack in enumerate(self.pallets):
             px, py = pallet_xy(index)
             for height in range(len(stack)):
-                adr = model.joint(box_name(box)).qposadr[0]
-                z = DECK_TOP + BOX_EDGE * (height + 0.5)
-                data.qpos[adr : adr + 7] = (px, py, z, 1.0, 0.0, 0.0, 0.0)
-                box += 1
-        mujoco.mj_forward(model, data)
-        self.arms = Arms(model, data, ROBOT_PREFIX)
-        names = self.arms.kinematics.model
-        for index, angle in enumerate(look_posture()):
-            data.qpos[model.joint(ROBOT_PREFIX + names.joint(index).name).qposadr[0]] = angle
-        mujoco.mj_forward(model, data)
-        self.arms.reference = self.arms.io.joint_positions()
-        if self._ready is None:
-            self._ready = ready_posture(self.arms.kinematics)
-        self.arms.nominal_posture = self._ready
-        self.arms.hold()
-        for _ in range(round(SETTLE_SECONDS / model.opt.timestep)):
-            mujoco.mj_step(model, data)
-        base_io = BaseIO(model, data, ROBOT_PREFIX)
+                poses.append((px, py, DECK_TOP + BOX_EDGE * (height + 0.5), 1.0, 0.0, 0.0, 0.0))
+        self.arms, self._ready = reset_looking(
+            self.model, self.data, (x, y, 0.0), poses, self._ready
+        )
+        base_io = BaseIO(self.model, self.data, ROBOT_PREFIX)
         self.odometry = Odometry(base_io, x, y)
-        self.runner = SkillRunner(model, data, base_io)
+        self.runner = SkillRunner(self.model, self.data, base_io)
 
     def load_cells(self) -> list[str]:
         """Names of the pallets' load cell sensors, first pallet first."""
@@ -276,24 +342,13 @@ class GreenBoxScene:
 
     def pallet_in_base(self, index: int) -> np.ndarray:
         """Pallet ``index``'s deck centre ``(x, y, z)`` in the base frame, by odometry, m."""
-        odometry = self.odometry
-        dx, dy = np.subtract(pallet_xy(index), (odometry.x, odometry.y))
-        cos, sin = math.cos(odometry.heading), math.sin(odometry.heading)
-        return np.array([cos * dx + sin * dy, -sin * dx + cos * dy, DECK_TOP])
+        return world_to_base(self.odometry, pallet_xy(index), DECK_TOP)
 
     def look(self) -> ArmResult:
         """Bring the working arm to the looking posture, rising clear of the stacks first
         (a held box hangs beside the head camera's view of the faced pallet, above the
         stacks, and must stay held)."""
-        holding = (WORK_SIDE,) if self.arms.held[WORK_SIDE] is not None else ()
-        arms = self.arms
-        arms.kinematics.set_torso_lift(arms.io.torso_lift())
-        rise = CLEAR_HEIGHT - arms.kinematics.hand_pose(WORK_SIDE, arms.reference)[0][2]
-        phases = [MovePhase(lambda a: _with_arm(a.reference, look_posture()), holding=holding)]
-        if rise > 0:
-            up = np.array([0.0, 0.0, rise])
-            phases.insert(0, MovePhase(lambda a: a.line_path(WORK_SIDE, up), holding=holding))
-        return run_phases(arms, phases, POSTURE_BUDGET)
+        return look(self.arms)
 
 
 def _with_arm(reference: np.ndarray, posture: np.ndarray) -> np.ndarray:

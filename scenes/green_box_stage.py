@@ -52,7 +52,7 @@ from scenes.stage import Percept
 from skills.arm.grasp import grasp
 from skills.arm.put import put
 from skills.base.drive import DriveStraight
-from skills.result import SkillResult, SkillStatus, refused_for
+from skills.result import SkillResult, SkillStatus, combined, refused_for
 from worlds.green_box import GreenBox, GreenBoxConfig
 
 HAND_TAG_RANGE = 0.05
@@ -238,7 +238,7 @@ class GreenBoxStage:
         result = scene.runner.run(skill)
         arrived = self.perception.place(scene.data)
         if result.done and arrived != target:
-            return _total([result], f"drove to pallet {target}, the floor tag reads {arrived}")
+            return combined([result], f"drove to pallet {target}, the floor tag reads {arrived}")
         return result
 
     def _grasp(self, seen: AisleSighting) -> SkillResult:
@@ -257,9 +257,9 @@ class GreenBoxStage:
         if steps[-1].done:
             held = self.perception.held(self.scene.data)
             if held != colour:
-                return _total(steps, f"the hand reads tag {held!r}, the camera saw {colour!r}")
+                return combined(steps, f"the hand reads tag {held!r}, the camera saw {colour!r}")
             steps.append(self.scene.look().result)
-        return _total(steps)
+        return combined(steps)
 
     def _put_on_stack(self, seen: AisleSighting) -> SkillResult:
         if seen.held is None:
@@ -279,9 +279,9 @@ class GreenBoxStage:
         if target != seen.place:
             steps.append(self._drive(seen.place, target))
             if not steps[-1].done:
-                return _total(steps)
+                return combined(steps)
         if self.perception.faced(self.scene.data)[0]:
-            return _total(steps, f"pallet {target} weighs empty, the camera sees boxes on it")
+            return combined(steps, f"pallet {target} weighs empty, the camera sees boxes on it")
         deck = self.scene.pallet_in_base(target)
         return self._put_at(deck + np.array([0.0, 0.0, BOX_EDGE / 2]), steps)
 
@@ -290,14 +290,4 @@ class GreenBoxStage:
         steps.append(put(arms, WORK_SIDE, centre, CLOSING_YAW, MOVE_BUDGET).result)
         if steps[-1].done:
             steps.append(self.scene.look().result)
-        return _total(steps)
-
-
-def _total(results: list[SkillResult], failed: str | None = None) -> SkillResult:
-    """One result for a sequence of skills: failed if ``failed`` (or a part failed)."""
-    seconds = sum(r.sim_seconds for r in results)
-    steps = sum(r.steps for r in results)
-    if failed is None and all(r.done for r in results):
-        return SkillResult(SkillStatus.DONE, "", seconds, steps)
-    reason = failed or next(r.reason for r in results if not r.done)
-    return SkillResult(SkillStatus.FAILED, reason, seconds, steps)
+        return combined(steps)

@@ -28,6 +28,7 @@ STAGES: dict[str, str] = {
     "keyed_rooms": "scenes.keyed_rooms_stage:KeyedRoomsStage",
     "blocks": "scenes.blocks_stage:BlocksStage",
     "green_box": "scenes.green_box_stage:GreenBoxStage",
+    "hanoi": "scenes.hanoi_stage:HanoiStage",
 }
 
 

@@ -73,3 +73,23 @@ def refused_for(kind: enum.Enum) -> SkillResult:
         ``REFUSED``, reason ``"<KIND NAME>: <kind value>"``, zero time and steps.
     """
     return SkillResult(SkillStatus.REFUSED, f"{kind.name}: {kind.value}", 0.0, 0)
+
+
+def combined(results: list[SkillResult], failed: str | None = None) -> SkillResult:
+    """Return one result for a sequence of skills run one after another.
+
+    Args:
+        results: The skills' results, in order.
+        failed: Why the sequence failed although its parts may be done (a check of
+            what was sensed afterwards), or ``None``.
+
+    Returns:
+        ``DONE`` if every part is done and ``failed`` is ``None``, else ``FAILED`` with
+        ``failed`` or the first failed part's reason; the time and steps summed.
+    """
+    seconds = sum(r.sim_seconds for r in results)
+    steps = sum(r.steps for r in results)
+    if failed is None and all(r.done for r in results):
+        return SkillResult(SkillStatus.DONE, "", seconds, steps)
+    reason = failed or next(r.reason for r in results if not r.done)
+    return SkillResult(SkillStatus.FAILED, reason, seconds, steps)

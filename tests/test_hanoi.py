@@ -11,7 +11,15 @@ from hypothesis import strategies as st
 
 from tests.world_checks import assert_undo_restores, run_reference, task_reachable
 from worlds.errors import InvalidInstanceError, SizeOutOfRangeError, UnknownActionError
-from worlds.hanoi import DESTINATION, SOURCE, TEMPORARY, Hanoi, HanoiConfig
+from worlds.hanoi import (
+    DESTINATION,
+    SOURCE,
+    TEMPORARY,
+    Hanoi,
+    HanoiConfig,
+    move_blocker,
+    move_pallets,
+)
 from worlds.registry import get_world
 from worlds.search import shortest_solution
 
@@ -258,3 +266,16 @@ def test_random_move_sequences_keep_stacks_ordered_and_a_seed_descriptor(
         for reverse in world.undo(before, names[move], config):
             restored = world.step(restored, reverse)
         assert restored == before
+
+
+def test_a_move_names_its_pallets_from_the_one_faced() -> None:
+    assert move_pallets(DESTINATION, "MRL") == (SOURCE, TEMPORARY, TEMPORARY)
+    assert move_pallets(SOURCE, "MFR") == (SOURCE, TEMPORARY, TEMPORARY)
+    assert move_pallets(DESTINATION, "UNDO_MLR") == (DESTINATION, SOURCE, TEMPORARY)
+
+
+def test_a_move_is_blocked_from_an_empty_pallet_or_onto_a_smaller_box() -> None:
+    assert move_blocker((), (3,)) == "empty"
+    assert move_blocker((3, 2), (1,)) == "smaller"
+    assert move_blocker((3, 1), (2,)) is None
+    assert move_blocker((1,), ()) is None

@@ -18,6 +18,7 @@ def test_importing_scenes_registers_a_mujoco_env_for_every_world_with_a_scene():
         "keyed_rooms",
         "blocks",
         "green_box",
+        "hanoi",
     ]
     for identifier in (
         "TwoRooms",
@@ -27,6 +28,7 @@ def test_importing_scenes_registers_a_mujoco_env_for_every_world_with_a_scene():
         "KeyedRooms",
         "Blocks",
         "GreenBox",
+        "Hanoi",
     ):
         assert f"deictic/{identifier}-MuJoCo-v0" in gymnasium.registry
     assert gymnasium.registry["deictic/TwoRooms-MuJoCo-v0"].entry_point == (

@@ -147,9 +147,9 @@ class Hanoi(World[HanoiConfig]):
         """Apply one move; moving from an empty pallet or onto a smaller box fails."""
         if action not in _GEOMETRY:
             self.action(action)  # raises UnknownActionError
-        origin, target, face = ((config.facing + _OFFSET[side]) % 3 for side in _GEOMETRY[action])
+        origin, target, face = move_pallets(config.facing, action)
         source, destination = config.stacks[origin], config.stacks[target]
-        if not source or (destination and destination[-1] < source[-1]):
+        if move_blocker(source, destination) is not None:
             return config
         stacks = list(config.stacks)
         stacks[origin] = source[:-1]
@@ -267,6 +267,31 @@ class Hanoi(World[HanoiConfig]):
         """Four actions per optimal move (a move and a turn take two; twice that),
         within :data:`worlds.base.MAX_ACTION_CAP` (so 20 boxes or more exceed it)."""
         return bounded_cap(4 * 2**self.boxes)
+
+
+def move_pallets(facing: int, action: str) -> tuple[int, int, int]:
+    """The pallets of a move or reversal ``action`` made facing pallet ``facing``.
+
+    Returns:
+        Indices into :data:`PALLETS` of the pallet the box comes from, the pallet it goes
+        to, and the pallet the robot faces afterwards.
+
+    Raises:
+        KeyError: If ``action`` is not a move or a reversal.
+    """
+    origin, target, face = ((facing + _OFFSET[side]) % 3 for side in _GEOMETRY[action])
+    return origin, target, face
+
+
+def move_blocker(source: tuple[int, ...], destination: tuple[int, ...]) -> str | None:
+    """Why the top box of ``source`` cannot go onto ``destination`` (stacks of box
+    sizes, bottom first): ``"empty"`` (no box on ``source``), ``"smaller"`` (the top box
+    of ``destination`` is smaller), or ``None`` (the move is legal)."""
+    if not source:
+        return "empty"
+    if destination and destination[-1] < source[-1]:
+        return "smaller"
+    return None
 
 
 def _larger(first: tuple[int, ...], second: tuple[int, ...]) -> bool:
