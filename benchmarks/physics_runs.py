@@ -30,12 +30,15 @@ class TimedEnv(PhysicalEnv):
     def __init__(self, world: str) -> None:
         super().__init__(make_stage(world))
         self.seconds: list[float] = []
+        self.changed: list[bool] = []
+        """Whether each timed action changed the configuration."""
 
     def act(self, action: str) -> StepResult:
         """Time one action, skills and perception together."""
         began = time.perf_counter()
         outcome = super().act(action)
         self.seconds.append(time.perf_counter() - began)
+        self.changed.append(outcome.changed)
         return outcome
 
 
@@ -111,10 +114,12 @@ def random_actions(
     make: Callable[[], TimedEnv],
     report: Callable,
     episode_actions: int = 20,
+    measure: Callable[[TimedEnv], None] | None = None,
 ) -> None:
     """``count`` random actions on random instances, every one cross-checked.
 
-    A mismatch (or a failed skill) is counted and the run goes on with a new instance.
+    A mismatch (or a failed skill) is counted and the run goes on with a new instance;
+    ``measure`` (if given) is called after every action that passed the check.
     """
     env = make()
     mismatches, done = [], 0
@@ -130,6 +135,8 @@ def random_actions(
             except SceneError as error:
                 mismatches.append(str(error))
                 break
+            if measure is not None:
+                measure(env)
         print(f"  {done} random actions, {len(mismatches)} mismatches so far", flush=True)
     print(f"random {world.name} {variant}: {done} actions, {len(mismatches)} mismatches")
     for mismatch in mismatches[:5]:
