@@ -3,9 +3,10 @@
 A :class:`HanoiStage` owns the warehouse of one instance (:mod:`scenes.hanoi_scene`),
 the robot's warehouse perception (:mod:`perception.hanoi`) and its record of the three
 stacks: what the camera last saw on each pallet (the instance's inventory at the start;
-the camera sees the faced pallet at every perception, and the pallet a box came from
-once more after the grasp). The load cells count every pallet's boxes after every
-action; the IMU heading says which pallet the robot faces.
+the camera sees the faced pallet at every perception and before every grasp and put),
+less the box a grasp took and plus the box a put left, each named by the hand's RFID
+tag. The load cells count every pallet's boxes after every action; the IMU heading
+says which pallet the robot faces.
 
 Each move (``MLR`` ... ``MFR``, and reversing learning's ``UNDO_*``) names the pallet the
 box comes from, the one it goes to and the one faced afterwards
@@ -185,7 +186,8 @@ class HanoiStage:
         """Run the skills of the move ``action``, or refuse it."""
         self.world.action(action)  # raises for an unknown action
         seen = self.sight()
-        origin, target, face = move_pallets(self.scene.faced_pallet(), action)
+        faced = self.scene.faced_pallet()
+        origin, target, face = move_pallets(faced, action)
         if not seen.loads[origin]:
             return refused_for(Refusal.EMPTY_PALLET)
         if move_blocker(self.record[origin], self.record[target]) == "smaller":
@@ -198,7 +200,7 @@ class HanoiStage:
         steps: list[SkillResult] = []
         for part in (
             lambda: self._turn_to(origin),
-            lambda: self._grasp(origin),
+            lambda: self._grasp(origin, seen.stack if origin == faced else None),
             lambda: self._turn_to(target),
             lambda: self._put(target),
             lambda: self._turn_to(face),
@@ -230,10 +232,14 @@ class HanoiStage:
             return stack, f"pallet {PALLETS[pallet]} shows sizes {ranks}, not {self.record[pallet]}"
         return stack, None
 
-    def _grasp(self, pallet: int) -> SkillResult:
-        stack, wrong = self._recorded_stack(pallet)
-        if wrong is not None:
-            return combined([], wrong)
+    def _grasp(self, pallet: int, stack: tuple[SeenObject, ...] | None) -> SkillResult:
+        """Grasp the top box of the faced ``pallet`` (``stack``: the camera's boxes there,
+        ``None`` to look) and lift it to the looking posture; the record loses it once
+        the hand's tag says it is the box the camera saw on top."""
+        if stack is None:
+            stack, wrong = self._recorded_stack(pallet)
+            if wrong is not None:
+                return combined([], wrong)
         rank = self.record[pallet][-1]
         top, edge = stack[-1], EDGES[rank]
         centre = np.array([*top.position[:2], top.top - edge / 2])
@@ -248,13 +254,23 @@ class HanoiStage:
         if held != int(size_tag(rank)):
             return combined(steps, f"the hand reads tag {held!r}, the camera saw {size_tag(rank)}")
         steps.append(look(arms).result)
-        return self._recorded_after(pallet, steps)
+        if steps[-1].done:
+            self.record[pallet] = self.record[pallet][:-1]
+        return combined(steps)
 
     def _put(self, pallet: int) -> SkillResult:
+        """Put the held box on the camera's top box of the faced ``pallet`` (or its deck
+        centre) and return to the looking posture; the record gains the box the hand's
+        tag names (the camera sees it at the next perception facing ``pallet``)."""
         stack, wrong = self._recorded_stack(pallet)
         if wrong is not None:
             return combined([], wrong)
-        edge = EDGES[self._held_rank()]
+        held = self.perception.held(self.scene.data)
+        tags = [int(size_tag(r)) for r in range(len(EDGES))]
+        if held not in tags:
+            return combined([], f"the hand reads tag {held!r}, no box's")
+        rank = tags.index(held)
+        edge = EDGES[rank]
         if stack:
             centre = np.array([*stack[-1].position[:2], stack[-1].top + edge / 2])
         else:
@@ -263,19 +279,6 @@ class HanoiStage:
         steps = [put(arms, WORK_SIDE, centre, CLOSING_YAW, MOVE_BUDGET).result]
         if steps[-1].done:
             steps.append(look(arms).result)
-        return self._recorded_after(pallet, steps)
-
-    def _recorded_after(self, pallet: int, steps: list[SkillResult]) -> SkillResult:
-        """``steps`` combined; when done, the camera's new stack on the faced ``pallet``
-        goes into the record."""
         if all(step.done for step in steps):
-            try:
-                self.record[pallet] = self.perception.faced(self.scene.data)[1]
-            except PerceptionError as error:
-                return combined(steps, f"pallet {PALLETS[pallet]}: {error}")
+            self.record[pallet] = (*self.record[pallet], rank)
         return combined(steps)
-
-    def _held_rank(self) -> int:
-        """The size rank on the tag in the hand."""
-        held = self.perception.held(self.scene.data)
-        return [int(size_tag(rank)) for rank in range(len(EDGES))].index(held)
