@@ -1,7 +1,7 @@
 """hanoi on the MuJoCo backend: random moves cross-checked, held-out instances, wall time,
 perception error, and the wall time of a move against a raw ``mj_step`` replay.
 
-Usage: ``MUJOCO_GL=egl python -m benchmarks.hanoi_physics [--actions 2000] [--held-out K]
+Usage: ``MUJOCO_GL=egl python -m benchmarks.hanoi_physics [--actions 2000] [--held-out 4,5]
 [--replay K] [--seed 0]``.
 
 * ``--actions N``: N uniformly random moves (``MLR`` ... ``MFR``, legal and refused
@@ -12,7 +12,9 @@ Usage: ``MUJOCO_GL=egl python -m benchmarks.hanoi_physics [--actions 2000] [--he
   refused move moves nothing) and, after every move, the error of each box the camera
   sees on the faced pallet against the simulator's pose (ground truth, read here only):
   horizontal centre, top height, yaw (modulo a quarter turn) and measured edge.
-* ``--held-out K``: the memory-learned policy on K random 4-box instances on physics.
+* ``--held-out N,...``: the memory-learned policy on physics on an instance of each
+  number of boxes listed (the training examples have 3 and 4; an instance of N boxes
+  has sizes ``1..N``, and the box sizes do not change the moves).
 * ``--replay K``: for K legal moves, the ratio of the move's wall time (skills, IK,
   perception) to a raw ``mj_step`` replay of the same actuator commands.
 """
@@ -134,14 +136,15 @@ def main() -> None:
     """Run and print the figures."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--actions", type=int, default=0)
-    parser.add_argument("--held-out", type=int, default=0)
+    parser.add_argument("--held-out", default="", help="numbers of boxes, comma-separated")
     parser.add_argument("--replay", type=int, default=0)
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
     rng = np.random.default_rng(args.seed)
     make = lambda: TimedEnv("hanoi")  # noqa: E731 - the benchmarks' env factory
     if args.held_out:
-        held_out(Hanoi, None, [4] * args.held_out, rng, make, lambda env: print(wall_line(env)))
+        sizes = [int(boxes) for boxes in args.held_out.split(",")]
+        held_out(Hanoi, None, sizes, rng, make, lambda env: print(wall_line(env)))
     if args.replay:
         replay_ratio(args.replay, rng)
     if args.actions:
