@@ -69,10 +69,10 @@ class HanoiStage:
     video_cameras: tuple[str, ...] = ()
     """No fixed scene camera: videos follow the robot's base."""
     video_view: ClassVar[Mapping[str, float]] = MappingProxyType(
-        {"distance": 2.3, "elevation": -55.0, "azimuth": -150.0}
+        {"distance": 1.6, "elevation": -65.0, "azimuth": -150.0}
     )
-    """The video camera's distance (m), elevation and azimuth (degrees): high above and
-    behind the robot, all three pallets in view while it turns between them."""
+    """The video camera's distance (m), elevation and azimuth (degrees): steeply above
+    the robot, all three pallets and their stacks in view while it turns between them."""
 
     def __init__(self) -> None:
         self.scene: HanoiScene | None = None
