@@ -23,12 +23,10 @@ from __future__ import annotations
 
 import argparse
 import statistics
-import time
 
-import mujoco
 import numpy as np
 
-from benchmarks.physics_runs import TimedEnv, held_out, random_actions, wall_line
+from benchmarks.physics_runs import TimedEnv, held_out, random_actions, replay_ratios, wall_line
 from perception.hanoi import measured_edges
 from robot_model.home import ROBOT_PREFIX
 from scenes.green_box_scene import box_name
@@ -100,30 +98,13 @@ def print_moves(env: TimedEnv, errors: Errors) -> None:
 
 def replay_ratio(count: int, rng: np.random.Generator) -> None:
     """Print the median ratio of a legal move's wall time to a raw ``mj_step`` replay."""
-    stage = HanoiStage()
-    ratios: list[float] = []
-    while len(ratios) < count:
+
+    def draw() -> tuple[Hanoi, str]:
         instance = Hanoi.random(rng, int(rng.integers(SIZES[0], SIZES[1] + 1)))
-        stage.reset(instance)
-        stage.perceive()
-        model, data = stage.scene.model, stage.scene.data
-        snapshot = mujoco.MjData(model)
-        mujoco.mj_copyData(snapshot, model, data)
-        commands: list[np.ndarray] = []
-        stage.observer = lambda observed, into=commands: into.append(observed.ctrl.copy())
-        began = time.perf_counter()
-        result = stage.act(instance.actions[int(rng.integers(len(instance.actions)))].name)
-        stage.perceive()
-        wall = time.perf_counter() - began
-        stage.observer = None
-        if not result.done or not commands:
-            continue
-        steps = stage.scene.runner.control_steps
-        began = time.perf_counter()
-        for command in commands:
-            snapshot.ctrl[:] = command
-            mujoco.mj_step(model, snapshot, nstep=steps)
-        ratios.append(wall / (time.perf_counter() - began))
+        return instance, instance.actions[int(rng.integers(len(instance.actions)))].name
+
+    stage = HanoiStage()
+    ratios = replay_ratios(stage, draw, count)
     stage.close()
     print(
         f"move wall / raw mj_step replay over {count} legal moves: median "

@@ -8,6 +8,7 @@ import time
 from collections.abc import Callable
 from typing import Any
 
+import mujoco
 import numpy as np
 
 from learner.executor import execute
@@ -16,6 +17,7 @@ from learner.options import LearnOptions
 from scenes.errors import SceneError
 from scenes.physical_env import PhysicalEnv
 from scenes.registry import make_stage
+from scenes.stage import Stage
 from worlds.base import World
 from worlds.env import StepResult, SymbolicEnv
 
@@ -143,3 +145,40 @@ def random_actions(
         print(f"  {mismatch}")
     report(env)
     env.close()
+
+
+def replay_ratios(
+    stage: Stage[Any], draw: Callable[[], tuple[World[Any], str]], count: int
+) -> list[float]:
+    """Ratios of an action's wall time (skills, IK, perception) to a raw ``mj_step``
+    replay of the same actuator commands, for ``count`` actions that were done.
+
+    Args:
+        stage: The stage (its skills call its observer every control period).
+        draw: Returns an instance to reset and the action to perform in its start.
+        count: How many done actions to time.
+    """
+    ratios: list[float] = []
+    while len(ratios) < count:
+        instance, action = draw()
+        stage.reset(instance)
+        stage.perceive()
+        model, data = stage.scene.model, stage.scene.data
+        snapshot = mujoco.MjData(model)
+        mujoco.mj_copyData(snapshot, model, data)
+        commands: list[np.ndarray] = []
+        stage.observer = lambda observed, into=commands: into.append(observed.ctrl.copy())
+        began = time.perf_counter()
+        result = stage.act(action)
+        stage.perceive()
+        wall = time.perf_counter() - began
+        stage.observer = None
+        if not result.done or not commands:
+            continue
+        steps = stage.scene.arms.runner.control_steps
+        began = time.perf_counter()
+        for command in commands:
+            snapshot.ctrl[:] = command
+            mujoco.mj_step(model, snapshot, nstep=steps)
+        ratios.append(wall / (time.perf_counter() - began))
+    return ratios

@@ -25,9 +25,9 @@ import argparse
 import statistics
 import time
 
-import mujoco
 import numpy as np
 
+from benchmarks.physics_runs import replay_ratios
 from learner.evaluate import random_instances
 from learner.executor import execute
 from learner.learn import learn
@@ -143,28 +143,7 @@ def summary(
 def replay_ratio(count: int, rng: np.random.Generator) -> None:
     """Print the median ratio of a move's wall time to a raw ``mj_step`` replay."""
     stage = BlocksStage()
-    ratios = []
-    while len(ratios) < count:
-        stage.reset(Blocks.random(rng, 5))
-        stage.perceive()
-        model, data = stage.scene.model, stage.scene.data
-        snapshot = mujoco.MjData(model)
-        mujoco.mj_copyData(snapshot, model, data)
-        commands: list[np.ndarray] = []
-        stage.observer = lambda observed, into=commands: into.append(observed.ctrl.copy())
-        began = time.perf_counter()
-        result = stage.act("MOVT")
-        stage.perceive()
-        wall = time.perf_counter() - began
-        stage.observer = None
-        if not result.done:
-            continue
-        steps = stage.scene.arms.runner.control_steps
-        began = time.perf_counter()
-        for command in commands:
-            snapshot.ctrl[:] = command
-            mujoco.mj_step(model, snapshot, nstep=steps)
-        ratios.append(wall / (time.perf_counter() - began))
+    ratios = replay_ratios(stage, lambda: (Blocks.random(rng, 5), "MOVT"), count)
     stage.close()
     print(
         f"move wall / raw mj_step replay over {count} MOVT: median "

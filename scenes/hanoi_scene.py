@@ -40,6 +40,7 @@ from scenes.green_box_scene import (
     reset_looking,
     world_to_base,
 )
+from scenes.green_box_scene import LEGEND as AISLE_LEGEND
 from skills.arm.arms import Arms
 from skills.base.io import BaseIO
 from skills.base.odometry import Odometry
@@ -52,16 +53,9 @@ THIRD_TURN = 2 * math.pi / 3
 """Angle between neighbouring pallets seen from :data:`CENTRE`, radians."""
 EDGES = (0.022, 0.029, 0.036, 0.043, 0.050)
 """Edge of each box size, smallest first, metres (every one fits in one hand)."""
-#: The printed hue of each box size (only to separate touching boxes in an image).
-LEGEND = ColourLegend(
-    {
-        "G": (0.10, 0.80, 0.10),
-        "R": (0.90, 0.08, 0.08),
-        "B": (0.10, 0.25, 0.95),
-        "Y": (0.90, 0.80, 0.05),
-        "P": (0.75, 0.10, 0.90),
-    }
-)
+#: The printed hue of each box size, smallest first (green-box's first five; only to
+#: separate touching boxes in an image).
+LEGEND = ColourLegend({code: AISLE_LEGEND.colours[code] for code in "GRBYP"})
 
 
 def facing_heading(pallet: int) -> float:
