@@ -37,7 +37,7 @@ from worlds.hanoi import Hanoi
 SIZES = (1, len(EDGES))
 """Fewest and most boxes of a random instance."""
 
-PROGRESS_EVERY = 100
+PROGRESS_EVERY = 50
 """Random moves between two printings of the figures so far."""
 
 Errors = list[tuple[float, float, float, float]]

@@ -59,6 +59,32 @@ def size_rank(edge: float, edges: Sequence[float]) -> int:
     return rank
 
 
+def faced_stack(
+    objects: Sequence[SeenObject], deck_top: float, edges: Sequence[float], holding: bool
+) -> tuple[tuple[SeenObject, ...], tuple[int, ...]]:
+    """Return the boxes of the one stack on a deck and their size ranks, bottom first.
+
+    Args:
+        objects: The boxes the camera sees over the deck.
+        deck_top: Height of the deck, metres.
+        edges: The warehouse's box edges, smallest first, metres.
+        holding: Whether the hand holds a box: one box standing on nothing (the held
+            box, hanging in view above the deck's edge) is then left out.
+
+    Raises:
+        FeatureNotSeenError: If the boxes do not form one stack on the deck (beside the
+            held box), or a box's size is not one of the warehouse's.
+    """
+    stacks = build_stacks(objects, deck_top)
+    if len(stacks.loose) > holding or len(stacks.stacks) > 1:
+        raise FeatureNotSeenError(
+            f"the faced pallet holds stacks {stacks.names()} and loose boxes "
+            f"{[item.name for item in stacks.loose]}, not one stack"
+        )
+    stack = stacks.stacks[0] if stacks.stacks else ()
+    return stack, tuple(size_rank(edge, edges) for edge in measured_edges(stack, deck_top))
+
+
 @dataclass(frozen=True)
 class WarehouseSighting:
     """One reading of the warehouse's sensors.
@@ -122,23 +148,12 @@ class WarehousePerception:
         stack, ranks = self.faced(data)
         return WarehouseSighting(stack, ranks, self.loads(data), self.held(data))
 
-    def faced(self, data: mujoco.MjData) -> tuple[tuple[SeenObject, ...], tuple[int, ...]]:
-        """The faced stack's boxes and their size ranks, bottom first.
-
-        Raises:
-            FeatureNotSeenError: If the boxes seen do not form one stack on the deck,
-                or a box's size is not one of the warehouse's.
-        """
-        objects = self.detector.detect(data)
-        stacks = build_stacks(objects, self.deck_top)
-        if stacks.loose or len(stacks.stacks) > 1:
-            raise FeatureNotSeenError(
-                f"the faced pallet holds stacks {stacks.names()} and loose boxes "
-                f"{[item.name for item in stacks.loose]}, not one stack"
-            )
-        stack = stacks.stacks[0] if stacks.stacks else ()
-        edges = measured_edges(stack, self.deck_top)
-        return stack, tuple(size_rank(edge, self.edges) for edge in edges)
+    def faced(
+        self, data: mujoco.MjData, holding: bool = False
+    ) -> tuple[tuple[SeenObject, ...], tuple[int, ...]]:
+        """The faced stack's boxes and their size ranks, bottom first (see
+        :func:`faced_stack`; ``holding``: the hand holds a box, which may hang in view)."""
+        return faced_stack(self.detector.detect(data), self.deck_top, self.edges, holding)
 
     def loads(self, data: mujoco.MjData) -> tuple[int, ...]:
         """Boxes weighed on each pallet (the load over one box's weight, rounded)."""

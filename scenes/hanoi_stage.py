@@ -221,11 +221,13 @@ class HanoiStage:
             return combined([result], f"turned to pallet {PALLETS[pallet]}, the IMU disagrees")
         return result
 
-    def _recorded_stack(self, pallet: int) -> tuple[tuple[SeenObject, ...], str | None]:
-        """The camera's boxes on the faced ``pallet``, and why they are not the record's
-        (``None`` when they are)."""
+    def _recorded_stack(
+        self, pallet: int, holding: bool = False
+    ) -> tuple[tuple[SeenObject, ...], str | None]:
+        """The camera's boxes on the faced ``pallet`` (``holding``: the held box may hang
+        in view), and why they are not the record's (``None`` when they are)."""
         try:
-            stack, ranks = self.perception.faced(self.scene.data)
+            stack, ranks = self.perception.faced(self.scene.data, holding)
         except PerceptionError as error:
             return (), f"pallet {PALLETS[pallet]}: {error}"
         if ranks != self.record[pallet]:
@@ -262,7 +264,7 @@ class HanoiStage:
         """Put the held box on the camera's top box of the faced ``pallet`` (or its deck
         centre) and return to the looking posture; the record gains the box the hand's
         tag names (the camera sees it at the next perception facing ``pallet``)."""
-        stack, wrong = self._recorded_stack(pallet)
+        stack, wrong = self._recorded_stack(pallet, holding=True)
         if wrong is not None:
             return combined([], wrong)
         held = self.perception.held(self.scene.data)

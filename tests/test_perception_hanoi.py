@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from perception.errors import FeatureNotSeenError
-from perception.hanoi import EDGE_TOLERANCE, measured_edges, size_rank
+from perception.hanoi import EDGE_TOLERANCE, faced_stack, measured_edges, size_rank
 from perception.objects import SeenObject
 
 DECK = 0.42
@@ -39,3 +39,19 @@ def test_an_edge_far_from_every_box_edge_is_not_seen():
 
 def test_an_empty_deck_measures_no_boxes():
     assert measured_edges([], DECK) == []
+
+
+def test_the_faced_stack_is_read_bottom_first_by_size():
+    stack, ranks = faced_stack(
+        [_box("G", DECK + 0.036, 0.022), _box("Y", DECK, 0.036)], DECK, EDGES, holding=False
+    )
+    assert [item.name for item in stack] == ["Y", "G"]
+    assert ranks == (2, 0)
+
+
+def test_a_box_standing_on_nothing_is_left_out_only_while_the_hand_holds_one():
+    held = _box("P", DECK + 0.2, 0.036)
+    stack, ranks = faced_stack([_box("Y", DECK, 0.036), held], DECK, EDGES, holding=True)
+    assert ([item.name for item in stack], ranks) == (["Y"], (2,))
+    with pytest.raises(FeatureNotSeenError, match="not one stack"):
+        faced_stack([_box("Y", DECK, 0.036), held], DECK, EDGES, holding=False)
