@@ -5,7 +5,7 @@ Usage: ``MUJOCO_GL=egl python -m benchmarks.hanoi_physics [--actions 2000] [--he
 [--replay K] [--seed 0]``.
 
 * ``--actions N``: N uniformly random moves (``MLR`` ... ``MFR``, legal and refused
-  mixed) on instances of 1 to 5 boxes (a new one every 20 moves or at a failure), each
+  mixed) on instances of 1 to 4 boxes (a new one every 20 moves or at a failure), each
   cross-checked by :class:`~scenes.physical_env.PhysicalEnv`
   (:func:`benchmarks.physics_runs.random_actions`); prints the mismatches, the wall time
   per move (perception included; of all moves and of those that changed the world, as a
@@ -31,10 +31,10 @@ from perception.hanoi import measured_edges
 from robot_model.home import ROBOT_PREFIX
 from scenes.green_box_scene import box_name
 from scenes.hanoi_scene import EDGES, LEGEND
-from scenes.hanoi_stage import HanoiStage
+from scenes.hanoi_stage import MAX_BOXES, HanoiStage
 from worlds.hanoi import Hanoi
 
-SIZES = (1, len(EDGES))
+SIZES = (1, MAX_BOXES)
 """Fewest and most boxes of a random instance."""
 
 PROGRESS_EVERY = 50

@@ -1,4 +1,5 @@
-"""The warehouse of the hanoi world: three pallets around the robot, boxes of five sizes.
+"""The warehouse of the hanoi world: three pallets around the robot, boxes of five sizes
+(the stage, :mod:`scenes.hanoi_stage`, uses the four smallest).
 
 The robot stands at :data:`CENTRE` and turns in place to face a pallet. Pallet ``k``
 (Source, Temporary, Destination: :data:`worlds.hanoi.PALLETS`) is *faced* when the base's

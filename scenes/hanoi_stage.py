@@ -48,6 +48,9 @@ from skills.base.turn import TurnInPlace
 from skills.result import SkillResult, SkillStatus, combined, refused_as, refused_for
 from worlds.hanoi import PALLETS, Hanoi, HanoiConfig, move_blocker, move_pallets
 
+MAX_BOXES = 4
+"""Most boxes staged: with five, the 50 mm box slipped from the hand on its way to the
+empty pallet (``object lost``), so the fifth size is built but not staged."""
 TURN_SETTLED = 0.02
 """Heading error under which the robot already faces a pallet (no turn), radians."""
 
@@ -92,15 +95,15 @@ class HanoiStage:
         self.scene = self.perception = None
 
     def check(self, world: Hanoi) -> None:
-        """Check that the warehouse has a box edge for each of ``world``'s boxes.
+        """Check that the robot can move ``world``'s boxes in the warehouse.
 
         Raises:
-            BeyondSceneError: If ``world`` has more boxes than :data:`EDGES` sizes.
+            BeyondSceneError: If ``world`` has more than :data:`MAX_BOXES` boxes.
         """
-        if world.boxes > len(EDGES):
+        if world.boxes > MAX_BOXES:
             raise BeyondSceneError(
-                f"hanoi with {world.boxes} boxes is beyond the MuJoCo warehouse (it has "
-                f"boxes of {len(EDGES)} sizes); valid: 1 to {len(EDGES)} boxes"
+                f"hanoi with {world.boxes} boxes is beyond the MuJoCo warehouse (the "
+                f"largest box slips from the hand); valid: 1 to {MAX_BOXES} boxes"
             )
 
     def reset(self, world: Hanoi) -> None:
