@@ -21,8 +21,8 @@ def test_each_backend_name_gives_its_env():
 def test_unknown_backends_and_worlds_without_scenes_are_usage_errors():
     with pytest.raises(UsageError, match="unknown backend 'unity'; valid: symbolic, mujoco"):
         make_env("unity", "two_rooms")
-    with pytest.raises(UsageError, match="world 'hanoi' has no MuJoCo scene"):
-        make_env("mujoco", "hanoi")
+    with pytest.raises(UsageError, match="world 'inspect' has no MuJoCo scene"):
+        make_env("mujoco", "inspect")
 
 
 def test_learning_two_rooms_on_physics_gives_the_symbolic_policy_and_counts():

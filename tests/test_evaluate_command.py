@@ -41,8 +41,8 @@ def test_the_symbolic_report_has_no_timings(capsys) -> None:
 
 
 def test_a_world_without_a_scene_is_refused_in_one_line(capsys) -> None:
-    status = main(["evaluate", "hanoi", "--policy", "reference", "--random", "1",
+    status = main(["evaluate", "inspect", "--policy", "reference", "--random", "1",
                    "--backend", "mujoco"])  # fmt: skip
     error = capsys.readouterr().err
     assert status == 2 and len(error.splitlines()) == 1
-    assert error.startswith("deictic: error: world 'hanoi' has no MuJoCo scene")
+    assert error.startswith("deictic: error: world 'inspect' has no MuJoCo scene")

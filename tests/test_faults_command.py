@@ -36,8 +36,8 @@ def test_the_summary_counts_detected_silent_harmless_and_unstruck_faults_by_kind
         (["two_rooms", "--backend", "symbolic"], "--backend 'symbolic' has no faults to inject"),
         (["two_rooms", "--trials", "0"], "--trials 0 must be a positive number"),
         (
-            ["hanoi"],
-            f"world 'hanoi' has no MuJoCo scene; valid: {', '.join(scene_worlds())}",
+            ["inspect"],
+            f"world 'inspect' has no MuJoCo scene; valid: {', '.join(scene_worlds())}",
         ),
     ],
 )

@@ -73,9 +73,9 @@ def test_bad_arguments_are_one_line_errors_with_exit_status_2(
 def test_learning_on_mujoco_a_world_without_a_scene_is_a_one_line_error(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    assert main(["learn", "hanoi", "--backend", "mujoco", "--out", str(tmp_path / "x")]) == 2
+    assert main(["learn", "inspect", "--backend", "mujoco", "--out", str(tmp_path / "x")]) == 2
     error = capsys.readouterr().err.strip().splitlines()[-1]
-    assert error.startswith("deictic: error: ") and "world 'hanoi' has no MuJoCo scene" in error
+    assert error.startswith("deictic: error: ") and "world 'inspect' has no MuJoCo scene" in error
     assert not (tmp_path / "x").exists()
 
 

@@ -78,8 +78,8 @@ def test_the_held_out_sample_is_drawn_by_the_seed_without_repeats() -> None:
     [
         (["--noise", "maybe"], "--noise 'maybe' is unknown; valid: on, off"),
         (
-            ["--worlds", "hanoi"],
-            f"--worlds 'hanoi' has no MuJoCo scene; valid: {', '.join(scene_worlds())}",
+            ["--worlds", "inspect"],
+            f"--worlds 'inspect' has no MuJoCo scene; valid: {', '.join(scene_worlds())}",
         ),
         (["--engine", "spark"], "--engine 'spark' is unknown; valid: process, ray"),
         (["--instances", "0"], "--instances 0 must be a positive number"),

@@ -52,8 +52,8 @@ def test_render_writes_an_h264_mp4_that_opencv_opens_with_its_frames_size_and_du
 
 
 def test_render_refuses_a_world_without_a_scene_in_one_line(capsys):
-    status = main(["render", "hanoi", "--policy", "reference", "--out", "x.mp4"])
+    status = main(["render", "inspect", "--policy", "reference", "--out", "x.mp4"])
     assert status == 2
     error = capsys.readouterr().err
-    assert error.startswith("deictic: error: world 'hanoi' has no MuJoCo scene")
+    assert error.startswith("deictic: error: world 'inspect' has no MuJoCo scene")
     assert len(error.splitlines()) == 1
