@@ -64,7 +64,7 @@ def test_a_perception_that_contradicts_the_prediction_stops_the_run_naming_the_f
 
 def test_a_world_without_a_scene_is_refused_naming_the_worlds_with_scenes():
     with pytest.raises(UnknownSceneError, match="worlds with scenes: two_rooms"):
-        make_stage("hanoi")
+        make_stage("inspect")
 
 
 def test_a_feature_the_cameras_cannot_see_stops_the_run_saying_what_is_missing():
