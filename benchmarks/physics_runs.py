@@ -8,6 +8,7 @@ import time
 from collections.abc import Callable
 from typing import Any
 
+import mujoco
 import numpy as np
 
 from learner.executor import execute
@@ -16,6 +17,7 @@ from learner.options import LearnOptions
 from scenes.errors import SceneError
 from scenes.physical_env import PhysicalEnv
 from scenes.registry import make_stage
+from scenes.stage import Stage
 from skills.errors import SkillError
 from worlds.base import World
 from worlds.env import StepResult, SymbolicEnv
@@ -122,10 +124,12 @@ def random_actions(
     make: Callable[[], TimedEnv],
     report: Callable,
     episode_actions: int = 20,
+    measure: Callable[[PhysicalEnv], None] | None = None,
 ) -> None:
     """``count`` random actions on random instances, every one cross-checked.
 
-    A mismatch (or a failed skill) is counted and the run goes on with a new instance.
+    A mismatch (or a failed skill) is counted and the run goes on with a new instance;
+    ``measure`` (if given) is called after every action that passed the check.
     """
     env = make()
     done, mismatches = random_episodes(
@@ -134,6 +138,7 @@ def random_actions(
         count,
         rng,
         episode_actions,
+        measure,
     )
     print(f"random {world.name} {variant}: {done} actions, {len(mismatches)} mismatches")
     for mismatch in mismatches[:5]:
@@ -148,12 +153,14 @@ def random_episodes(
     count: int,
     rng: np.random.Generator,
     episode_actions: int = 20,
+    measure: Callable[[PhysicalEnv], None] | None = None,
 ) -> tuple[int, list[str]]:
     """Perform ``count`` random actions (physical and focus) on ``env``, every one
     cross-checked, in episodes of ``episode_actions`` on instances from ``draw``.
 
     A mismatch, a failed skill or a skill error (such as an unreachable arm target) is
-    counted, printed, and the run goes on with a new instance.
+    counted, printed, and the run goes on with a new instance; ``measure`` (if given) is
+    called after every action that passed the check.
 
     Returns:
         The actions performed and the mismatch messages.
@@ -171,8 +178,62 @@ def random_episodes(
                 where = f"{instance.to_json()}, action {done}"
                 done += 1
                 env.act(action)
+                if measure is not None:
+                    measure(env)
         except (SceneError, SkillError) as error:
             mismatches.append(f"{where}: {type(error).__name__}: {error}")
             print(f"  mismatch {mismatches[-1]}", flush=True)
         print(f"  {done} random actions, {len(mismatches)} mismatches so far", flush=True)
     return done, mismatches
+
+
+def replay_ratios(
+    stage: Stage[Any], draw: Callable[[], tuple[World[Any], str]], count: int
+) -> tuple[list[float], list[float]]:
+    """Ratios of an action's wall and CPU time (skills, IK, perception) to a raw
+    ``mj_step`` replay of the same actuator commands, for ``count`` actions that were done.
+
+    Args:
+        stage: The stage (its skills call its observer every control period).
+        draw: Returns an instance to reset and the action to perform in its start.
+        count: How many done actions to time.
+
+    Returns:
+        The wall-time ratios and the CPU-time ratios, ``count`` of each.
+    """
+    ratios: list[float] = []
+    cpu_ratios: list[float] = []
+    while len(ratios) < count:
+        instance, action = draw()
+        stage.reset(instance)
+        stage.perceive()
+        model, data = stage.scene.model, stage.scene.data
+        snapshot = mujoco.MjData(model)
+        mujoco.mj_copyData(snapshot, model, data)
+        commands: list[np.ndarray] = []
+        stage.observer = lambda observed, into=commands: into.append(observed.ctrl.copy())
+        began, cpu = time.perf_counter(), time.process_time()
+        result = stage.act(action)
+        stage.perceive()
+        wall, cpu = time.perf_counter() - began, time.process_time() - cpu
+        stage.observer = None
+        if not result.done or not commands:
+            continue
+        steps = stage.scene.arms.runner.control_steps
+        began, replay_cpu = time.perf_counter(), time.process_time()
+        for command in commands:
+            snapshot.ctrl[:] = command
+            mujoco.mj_step(model, snapshot, nstep=steps)
+        ratios.append(wall / (time.perf_counter() - began))
+        cpu_ratios.append(cpu / (time.process_time() - replay_cpu))
+    return ratios, cpu_ratios
+
+
+def replay_line(ratios: tuple[list[float], list[float]], what: str) -> str:
+    """The medians and maxima of :func:`replay_ratios`' wall and CPU ratios over ``what``."""
+    wall, cpu = ratios
+    return (
+        f"move / raw mj_step replay over {len(wall)} {what}: wall median "
+        f"{statistics.median(wall):.2f}, max {max(wall):.2f}; CPU median "
+        f"{statistics.median(cpu):.2f}, max {max(cpu):.2f}"
+    )

@@ -25,9 +25,9 @@ import argparse
 import statistics
 import time
 
-import mujoco
 import numpy as np
 
+from benchmarks.physics_runs import replay_line, replay_ratios
 from learner.evaluate import random_instances
 from learner.executor import execute
 from learner.learn import learn
@@ -156,36 +156,9 @@ def replay_ratio(count: int, rng: np.random.Generator) -> None:
     """Print the median ratio of a move's wall time (and CPU time) to a raw ``mj_step``
     replay of the same actuator commands."""
     stage = BlocksStage()
-    ratios, cpu_ratios = [], []
-    while len(ratios) < count:
-        stage.reset(Blocks.random(rng, 5))
-        stage.perceive()
-        model, data = stage.scene.model, stage.scene.data
-        snapshot = mujoco.MjData(model)
-        mujoco.mj_copyData(snapshot, model, data)
-        commands: list[np.ndarray] = []
-        stage.observer = lambda observed, into=commands: into.append(observed.ctrl.copy())
-        began, cpu = time.perf_counter(), time.process_time()
-        result = stage.act("MOVT")
-        stage.perceive()
-        wall, cpu = time.perf_counter() - began, time.process_time() - cpu
-        stage.observer = None
-        if not result.done:
-            continue
-        steps = stage.scene.arms.runner.control_steps
-        began, replay_cpu = time.perf_counter(), time.process_time()
-        for command in commands:
-            snapshot.ctrl[:] = command
-            mujoco.mj_step(model, snapshot, nstep=steps)
-        ratios.append(wall / (time.perf_counter() - began))
-        cpu_ratios.append(cpu / (time.process_time() - replay_cpu))
+    ratios = replay_ratios(stage, lambda: (Blocks.random(rng, 5), "MOVT"), count)
     stage.close()
-    print(
-        f"move / raw mj_step replay over {count} MOVT: wall median "
-        f"{statistics.median(ratios):.2f}, max {max(ratios):.2f}; CPU median "
-        f"{statistics.median(cpu_ratios):.2f}, max {max(cpu_ratios):.2f}",
-        flush=True,
-    )
+    print(replay_line(ratios, "MOVT"), flush=True)
 
 
 def learn_both(algos: list[str], held_out: int, rng: np.random.Generator) -> None:

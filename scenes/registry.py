@@ -29,6 +29,7 @@ STAGES: dict[str, str] = {
     "blocks": "scenes.blocks_stage:BlocksStage",
     "green_box": "scenes.green_box_stage:GreenBoxStage",
     "inspect": "scenes.inspect_stage:InspectStage",
+    "hanoi": "scenes.hanoi_stage:HanoiStage",
 }
 
 

@@ -6,6 +6,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 import mujoco
 import numpy as np
+import pytest
 
 from scenes.arena import WallSegment, build_arena, compile_arena
 from skills.base.mobile_base import MobileBase, make_mobile_base
@@ -45,3 +46,19 @@ def make_base(
 
     observer = record if trajectory is not None else None
     return make_mobile_base(model, data, tile, heading_deg, turn_step_deg, observer=observer)
+
+
+@pytest.fixture
+def inspect_unstaged(monkeypatch: pytest.MonkeyPatch) -> None:
+    """As if inspect had no MuJoCo scene: every world has one now, and the refusal of a
+    world without one must stay tested."""
+    from scenes.registry import STAGES
+
+    monkeypatch.delitem(STAGES, "inspect")
+
+
+def staged_but_inspect() -> str:
+    """The worlds with scenes as :func:`inspect_unstaged` leaves them, comma-separated."""
+    from scenes.registry import scene_worlds
+
+    return ", ".join(world for world in scene_worlds() if world != "inspect")

@@ -5,6 +5,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import pytest
+
 from deictic.cli import main
 from deictic.commands import evaluate as evaluate_command
 from deictic.commands import learn as learn_command
@@ -44,12 +46,13 @@ def test_the_symbolic_report_has_no_timings(capsys) -> None:
     assert status == 0 and report["solved"] == 3 and "wall_seconds" not in report
 
 
+@pytest.mark.usefixtures("inspect_unstaged")
 def test_a_world_without_a_scene_is_refused_in_one_line(capsys) -> None:
-    status = main(["evaluate", "hanoi", "--policy", "reference", "--random", "1",
+    status = main(["evaluate", "inspect", "--policy", "reference", "--random", "1",
                    "--backend", "mujoco"])  # fmt: skip
     error = capsys.readouterr().err
     assert status == 2 and len(error.splitlines()) == 1
-    assert error.startswith("deictic: error: world 'hanoi' has no MuJoCo scene")
+    assert error.startswith("deictic: error: world 'inspect' has no MuJoCo scene")
 
 
 class StoppingEnv(SymbolicEnv):

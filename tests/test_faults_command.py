@@ -7,7 +7,7 @@ import pytest
 from deictic.cli import main
 from deictic.commands.faults import summary
 from scenes.faults import KINDS, FaultOutcome
-from scenes.registry import scene_worlds
+from tests.conftest import staged_but_inspect
 
 
 def test_the_summary_counts_detected_silent_harmless_and_unstruck_faults_by_kind() -> None:
@@ -36,11 +36,12 @@ def test_the_summary_counts_detected_silent_harmless_and_unstruck_faults_by_kind
         (["two_rooms", "--backend", "symbolic"], "--backend 'symbolic' has no faults to inject"),
         (["two_rooms", "--trials", "0"], "--trials 0 must be a positive number"),
         (
-            ["hanoi"],
-            f"world 'hanoi' has no MuJoCo scene; valid: {', '.join(scene_worlds())}",
+            ["inspect"],
+            f"world 'inspect' has no MuJoCo scene; valid: {staged_but_inspect()}",
         ),
     ],
 )
+@pytest.mark.usefixtures("inspect_unstaged")
 def test_bad_arguments_are_one_line_errors(argv, message, capsys) -> None:
     assert main(["faults", *argv]) == 2
     assert capsys.readouterr().err.startswith(f"deictic: error: {message}")

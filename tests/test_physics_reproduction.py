@@ -18,7 +18,7 @@ from deictic.physics_reproduction import (
     succeeded,
     untimed,
 )
-from scenes.registry import scene_worlds
+from tests.conftest import staged_but_inspect
 from worlds.two_rooms import TwoRooms
 
 
@@ -81,13 +81,14 @@ def test_the_held_out_sample_is_drawn_by_the_seed_without_repeats() -> None:
     [
         (["--noise", "maybe"], "--noise 'maybe' is unknown; valid: on, off"),
         (
-            ["--worlds", "hanoi"],
-            f"--worlds 'hanoi' has no MuJoCo scene; valid: {', '.join(scene_worlds())}",
+            ["--worlds", "inspect"],
+            f"--worlds 'inspect' has no MuJoCo scene; valid: {staged_but_inspect()}",
         ),
         (["--engine", "spark"], "--engine 'spark' is unknown; valid: process, ray"),
         (["--instances", "0"], "--instances 0 must be a positive number"),
     ],
 )
+@pytest.mark.usefixtures("inspect_unstaged")
 def test_bad_physics_arguments_are_one_line_errors(argv, message, capsys) -> None:
     assert main(["reproduce", "--backend", "mujoco", *argv]) == 2
     assert capsys.readouterr().err == f"deictic: error: {message}\n"

@@ -19,6 +19,7 @@ def test_importing_scenes_registers_a_mujoco_env_for_every_world_with_a_scene():
         "blocks",
         "green_box",
         "inspect",
+        "hanoi",
     ]
     for identifier in (
         "TwoRooms",
@@ -29,6 +30,7 @@ def test_importing_scenes_registers_a_mujoco_env_for_every_world_with_a_scene():
         "Blocks",
         "GreenBox",
         "Inspect",
+        "Hanoi",
     ):
         assert f"deictic/{identifier}-MuJoCo-v0" in gymnasium.registry
     assert gymnasium.registry["deictic/TwoRooms-MuJoCo-v0"].entry_point == (
