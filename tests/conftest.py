@@ -1,6 +1,7 @@
 """Shared test set-up: headless rendering through EGL, and a factory for robots in tile scenes."""
 
 import os
+from collections.abc import Iterator
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
@@ -49,12 +50,16 @@ def make_base(
 
 
 @pytest.fixture
-def inspect_unstaged(monkeypatch: pytest.MonkeyPatch) -> None:
+def inspect_unstaged() -> Iterator[None]:
     """As if inspect had no MuJoCo scene: every world has one now, and the refusal of a
-    world without one must stay tested."""
+    world without one must stay tested. The registry's order is restored afterwards."""
     from scenes.registry import STAGES
 
-    monkeypatch.delitem(STAGES, "inspect")
+    saved = dict(STAGES)
+    del STAGES["inspect"]
+    yield
+    STAGES.clear()
+    STAGES.update(saved)
 
 
 def staged_but_inspect() -> str:

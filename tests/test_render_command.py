@@ -1,10 +1,9 @@
-import pytest
-
 """``deictic render``: an H.264 MP4 of the robot completing the task on physics."""
 
 import json
 
 import cv2
+import pytest
 
 from deictic.cli import main
 
