@@ -56,12 +56,14 @@ def test_a_box_carried_to_its_belt_and_sent_on_solves_the_instance_every_action_
     assert env.act("NEXT").complete
 
 
-def test_the_carry_and_the_belts_run_bit_identically_from_the_same_reset(env):
+def test_the_carry_and_the_belts_run_bit_identically_from_the_same_reset_and_noise_seed():
     runs = []
     for _ in range(2):
-        env.reset(Inspect(["nok"]))
-        env.act("MOV_NOK")
-        runs.append(np.array(env.stage.scene.data.qpos))
+        physical = PhysicalEnv(InspectStage(), np.random.default_rng(0))
+        physical.reset(Inspect(["nok"]))
+        physical.act("MOV_NOK")
+        runs.append(np.array(physical.stage.scene.data.qpos))
+        physical.close()
     assert np.array_equal(runs[0], runs[1])
 
 

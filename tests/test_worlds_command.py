@@ -12,7 +12,7 @@ def test_the_json_list_marks_exactly_the_worlds_of_the_stage_registry(capsys) ->
     assert main(["worlds", "--json"]) == 0
     entries = json.loads(capsys.readouterr().out)
     assert {e["name"] for e in entries if e["mujoco_scene"]} == set(STAGES)
-    assert any(not e["mujoco_scene"] for e in entries)
+    assert {e["name"] for e in entries} == set(STAGES)  # every world is on the robot
 
 
 def test_the_text_list_says_which_worlds_have_a_scene(capsys) -> None:
