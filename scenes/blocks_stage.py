@@ -52,7 +52,7 @@ from skills.arm.motion import MovePhase, run_phases
 from skills.arm.put import put
 from skills.arm.result import ArmFailure, ArmResult
 from skills.errors import UnreachableTargetError
-from skills.result import SkillResult, SkillStatus, refused_for
+from skills.result import SkillResult, SkillStatus, combined, refused_for
 from worlds.blocks import Blocks, BlocksConfig
 from worlds.blocks_layouts import TABLE, canonical
 
@@ -341,11 +341,11 @@ class BlocksStage:
         if hand_for(float(destination[1])) != side:
             results.append(self._pick_and_place(stacks, side, block, hand_over(), TABLE_HEIGHT))
             if not results[-1].done:
-                return _total(results)
+                return combined(results)
             block = self._seen(block.name)
             side = hand_for(float(destination[1]))
         results.append(self._pick_and_place(stacks, side, block, destination, surface))
-        return _total(results)
+        return combined(results)
 
     def _free_place(self, objects: list[SeenObject], side: str) -> np.ndarray | None:
         """The free place on ``side`` whose outward neighbours stand lowest (the hand's
@@ -473,7 +473,7 @@ class BlocksStage:
             tag = self._readers[side].read(self.scene.data)
             if tag != block.name:
                 reason = f"the {side} hand reads tag {tag!r}, the camera saw {block.name!r}"
-                return _total([s.result for s in steps], failed=reason)
+                return combined([s.result for s in steps], failed=reason)
             in_hand = self._wrists[side].measure(self.scene.data, block.name, block.half_size)
             self.scene.arms.held[side] = held_as_measured(in_hand.centre, in_hand.yaw)
             steps.append(self._carry_over(stacks, side, block, destination))
@@ -483,7 +483,7 @@ class BlocksStage:
         if steps[-1].done:
             steps.append(self.scene.look(side, _clear_of(stacks)))
         failed = None if steps[-1].done else f"{side} hand: {steps[-1].result.reason}"
-        return _total([s.result for s in steps], failed=failed)
+        return combined([s.result for s in steps], failed=failed)
 
 
 def _clear_of(stacks: Stacks) -> float:
@@ -492,13 +492,3 @@ def _clear_of(stacks: Stacks) -> float:
     on it)."""
     tallest = max(stack[-1].top for stack in stacks.stacks)
     return tallest + BLOCK_EDGE + CARRY_CLEARANCE
-
-
-def _total(results: list[SkillResult], failed: str | None = None) -> SkillResult:
-    """One result for a sequence of skills: failed if ``failed`` (or a part failed)."""
-    seconds = sum(r.sim_seconds for r in results)
-    steps = sum(r.steps for r in results)
-    if failed is None and all(r.done for r in results):
-        return SkillResult(SkillStatus.DONE, "", seconds, steps)
-    reason = failed or next(r.reason for r in results if not r.done)
-    return SkillResult(SkillStatus.FAILED, reason, seconds, steps)
