@@ -226,8 +226,8 @@ def run_trial(
     generator and the sensor noise, as far as the faulted trial went."""
     twin = (copy.deepcopy(rng), copy.deepcopy(env.noise)) if kind in PHYSICAL else None
     injector, error = faulted_action(env, instance, kind, rng, strike=True)
-    if injector is None:
-        return FaultOutcome(kind, False, False, False)
+    if injector is None:  # nothing to strike, or the robot stopped before the fault
+        return FaultOutcome(kind, False, error is not None, False, error)
     struck = injector.injected
     follow_ups = 0
     if error is None and struck:
@@ -266,10 +266,15 @@ def faulted_action(
 ) -> tuple[Injector | None, str | None]:
     """Reset, perform the warm-up actions, then one action with the fault armed (struck
     only if ``strike``); return the injector (``None`` if the fault cannot strike in
-    this scene) and the typed error the faulted action raised, if any."""
-    env.reset(instance)
-    for _ in range(int(rng.integers(WARM_UP + 1))):
-        env.act(_random_action(instance, rng))
+    this scene) and the typed error the faulted action raised, if any. A run the robot
+    stops before the fault is armed (at reset or in the warm-up) has no injector and
+    that error: a stage fault, never counted as a caught injected one."""
+    try:
+        env.reset(instance)
+        for _ in range(int(rng.integers(WARM_UP + 1))):
+            env.act(_random_action(instance, rng))
+    except (SceneError, SkillError) as caught:
+        return None, f"before the fault: {caught}"
     injector = Injector(env, kind, rng, strike)
     if not injector.possible:
         return None, None

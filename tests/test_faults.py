@@ -6,6 +6,8 @@ import copy
 
 import numpy as np
 
+from deictic.commands.faults import summary
+from scenes.errors import PerceptionMismatchError
 from scenes.faults import (
     HEADING_TOLERANCE,
     KINDS,
@@ -15,6 +17,7 @@ from scenes.faults import (
     Injector,
     fault_trials_job,
     faulted_action,
+    run_trial,
 )
 from scenes.registry import make_env
 from worlds.blocks import Blocks
@@ -66,3 +69,21 @@ def test_a_base_away_from_its_twin_beyond_the_tolerance_has_changed_as_a_plain_b
     assert injector.changed(pushed, here) is True
     assert injector.changed(turned, here) is True
     env.close()
+
+
+class StoppedAtReset:
+    """An env whose robot stops at reset (a stage fault), before any fault is armed."""
+
+    noise = None
+
+    def reset(self, instance: TwoRooms) -> None:
+        raise PerceptionMismatchError("after reset: RobotTile perceived (1, 0), predicted (0, 0)")
+
+
+def test_a_run_stopped_before_the_fault_is_a_false_alarm_not_a_caught_fault() -> None:
+    outcome = run_trial(
+        StoppedAtReset(), TwoRooms.training_examples()[0], "push", np.random.default_rng(0)
+    )
+    assert (outcome.injected, outcome.detected, outcome.silent) == (False, True, False)
+    assert outcome.error.startswith("before the fault: after reset: RobotTile perceived")
+    assert summary([outcome], KINDS)["by_kind"]["push"]["false_alarms"] == 1
