@@ -63,11 +63,36 @@ class Settings:
 
 
 def held_out_sample(cls: type[World[Any]], variant: str, count: int, seed: int) -> list[World]:
-    """Return ``count`` held-out instances of ``cls`` drawn without replacement by ``seed``."""
-    pool = [i for part in held_out(cls, variant, seed=seed) for i in part.instances]
+    """Return ``count`` held-out instances of ``cls`` drawn without replacement by ``seed``,
+    from those its MuJoCo scene can hold (a stage's ``check``; hanoi's pallets take at
+    most 4 boxes, inspect's belt 6)."""
+    from scenes.physical_env import PhysicalEnv
+    from scenes.registry import make_stage
+
+    env = PhysicalEnv(make_stage(cls.name))
+    try:
+        pool = [
+            i
+            for part in held_out(cls, variant, seed=seed)
+            for i in part.instances
+            if _holds(env, i)
+        ]
+    finally:
+        env.close()
     rng = np.random.default_rng(job_seed(seed, f"held-out {cls.name} {variant}"))
     chosen = sorted(rng.choice(len(pool), size=min(count, len(pool)), replace=False))
     return [pool[int(index)] for index in chosen]
+
+
+def _holds(env: Any, instance: World[Any]) -> bool:
+    """Whether ``env``'s scene can hold ``instance`` (:meth:`PhysicalEnv.check`)."""
+    from scenes.errors import BeyondSceneError
+
+    try:
+        env.check(instance)
+    except BeyondSceneError:
+        return False
+    return True
 
 
 def reproduce(settings: Settings) -> dict[str, Any]:

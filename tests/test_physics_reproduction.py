@@ -18,7 +18,9 @@ from deictic.physics_reproduction import (
     succeeded,
     untimed,
 )
+from scenes.inspect_layout import MAX_BOXES
 from tests.conftest import staged_but_inspect
+from worlds.box_inspection import Inspect
 from worlds.two_rooms import TwoRooms
 
 
@@ -74,6 +76,11 @@ def test_the_held_out_sample_is_drawn_by_the_seed_without_repeats() -> None:
     first = documents(0)
     assert first == documents(0) and len(set(first)) == 6
     assert first != documents(1)
+
+
+def test_the_held_out_sample_takes_only_instances_the_scene_can_hold() -> None:
+    sample = held_out_sample(Inspect, "default", 200, 0)  # belts of 1 to 33 boxes
+    assert 0 < len(sample) < 200 and max(instance.size() for instance in sample) == MAX_BOXES
 
 
 @pytest.mark.parametrize(
