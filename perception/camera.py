@@ -3,7 +3,8 @@
 Set ``MUJOCO_GL=egl`` for headless rendering (Mesa's software EGL works on CPU-only
 machines). Perception renders skip shadows and reflections, which cost most of a
 software frame; videos keep them. RGB and depth pass through the sensor noise in force
-(:func:`robot_model.noise.active`), if any.
+(:func:`robot_model.noise.active`), if any (in :meth:`CameraRenderer.render_rgbd` when
+asked).
 """
 
 from __future__ import annotations
@@ -91,13 +92,29 @@ class CameraRenderer:
         focal = 0.5 * self.height / np.tan(0.5 * fovy)
         return Intrinsics(focal, (self.width - 1) / 2.0, (self.height - 1) / 2.0)
 
-    def render_rgbd(self, data: mujoco.MjData, camera: str) -> tuple[np.ndarray, np.ndarray]:
+    def render_rgbd(
+        self, data: mujoco.MjData, camera: str, noisy: bool = False
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Render the RGB and depth images of ``camera`` only (no segmentation pass).
+
+        Args:
+            data: The simulation state.
+            camera: The camera's name.
+            noisy: Pass the images through the sensor noise in force
+                (:func:`robot_model.noise.active`), if any, as :meth:`render` does. Off
+                for the perception written for ideal images (:mod:`perception.objects`'s
+                tolerances are for noise-free renders).
 
         Returns:
             ``(height, width, 3)`` uint8 colour and ``(height, width)`` float32 depth
             along the optical axis, metres.
         """
+        rgb, depth = self._render_ideal(data, camera)
+        model = noise.active() if noisy else None
+        return (rgb, depth) if model is None else model.frame(rgb, depth)
+
+    def _render_ideal(self, data: mujoco.MjData, camera: str) -> tuple[np.ndarray, np.ndarray]:
+        """The noise-free RGB and depth images of ``camera``."""
         camera_id = self.camera_id(camera)
         renderer = self._renderer
         renderer.update_scene(data, camera=camera_id, scene_option=self._options)
@@ -110,8 +127,9 @@ class CameraRenderer:
         return rgb, depth
 
     def render(self, data: mujoco.MjData, camera: str) -> CameraImages:
-        """Render RGB, depth and segmentation images of ``camera`` in ``data``."""
-        rgb, depth = self.render_rgbd(data, camera)
+        """Render RGB, depth and segmentation images of ``camera`` in ``data`` (RGB and
+        depth through the sensor noise in force)."""
+        rgb, depth = self.render_rgbd(data, camera, noisy=True)
         camera_id = self.camera_id(camera)
         renderer = self._renderer
         renderer.enable_segmentation_rendering()
@@ -121,9 +139,6 @@ class CameraRenderer:
         geom_ids = np.where(
             segmentation[..., 1] == int(mujoco.mjtObj.mjOBJ_GEOM), segmentation[..., 0], -1
         ).astype(np.int32)
-        model = noise.active()
-        if model is not None:
-            rgb, depth = model.frame(rgb, depth)
         return CameraImages(rgb=rgb, depth=depth, geom_ids=geom_ids)
 
     def _apply_shadows(self) -> None:

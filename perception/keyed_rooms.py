@@ -4,16 +4,18 @@
 * heading: the IMU yaw, quantised to the 90-degree grid;
 * paints: every head camera's pixels whose saturation and value are high enough are
   classified by hue to the nearest paint of a palette (within :data:`HUE_TOLERANCE`),
-  back-projected with their depth, carried into the base frame by the head encoders
+  back-projected with the median depth of their patch (the connected pixels of their
+  paint: a key's faces, a plate), carried into the base frame by the head encoders
   and levelled by the IMU (:class:`perception.head_views.HeadViews`);
 * keys: painted points between :data:`KEY_SPAN` heights, clustered
   (:data:`KEY_CLUSTER`); a key's tile is its position rounded to whole tiles;
 * doors: painted points above :data:`PLATE_MIN_HEIGHT`, two plates of one colour
   flanking an opening (:func:`door_from_plates`);
-* a key in the robot's bin: the bin camera's pixels of its paint, back-projected into the
-  base frame; the highest of them (within :data:`TOP_FACE_BAND`) are its top face, whose
-  centre and turn (a minimum-area rectangle) are the key's (:class:`BinKey`); the bin
-  camera's depth also gives the height of what lies on each of the bin's spots.
+* a key in the robot's bin: a connected patch of the bin camera's pixels of its paint is
+  its top face, back-projected into the base frame at the patch's median depth; its centre
+  and turn (a minimum-area rectangle) are the key's (:class:`BinKey`), the nearest patch
+  the highest key; the bin camera's depth (its median over a spot) also gives the height
+  of what lies on each of the bin's spots.
 
 Offsets are in tile units ``(columns east, rows south)`` from the robot's tile centre,
 as :mod:`worlds.grid` counts them.
@@ -54,11 +56,8 @@ PLATE_CLUSTER = 0.3
 """Largest distance between a plate's nearest point and its others, metres."""
 MIN_POINTS = 1
 """Least points of a cluster that count as a key or a plate."""
-TOP_FACE_BAND = 0.008
-"""Depth of the band below the highest painted point of a key in the bin that is its top
-face, metres."""
 MIN_TOP_POINTS = 12
-"""Least top-face points of a key in the bin that locate it."""
+"""Least pixels of a key's top face in the bin camera's image that locate it."""
 
 
 @dataclass(frozen=True)
@@ -208,11 +207,16 @@ class KeyedRoomsPerception:
         labels: list[np.ndarray] = []
         for views in self.views:
             for camera in views.cameras:
-                rgb, depth = views.renderer.render_rgbd(data, camera)
+                rgb, depth = views.renderer.render_rgbd(data, camera, noisy=True)
                 pixels, paint = self.painted(rgb)
                 if not len(pixels):
                     continue
-                cloud = camera_points(depth, views.renderer.intrinsics(camera)).reshape(-1, 3)
+                robust = depth.reshape(-1).copy()
+                robust[pixels] = _patch_depths(depth, pixels, paint)
+                cloud = camera_points(
+                    robust.reshape(depth.shape), views.renderer.intrinsics(camera)
+                )
+                cloud = cloud.reshape(-1, 3)
                 points = views.camera_pose(data, camera).apply(cloud[pixels].astype(float))
                 clouds.append(points @ level.T)
                 labels.append(paint)
@@ -239,6 +243,11 @@ class KeyedRoomsPerception:
     ) -> BinKey | None:
         """Return the highest key of ``colour`` the bin camera sees, or ``None``.
 
+        The camera looks straight down, so a key shows its top face: each connected patch
+        of the paint's pixels is one key's top, back-projected at the patch's median depth
+        (a depth camera's per-pixel error averages out; the outline stays sharp). The
+        patch nearest the camera is the highest key.
+
         Args:
             data: The simulation state.
             colour: The key's paint.
@@ -247,28 +256,30 @@ class KeyedRoomsPerception:
         """
         views = self.bin_view
         camera = views.cameras[0]
-        rgb, depth = views.renderer.render_rgbd(data, camera)
+        rgb, depth = views.renderer.render_rgbd(data, camera, noisy=True)
         pixels, paint = self.painted(rgb)
         mine = pixels[paint == self.names.index(colour)]
-        if not len(mine):
-            return None
-        cloud = camera_points(depth, views.renderer.intrinsics(camera)).reshape(-1, 3)
-        points = views.camera_pose(data, camera).apply(cloud[mine].astype(float))
+        count, patch = _patches(depth.shape, mine)
+        robust = depth.reshape(-1).copy()
+        robust[mine] = _patch_depths(depth, mine, np.zeros(len(mine), int))
+        cloud = camera_points(robust.reshape(depth.shape), views.renderer.intrinsics(camera))
+        points = views.camera_pose(data, camera).apply(cloud.reshape(-1, 3)[mine].astype(float))
         (x_low, x_high), (y_low, y_high) = region
         inside = (points[:, 0] >= x_low) & (points[:, 0] <= x_high)
-        points = points[inside & (points[:, 1] >= y_low) & (points[:, 1] <= y_high)]
-        if not len(points):
+        inside &= (points[:, 1] >= y_low) & (points[:, 1] <= y_high)
+        tops = [points[inside & (patch == k)] for k in range(1, count)]
+        tops = [top for top in tops if len(top) >= MIN_TOP_POINTS]
+        if not tops:
             return None
-        top = points[points[:, 2] >= points[:, 2].max() - TOP_FACE_BAND]
-        if len(top) < MIN_TOP_POINTS:
-            return None
+        top = max(tops, key=lambda points: points[0, 2])
         (x, y), _, angle = cv2.minAreaRect(top[:, :2].astype(np.float32))
-        return BinKey((float(x), float(y), float(np.median(top[:, 2]))), math.radians(angle))
+        return BinKey((float(x), float(y), float(top[0, 2])), math.radians(angle))
 
     def bin_surface(
         self, data: mujoco.MjData, spots: tuple[tuple[float, float], ...], half: float
     ) -> list[float]:
-        """Return the height of what the bin camera sees highest over each spot, metres.
+        """Return the height of what the bin camera sees over each spot (the median over
+        the spot's square: the bin's floor, or the top of a key lying there), metres.
 
         Args:
             data: The simulation state.
@@ -277,14 +288,39 @@ class KeyedRoomsPerception:
         """
         views = self.bin_view
         camera = views.cameras[0]
-        _, depth = views.renderer.render_rgbd(data, camera)
+        _, depth = views.renderer.render_rgbd(data, camera, noisy=True)
         cloud = camera_points(depth, views.renderer.intrinsics(camera)).reshape(-1, 3)
         points = views.camera_pose(data, camera).apply(cloud.astype(float))
         heights = []
         for x, y in spots:
             over = (np.abs(points[:, 0] - x) <= half) & (np.abs(points[:, 1] - y) <= half)
-            heights.append(float(points[over, 2].max()) if over.any() else -math.inf)
+            heights.append(float(np.median(points[over, 2])) if over.any() else -math.inf)
         return heights
+
+
+def _patches(shape: tuple[int, int], pixels: np.ndarray) -> tuple[int, np.ndarray]:
+    """Connected patches (8-neighbours) of ``pixels`` (flat indices into an image of
+    ``shape``): their count plus one and each pixel's patch number (from 1), shape (n,)."""
+    mask = np.zeros(shape[0] * shape[1], np.uint8)
+    mask[pixels] = 1
+    count, patches = cv2.connectedComponents(mask.reshape(shape), connectivity=8)
+    return count, patches.reshape(-1)[pixels]
+
+
+def _patch_depths(depth: np.ndarray, pixels: np.ndarray, paint: np.ndarray) -> np.ndarray:
+    """The median depth (metres) of each painted pixel's patch (its connected pixels of its
+    paint), shape (n,): a depth camera's per-pixel error averages out over a key's or a
+    plate's patch, whose outline in the image stays sharp."""
+    values = depth.reshape(-1)[pixels]
+    robust = np.empty(len(pixels), np.float32)
+    for index in np.unique(paint):
+        mine = paint == index
+        count, patch = _patches(depth.shape, pixels[mine])
+        medians = np.zeros(count, np.float32)
+        for k in range(1, count):
+            medians[k] = np.median(values[mine][patch == k])
+        robust[mine] = medians[patch]
+    return robust
 
 
 def _clusters(flat: np.ndarray, colour: str, radius: float, depth: float) -> list[Seen]:

@@ -4,8 +4,9 @@
 Each exit door is a sliding panel (a slide joint with its own position actuator) on the
 far face of the wall, covering an opening of :data:`OPENING` between two jambs, and an
 RFID lock reader (site ``door_reader_<i>``) in the door frame on the near side; two
-painted plates of the door's colour on the jambs flank the opening on the near face only,
-so a door's colour is seen from the room it leads out of. Beyond the door, an overhead
+painted plates of the door's colour standing out of the jambs (:data:`PLATE_DEPTH`) flank
+the opening on the near face only, so a door's colour is seen from the room it leads out
+of, even looking along its wall. Beyond the door, an overhead
 reader (site ``door_far_reader_<i>``, looking down) reads the keys in the bin of a robot that
 came through and stands on the tile there facing on, so the door opens for it to back through
 (``B``); a light beam across the opening (a range finder ``door_beam_<i>``) keeps the door
@@ -34,6 +35,10 @@ PLATE_WIDTH = 0.1
 """Width of each colour plate along the wall, metres."""
 PLATE_INSET = 0.075
 """Distance of a plate's centre from its edge of the opening, metres (on the jamb)."""
+PLATE_DEPTH = 0.05
+"""How far a plate stands out of the wall face into the room, metres: a robot looking
+along the wall from a few tiles away sees the plates' sides, not just their fronts edge-on
+(a 0.1 m front 4 m away along the wall is a fraction of a pixel wide)."""
 DOOR_HEIGHT = 1.2
 """Height of a door panel, metres."""
 READER_INSET = 0.1
@@ -106,11 +111,15 @@ def add_door(root: mjcf.RootElement, site: DoorSite) -> None:
             "geom",
             name=f"door_plate_{site.index}_{number}",
             type="box",
-            pos=(*at(sign * (0.5 * OPENING + PLATE_INSET), face + 0.005), 0.5 * sum(PLATE_SPAN)),
-            size=(*flat(0.5 * PLATE_WIDTH, 0.005), 0.5 * (PLATE_SPAN[1] - PLATE_SPAN[0])),
+            pos=(
+                *at(sign * (0.5 * OPENING + PLATE_INSET), face + 0.5 * PLATE_DEPTH),
+                0.5 * sum(PLATE_SPAN),
+            ),
+            size=(
+                *flat(0.5 * PLATE_WIDTH, 0.5 * PLATE_DEPTH),
+                0.5 * (PLATE_SPAN[1] - PLATE_SPAN[0]),
+            ),
             material=f"paint_{site.colour}",
-            contype=0,
-            conaffinity=0,
         )
     panel = body.add("body", name=f"door_{site.index}", pos=(*at(0.0, -face - 0.025), 0.0))
     panel.add(

@@ -1,11 +1,12 @@
 """The keyed-rooms robot's hands: a key picked from its pedestal into the bin, and back.
 
 ``pick``: a quarter turn first if the pedestal stands behind the robot, a one-hand
-top-down grasp on the pedestal (GraspAssist), a drop into the key bin on the base, the arms
-back to their tucked posture and the turn undone. ``put_back``: the same quarter turn, the
-bin camera locates the key of the colour in the bin, the hand above it (a joint move), a
-grasp, a lift clear of the bin's walls, a put on the pedestal, the arms tucked, the turn
-undone.
+top-down grasp on the pedestal (GraspAssist), the key carried over the bin's walls, lowered
+onto a spot of the bin and let go just above it (so it lies square to the bin where the
+hand put it), the arms back to their tucked posture and the turn undone. ``put_back``: the
+same quarter turn, the bin camera locates the key of the colour in the bin, the hand above
+it (a joint move), a grasp, a lift clear of the bin's walls, a put on the pedestal, the
+arms tucked, the turn undone.
 """
 
 from __future__ import annotations
@@ -31,13 +32,20 @@ from skills.base.mobile_base import MobileBase
 from skills.errors import UnreachableTargetError
 from skills.result import SkillResult, SkillStatus
 
-DROP_HEIGHT = 0.19
-"""Height of the hand above the bin's floor when it lets a key go, metres."""
-BIN_SPOTS = ((-0.035, 0.045), (0.005, 0.045), (0.045, 0.045))
-"""Where a hand lets its keys go, ``(x, |y|)`` from the bin's centre, metres (the left hand
-on the left half, the right hand on the right): clear of the walls for a hand closing
-across the bin. A key falls on the spot whose top the bin camera sees lowest (the bin's
-floor, or the keys there), so keys pile up only once every spot of a half is taken."""
+ACROSS_HEIGHT = 0.425
+"""Height of the hand over the base when it carries a key across to the bin, metres: the
+key passes over the bin's walls; the hand comes down from there onto the spot."""
+RELEASE_GAP = 0.005
+"""Gap between a lowered key's bottom and what it is set down on when the hand opens,
+metres (the lowest the hand reaches over the bin's floor is about 1 cm above a key's
+centre there, so a key cannot be pressed down to touch)."""
+BIN_SPOTS = ((-0.042, 0.05), (0.0, 0.05), (0.042, 0.05))
+"""Where a hand sets its keys down, ``(x, |y|)`` from the bin's centre, metres (the left
+hand on the left half, the right hand on the right), each key square to the bin: an open
+finger finds room beside a key on either side across the bin (from the wall, and from a
+key on the other half's spot). A key goes on the spot whose top the bin camera sees
+lowest (the bin's floor, or the keys there), so keys pile up only once every spot of a half
+is taken."""
 SPOT_HALF = 0.015
 """Half side of the square over a spot whose highest point is the spot's top, metres."""
 BIN_REGION = (
@@ -104,26 +112,41 @@ class KeyHands:
         return self._at_pedestal(east, north, steps)
 
     def _into_bin(self, side: str, sign: float) -> SkillResult:
-        """Drop the key held in ``side``'s hand (``sign`` 1 left, -1 right) over the lowest
-        of its half's spots in the bin (as the bin camera sees them)."""
+        """Set the key held in ``side``'s hand (``sign`` 1 left, -1 right) down on the
+        lowest of its half's spots in the bin (as the bin camera sees them), square to the
+        bin: lowered to :data:`RELEASE_GAP` above it, let go, the open hand lifted clear of the
+        walls."""
         spots = [(BIN_CENTRE[0] + dx, BIN_CENTRE[1] + sign * dy) for dx, dy in BIN_SPOTS]
         tops = self.perception.bin_surface(self.data, tuple(spots), SPOT_HALF)
-        x, y = spots[int(np.argmin(tops))]
-        return drop_into(self.arms, side, np.array([x, y, BIN_CENTRE[2] + DROP_HEIGHT])).result
+        lowest = int(np.argmin(tops))
+        (x, y), centre = spots[lowest], tops[lowest] + KEY_HALF[2] + RELEASE_GAP
+        start = self.arms.kinematics.hand_pose(side, self.arms.reference)[0]
+        total = self._lift(side, ACROSS_HEIGHT - start[2])
+        if not total.done:
+            return total
+        total = then(total, drop_into(self.arms, side, np.array([x, y, centre])).result)
+        if not total.done:
+            return total
+        return then(total, self._lift(side, ACROSS_HEIGHT - centre, holding=False))
 
     def _hand_to(self, side: str, target: HandTarget) -> SkillResult:
-        """Move ``side``'s hand to ``target`` by a joint move solved from the nominal posture
-        (over the bin, near the torso, a solve from afar does not converge)."""
+        """Move ``side``'s hand (and what it holds) to ``target`` by a joint move solved from
+        the nominal posture (over the bin, near the torso, a solve from afar does not
+        converge)."""
         try:
             posture = self.arms.kinematics.solve({side: target}, self.ready)
         except UnreachableTargetError as error:
             return SkillResult(SkillStatus.REFUSED, str(error), 0.0, 0)
         return park(self.arms, (side,), posture).result
 
-    def _lift(self, side: str) -> SkillResult:
-        """Lift ``side``'s hand and what it holds :data:`BIN_LIFT` straight up."""
+    def _lift(self, side: str, height: float = BIN_LIFT, holding: bool = True) -> SkillResult:
+        """Lift ``side``'s hand (and what it holds, if ``holding``) ``height`` (metres)
+        straight up; nothing to do for a height below 1 cm."""
+        if height < 0.01:
+            return SkillResult(SkillStatus.DONE, "", 0.0, 0)
         lift = MovePhase(
-            lambda arms: arms.line_path(side, np.array([0.0, 0.0, BIN_LIFT])), holding=(side,)
+            lambda arms: arms.line_path(side, np.array([0.0, 0.0, height])),
+            holding=(side,) if holding else (),
         )
         return run_phases(self.arms, [lift], GRASP_BUDGET).result
 

@@ -25,6 +25,8 @@ BIN_CENTRE = (0.19, 0.0, 0.235)
 """Centre of the key bin's floor on the robot's base, base frame, metres."""
 BIN_HALF = (0.07, 0.11, 0.04)
 """Inner half sizes of the key bin, metres."""
+BIN_WALL = 0.005
+"""Half thickness of the key bin's floor and walls, metres."""
 BIN_CAMERA = "key_bin_rgbd"
 """Camera on the base looking straight down into the key bin (name without the prefix)."""
 BIN_CAMERA_HEIGHT = 0.42
@@ -56,7 +58,7 @@ def add_key_bin(robot: mjcf.RootElement) -> None:
     """Add the key bin on the robot's base (a floor and four low walls) and the camera
     looking down into it (image up is the base's forward direction)."""
     base = robot.find("body", "base")
-    (hx, hy, hz), t = BIN_HALF, 0.005
+    (hx, hy, hz), t = BIN_HALF, BIN_WALL
     holder = base.add("body", name="key_bin", pos=BIN_CENTRE)
     parts = (
         ("floor", (0, 0, 0), (hx, hy, t)),

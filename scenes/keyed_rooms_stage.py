@@ -334,10 +334,10 @@ class KeyedRoomsStage:
         free = [k for k, (r, _) in enumerate(self.world.keys) if r == room and k not in self._held]
         matched = []
         for seen in self._seen().keys:
+            if not self._in_room(room, tile, seen):
+                continue  # seen through an open door
             dx, dy = _offset(seen)
             where = (tile[0] + dx, tile[1] + dy)
-            if not self.world.rooms[room].contains(where):
-                continue  # seen through an open door
             for k in free:
                 key = self.world.keys[k][1]
                 if key.tile == where and key.colour == seen.colour:
@@ -347,6 +347,11 @@ class KeyedRoomsStage:
             else:
                 matched.append((-1, seen))
         return sorted(matched, key=lambda item: item[0])
+
+    def _in_room(self, room: int, tile: tuple[int, int], seen: Any) -> bool:
+        """Whether a thing seen from ``tile`` stands on a tile of ``room``."""
+        dx, dy = _offset(seen)
+        return self.world.rooms[room].contains((tile[0] + dx, tile[1] + dy))
 
     def _floor_keys(self) -> list[int]:
         return [k for k, _ in self._floor_seen() if k >= 0]
@@ -359,10 +364,11 @@ class KeyedRoomsStage:
         return later[0] if later else floor[0]
 
     def _door(self) -> tuple[tuple[int, int], int, str] | None:
-        """The exit door of the robot's room: the one pair of plates of its room."""
+        """The exit door of the robot's room: the one pair of plates of its room (plates
+        that stand in another room, their sides seen through an opening, are left out)."""
         room, tile = self._perceived_room(), self._tile()
         doors = []
-        plates = self._seen().plates
+        plates = [p for p in self._seen().plates if self._in_room(room, tile, p)]
         for i, first in enumerate(plates):
             for second in plates[i + 1 :]:
                 if first.colour != second.colour:

@@ -1,10 +1,37 @@
-"""The keyed-rooms robot's hands: compound results, a put-back without its key refused."""
+"""The keyed-rooms robot's hands: compound results, a put-back without its key refused, keys
+set down on their spots in the bin and put back from there."""
 
-from scenes.keyed_rooms_hands import then
+import numpy as np
+import pytest
+
+from scenes.keyed_rooms_hands import BIN_SPOTS, then
+from scenes.keyed_rooms_keys import KEY_HALF, PEDESTAL_HALF
+from scenes.keyed_rooms_robot import BIN_CENTRE, BIN_WALL
 from scenes.keyed_rooms_stage import KeyedRoomsStage
+from scenes.physical_env import PhysicalEnv
 from skills.result import SkillResult, SkillStatus
 from tests.test_keyed_rooms_stage import ROOM
 from worlds.keyed_rooms import KeyedRooms
+
+THREE_KEYS = {
+    "rooms": [
+        {
+            "size": [3, 3],
+            "exit": [3, 2, "E", "red"],
+            "entry": None,
+            "keys": [[2, 2, "blue"], [2, 2, "red"], [2, 2, "green"]],
+        }
+    ],
+    "start": [2, 2, "N"],
+}
+"""Three keys on the start tile (its SE, SW and NW corners): two behind the robot."""
+
+
+def _in_base(env: PhysicalEnv, body: str) -> np.ndarray:
+    """Ground truth for the test only: ``body``'s position in the robot's base frame."""
+    data = env.stage.scene.data
+    base = data.body("deictic_robot/base")
+    return base.xmat.reshape(3, 3).T @ (data.body(body).xpos - base.xpos)
 
 
 def test_two_skills_run_in_turn_add_their_times_and_end_with_the_seconds_status() -> None:
@@ -20,3 +47,32 @@ def test_putting_back_a_key_the_bin_camera_does_not_see_fails_before_moving() ->
     assert result.status is SkillStatus.FAILED and "no red key seen in the bin" in result.reason
     assert result.steps == 0
     stage.close()
+
+
+@pytest.fixture(scope="module")
+def three_keys() -> PhysicalEnv:
+    """The cross-checked env of :data:`THREE_KEYS`, reset."""
+    env = PhysicalEnv(KeyedRoomsStage())
+    env.reset(KeyedRooms.from_json(THREE_KEYS))
+    yield env
+    env.close()
+
+
+def test_picked_keys_are_set_down_each_on_a_spot_of_the_bin_and_put_back_from_there(
+    three_keys: PhysicalEnv,
+) -> None:
+    env = three_keys
+    assert env.act("P").changed and env.state().held == (0, 1, 2)
+    spots = [
+        np.array([BIN_CENTRE[0] + dx, BIN_CENTRE[1] + sign * dy])
+        for dx, dy in BIN_SPOTS
+        for sign in (1.0, -1.0)
+    ]
+    for key in range(3):
+        where = _in_base(env, f"key_{key}")
+        assert min(np.linalg.norm(where[:2] - spot) for spot in spots) < 0.01
+        assert abs(where[2] - (BIN_CENTRE[2] + BIN_WALL + KEY_HALF[2])) < 0.003  # not piled
+    assert env.act("D").changed and env.state().held == ()
+    for key in range(3):
+        on_pedestal = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]
+        assert abs(_in_base(env, f"key_{key}")[2] - on_pedestal) < 0.003

@@ -1,8 +1,10 @@
-"""The keyed-rooms stage: door refusal, pick-up and put-back, exit and backing in, determinism."""
+"""The keyed-rooms stage: door refusal, pick-up and put-back, exit and backing in, a door seen
+along its wall, determinism."""
 
 import numpy as np
 import pytest
 
+from robot_model.noise import sensing
 from scenes.keyed_rooms_stage import KeyedRoomsStage
 from scenes.physical_env import PhysicalEnv
 from worlds.keyed_rooms import KeyedRooms
@@ -94,4 +96,25 @@ def test_the_stage_is_bit_identical_when_run_again(
     for action in RUN:
         env.act(action)
     assert np.array_equal(np.array(env.stage.scene.data.qpos), qpos)
+    env.close()
+
+
+ALONG_THE_WALL = {
+    "rooms": [
+        {"size": [5, 4], "exit": [5, 4, "S", "purple"], "entry": None,
+         "keys": [[4, 1, "purple"]]},
+        {"size": [4, 5], "exit": [3, 5, "S", "navy"], "entry": [3, 1, "S"],
+         "keys": [[4, 4, "navy"], [4, 1, "purple"]]},
+    ],
+    "start": [1, 4, "N"],
+}  # fmt: skip
+"""The robot starts in the row along the south wall, its exit door four tiles east in that
+wall: the door's plates are seen almost edge-on."""
+
+
+def test_a_door_seen_along_its_wall_four_tiles_away_is_perceived_with_noisy_sensors() -> None:
+    env = PhysicalEnv(KeyedRoomsStage(), np.random.default_rng(0))
+    env.reset(KeyedRooms.from_json(ALONG_THE_WALL))  # cross-checked: the door is seen
+    with sensing(env.noise):
+        assert env.stage.perceive().quantities["door"] == ((4, 0), 4, "purple")
     env.close()

@@ -8,6 +8,7 @@ import pytest
 
 from perception.camera import CameraRenderer, camera_points
 from perception.errors import UnknownSensorError
+from robot_model import noise
 
 # A camera at the origin, 0.5 m up, looking along +x; a red box 2 m ahead, left of centre.
 SCENE = """
@@ -61,3 +62,23 @@ def test_an_unknown_camera_names_the_model_cameras(scene) -> None:
     _, data, renderer = scene
     with pytest.raises(UnknownSensorError, match="no camera 'nose'; cameras: eye"):
         renderer.render(data, "nose")
+
+
+def test_noisy_rgbd_renders_carry_the_sensor_noise_in_force_drawn_from_its_generator(
+    scene,
+) -> None:
+    _, data, renderer = scene
+    ideal_rgb, ideal_depth = renderer.render_rgbd(data, "eye")
+    frames = []
+    for _ in range(2):
+        with noise.sensing(noise.SensorNoise(np.random.default_rng(7))):
+            frames.append(renderer.render_rgbd(data, "eye", noisy=True))
+            unasked = renderer.render_rgbd(data, "eye")
+            assert np.array_equal(unasked[0], ideal_rgb)
+            assert np.array_equal(unasked[1], ideal_depth)
+    (rgb, depth), (again_rgb, again_depth) = frames
+    assert np.array_equal(rgb, again_rgb) and np.array_equal(depth, again_depth)
+    assert not np.array_equal(rgb, ideal_rgb) and not np.array_equal(depth, ideal_depth)
+    near = ideal_depth < 3.0  # the box and the floor (the sky's error grows with its depth)
+    spread = np.std(depth[near].astype(float) - ideal_depth[near])
+    assert 0.015 < spread < 0.022  # the datasheet's 0.017 m and 0.1 % of the depth

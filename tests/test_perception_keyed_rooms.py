@@ -1,10 +1,12 @@
 """Keyed-rooms perception: doors located from their plates, paints told apart by hue, a key
-in the bin located."""
+in the bin located, with ideal and with noisy images."""
 
 import mujoco
 import numpy as np
+import pytest
 
 from perception.keyed_rooms import KeyedRoomsPerception, door_from_plates
+from robot_model import noise
 from scenes.keyed_rooms import compile_scene
 from scenes.keyed_rooms_keys import KEY_HALF
 from scenes.keyed_rooms_layout import TAG_PREFIX
@@ -51,7 +53,8 @@ def test_every_paint_is_classified_as_itself_in_light_and_shade() -> None:
     perception.close()
 
 
-def test_the_robot_sees_both_keys_and_the_door_from_its_start() -> None:
+@pytest.mark.parametrize("noisy", [False, True])
+def test_the_robot_sees_both_keys_and_the_door_from_its_start(noisy: bool) -> None:
     scene = compile_scene(KeyedRooms.from_json(ROOM))
     perception = KeyedRoomsPerception(
         scene.model,
@@ -61,7 +64,8 @@ def test_the_robot_sees_both_keys_and_the_door_from_its_start() -> None:
         TAG_PREFIX,
         BIN,
     )
-    look = perception.look(scene.data)
+    with noise.sensing(noise.SensorNoise(np.random.default_rng(3)) if noisy else None):
+        look = perception.look(scene.data)
     keys = sorted((k.colour, round(k.east), round(-k.north)) for k in look.keys)
     assert keys == [("blue", 1, 0), ("red", 2, -1)]
     plates = [p for p in look.plates if p.colour == "red"]
@@ -71,7 +75,10 @@ def test_the_robot_sees_both_keys_and_the_door_from_its_start() -> None:
     perception.close()
 
 
-def test_a_key_lying_turned_in_the_bin_is_located_by_its_top_face_within_3_mm() -> None:
+@pytest.mark.parametrize("noisy", [False, True])
+def test_a_key_lying_turned_in_the_bin_is_located_by_its_top_face_within_3_mm(
+    noisy: bool,
+) -> None:
     scene = compile_scene(KeyedRooms.from_json(ROOM))
     model, data = scene.model, scene.data
     perception = KeyedRoomsPerception(
@@ -91,15 +98,19 @@ def test_a_key_lying_turned_in_the_bin_is_located_by_its_top_face_within_3_mm() 
     )
     mujoco.mj_forward(model, data)
     region = tuple((c - h, c + h) for c, h in zip(BIN_CENTRE[:2], BIN_HALF[:2], strict=False))
-    seen = perception.bin_key(data, "red", region)
-    assert seen is not None and perception.bin_key(data, "blue", region) is None
+    with noise.sensing(noise.SensorNoise(np.random.default_rng(3)) if noisy else None):
+        seen = perception.bin_key(data, "red", region)
+        assert seen is not None and perception.bin_key(data, "blue", region) is None
     assert np.allclose(seen.top[:2], (BIN_CENTRE[0] + 0.02, -0.04), atol=0.003)
     assert abs(seen.top[2] - (BIN_CENTRE[2] + 0.005 + 2 * KEY_HALF[2])) < 0.003
     assert abs((seen.yaw - turn + np.pi / 4) % (np.pi / 2) - np.pi / 4) < 0.05
     perception.close()
 
 
-def test_the_bin_camera_sees_a_keys_top_over_its_spot_and_the_floor_over_an_empty_one() -> None:
+@pytest.mark.parametrize("noisy", [False, True])
+def test_the_bin_camera_sees_a_keys_top_over_its_spot_and_the_floor_over_an_empty_one(
+    noisy: bool,
+) -> None:
     scene = compile_scene(KeyedRooms.from_json(ROOM))
     model, data = scene.model, scene.data
     perception = KeyedRoomsPerception(
@@ -111,7 +122,8 @@ def test_the_bin_camera_sees_a_keys_top_over_its_spot_and_the_floor_over_an_empt
     data.qpos[address : address + 3] = (x + BIN_CENTRE[0], y + 0.045, floor + KEY_HALF[2])
     mujoco.mj_forward(model, data)
     spots = ((BIN_CENTRE[0], 0.045), (BIN_CENTRE[0], -0.045))
-    key_top, empty = perception.bin_surface(data, spots, 0.015)
+    with noise.sensing(noise.SensorNoise(np.random.default_rng(3)) if noisy else None):
+        key_top, empty = perception.bin_surface(data, spots, 0.015)
     assert abs(key_top - (floor + 2 * KEY_HALF[2])) < 0.003
     assert abs(empty - floor) < 0.003
     perception.close()
