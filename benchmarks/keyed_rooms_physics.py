@@ -13,11 +13,13 @@ with MEASURE one of
 * ``random [--actions N]``: N random actions (F, L, R, P, NK, B, D uniformly) on physics with
   the cross-check on, over random instances of 1 and 2 rooms and Figure 5.9, a new
   instance at each goal; prints the mismatches, the wall time per physical action
-  (median, p90, max) per action;
+  (median, p90, max) per action; noisy sensors;
 * ``held-out [--policy P] [--instances N]``: the policy (default ``reference``, Table
   5.26) on N random instances of 1 and 2 rooms on both backends: solved, same actions;
-* ``learn [--algo A]``: learn keyed_rooms (Figure 5.9) on physics and symbolically and
-  compare policy, physical actions and episodes.
+  noisy sensors;
+* ``learn [--algo A]``: learn keyed_rooms (Figure 5.9) on physics (ideal sensors, as
+  ``deictic learn --backend mujoco``) and symbolically and compare policy, physical
+  actions and episodes (:func:`benchmarks.physics_runs.learn_on_both`).
 """
 
 from __future__ import annotations
@@ -30,6 +32,7 @@ from collections import defaultdict
 import mujoco
 import numpy as np
 
+from benchmarks.physics_runs import learn_on_both
 from deictic.inputs import load_policy
 from learner.executor import execute
 from perception.rfid import RfidReader
@@ -52,10 +55,14 @@ ACTIONS = ("F", "L", "R", "P", "NK", "B", "D")
 
 
 class TimedEnv(PhysicalEnv):
-    """A PhysicalEnv that records the wall time of each action by name."""
+    """A PhysicalEnv that records the wall time of each action by name.
 
-    def __init__(self) -> None:
-        super().__init__(KeyedRoomsStage())
+    Args:
+        noise: The generator of the sensor noise; ``None`` for ideal sensors.
+    """
+
+    def __init__(self, noise: np.random.Generator | None = None) -> None:
+        super().__init__(KeyedRoomsStage(), noise)
         self.seconds: dict[str, list[float]] = defaultdict(list)
 
     def act(self, action: str) -> StepResult:
@@ -162,8 +169,9 @@ def _instances(rng: np.random.Generator, count: int) -> list[KeyedRooms]:
 
 
 def random_actions(rng: np.random.Generator, actions: int) -> None:
-    """Random actions with the cross-check on; count mismatches, time the actions."""
-    env = TimedEnv()
+    """Random actions with the cross-check on and noisy sensors; count mismatches, time the
+    actions."""
+    env = TimedEnv(np.random.default_rng(rng.integers(2**32)))
     worlds = [*_instances(rng, 20), *KeyedRooms.training_examples()]
     index = 0
     env.reset(worlds[index])
@@ -201,7 +209,7 @@ def held_out(rng: np.random.Generator, spec: str, count: int) -> None:
     """The policy on random held-out instances of 1 and 2 rooms, on both backends."""
     instances = _instances(rng, count)
     policy = load_policy(spec, instances[0])
-    env = TimedEnv()
+    env = TimedEnv(np.random.default_rng(rng.integers(2**32)))
     began = time.perf_counter()
     physics = [execute(policy, env, instance) for instance in instances]
     wall = time.perf_counter() - began
@@ -220,22 +228,19 @@ def held_out(rng: np.random.Generator, spec: str, count: int) -> None:
 
 
 def learn_both(algo: str) -> None:
-    """Learn keyed_rooms on both backends; print times and the comparison."""
-    from learner.learn import learn
-    from learner.options import LearnOptions
+    """Learn keyed_rooms (Figure 5.9) on physics (ideal sensors, as ``deictic learn
+    --backend mujoco``) and symbolically; print the comparison of policy, physical actions
+    and episodes, and the wall time per action."""
+    learn_on_both(KeyedRooms, None, lambda: TimedEnv(), _report, (algo,))
 
-    options = LearnOptions(algo=algo)
-    symbolic = learn(KeyedRooms, None, options)
-    env = TimedEnv()
-    began = time.perf_counter()
-    physics = learn(KeyedRooms, None, options, env=env)
-    wall = time.perf_counter() - began
-    env.close()
-    same = symbolic.policy.to_json() == physics.policy.to_json()
+
+def _report(env: TimedEnv) -> None:
+    """Print the wall time per physical action (focus actions are mental) and the CPU time."""
+    physical = sorted(t for name, times in env.seconds.items() if name != "NK" for t in times)
     print(
-        f"learn {algo}: physics {wall:.0f} s ({physics.physical_actions} physical actions, "
-        f"{physics.episodes} episodes), symbolic ({symbolic.physical_actions} physical "
-        f"actions, {symbolic.episodes} episodes); same policy: {same}"
+        f"  {len(physical)} physical actions, wall per action median "
+        f"{statistics.median(physical):.3f} s, p90 {physical[int(0.9 * len(physical))]:.3f} s; "
+        f"CPU {time.process_time():.0f} s so far"
     )
 
 
@@ -261,7 +266,7 @@ def main() -> None:
         held_out(rng, args.policy, args.instances)
     else:
         learn_both(args.algo)
-    print(f"wall {time.perf_counter() - began:.0f} s")
+    print(f"wall {time.perf_counter() - began:.0f} s, CPU {time.process_time():.0f} s")
 
 
 if __name__ == "__main__":

@@ -1,6 +1,8 @@
-"""The keyed-rooms scene: tags, walls and doors of an instance; each lock opens for its key."""
+"""The keyed-rooms scene: tags, walls and doors of an instance; each lock opens for its key,
+bit-identically when run again."""
 
 import mujoco
+import numpy as np
 import pytest
 
 from scenes.keyed_rooms import compile_scene
@@ -94,3 +96,19 @@ def test_the_beam_keeps_a_door_open_while_the_robot_is_in_the_doorway(scene) -> 
     assert not locks.doorway_clear(data, 0) and locks.doorway_clear(data, 1)
     locks.update(data)
     assert data.ctrl[model.actuator("door_0").id] == DOOR_TRAVEL
+
+
+def test_a_door_opening_for_its_key_run_twice_from_one_reset_is_bit_identical(scene) -> None:
+    model, data = scene.model, scene.data
+    slide = model.jnt_qposadr[model.joint("door_0").id]
+    runs = []
+    for _ in range(2):
+        _key_in_bin(scene, 1, 0, (3, 2), 2)  # in front of the red door, the red key in the bin
+        locks = DoorLocks(model, ("red", "blue"))
+        locks.reset()
+        for _ in range(60):  # 0.6 s of control periods
+            locks.update(data)
+            mujoco.mj_step(model, data, nstep=round(0.01 / model.opt.timestep))
+        runs.append(np.array(data.qpos))
+    assert runs[0][slide] > 0.9 * DOOR_TRAVEL
+    assert np.array_equal(runs[0], runs[1])
