@@ -282,7 +282,7 @@ class KeyedRoomsStage:
         if not here:
             return SkillResult(SkillStatus.REFUSED, "no key lifted from this tile held", 0.0, 0)
         total = SkillResult(SkillStatus.DONE, "", 0.0, 0)
-        for index in here:
+        for index in reversed(here):  # the last picked first: it lies on top of a pile
             colour = self._held_colours[self._held.index(index)]
             result = self.hands.put_back(colour, *self._stood[index])
             total = then(total, result)
