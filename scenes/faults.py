@@ -27,6 +27,11 @@ knocked object more than :data:`OBJECT_TOLERANCE` from the twin's (a held object
 on, or a block the robot moved on, counts only for what the knock did to it); a sensor
 fault changes nothing physical. A *silent* fault changed the configuration and was not
 detected.
+
+An error of any other type that escapes a trial (a bug of the stage, not a typed error of
+the cross-check) ends that trial only, as a *stage error* naming the world, the instance
+and the error (:func:`guarded_trial`); it is never counted as a detected fault, and the
+chunk goes on with a fresh env.
 """
 
 from __future__ import annotations
@@ -79,6 +84,8 @@ class FaultOutcome:
         detected: Whether the env raised a typed error.
         changed: Whether the configuration changed physically.
         error: The error's message, if detected.
+        stage_error: What escaped the trial, if anything did (world, instance, error
+            type and message); such a trial counts as neither injected nor detected.
     """
 
     kind: str
@@ -86,6 +93,7 @@ class FaultOutcome:
     detected: bool
     changed: bool
     error: str | None = None
+    stage_error: str | None = None
 
     @property
     def silent(self) -> bool:
@@ -256,6 +264,18 @@ def run_trial(
     return FaultOutcome(kind, True, error is not None, changed, error)
 
 
+def guarded_trial(
+    env: PhysicalEnv, world: str, instance: World[Any], kind: str, rng: np.random.Generator
+) -> FaultOutcome:
+    """:func:`run_trial`, with any error other than the typed ones it handles turned into
+    a stage-error outcome naming ``world``, the instance and the error."""
+    try:
+        return run_trial(env, instance, kind, rng)
+    except Exception as escaped:  # a stage bug: counted under its own key, never detected
+        described = f"{world} {instance.to_json()}: {type(escaped).__name__}: {escaped}"
+        return FaultOutcome(kind, False, False, False, stage_error=described)
+
+
 def _random_action(instance: World[Any], rng: np.random.Generator) -> str:
     names = [a.name for a in instance.actions if a.kind == "physical"]
     return names[int(rng.integers(len(names)))]
@@ -301,7 +321,9 @@ def fault_trials_job(world: str, trials: list[int], seed: int) -> list[FaultOutc
 
     Trial ``i`` injects ``KINDS[i % len(KINDS)]``; its generator, and the env's sensor
     noise, are seeded by ``seed`` and the trial numbers, so the outcomes do not depend
-    on how trials are spread over jobs of the same size.
+    on how trials are spread over jobs of the same size. After a stage error the next
+    trial gets a fresh env (the stage's state is unknown), its noise seeded by the trial's
+    number.
     """
     from scenes.registry import make_env
     from worlds.registry import get_world
@@ -310,7 +332,13 @@ def fault_trials_job(world: str, trials: list[int], seed: int) -> list[FaultOutc
     rng = np.random.default_rng(entropy)
     env = make_env(world, np.random.default_rng([*entropy, 1]))
     instance = get_world(world).random(rng, 5)
+    outcomes = []
     try:
-        return [run_trial(env, instance, KINDS[i % len(KINDS)], rng) for i in trials]
+        for number in trials:
+            outcomes.append(guarded_trial(env, world, instance, KINDS[number % len(KINDS)], rng))
+            if outcomes[-1].stage_error is not None:
+                env.close()
+                env = make_env(world, np.random.default_rng([*entropy, 1, number]))
+        return outcomes
     finally:
         env.close()

@@ -17,6 +17,7 @@ from scenes.faults import (
     Injector,
     fault_trials_job,
     faulted_action,
+    guarded_trial,
     run_trial,
 )
 from scenes.registry import make_env
@@ -87,3 +88,47 @@ def test_a_run_stopped_before_the_fault_is_a_false_alarm_not_a_caught_fault() ->
     assert (outcome.injected, outcome.detected, outcome.silent) == (False, True, False)
     assert outcome.error.startswith("before the fault: after reset: RobotTile perceived")
     assert summary([outcome], KINDS)["by_kind"]["push"]["false_alarms"] == 1
+
+
+class BrokenAtReset:
+    """An env whose stage has a bug: its reset raises a plain ValueError."""
+
+    noise = None
+
+    def reset(self, instance: TwoRooms) -> None:
+        raise ValueError("at most 10 blocks fit the table")
+
+
+def test_an_error_escaping_a_trial_is_a_stage_error_naming_world_instance_and_error() -> None:
+    instance = TwoRooms.training_examples()[0]
+    outcome = guarded_trial(
+        BrokenAtReset(), "two_rooms", instance, "push", np.random.default_rng(0)
+    )
+    assert (outcome.injected, outcome.detected, outcome.silent) == (False, False, False)
+    assert outcome.stage_error == (
+        f"two_rooms {instance.to_json()}: ValueError: at most 10 blocks fit the table"
+    )
+    report = summary([outcome], KINDS)
+    assert (report["stage_errors"], report["detected"], report["injected"]) == (1, 0, 0)
+    assert report["by_kind"]["push"]["stage_errors"] == 1
+    assert report["by_kind"]["push"]["not_struck"] == 0
+    assert report["by_kind"]["push"]["false_alarms"] == 0
+    assert report["stage_error_details"] == [{"kind": "push", "error": outcome.stage_error}]
+
+
+def test_a_chunk_goes_on_after_a_stage_error_with_a_fresh_env(monkeypatch) -> None:
+    import scenes.faults
+
+    calls = []
+
+    def first_breaks(env, instance, kind, rng):
+        calls.append(env)
+        if len(calls) == 1:
+            raise RuntimeError("stage bug")
+        return run_trial(env, instance, kind, rng)
+
+    monkeypatch.setattr(scenes.faults, "run_trial", first_breaks)
+    outcomes = fault_trials_job("two_rooms", [3, 4], seed=3)
+    assert outcomes[0].stage_error.endswith("RuntimeError: stage bug")
+    assert outcomes[1].stage_error is None and outcomes[1].injected
+    assert calls[1] is not calls[0]

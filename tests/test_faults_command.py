@@ -17,6 +17,7 @@ def test_the_summary_counts_detected_silent_harmless_and_unstruck_faults_by_kind
         FaultOutcome("knock", False, False, False),
         FaultOutcome("stuck_wheel", True, False, True),
         FaultOutcome("blind_camera", False, True, False, "spurious"),
+        FaultOutcome("misread_rfid", False, False, False, stage_error="two_rooms {}: KeyError: 3"),
     ]
     report = summary(outcomes, KINDS)
     assert (report["injected"], report["detected"], report["silent"], report["harmless"]) == (
@@ -28,6 +29,8 @@ def test_the_summary_counts_detected_silent_harmless_and_unstruck_faults_by_kind
     assert report["by_kind"]["knock"]["not_struck"] == 1
     assert report["by_kind"]["blind_camera"]["false_alarms"] == 1
     assert report["first_silent"] == ["stuck_wheel"]
+    assert report["stage_errors"] == 1
+    assert report["by_kind"]["misread_rfid"]["not_struck"] == 0
 
 
 @pytest.mark.parametrize(

@@ -8,7 +8,9 @@ error (``detected``), how many changed the configuration unnoticed (``silent``, 
 must be 0) and how many changed nothing and passed (``harmless``), in all and by kind;
 ``not_struck`` counts faults that found nothing to strike (a knock with no movable object,
 a push timed after a short action's end), ``false_alarms`` errors in trials whose fault did
-not strike.
+not strike, ``stage_errors`` trials ended by an error that is not the cross-check's (a
+stage bug; ``stage_error_details`` names the first ones' world, instance and error);
+those count as neither injected nor detected.
 Trials run in chunks of :data:`CHUNK` as independent jobs (:mod:`deictic.runner`).
 """
 
@@ -42,7 +44,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Run the trials, print the counts; exit 1 if a fault was silent."""
+    """Run the trials, print the counts; exit 1 if a fault was silent or a trial ended in a
+    stage error."""
     cls = world_class(args)
     if args.backend != "mujoco":
         raise UsageError(f"--backend {args.backend!r} has no faults to inject; valid: mujoco")
@@ -76,31 +79,40 @@ def run(args: argparse.Namespace) -> int:
         print(
             f"{cls.name}: {report['trials']} trials, {report['injected']} faults injected, "
             f"{report['detected']} detected, {report['silent']} silent, "
-            f"{report['harmless']} changed nothing"
+            f"{report['harmless']} changed nothing, {report['stage_errors']} stage errors"
         )
         for kind, counts in report["by_kind"].items():
             print(f"  {kind}: " + ", ".join(f"{k} {v}" for k, v in counts.items()))
-    return 0 if report["silent"] == 0 else 1
+        for detail in report["stage_error_details"]:
+            print(f"  stage error ({detail['kind']}): {detail['error']}")
+    return 0 if report["silent"] == 0 and report["stage_errors"] == 0 else 1
 
 
 def summary(outcomes: list[Any], kinds: tuple[str, ...]) -> dict[str, Any]:
-    """Count the outcomes in all and by kind; keep the first silent ones' descriptions."""
+    """Count the outcomes in all and by kind; keep the first silent ones' kinds and the
+    first stage errors' descriptions."""
 
     def counts(chosen: list[Any]) -> dict[str, int]:
         struck = [o for o in chosen if o.injected]
+        broken = [o for o in chosen if o.stage_error is not None]
         return {
             "injected": len(struck),
             "detected": sum(o.detected for o in struck),
             "silent": sum(o.silent for o in struck),
             "harmless": sum(not o.detected and not o.changed for o in struck),
-            "not_struck": len(chosen) - len(struck),
+            "not_struck": len(chosen) - len(struck) - len(broken),
             "false_alarms": sum(o.detected for o in chosen if not o.injected),
+            "stage_errors": len(broken),
         }
 
     total = counts(outcomes)
+    kept = ("injected", "detected", "silent", "harmless", "stage_errors")
     return {
         "trials": len(outcomes),
-        **{k: total[k] for k in ("injected", "detected", "silent", "harmless")},
+        **{k: total[k] for k in kept},
         "by_kind": {kind: counts([o for o in outcomes if o.kind == kind]) for kind in kinds},
         "first_silent": [o.kind for o in outcomes if o.silent][:5],
+        "stage_error_details": [
+            {"kind": o.kind, "error": o.stage_error} for o in outcomes if o.stage_error
+        ][:5],
     }
