@@ -47,7 +47,7 @@ import numpy as np
 
 from robot_model.home import ROBOT_PREFIX
 from robot_model.specs import TILE_SIZE
-from scenes.errors import SceneError
+from scenes.errors import BeyondSceneError, SceneError
 from scenes.physical_env import PhysicalEnv
 from skills.errors import SkillError
 from skills.runner import DEFAULT_CONTROL_STEPS
@@ -70,6 +70,8 @@ SETTLE_PERIODS = 50
 """Control periods the scene runs after a push or knock at rest (0.5 s)."""
 OBJECT_TOLERANCE = 0.05
 """Displacement of a knocked object beyond which it has left its place, metres."""
+SIZE = 5
+"""Size of the trials' random instances (``World.random``'s size), if the scene holds it."""
 
 
 @dataclass(frozen=True)
@@ -316,14 +318,31 @@ def faulted_action(
     return injector, error
 
 
+def fitting_instance(
+    env: PhysicalEnv, cls: type[World[Any]], rng: np.random.Generator
+) -> World[Any]:
+    """A random instance of ``cls`` of size :data:`SIZE`, or of the largest smaller size
+    whose first draw the scene holds (:meth:`PhysicalEnv.check`; hanoi's pallets take
+    at most 4 boxes); of size 1 if none does (its reset then says why)."""
+    for size in range(SIZE, 0, -1):
+        instance = cls.random(rng, size)
+        try:
+            env.check(instance)
+        except BeyondSceneError:
+            continue
+        return instance
+    return instance
+
+
 def fault_trials_job(world: str, trials: list[int], seed: int) -> list[FaultOutcome]:
     """Run the trials numbered ``trials`` on a random instance of ``world`` with noise on.
 
-    Trial ``i`` injects ``KINDS[i % len(KINDS)]``; its generator, and the env's sensor
-    noise, are seeded by ``seed`` and the trial numbers, so the outcomes do not depend
-    on how trials are spread over jobs of the same size. After a stage error the next
-    trial gets a fresh env (the stage's state is unknown), its noise seeded by the trial's
-    number.
+    The instance is of size :data:`SIZE`, or smaller when the scene cannot hold that
+    (:func:`fitting_instance`). Trial ``i`` injects ``KINDS[i % len(KINDS)]``; its
+    generator, and the env's sensor noise, are seeded by ``seed`` and the trial numbers,
+    so the outcomes do not depend on how trials are spread over jobs of the same size.
+    After a stage error the next trial gets a fresh env (the stage's state is unknown),
+    its noise seeded by the trial's number.
     """
     from scenes.registry import make_env
     from worlds.registry import get_world
@@ -331,7 +350,7 @@ def fault_trials_job(world: str, trials: list[int], seed: int) -> list[FaultOutc
     entropy = [seed, *trials[:1]]
     rng = np.random.default_rng(entropy)
     env = make_env(world, np.random.default_rng([*entropy, 1]))
-    instance = get_world(world).random(rng, 5)
+    instance = fitting_instance(env, get_world(world), rng)
     outcomes = []
     try:
         for number in trials:

@@ -103,7 +103,8 @@ class PhysicalEnv:
         Raises:
             SkillFailedError: If the skill fails instead of succeeding or refusing.
             PerceptionMismatchError: If the perceived outcome differs from the
-                prediction, or a feature cannot be perceived.
+                prediction, or a feature cannot be perceived (after the action, or
+                by the skill during it).
         """
         with sensing(self.noise):
             return self._act(action)
@@ -113,11 +114,13 @@ class PhysicalEnv:
         spec = world.action(action)
         before = self._percept.config
         predicted = world.step(before, action)
+        try:  # a skill that reads its sensors may find a feature it cannot settle
+            result = (self.stage.act if spec.kind == "physical" else self.stage.focus)(action)
+        except PerceptionError as error:
+            raise PerceptionMismatchError(f"during {action} from {before}: {error}") from error
         if spec.kind == "physical":
-            result = self.stage.act(action)
             self.counters.physical_actions += 1
         else:
-            result = self.stage.focus(action)
             self.counters.mental_actions += 1
         self.counters.cost += spec.cost
         self.counters.sim_seconds += result.sim_seconds

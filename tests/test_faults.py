@@ -17,11 +17,13 @@ from scenes.faults import (
     Injector,
     fault_trials_job,
     faulted_action,
+    fitting_instance,
     guarded_trial,
     run_trial,
 )
 from scenes.registry import make_env
 from worlds.blocks import Blocks
+from worlds.hanoi import Hanoi
 from worlds.two_rooms import TwoRooms
 
 
@@ -132,3 +134,11 @@ def test_a_chunk_goes_on_after_a_stage_error_with_a_fresh_env(monkeypatch) -> No
     assert outcomes[0].stage_error.endswith("RuntimeError: stage bug")
     assert outcomes[1].stage_error is None and outcomes[1].injected
     assert calls[1] is not calls[0]
+
+
+def test_a_trial_instance_is_the_largest_size_the_scene_holds() -> None:
+    env = make_env("hanoi", np.random.default_rng(0))
+    instance = fitting_instance(env, Hanoi, np.random.default_rng(0))
+    env.check(instance)  # held: no BeyondSceneError
+    assert instance.boxes == 4  # 5 boxes are beyond the warehouse's pallets
+    env.close()

@@ -5,6 +5,7 @@ import pytest
 
 from learner.executor import execute
 from learner.reference import reference_policy
+from perception.errors import FeatureNotSeenError
 from scenes.errors import BeyondSceneError, PerceptionMismatchError, UnknownSceneError
 from scenes.physical_env import PhysicalEnv
 from scenes.registry import make_env, make_stage
@@ -177,3 +178,17 @@ def test_a_stage_that_keeps_its_last_look_is_asked_to_look_afresh_before_every_c
     env.act("NEXT")
     env.act("MOVS")
     assert stage.calls == ["look afresh", "focus NEXT", "look afresh", "act MOVS", "look afresh"]
+
+
+def test_a_feature_a_skill_cannot_settle_during_its_action_stops_the_run_as_a_mismatch():
+    class _BlindStage(_RecordingStage):
+        def act(self, action: str) -> SkillResult:
+            raise FeatureNotSeenError("tag Gus seen on place 5")
+
+    env = PhysicalEnv(_BlindStage())
+    env.reset(Blocks.training_examples()[0])
+    with pytest.raises(
+        PerceptionMismatchError, match=r"during MOVS from .*: tag Gus seen on place"
+    ):
+        env.act("MOVS")
+    assert env.counters.physical_actions == 0
