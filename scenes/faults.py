@@ -7,8 +7,9 @@ followed by :data:`SETTLE_PERIODS` control periods with the servos holding their
 commands; the next action's cross-check then has to see what it did):
 
 * ``push``: a horizontal force of 50 to 400 N on the base for 0.1 s;
-* ``knock``: an impulse on a movable object of the scene (one the robot does not carry
-  as part of itself), which may drop or move it;
+* ``knock``: a horizontal impulse on a movable object of the scene (one the robot does
+  not carry as part of itself) within :data:`KNOCK_REACH` of the base (one it holds or
+  has placed, in its workspace), giving it 0.5 to 2 m/s, which may drop or move it;
 * ``stuck_wheel``: one drive wheel's motor stuck at standstill for the whole action
   (its velocity command held at 0, whatever the skill commands);
 * ``blind_camera``: one camera frame of the next perception comes out black;
@@ -70,6 +71,14 @@ SETTLE_PERIODS = 50
 """Control periods the scene runs after a push or knock at rest (0.5 s)."""
 OBJECT_TOLERANCE = 0.05
 """Displacement of a knocked object beyond which it has left its place, metres."""
+KNOCK_REACH = 1.5
+"""Horizontal distance from the base within which an object can be knocked, metres (the
+arms' workspace and the head cameras' near view, the tile-world robot's own and eight
+neighbouring 1 m tiles: a change beyond it, say in another room, is out of the robot's
+sight until it comes back, far beyond the trial's :data:`FOLLOW_UP` actions)."""
+KNOCK_SPEEDS = (0.5, 2.0)
+"""Speed a knock gives its object, metres per second (the push's force range mapped onto
+it: 50 N gives the lowest, 400 N the highest)."""
 SIZE = 5
 """Size of the trials' random instances (``World.random``'s size), if the scene holds it."""
 
@@ -80,7 +89,7 @@ class FaultOutcome:
 
     Attributes:
         kind: The fault kind.
-        injected: Whether the fault struck (a knock needs a movable object; a push
+        injected: Whether the fault struck (a knock needs a movable object in reach; a push
             that would come after the action's end, a refused F's three periods,
             does not strike).
         detected: Whether the env raised a typed error.
@@ -110,6 +119,15 @@ def movable_bodies(model: mujoco.MjModel) -> list[int]:
         for j in range(model.njnt)
         if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE
         and not model.body(int(model.jnt_bodyid[j])).name.startswith(ROBOT_PREFIX)
+    ]
+
+
+def within_reach(model: mujoco.MjModel, data: mujoco.MjData, base: int) -> list[int]:
+    """The :func:`movable_bodies` within :data:`KNOCK_REACH` of body ``base``, horizontally."""
+    return [
+        body
+        for body in movable_bodies(model)
+        if np.linalg.norm(data.xpos[body][:2] - data.xpos[base][:2]) <= KNOCK_REACH
     ]
 
 
@@ -148,7 +166,7 @@ class Injector:
         self.wheel = mujoco.mj_name2id(
             self.model, mujoco.mjtObj.mjOBJ_ACTUATOR, f"{ROBOT_PREFIX}{side}_wheel"
         )
-        objects = movable_bodies(self.model)
+        objects = within_reach(self.model, self.data, self.base)
         self.target = objects[int(rng.integers(len(objects)))] if objects else None
 
     @property
@@ -190,7 +208,16 @@ class Injector:
         if self.kind == "push":
             self.data.xfrc_applied[self.base, :3] = self.force if active else 0.0
         elif self.kind == "knock" and self.target is not None:
-            self.data.xfrc_applied[self.target, :3] = self.force * 0.05 if active else 0.0
+            self.data.xfrc_applied[self.target, :3] = self._knock_force() if active else 0.0
+
+    def _knock_force(self) -> np.ndarray:
+        """The force that gives the target its knock speed over the strike (newtons)."""
+        magnitude = float(np.linalg.norm(self.force))
+        low, high = KNOCK_SPEEDS
+        speed = low + (high - low) * (magnitude - 50.0) / 350.0
+        mass = float(self.model.body_subtreemass[self.target])
+        seconds = STRIKE_PERIODS * DEFAULT_CONTROL_STEPS * float(self.model.opt.timestep)
+        return self.force / magnitude * mass * speed / seconds
 
     def strike_at_rest(self) -> None:
         """Strike a push or knock whose moment came after the action ended, at rest

@@ -11,19 +11,24 @@ from scenes.errors import PerceptionMismatchError
 from scenes.faults import (
     HEADING_TOLERANCE,
     KINDS,
+    KNOCK_REACH,
     OBJECT_TOLERANCE,
     POSE_TOLERANCE,
+    STRIKE_PERIODS,
     FaultOutcome,
     Injector,
     fault_trials_job,
     faulted_action,
     fitting_instance,
     guarded_trial,
+    movable_bodies,
     run_trial,
+    within_reach,
 )
 from scenes.registry import make_env
 from worlds.blocks import Blocks
 from worlds.hanoi import Hanoi
+from worlds.keyed_rooms import KeyedRooms
 from worlds.two_rooms import TwoRooms
 
 
@@ -141,4 +146,25 @@ def test_a_trial_instance_is_the_largest_size_the_scene_holds() -> None:
     instance = fitting_instance(env, Hanoi, np.random.default_rng(0))
     env.check(instance)  # held: no BeyondSceneError
     assert instance.boxes == 4  # 5 boxes are beyond the warehouse's pallets
+    env.close()
+
+
+def test_a_knock_strikes_only_objects_in_reach_with_a_speed_of_half_to_two_metres_a_second():
+    env = make_env("keyed_rooms", np.random.default_rng(0))
+    env.reset(fitting_instance(env, KeyedRooms, np.random.default_rng(0)))
+    model, data = env.stage.scene.model, env.stage.scene.data
+    injector = Injector(env, "knock", np.random.default_rng(2))
+    near = within_reach(model, data, injector.base)
+    far = set(movable_bodies(model)) - set(near)
+    assert far  # the keys of the other rooms
+    base = data.xpos[injector.base][:2]
+    assert all(np.linalg.norm(data.xpos[b][:2] - base) > KNOCK_REACH for b in far)
+    assert injector.target is None or injector.target in near
+    env.close()
+    env = make_env("blocks", np.random.default_rng(0))
+    env.reset(Blocks.training_examples()[0])
+    injector = Injector(env, "knock", np.random.default_rng(2))
+    mass = env.stage.scene.model.body_subtreemass[injector.target]
+    impulse = np.linalg.norm(injector._knock_force()) * STRIKE_PERIODS * 0.01  # N s
+    assert mass * 0.5 <= impulse <= mass * 2.0
     env.close()
