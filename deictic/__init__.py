@@ -2,4 +2,17 @@
 
 The top layer: it picks a backend (symbolic or MuJoCo), hands the learner an Env, and
 writes what a run produced. ``learner/`` never imports it or the physics stack.
+
+Importing the package sets ``OPENBLAS_NUM_THREADS`` to :data:`BLAS_THREADS` unless the
+user set it: the CLI (``python -m deictic.cli``) and the benchmarks (whose package
+imports this one first) import it before numpy, so numpy's OpenBLAS starts one thread
+per process, and the process pool's workers (spawned with this environment) do too;
+their threads would otherwise fight over the cores the workers already fill.
 """
+
+import os
+
+BLAS_THREADS = "1"
+"""OpenBLAS threads per process unless the user's environment says otherwise."""
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", BLAS_THREADS)
