@@ -76,9 +76,11 @@ KNOCK_REACH = 1.5
 arms' workspace and the head cameras' near view, the tile-world robot's own and eight
 neighbouring 1 m tiles: a change beyond it, say in another room, is out of the robot's
 sight until it comes back, far beyond the trial's :data:`FOLLOW_UP` actions)."""
+PUSH_FORCES = (50.0, 400.0)
+"""Range of a push's force, newtons."""
 KNOCK_SPEEDS = (0.5, 2.0)
-"""Speed a knock gives its object, metres per second (the push's force range mapped onto
-it: 50 N gives the lowest, 400 N the highest)."""
+"""Speed a knock gives its object, metres per second (:data:`PUSH_FORCES` mapped onto
+it: the weakest push's force gives the lowest, the strongest's the highest)."""
 SIZE = 5
 """Size of the trials' random instances (``World.random``'s size), if the scene holds it."""
 
@@ -160,7 +162,7 @@ class Injector:
         self.period = 0
         self.start = int(rng.integers(1, 60))
         self.struck = False
-        self.force = self._horizontal(float(rng.uniform(50.0, 400.0)))
+        self.force = self._horizontal(float(rng.uniform(*PUSH_FORCES)))
         self.base = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, ROBOT_PREFIX + "base")
         side = ("left", "right")[int(rng.integers(2))]
         self.wheel = mujoco.mj_name2id(
@@ -213,8 +215,8 @@ class Injector:
     def _knock_force(self) -> np.ndarray:
         """The force that gives the target its knock speed over the strike (newtons)."""
         magnitude = float(np.linalg.norm(self.force))
-        low, high = KNOCK_SPEEDS
-        speed = low + (high - low) * (magnitude - 50.0) / 350.0
+        (weakest, strongest), (low, high) = PUSH_FORCES, KNOCK_SPEEDS
+        speed = low + (high - low) * (magnitude - weakest) / (strongest - weakest)
         mass = float(self.model.body_subtreemass[self.target])
         seconds = STRIKE_PERIODS * DEFAULT_CONTROL_STEPS * float(self.model.opt.timestep)
         return self.force / magnitude * mass * speed / seconds
