@@ -120,7 +120,9 @@ def test_an_error_escaping_a_trial_is_a_stage_error_naming_world_instance_and_er
     assert report["by_kind"]["push"]["stage_errors"] == 1
     assert report["by_kind"]["push"]["not_struck"] == 0
     assert report["by_kind"]["push"]["false_alarms"] == 0
-    assert report["stage_error_details"] == [{"kind": "push", "error": outcome.stage_error}]
+    assert report["stage_error_details"] == [
+        {"trial": 0, "kind": "push", "error": outcome.stage_error}
+    ]
 
 
 def test_a_chunk_goes_on_after_a_stage_error_with_a_fresh_env(monkeypatch) -> None:

@@ -89,8 +89,8 @@ def run(args: argparse.Namespace) -> int:
 
 
 def summary(outcomes: list[Any], kinds: tuple[str, ...]) -> dict[str, Any]:
-    """Count the outcomes in all and by kind; keep the first silent ones' kinds and the
-    first stage errors' descriptions."""
+    """Count the outcomes (trial ``i`` at index ``i``) in all and by kind; keep the first
+    silent ones' kinds and trial numbers and the first stage errors' descriptions."""
 
     def counts(chosen: list[Any]) -> dict[str, int]:
         struck = [o for o in chosen if o.injected]
@@ -112,7 +112,10 @@ def summary(outcomes: list[Any], kinds: tuple[str, ...]) -> dict[str, Any]:
         **{k: total[k] for k in kept},
         "by_kind": {kind: counts([o for o in outcomes if o.kind == kind]) for kind in kinds},
         "first_silent": [o.kind for o in outcomes if o.silent][:5],
+        "silent_trials": [number for number, o in enumerate(outcomes) if o.silent][:20],
         "stage_error_details": [
-            {"kind": o.kind, "error": o.stage_error} for o in outcomes if o.stage_error
+            {"trial": number, "kind": o.kind, "error": o.stage_error}
+            for number, o in enumerate(outcomes)
+            if o.stage_error
         ][:5],
     }
