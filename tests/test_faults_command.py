@@ -30,6 +30,9 @@ def test_the_summary_counts_detected_silent_harmless_and_unstruck_faults_by_kind
     assert report["by_kind"]["blind_camera"]["false_alarms"] == 1
     assert report["first_silent"] == ["stuck_wheel"]
     assert report["silent_trials"] == [3]
+    assert report["false_alarm_details"] == [
+        {"trial": 4, "kind": "blind_camera", "error": "spurious"}
+    ]
     assert report["stage_errors"] == 1
     assert report["by_kind"]["misread_rfid"]["not_struck"] == 0
 

@@ -90,7 +90,8 @@ def run(args: argparse.Namespace) -> int:
 
 def summary(outcomes: list[Any], kinds: tuple[str, ...]) -> dict[str, Any]:
     """Count the outcomes (trial ``i`` at index ``i``) in all and by kind; keep the first
-    silent ones' kinds and trial numbers and the first stage errors' descriptions."""
+    silent ones' kinds and trial numbers and the first stage errors' and false alarms'
+    descriptions."""
 
     def counts(chosen: list[Any]) -> dict[str, int]:
         struck = [o for o in chosen if o.injected]
@@ -117,5 +118,10 @@ def summary(outcomes: list[Any], kinds: tuple[str, ...]) -> dict[str, Any]:
             {"trial": number, "kind": o.kind, "error": o.stage_error}
             for number, o in enumerate(outcomes)
             if o.stage_error
+        ][:5],
+        "false_alarm_details": [
+            {"trial": number, "kind": o.kind, "error": o.error}
+            for number, o in enumerate(outcomes)
+            if o.detected and not o.injected
         ][:5],
     }
