@@ -7,8 +7,9 @@ followed by :data:`SETTLE_PERIODS` control periods with the servos holding their
 commands; the next action's cross-check then has to see what it did):
 
 * ``push``: a horizontal force of 50 to 400 N on the base for 0.1 s;
-* ``knock``: an impulse on a movable object of the scene (one the robot does not carry
-  as part of itself), which may drop or move it;
+* ``knock``: a horizontal impulse on a movable object of the scene (one the robot does
+  not carry as part of itself) within :data:`KNOCK_REACH` of the base (one it holds or
+  has placed, in its workspace), giving it 0.5 to 2 m/s, which may drop or move it;
 * ``stuck_wheel``: one drive wheel's motor stuck at standstill for the whole action
   (its velocity command held at 0, whatever the skill commands);
 * ``blind_camera``: one camera frame of the next perception comes out black;
@@ -27,6 +28,11 @@ knocked object more than :data:`OBJECT_TOLERANCE` from the twin's (a held object
 on, or a block the robot moved on, counts only for what the knock did to it); a sensor
 fault changes nothing physical. A *silent* fault changed the configuration and was not
 detected.
+
+An error of any other type that escapes a trial (a bug of the stage, not a typed error of
+the cross-check) ends that trial only, as a *stage error* naming the world, the instance
+and the error (:func:`guarded_trial`); it is never counted as a detected fault, and the
+chunk goes on with a fresh env.
 """
 
 from __future__ import annotations
@@ -42,7 +48,7 @@ import numpy as np
 
 from robot_model.home import ROBOT_PREFIX
 from robot_model.specs import TILE_SIZE
-from scenes.errors import SceneError
+from scenes.errors import BeyondSceneError, SceneError
 from scenes.physical_env import PhysicalEnv
 from skills.errors import SkillError
 from skills.runner import DEFAULT_CONTROL_STEPS
@@ -65,6 +71,18 @@ SETTLE_PERIODS = 50
 """Control periods the scene runs after a push or knock at rest (0.5 s)."""
 OBJECT_TOLERANCE = 0.05
 """Displacement of a knocked object beyond which it has left its place, metres."""
+KNOCK_REACH = 1.5
+"""Horizontal distance from the base within which an object can be knocked, metres (the
+arms' workspace and the head cameras' near view, the tile-world robot's own and eight
+neighbouring 1 m tiles: a change beyond it, say in another room, is out of the robot's
+sight until it comes back, far beyond the trial's :data:`FOLLOW_UP` actions)."""
+PUSH_FORCES = (50.0, 400.0)
+"""Range of a push's force, newtons."""
+KNOCK_SPEEDS = (0.5, 2.0)
+"""Speed a knock gives its object, metres per second (:data:`PUSH_FORCES` mapped onto
+it: the weakest push's force gives the lowest, the strongest's the highest)."""
+SIZE = 5
+"""Size of the trials' random instances (``World.random``'s size), if the scene holds it."""
 
 
 @dataclass(frozen=True)
@@ -73,12 +91,14 @@ class FaultOutcome:
 
     Attributes:
         kind: The fault kind.
-        injected: Whether the fault struck (a knock needs a movable object; a push
+        injected: Whether the fault struck (a knock needs a movable object in reach; a push
             that would come after the action's end, a refused F's three periods,
             does not strike).
         detected: Whether the env raised a typed error.
         changed: Whether the configuration changed physically.
         error: The error's message, if detected.
+        stage_error: What escaped the trial, if anything did (world, instance, error
+            type and message); such a trial counts as neither injected nor detected.
     """
 
     kind: str
@@ -86,6 +106,7 @@ class FaultOutcome:
     detected: bool
     changed: bool
     error: str | None = None
+    stage_error: str | None = None
 
     @property
     def silent(self) -> bool:
@@ -100,6 +121,15 @@ def movable_bodies(model: mujoco.MjModel) -> list[int]:
         for j in range(model.njnt)
         if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE
         and not model.body(int(model.jnt_bodyid[j])).name.startswith(ROBOT_PREFIX)
+    ]
+
+
+def within_reach(model: mujoco.MjModel, data: mujoco.MjData, base: int) -> list[int]:
+    """The :func:`movable_bodies` within :data:`KNOCK_REACH` of body ``base``, horizontally."""
+    return [
+        body
+        for body in movable_bodies(model)
+        if np.linalg.norm(data.xpos[body][:2] - data.xpos[base][:2]) <= KNOCK_REACH
     ]
 
 
@@ -132,13 +162,13 @@ class Injector:
         self.period = 0
         self.start = int(rng.integers(1, 60))
         self.struck = False
-        self.force = self._horizontal(float(rng.uniform(50.0, 400.0)))
+        self.force = self._horizontal(float(rng.uniform(*PUSH_FORCES)))
         self.base = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, ROBOT_PREFIX + "base")
         side = ("left", "right")[int(rng.integers(2))]
         self.wheel = mujoco.mj_name2id(
             self.model, mujoco.mjtObj.mjOBJ_ACTUATOR, f"{ROBOT_PREFIX}{side}_wheel"
         )
-        objects = movable_bodies(self.model)
+        objects = within_reach(self.model, self.data, self.base)
         self.target = objects[int(rng.integers(len(objects)))] if objects else None
 
     @property
@@ -180,7 +210,16 @@ class Injector:
         if self.kind == "push":
             self.data.xfrc_applied[self.base, :3] = self.force if active else 0.0
         elif self.kind == "knock" and self.target is not None:
-            self.data.xfrc_applied[self.target, :3] = self.force * 0.05 if active else 0.0
+            self.data.xfrc_applied[self.target, :3] = self._knock_force() if active else 0.0
+
+    def _knock_force(self) -> np.ndarray:
+        """The force that gives the target its knock speed over the strike (newtons)."""
+        magnitude = float(np.linalg.norm(self.force))
+        (weakest, strongest), (low, high) = PUSH_FORCES, KNOCK_SPEEDS
+        speed = low + (high - low) * (magnitude - weakest) / (strongest - weakest)
+        mass = float(self.model.body_subtreemass[self.target])
+        seconds = STRIKE_PERIODS * DEFAULT_CONTROL_STEPS * float(self.model.opt.timestep)
+        return self.force / magnitude * mass * speed / seconds
 
     def strike_at_rest(self) -> None:
         """Strike a push or knock whose moment came after the action ended, at rest
@@ -256,6 +295,18 @@ def run_trial(
     return FaultOutcome(kind, True, error is not None, changed, error)
 
 
+def guarded_trial(
+    env: PhysicalEnv, world: str, instance: World[Any], kind: str, rng: np.random.Generator
+) -> FaultOutcome:
+    """:func:`run_trial`, with any error other than the typed ones it handles turned into
+    a stage-error outcome naming ``world``, the instance and the error."""
+    try:
+        return run_trial(env, instance, kind, rng)
+    except Exception as escaped:  # a stage bug: counted under its own key, never detected
+        described = f"{world} {instance.to_json()}: {type(escaped).__name__}: {escaped}"
+        return FaultOutcome(kind, False, False, False, stage_error=described)
+
+
 def _random_action(instance: World[Any], rng: np.random.Generator) -> str:
     names = [a.name for a in instance.actions if a.kind == "physical"]
     return names[int(rng.integers(len(names)))]
@@ -296,12 +347,31 @@ def faulted_action(
     return injector, error
 
 
+def fitting_instance(
+    env: PhysicalEnv, cls: type[World[Any]], rng: np.random.Generator
+) -> World[Any]:
+    """A random instance of ``cls`` of size :data:`SIZE`, or of the largest smaller size
+    whose first draw the scene holds (:meth:`PhysicalEnv.check`; hanoi's pallets take
+    at most 4 boxes); of size 1 if none does (its reset then says why)."""
+    for size in range(SIZE, 0, -1):
+        instance = cls.random(rng, size)
+        try:
+            env.check(instance)
+        except BeyondSceneError:
+            continue
+        return instance
+    return instance
+
+
 def fault_trials_job(world: str, trials: list[int], seed: int) -> list[FaultOutcome]:
     """Run the trials numbered ``trials`` on a random instance of ``world`` with noise on.
 
-    Trial ``i`` injects ``KINDS[i % len(KINDS)]``; its generator, and the env's sensor
-    noise, are seeded by ``seed`` and the trial numbers, so the outcomes do not depend
-    on how trials are spread over jobs of the same size.
+    The instance is of size :data:`SIZE`, or smaller when the scene cannot hold that
+    (:func:`fitting_instance`). Trial ``i`` injects ``KINDS[i % len(KINDS)]``; its
+    generator, and the env's sensor noise, are seeded by ``seed`` and the trial numbers,
+    so the outcomes do not depend on how trials are spread over jobs of the same size.
+    After a stage error the next trial gets a fresh env (the stage's state is unknown),
+    its noise seeded by the trial's number.
     """
     from scenes.registry import make_env
     from worlds.registry import get_world
@@ -309,8 +379,14 @@ def fault_trials_job(world: str, trials: list[int], seed: int) -> list[FaultOutc
     entropy = [seed, *trials[:1]]
     rng = np.random.default_rng(entropy)
     env = make_env(world, np.random.default_rng([*entropy, 1]))
-    instance = get_world(world).random(rng, 5)
+    instance = fitting_instance(env, get_world(world), rng)
+    outcomes = []
     try:
-        return [run_trial(env, instance, KINDS[i % len(KINDS)], rng) for i in trials]
+        for number in trials:
+            outcomes.append(guarded_trial(env, world, instance, KINDS[number % len(KINDS)], rng))
+            if outcomes[-1].stage_error is not None:
+                env.close()
+                env = make_env(world, np.random.default_rng([*entropy, 1, number]))
+        return outcomes
     finally:
         env.close()
