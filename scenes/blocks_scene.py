@@ -24,6 +24,7 @@ import numpy as np
 from perception.objects import ColourLegend, WorkRegion, spread_colours
 from perception.rfid import TAG_PREFIX
 from robot_model.home import ROBOT_PREFIX
+from scenes.errors import BeyondSceneError
 from scenes.workbench import (
     ROBOT_POSITION,
     TABLE_HEIGHT,
@@ -103,6 +104,19 @@ def work_region() -> WorkRegion:
     return WorkRegion(TABLE_HEIGHT, TABLE_X, (-half_span, half_span))
 
 
+def check_size(blocks: int) -> None:
+    """Check that ``blocks`` blocks fit the table's row of places.
+
+    Raises:
+        BeyondSceneError: If there are more than :data:`MAX_BLOCKS` blocks.
+    """
+    if blocks > MAX_BLOCKS:
+        raise BeyondSceneError(
+            f"blocks with {blocks} blocks is beyond the MuJoCo table (a wider row of "
+            f"places is out of the hands' reach); valid: 1 to {MAX_BLOCKS} blocks"
+        )
+
+
 def legend(names: Sequence[str]) -> ColourLegend:
     """The colour of each block, evenly spread hues in name order."""
     return ColourLegend(dict(zip(sorted(names), spread_colours(len(names)), strict=True)))
@@ -121,14 +135,17 @@ class BlocksScene(Workbench):
 
     Args:
         names: The block names (a scene is built per set of names).
+
+    Raises:
+        ValueError: If the names repeat or there are none.
+        BeyondSceneError: If there are more than :data:`MAX_BLOCKS` names.
     """
 
     def __init__(self, names: Sequence[str]) -> None:
         self.names = tuple(sorted(names))
         if len(set(self.names)) != len(self.names) or not self.names:
             raise ValueError(f"block names must be distinct and not empty, got {names!r}")
-        if len(self.names) > MAX_BLOCKS:
-            raise ValueError(f"at most {MAX_BLOCKS} blocks fit the table, got {len(self.names)}")
+        check_size(len(self.names))
         self.legend = legend(self.names)
         self.places = places()
         half = BLOCK_EDGE / 2

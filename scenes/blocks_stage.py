@@ -40,6 +40,7 @@ from scenes.blocks_scene import (
     BLOCK_EDGE,
     IMAGE_SIZE,
     BlocksScene,
+    check_size,
     hand_over,
     smooth_prefix,
     work_region,
@@ -175,11 +176,23 @@ class BlocksStage:
         self._built.clear()
         self.scene = self.detector = None
 
+    def check(self, world: Blocks) -> None:
+        """Check that ``world``'s blocks fit the table.
+
+        Raises:
+            BeyondSceneError: If ``world`` has more than ``MAX_BLOCKS`` blocks.
+        """
+        check_size(len(world.blocks))
+
     def reset(self, world: Blocks) -> None:
         """Set the blocks out in ``world``'s start stacks; focus on the left stack's bottom.
 
         A scene is built once per set of block names and reset afterwards.
+
+        Raises:
+            BeyondSceneError: If ``world`` has more than ``MAX_BLOCKS`` blocks.
         """
+        self.check(world)
         names = tuple(sorted(world.blocks))
         if names not in self._built:
             scene = BlocksScene(names)

@@ -3,8 +3,9 @@
 import numpy as np
 import pytest
 
-from scenes.blocks_scene import look_posture
+from scenes.blocks_scene import BlocksScene, look_posture
 from scenes.blocks_stage import BlocksStage, Refusal, grasp_yaw
+from scenes.errors import BeyondSceneError
 from scenes.physical_env import PhysicalEnv
 from skills.arm.grasp import grasp
 from skills.result import SkillStatus
@@ -139,3 +140,15 @@ def test_the_cross_check_after_a_refused_move_looks_at_the_table_afresh(env, mon
     assert env.stage.look() is env.stage.look() and looks == []  # the reset's look is kept
     assert env.act("MOVT").changed is False  # the focus stack is the single block A
     assert len(looks) >= 1  # a knock meanwhile would have been seen
+
+
+def test_more_blocks_than_the_table_holds_are_beyond_the_scene_before_any_physics():
+    stage = BlocksStage()
+    eleven = Blocks([[chr(ord("A") + i)] for i in range(11)])
+    with pytest.raises(BeyondSceneError, match=r"11 blocks.*valid: 1 to 10 blocks"):
+        PhysicalEnv(stage).check(eleven)
+    with pytest.raises(BeyondSceneError, match="11 blocks"):
+        stage.reset(eleven)
+    assert stage.scene is None  # nothing was built
+    with pytest.raises(BeyondSceneError, match="11 blocks"):
+        BlocksScene([chr(ord("A") + i) for i in range(11)])
