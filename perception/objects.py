@@ -27,7 +27,7 @@ position :data:`POSITION_TOLERANCE`, size :data:`SIZE_TOLERANCE`, yaw
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import cv2
 import mujoco
@@ -148,6 +148,8 @@ class SeenObject:
         yaw: Direction of its narrower horizontal axis, radians in ``[-pi/2, pi/2)``.
         top_visible: Whether its top face was seen (else the footprint is completed).
         pixels: Pixels it covers.
+        clipped: Whether its pixels reach the image's left or right edge (part of it may
+            lie outside the view, so its measure may be short).
     """
 
     name: str
@@ -156,6 +158,7 @@ class SeenObject:
     yaw: float
     top_visible: bool
     pixels: int
+    clipped: bool = False
 
     @property
     def top(self) -> float:
@@ -257,7 +260,10 @@ class ObjectDetector:
                 parts = [parts]  # an occluder may cut the one object of a colour in two
             for part in parts:
                 pixels = np.isin(regions, part)
-                found.append(self._measure_object(name, points[pixels], normals[pixels], capture))
+                seen = self._measure_object(name, points[pixels], normals[pixels], capture)
+                columns = box[1].start + np.nonzero(pixels.any(axis=0))[0]
+                edge = columns[0] == 0 or columns[-1] == capture.rgb.shape[1] - 1
+                found.append(replace(seen, clipped=bool(edge)))
         return found
 
     def _foreground(self, capture: Capture) -> np.ndarray:

@@ -21,6 +21,7 @@ from collections.abc import Sequence
 import mujoco
 import numpy as np
 
+from perception.kinematics import encoder_readings
 from perception.objects import ColourLegend, WorkRegion, spread_colours
 from perception.rfid import TAG_PREFIX
 from robot_model.home import ROBOT_PREFIX
@@ -36,7 +37,7 @@ from scenes.workbench import (
 from skills.arm.arms import Arms
 from skills.arm.ik import SIDES, HandTarget, line_targets
 from skills.arm.motion import MovePhase, run_phases
-from skills.arm.result import ArmResult
+from skills.arm.result import ArmFailure, ArmResult
 from skills.errors import UnreachableTargetError
 
 BLOCK_EDGE = 0.04
@@ -74,6 +75,14 @@ IMAGE_SIZE = (320, 240)
 """Width and height of the head camera's perception images, pixels."""
 BLOCK_MASS = 0.08
 """Mass of a block, kilograms."""
+HEAD_ASIDE = 0.45
+"""Head pan of a look aside, radians (positive: left): panned this far the head camera
+sees its half of the row up to ten blocks high and the hand-over place (the centred view
+cuts a stack of two off on the outermost places, of five on their neighbours)."""
+HEAD_SETTLED = 0.005
+"""Largest head pan error, and change per control period, of a settled head, radians."""
+HEAD_BUDGET = 2.0
+"""Simulated-time budget of turning the head, seconds."""
 
 
 def look_posture() -> np.ndarray:
@@ -128,6 +137,39 @@ def smooth_prefix(start: np.ndarray, path: np.ndarray) -> np.ndarray:
     steps = np.abs(np.diff(np.vstack([start, path]), axis=0)).max(axis=1)
     jumps = np.flatnonzero(steps > RISE_JOINT_STEP)
     return path[: jumps[0]] if jumps.size else path
+
+
+class HeadPhase:
+    """Turns the head to a pan angle while the arms hold still; done once its encoder
+    reads the angle and has stopped (:data:`HEAD_SETTLED`).
+
+    Args:
+        model: The compiled scene.
+        data: Its simulation data.
+        pan: The head pan to turn to, radians.
+    """
+
+    def __init__(self, model: mujoco.MjModel, data: mujoco.MjData, pan: float) -> None:
+        self.model, self.data, self.pan = model, data, pan
+        joint = f"{ROBOT_PREFIX}head_pan"
+        self._actuator = model.actuator(joint).id
+        self._encoder = {joint: int(model.sensor(f"{joint}_encoder").adr[0])}
+        self._last = np.inf
+
+    def _reading(self) -> float:
+        return next(iter(encoder_readings(self.model, self.data, self._encoder).values()))
+
+    def begin(self, arms: Arms) -> None:
+        """Commands the head servo to the pan angle."""
+        self.data.ctrl[self._actuator] = self.pan
+        self._last = np.inf
+
+    def step(self, arms: Arms, elapsed: float) -> bool | ArmFailure:
+        """Holds the arms; True once the head has settled at the angle."""
+        arms.hold()
+        reading = self._reading()
+        moved, self._last = abs(reading - self._last), reading
+        return abs(reading - self.pan) < HEAD_SETTLED and moved < HEAD_SETTLED
 
 
 class BlocksScene(Workbench):
@@ -188,6 +230,8 @@ class BlocksScene(Workbench):
         self.reset()
         model, data = self.model, self.data
         spread = np.round(np.linspace(0, MAX_BLOCKS - 1, len(stacks) + 2)[1:-1]).astype(int)
+        if len(set(spread)) < len(spread):  # 9 or 10 stacks: from one end of the row
+            spread = np.round(np.linspace(0, MAX_BLOCKS - 1, len(stacks))).astype(int)
         for place, stack in zip(self.places[spread], stacks, strict=True):
             for height, name in enumerate(stack):
                 address = model.joint(name).qposadr[0]
@@ -259,6 +303,10 @@ class BlocksScene(Workbench):
             waypoints.append(solution)
             seed = solution
         return np.array(waypoints) if waypoints else None
+
+    def turn_head(self, pan: float) -> ArmResult:
+        """Turn the head to ``pan`` radians (positive: left), the arms held still."""
+        return run_phases(self.arms, [HeadPhase(self.model, self.data, pan)], HEAD_BUDGET)
 
     def hand_reader(self, side: str) -> str:
         """Name of the RFID reader site in a hand."""

@@ -38,6 +38,7 @@ from perception.rfid import RfidReader
 from robot_model.home import ROBOT_PREFIX
 from scenes.blocks_scene import (
     BLOCK_EDGE,
+    HEAD_ASIDE,
     IMAGE_SIZE,
     BlocksScene,
     check_size,
@@ -230,7 +231,7 @@ class BlocksStage:
         """
         if self._last_look is not None:
             return self._last_look
-        stacks = build_stacks(self.detector.detect(self.scene.data), TABLE_HEIGHT)
+        stacks = build_stacks(self._detect(), TABLE_HEIGHT)
         seen = sorted(item.name for stack in stacks.stacks for item in stack)
         if stacks.loose or seen != list(self.scene.names):
             missing = sorted(set(self.scene.names) - set(seen))
@@ -241,6 +242,36 @@ class BlocksStage:
             raise FeatureNotSeenError(f"blocks unseen {missing}, not standing {loose}")
         self._last_look = stacks
         return stacks
+
+    def _detect(self) -> list[SeenObject]:
+        """Every block the head camera sees, by name order: in the centred view, and for
+        a block that view cuts at its edge (or misses) in the view aside on its side
+        (:data:`~scenes.blocks_scene.HEAD_ASIDE`; both sides for a missed block), the
+        head turning back to the middle afterwards.
+
+        Raises:
+            FeatureNotSeenError: If the head does not turn.
+        """
+        data = self.scene.data
+        seen = {item.name: item for item in self.detector.detect(data)}
+        sides = {hand_for(float(item.position[1])) for item in seen.values() if item.clipped}
+        if len(seen) < len(self.scene.names):
+            sides = set(SIDES)
+        if not sides:
+            return list(seen.values())
+        for side in (side for side in SIDES if side in sides):
+            self._turn_head(HEAD_ASIDE if side == SIDES[0] else -HEAD_ASIDE)
+            for item in self.detector.detect(data):
+                first = seen.get(item.name)
+                if first is None or (first.clipped and not item.clipped):
+                    seen[item.name] = item
+        self._turn_head(0.0)
+        return sorted(seen.values(), key=lambda item: item.name)
+
+    def _turn_head(self, pan: float) -> None:
+        turned = self.scene.turn_head(pan)
+        if not turned.done:
+            raise FeatureNotSeenError(f"the head did not turn to {pan} rad: {turned.result.reason}")
 
     def look_afresh(self) -> None:
         """Drop the last look: the next :meth:`look` renders the camera again.
@@ -381,7 +412,7 @@ class BlocksStage:
         return places[ranked[0]] if ranked else None
 
     def _seen(self, name: str) -> SeenObject:
-        for item in self.detector.detect(self.scene.data):
+        for item in self._detect():
             if item.name == name:
                 return item
         raise FeatureNotSeenError(f"block {name!r} is not seen")

@@ -48,3 +48,13 @@ def test_a_rise_stops_before_the_first_waypoint_where_the_wrist_turns_over():
     np.testing.assert_array_equal(smooth_prefix(start, path), path[:2])
     np.testing.assert_array_equal(smooth_prefix(start, path[:2]), path[:2])
     assert len(smooth_prefix(start, path[2:])) == 0
+
+
+def test_nine_or_ten_stacks_stand_each_on_its_own_place():
+    for count in (9, 10):
+        names = [chr(ord("A") + i) for i in range(count)]
+        scene = BlocksScene(names)
+        scene.arrange([[name] for name in names])
+        centres = np.array([scene.object_pose(name)[0][:2] for name in names])
+        gaps = np.linalg.norm(centres[:, None] - centres[None], axis=2) + np.eye(count)
+        assert gaps.min() > BLOCK_EDGE

@@ -3,7 +3,9 @@
 import numpy as np
 import pytest
 
-from scenes.blocks_scene import BlocksScene, look_posture
+from perception.objects import POSITION_TOLERANCE
+from robot_model.home import ROBOT_PREFIX
+from scenes.blocks_scene import HEAD_SETTLED, BlocksScene, look_posture
 from scenes.blocks_stage import BlocksStage, Refusal, grasp_yaw
 from scenes.errors import BeyondSceneError
 from scenes.physical_env import PhysicalEnv
@@ -152,3 +154,17 @@ def test_more_blocks_than_the_table_holds_are_beyond_the_scene_before_any_physic
     assert stage.scene is None  # nothing was built
     with pytest.raises(BeyondSceneError, match="11 blocks"):
         BlocksScene([chr(ord("A") + i) for i in range(11)])
+
+
+def test_a_tall_stack_on_the_outermost_place_is_measured_from_a_look_aside(env):
+    env.reset(Blocks([["A", "B"], *[[name] for name in "CDEFGHIJ"]]))  # A, B outermost left
+    for action in ("MOV.C.B", "MOV.D.C"):  # four high there: the centred view cuts C and D
+        env.act(action)
+    stage = env.stage
+    tower = stage.seen.stacks[0]
+    assert [item.name for item in tower] == ["A", "B", "C", "D"]
+    for item in tower:  # from the centred view alone D was 20 mm off (a grasp of it missed)
+        truth = stage.scene.object_pose(item.name)[0]
+        assert np.linalg.norm(item.position - truth) < POSITION_TOLERANCE / 2, item.name
+    head = stage.scene.data.joint(f"{ROBOT_PREFIX}head_pan").qpos[0]
+    assert abs(head) < HEAD_SETTLED  # the head turned back to the middle

@@ -147,3 +147,11 @@ def test_a_few_stray_pixels_of_an_occluders_edge_do_not_lift_an_objects_top():
     (plate_seen,) = detector.measure(capture)
     assert plate_seen.top == pytest.approx(table + 0.02)
     assert plate_seen.position[:2] == pytest.approx((0.3 + 17 * spacing, 14.5 * spacing), abs=1e-3)
+
+
+def test_a_box_cut_by_the_images_edge_is_flagged_clipped_and_the_others_are_not():
+    model, data = pan_tilt_scene(BOXES, (1.0, 0.0, 0.0, 0.0), 0.6)  # C at the right edge
+    detector = _detector(model)
+    clipped = {item.name: item.clipped for item in detector.detect(data)}
+    detector.close()
+    assert clipped == {"A": False, "B": False, "C": True, "D": False}
