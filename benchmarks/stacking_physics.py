@@ -1,22 +1,24 @@
 """Blocks on the MuJoCo backend: random actions, perception errors, learning, held-out runs.
 
 Usage: ``MUJOCO_GL=egl python -m benchmarks.stacking_physics [--actions N] [--seed S]
-[--replay K] [--learn] [--held-out K]``.
+[--noise on|off] [--replay K] [--learn] [--algos A,B] [--held-out K]``.
 
-* Random actions: random instances of 2 to 7 blocks (``Blocks.random``), a new one
-  every :data:`EPISODE` actions; each action drawn uniformly from the five (so legal
-  and illegal moves mix) runs on the physics backend with the cross-check on. Prints
-  the perception mismatches, the wall time per physical action (median, 90th
-  percentile; legal and refused apart) and the perceived block poses against the
-  simulator's (ground truth, used only here): position and yaw errors, median and
-  max, blocks with a visible top and covered blocks apart.
-* ``--replay K``: for the first K moves, the ratio of the move's wall time (skills,
-  IK and perception) to a raw ``mj_step`` replay of the same actuator commands.
+* Random actions (:func:`benchmarks.physics_runs.random_episodes`): random instances of
+  2 to 7 blocks (``Blocks.random``), a new one every :data:`EPISODE` actions or after a
+  mismatch; each action drawn uniformly from the five (so legal and illegal moves mix)
+  runs on the physics backend with sensor noise on (``--noise off``: ideal sensors) and
+  the cross-check on. Prints the mismatches, the wall and CPU time per physical action
+  (median, 90th percentile; moves and refused ones apart) and the perceived block poses
+  against the simulator's (ground truth, used only here): position and yaw errors,
+  median and max, blocks with a visible top and covered blocks apart.
+* ``--replay K``: for K moves, the ratio of the move's wall and CPU time (skills, IK and
+  perception) to a raw ``mj_step`` replay of the same actuator commands.
 * ``--learn``: learns blocks with each of ``--algos`` (default ``memory,reversing``) on
-  both backends; prints wall times and whether policy, physical actions and episodes
-  agree.
-* ``--held-out K``: runs the memory-learned policy on K random instances of 5 to 7
-  blocks on physics, every action cross-checked (needs ``--learn``).
+  both backends (:func:`benchmarks.physics_runs.learn_on_both`, ideal sensors as
+  ``deictic learn``); prints wall and CPU times and whether policy, physical actions
+  and episodes agree.
+* ``--held-out K``: the memory-learned policy on K random instances of 5 to 7 blocks on
+  physics, every action cross-checked.
 """
 
 from __future__ import annotations
@@ -27,13 +29,15 @@ import time
 
 import numpy as np
 
-from benchmarks.physics_runs import replay_line, replay_ratios
-from learner.evaluate import random_instances
-from learner.executor import execute
-from learner.learn import learn
-from learner.options import LearnOptions
+from benchmarks.physics_runs import (
+    TimedEnv,
+    held_out,
+    learn_on_both,
+    random_episodes,
+    replay_line,
+    replay_ratios,
+)
 from scenes.blocks_stage import BlocksStage
-from scenes.errors import PerceptionMismatchError, SkillFailedError
 from scenes.physical_env import PhysicalEnv
 from worlds.blocks import Blocks
 from worlds.env import StepResult
@@ -42,27 +46,27 @@ EPISODE = 30
 """Random actions on one instance before the next."""
 SIZES = (2, 7)
 """Fewest and most blocks of the random instances."""
-REPORT_EVERY = 100
-"""Random actions between two printed summaries."""
+HELD_OUT_SIZES = (5, 7)
+"""Fewest and most blocks of the held-out instances."""
+
+Errors = list[tuple[bool, float, float]]
 
 
-class TimedEnv(PhysicalEnv):
-    """A PhysicalEnv on the blocks stage that times every physical action."""
+class BlocksTimedEnv(TimedEnv):
+    """A timed PhysicalEnv on the blocks stage that also keeps, for each physical action,
+    its wall and CPU seconds apart by whether it moved a block."""
 
-    def __init__(self) -> None:
-        super().__init__(BlocksStage())
-        self.seconds: dict[bool, list[float]] = {True: [], False: []}
-        """Wall seconds of each physical action: moves (True) and refused ones (False)."""
-        self.cpu_seconds: dict[bool, list[float]] = {True: [], False: []}
-        """This process's CPU seconds of the same actions (the machine is shared)."""
+    def __init__(self, noise: np.random.Generator | None) -> None:
+        super().__init__(Blocks.name, noise)
+        self.physical: dict[bool, list[tuple[float, float]]] = {True: [], False: []}
+        """``(wall s, CPU s)`` of each physical action: moves (True) and refused (False)."""
 
     def act(self, action: str) -> StepResult:
         """Time one action, skills and perception together (physical ones kept)."""
-        began, cpu = time.perf_counter(), time.process_time()
+        cpu = time.process_time()
         outcome = super().act(action)
         if self.world.action(action).kind == "physical":
-            self.seconds[outcome.changed].append(time.perf_counter() - began)
-            self.cpu_seconds[outcome.changed].append(time.process_time() - cpu)
+            self.physical[outcome.changed].append((self.seconds[-1], time.process_time() - cpu))
         return outcome
 
 
@@ -71,7 +75,7 @@ def _yaw_error(first: float, second: float) -> float:
     return abs((first - second + np.pi / 4) % (np.pi / 2) - np.pi / 4)
 
 
-def pose_errors(stage: BlocksStage) -> list[tuple[bool, float, float]]:
+def pose_errors(stage: BlocksStage) -> Errors:
     """``(top visible, position error m, yaw error rad)`` of every block last seen."""
     errors = []
     for stack in stage.seen.stacks:
@@ -88,57 +92,30 @@ def pose_errors(stage: BlocksStage) -> list[tuple[bool, float, float]]:
     return errors
 
 
-def random_actions(count: int, rng: np.random.Generator) -> None:
-    """Run ``count`` random actions; print agreement, wall times and pose errors every
-    :data:`REPORT_EVERY` actions and at the end."""
-    env = TimedEnv()
-    failures, errors, done, physical = 0, [], 0, 0
-    while done < count:
-        instance = Blocks.random(rng, int(rng.integers(SIZES[0], SIZES[1] + 1)))
-        env.reset(instance)
-        errors += pose_errors(env.stage)
-        for _ in range(min(EPISODE, count - done)):
-            action = instance.actions[int(rng.integers(len(instance.actions)))]
-            done += 1
-            physical += action.kind == "physical"
-            try:
-                env.act(action.name)
-            except (PerceptionMismatchError, SkillFailedError) as error:
-                failures += 1
-                print(f"{type(error).__name__}: {error}", flush=True)
-                break
-            finally:
-                if done % REPORT_EVERY == 0 or done == count:
-                    summary(env, done, physical, failures, errors)
-            if action.kind == "physical":
-                errors += pose_errors(env.stage)
-    env.close()
+def _quantiles(label: str, seconds: list[float]) -> str:
+    seconds = sorted(seconds)
+    return (
+        f"  {label}: median {statistics.median(seconds):.3f} s, "
+        f"p90 {seconds[int(0.9 * len(seconds))]:.3f} s, max {seconds[-1]:.3f} s"
+    )
 
 
-def summary(
-    env: TimedEnv, done: int, physical: int, failures: int, errors: list[tuple[bool, float, float]]
-) -> None:
-    """Print the figures so far."""
-    legal, refused = sorted(env.seconds[True]), sorted(env.seconds[False])
-    every = sorted(legal + refused)
+def summary(env: BlocksTimedEnv, mismatches: list[str], errors: Errors) -> None:
+    """Print the figures of a random-action run."""
+    moves, refused = env.physical[True], env.physical[False]
     print(
-        f"random actions: {done} ({physical} physical: {len(legal)} moves, "
-        f"{len(refused)} refused), mismatches or failed skills: {failures}"
+        f"random actions: {len(env.seconds)} ({len(moves) + len(refused)} physical: "
+        f"{len(moves)} moves, {len(refused)} refused), mismatches or failed skills: "
+        f"{len(mismatches)}"
     )
-    cpu_legal, cpu_refused = sorted(env.cpu_seconds[True]), sorted(env.cpu_seconds[False])
-    rows = (
-        ("wall", "all physical", every),
-        ("wall", "moves", legal),
-        ("wall", "refused", refused),
-        ("CPU", "all physical", sorted(cpu_legal + cpu_refused)),
-        ("CPU", "moves", cpu_legal),
-    )
-    for clock, label, seconds in rows:
-        if seconds:
-            print(
-                f"  {clock} per action, {label}: median {statistics.median(seconds):.3f} s, "
-                f"p90 {seconds[int(0.9 * len(seconds))]:.3f} s, max {seconds[-1]:.3f} s"
-            )
+    for mismatch in mismatches[:5]:
+        print(f"  {mismatch}")
+    for clock, index in (("wall", 0), ("CPU", 1)):
+        for label, timed in (("all physical", moves + refused), ("moves", moves)):
+            if timed:
+                print(_quantiles(f"{clock} per action, {label}", [t[index] for t in timed]))
+    if refused:
+        print(_quantiles("wall per action, refused", [t[0] for t in refused]))
     for label, visible in (("top visible", True), ("covered", False)):
         chosen = [(p, y) for v, p, y in errors if v is visible]
         if chosen:
@@ -152,6 +129,26 @@ def summary(
             )
 
 
+def random_actions(count: int, rng: np.random.Generator, noise: bool) -> None:
+    """Run ``count`` random actions cross-checked; print agreement, times, pose errors."""
+    env = BlocksTimedEnv(np.random.default_rng(rng.integers(2**32)) if noise else None)
+    errors: Errors = []
+
+    def measure(checked: PhysicalEnv) -> None:
+        errors.extend(pose_errors(checked.stage))
+
+    _, mismatches = random_episodes(
+        env,
+        lambda: Blocks.random(rng, int(rng.integers(SIZES[0], SIZES[1] + 1))),
+        count,
+        rng,
+        EPISODE,
+        measure,
+    )
+    summary(env, mismatches, errors)
+    env.close()
+
+
 def replay_ratio(count: int, rng: np.random.Generator) -> None:
     """Print the median ratio of a move's wall time (and CPU time) to a raw ``mj_step``
     replay of the same actuator commands."""
@@ -161,36 +158,10 @@ def replay_ratio(count: int, rng: np.random.Generator) -> None:
     print(replay_line(ratios, "MOVT"), flush=True)
 
 
-def learn_both(algos: list[str], held_out: int, rng: np.random.Generator) -> None:
-    """Learn on both backends with each of ``algos``; run held-out instances."""
-    for algo in algos:
-        options = LearnOptions(algo=algo)
-        began = time.perf_counter()
-        symbolic = learn(Blocks, None, options)
-        symbolic_wall = time.perf_counter() - began
-        env = PhysicalEnv(BlocksStage())
-        began = time.perf_counter()
-        physics = learn(Blocks, None, options, env=env)
-        physics_wall = time.perf_counter() - began
-        same = (
-            symbolic.policy.to_json() == physics.policy.to_json()
-            and symbolic.physical_actions == physics.physical_actions
-            and symbolic.episodes == physics.episodes
-        )
-        print(
-            f"learn {algo}: physics {physics_wall:.0f} s ({physics.physical_actions} physical "
-            f"actions, {physics.episodes} episodes), symbolic {symbolic_wall:.1f} s "
-            f"({symbolic.physical_actions}, {symbolic.episodes}); same policy, actions and "
-            f"episodes: {same}"
-        )
-        if algo == "memory" and held_out:
-            instances = list(random_instances(Blocks, held_out, (5, 7), rng))
-            runs = [execute(physics.policy, env, instance) for instance in instances]
-            print(
-                f"held-out (5-7 blocks) on physics: {sum(r.solved for r in runs)}/{len(runs)} "
-                f"solved, every action cross-checked"
-            )
-        env.close()
+def _report(env: TimedEnv) -> None:
+    seconds = sorted(env.moving)
+    if seconds:
+        print(_quantiles(f"wall per move ({len(seconds)})", seconds), flush=True)
 
 
 def main() -> None:
@@ -198,6 +169,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--actions", type=int, default=2000)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--noise", choices=("on", "off"), default="on")
     parser.add_argument("--replay", type=int, default=0)
     parser.add_argument("--learn", action="store_true")
     parser.add_argument("--algos", default="memory,reversing")
@@ -205,11 +177,20 @@ def main() -> None:
     args = parser.parse_args()
     rng = np.random.default_rng(args.seed)
     if args.actions:
-        random_actions(args.actions, rng)
+        random_actions(args.actions, rng, args.noise == "on")
     if args.replay:
         replay_ratio(args.replay, rng)
     if args.learn:
-        learn_both(args.algos.split(","), args.held_out, rng)
+        cpu = time.process_time()
+        learn_on_both(
+            Blocks, None, lambda: BlocksTimedEnv(None), _report, tuple(args.algos.split(","))
+        )
+        print(f"learning on both backends: {time.process_time() - cpu:.0f} s of CPU")
+    if args.held_out:
+        sizes = [
+            int(s) for s in rng.integers(HELD_OUT_SIZES[0], HELD_OUT_SIZES[1] + 1, args.held_out)
+        ]
+        held_out(Blocks, None, sizes, rng, lambda: BlocksTimedEnv(None), _report)
 
 
 if __name__ == "__main__":

@@ -49,7 +49,7 @@ from scenes.blocks_scene import (
 from scenes.stage import Percept
 from scenes.workbench import TABLE_HEIGHT
 from skills.arm.grasp import grasp, held_as_measured
-from skills.arm.ik import SIDES, HandTarget, line_targets
+from skills.arm.ik import SIDES, HandTarget, line_targets, top_down_rotation
 from skills.arm.motion import MovePhase, run_phases
 from skills.arm.put import put
 from skills.arm.result import ArmFailure, ArmResult
@@ -87,6 +87,9 @@ CARRY_BUDGET = 4.0
 
 FOREARM_REACH = 0.1
 """How far outward of the hand a forearm reaching down passes over the row, metres."""
+REACH_MARGIN = 0.025
+"""Depth below a put's target its hand must reach for the put to go across the middle
+without a hand-over, metres (the put's guarded descent goes 1.5 cm below the target)."""
 REGRIP_FORCE = 1.0
 """Least fingertip force of a balanced grip, newtons (an even pinch reads 2-3 N on each
 fingertip): a weaker finger means the block sits off-centre in the fingers, so it is put
@@ -382,7 +385,8 @@ class BlocksStage:
             destination, surface = onto.position[:2], onto.top
         self._last_look = None  # the arms move
         results = []
-        if hand_for(float(destination[1])) != side:
+        centre = np.array([*destination, surface + block.half_size[2]])
+        if hand_for(float(destination[1])) != side and not self._reaches(side, centre):
             results.append(self._pick_and_place(stacks, side, block, hand_over(), TABLE_HEIGHT))
             if not results[-1].done:
                 return combined(results)
@@ -390,6 +394,26 @@ class BlocksStage:
             side = hand_for(float(destination[1]))
         results.append(self._pick_and_place(stacks, side, block, destination, surface))
         return combined(results)
+
+    def _reaches(self, side: str, centre: np.ndarray) -> bool:
+        """Whether ``side``'s hand puts a block down at ``centre`` ``(3,)`` (m) across the
+        middle (a hand reaches about 8 cm past it from a stack's height on): the put's
+        poses above it and :data:`REACH_MARGIN` below it solve.
+
+        Such a move needs no hand-over: the other hand reaching down to the hand-over
+        place passes its forearm over this side's innermost place and once knocked the
+        four-high stack standing there over."""
+        arms = self.scene.arms
+        up = np.array([0.0, 0.0, 1.0])
+        poses = (centre + APPROACH_HEIGHT * up, centre - REACH_MARGIN * up)
+        for yaw in wrist_sides(0.0):
+            try:
+                for position in poses:
+                    arms.solve({side: HandTarget(position, top_down_rotation(yaw))})
+            except UnreachableTargetError:
+                continue
+            return True
+        return False
 
     def _free_place(self, objects: list[SeenObject], side: str) -> np.ndarray | None:
         """The free place on ``side`` whose outward neighbours stand lowest (the hand's

@@ -168,3 +168,14 @@ def test_a_tall_stack_on_the_outermost_place_is_measured_from_a_look_aside(env):
         assert np.linalg.norm(item.position - truth) < POSITION_TOLERANCE / 2, item.name
     head = stage.scene.data.joint(f"{ROBOT_PREFIX}head_pan").qpos[0]
     assert abs(head) < HEAD_SETTLED  # the head turned back to the middle
+
+
+def test_a_block_goes_onto_a_tall_stack_just_across_the_middle_without_a_hand_over(env):
+    env.reset(Blocks([["A"], ["B"], ["C", "D", "E", "F"], ["G"]]))  # C-F just right of the middle
+    stage = env.stage
+    stage.sticker, stage.focus_block = "B", "C"  # B (just left of the middle) goes onto F
+    right_arm = np.array(stage.scene.arms.reference[7:])
+    assert stage.act("MOVS").done
+    # through the hand-over place the right forearm reaching down knocked C-F over
+    assert stage.seen.names() == (("A",), ("C", "D", "E", "F", "B"), ("G",))
+    np.testing.assert_array_equal(stage.scene.arms.reference[7:], right_arm)  # left hand only
