@@ -136,6 +136,33 @@ def wrist_sides(yaw: float) -> tuple[float, float]:
     return grasp_yaw(yaw, SIDES[0]), grasp_yaw(yaw, SIDES[1])
 
 
+def elbow_order(
+    yaws: tuple[float, float], side: str, y: float, stacks: Stacks, moved: str
+) -> tuple[float, float]:
+    """The closing directions ``yaws`` (:func:`wrist_sides`) ordered so that ``side``'s
+    elbow comes down beside the lower of the stacks next to ``y`` (m).
+
+    With its wrist on its own side (the left hand closing just above zero, the right
+    just below a half turn) a hand's elbow comes down outward of it, with the wrist on
+    the other side inward of it (a right hand putting a block down beside a five-high
+    stack swept its forearm through that stack). Stacks within :data:`FOREARM_REACH`
+    count, without the block ``moved``; equal heights keep ``yaws``.
+    """
+    inward = -1.0 if side == SIDES[0] else 1.0
+    tops = {True: TABLE_HEIGHT, False: TABLE_HEIGHT}
+    """Tallest top beside ``y``: inward (True) and outward (False), metres."""
+    for stack in stacks.stacks:
+        rest = [item for item in stack if item.name != moved]
+        if rest:
+            offset = (float(rest[-1].position[1]) - y) * inward
+            if BLOCK_EDGE < abs(offset) <= FOREARM_REACH:
+                tops[offset > 0] = max(tops[offset > 0], rest[-1].top)
+    own, other = yaws if side == SIDES[0] else yaws[::-1]
+    if tops[True] != tops[False]:
+        return (own, other) if tops[True] > tops[False] else (other, own)
+    return yaws
+
+
 def first_reachable(skill: Callable[[float], ArmResult], yaws: tuple[float, ...]) -> ArmResult:
     """Run ``skill`` with the first of ``yaws`` it does not refuse as out of reach."""
     for yaw in yaws[:-1]:
@@ -498,20 +525,25 @@ class BlocksStage:
                     budget_seconds=MOVE_BUDGET,
                     approach_height=APPROACH_HEIGHT,
                 ),
-                wrist_sides(item.yaw),
+                elbow_order(
+                    wrist_sides(item.yaw), side, float(item.position[1]), stacks, item.name
+                ),
             )
 
         steps = [attempt(block)]
         if steps[-1].done and min(arms.io.fingertip_forces(side)) < REGRIP_FORCE:
-            steps.append(self._put(side, block.position, block.yaw))
+            steps.append(self._put(stacks, side, block, block.position, block.yaw))
             if steps[-1].done:
                 steps.append(self.scene.look(side, _clear_of(stacks)))
             if steps[-1].done:
                 steps.append(attempt(self._seen(block.name)))
         return steps
 
-    def _put(self, side: str, centre: np.ndarray, yaw: float) -> ArmResult:
-        """Put the held block with its centre at ``centre`` squared to ``yaw``."""
+    def _put(
+        self, stacks: Stacks, side: str, block: SeenObject, centre: np.ndarray, yaw: float
+    ) -> ArmResult:
+        """Put the held ``block`` with its centre at ``centre`` squared to ``yaw``, the
+        elbow beside the lower of the ``stacks`` next to it (:func:`elbow_order`)."""
         arms = self.scene.arms
         return first_reachable(
             lambda closing: put(
@@ -522,7 +554,7 @@ class BlocksStage:
                 budget_seconds=MOVE_BUDGET,
                 approach_height=APPROACH_HEIGHT,
             ),
-            wrist_sides(yaw),
+            elbow_order(wrist_sides(yaw), side, float(centre[1]), stacks, block.name),
         )
 
     def _pick_and_place(
@@ -547,7 +579,7 @@ class BlocksStage:
             steps.append(self._carry_over(stacks, side, block, destination))
         if steps[-1].done:
             centre = np.array([*destination, surface + block.half_size[2]])
-            steps.append(self._put(side, centre, 0.0))
+            steps.append(self._put(stacks, side, block, centre, 0.0))
         if steps[-1].done:
             steps.append(self.scene.look(side, _clear_of(stacks)))
         failed = None if steps[-1].done else f"{side} hand: {steps[-1].result.reason}"

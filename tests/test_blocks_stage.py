@@ -3,12 +3,13 @@
 import numpy as np
 import pytest
 
-from perception.objects import POSITION_TOLERANCE
+from perception.objects import POSITION_TOLERANCE, SeenObject, Stacks
 from robot_model.home import ROBOT_PREFIX
-from scenes.blocks_scene import HEAD_SETTLED, BlocksScene, look_posture
-from scenes.blocks_stage import BlocksStage, Refusal, grasp_yaw
+from scenes.blocks_scene import BLOCK_EDGE, HEAD_SETTLED, BlocksScene, look_posture
+from scenes.blocks_stage import BlocksStage, Refusal, elbow_order, grasp_yaw, wrist_sides
 from scenes.errors import BeyondSceneError
 from scenes.physical_env import PhysicalEnv
+from scenes.workbench import TABLE_HEIGHT
 from skills.arm.grasp import grasp
 from skills.result import SkillStatus
 from worlds.blocks import Blocks, BlocksConfig
@@ -179,3 +180,32 @@ def test_a_block_goes_onto_a_tall_stack_just_across_the_middle_without_a_hand_ov
     # through the hand-over place the right forearm reaching down knocked C-F over
     assert stage.seen.names() == (("A",), ("C", "D", "E", "F", "B"), ("G",))
     np.testing.assert_array_equal(stage.scene.arms.reference[7:], right_arm)  # left hand only
+
+
+def _stack(names: str, y: float) -> tuple[SeenObject, ...]:
+    half = np.full(3, BLOCK_EDGE / 2)
+    return tuple(
+        SeenObject(
+            name, np.array([0.34, y, TABLE_HEIGHT + BLOCK_EDGE * (i + 0.5)]), half, 0.0, True, 99
+        )
+        for i, name in enumerate(names)
+    )
+
+
+def test_the_wrist_side_brings_the_elbow_down_beside_the_lower_neighbour():
+    yaws = wrist_sides(0.0)  # just above zero, just below a half turn
+    tall_inward = Stacks((_stack("BCDEF", -0.144), _stack("A", -0.216)), ())
+    # the right hand putting A's neighbour down at -0.216 once swept its forearm through F
+    assert elbow_order(yaws, "right", -0.216, tall_inward, "Z") == (yaws[1], yaws[0])
+    tall_outward = Stacks((_stack("BCDEF", -0.288),), ())
+    assert elbow_order(yaws, "right", -0.216, tall_outward, "Z") == yaws
+    assert elbow_order(yaws, "left", 0.216, Stacks((_stack("BCDEF", 0.144),), ()), "Z") == yaws
+    assert elbow_order(yaws, "left", 0.216, Stacks((_stack("BCDEF", 0.288),), ()), "Z") == (
+        yaws[1],
+        yaws[0],
+    )
+    assert elbow_order(yaws, "right", -0.216, Stacks((_stack("BCDEF", -0.144),), ()), "F") == (
+        yaws[1],
+        yaws[0],
+    )  # four high without the block moved, still the taller side
+    assert elbow_order(yaws, "right", -0.216, Stacks((), ()), "Z") == yaws  # nothing beside
