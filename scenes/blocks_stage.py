@@ -38,8 +38,10 @@ from perception.rfid import RfidReader
 from robot_model.home import ROBOT_PREFIX
 from scenes.blocks_scene import (
     BLOCK_EDGE,
+    HEAD_ASIDE,
     IMAGE_SIZE,
     BlocksScene,
+    check_size,
     hand_over,
     smooth_prefix,
     work_region,
@@ -47,7 +49,7 @@ from scenes.blocks_scene import (
 from scenes.stage import Percept
 from scenes.workbench import TABLE_HEIGHT
 from skills.arm.grasp import grasp, held_as_measured
-from skills.arm.ik import SIDES, HandTarget, line_targets
+from skills.arm.ik import SIDES, HandTarget, line_targets, top_down_rotation
 from skills.arm.motion import MovePhase, run_phases
 from skills.arm.put import put
 from skills.arm.result import ArmFailure, ArmResult
@@ -85,6 +87,9 @@ CARRY_BUDGET = 4.0
 
 FOREARM_REACH = 0.1
 """How far outward of the hand a forearm reaching down passes over the row, metres."""
+REACH_MARGIN = 0.025
+"""Depth below a put's target its hand must reach for the put to go across the middle
+without a hand-over, metres (the put's guarded descent goes 1.5 cm below the target)."""
 REGRIP_FORCE = 1.0
 """Least fingertip force of a balanced grip, newtons (an even pinch reads 2-3 N on each
 fingertip): a weaker finger means the block sits off-centre in the fingers, so it is put
@@ -131,6 +136,33 @@ def wrist_sides(yaw: float) -> tuple[float, float]:
     return grasp_yaw(yaw, SIDES[0]), grasp_yaw(yaw, SIDES[1])
 
 
+def elbow_order(
+    yaws: tuple[float, float], side: str, y: float, stacks: Stacks, moved: str
+) -> tuple[float, float]:
+    """The closing directions ``yaws`` (:func:`wrist_sides`) ordered so that ``side``'s
+    elbow comes down beside the lower of the stacks next to ``y`` (m).
+
+    With its wrist on its own side (the left hand closing just above zero, the right
+    just below a half turn) a hand's elbow comes down outward of it, with the wrist on
+    the other side inward of it (a right hand putting a block down beside a five-high
+    stack swept its forearm through that stack). Stacks within :data:`FOREARM_REACH`
+    count, without the block ``moved``; equal heights keep ``yaws``.
+    """
+    inward = -1.0 if side == SIDES[0] else 1.0
+    tops = {True: TABLE_HEIGHT, False: TABLE_HEIGHT}
+    """Tallest top beside ``y``: inward (True) and outward (False), metres."""
+    for stack in stacks.stacks:
+        rest = [item for item in stack if item.name != moved]
+        if rest:
+            offset = (float(rest[-1].position[1]) - y) * inward
+            if BLOCK_EDGE < abs(offset) <= FOREARM_REACH:
+                tops[offset > 0] = max(tops[offset > 0], rest[-1].top)
+    own, other = yaws if side == SIDES[0] else yaws[::-1]
+    if tops[True] != tops[False]:
+        return (own, other) if tops[True] > tops[False] else (other, own)
+    return yaws
+
+
 def first_reachable(skill: Callable[[float], ArmResult], yaws: tuple[float, ...]) -> ArmResult:
     """Run ``skill`` with the first of ``yaws`` it does not refuse as out of reach."""
     for yaw in yaws[:-1]:
@@ -175,11 +207,23 @@ class BlocksStage:
         self._built.clear()
         self.scene = self.detector = None
 
+    def check(self, world: Blocks) -> None:
+        """Check that ``world``'s blocks fit the table.
+
+        Raises:
+            BeyondSceneError: If ``world`` has more than ``MAX_BLOCKS`` blocks.
+        """
+        check_size(len(world.blocks))
+
     def reset(self, world: Blocks) -> None:
         """Set the blocks out in ``world``'s start stacks; focus on the left stack's bottom.
 
         A scene is built once per set of block names and reset afterwards.
+
+        Raises:
+            BeyondSceneError: If ``world`` has more than ``MAX_BLOCKS`` blocks.
         """
+        self.check(world)
         names = tuple(sorted(world.blocks))
         if names not in self._built:
             scene = BlocksScene(names)
@@ -217,7 +261,7 @@ class BlocksStage:
         """
         if self._last_look is not None:
             return self._last_look
-        stacks = build_stacks(self.detector.detect(self.scene.data), TABLE_HEIGHT)
+        stacks = build_stacks(self._detect(), TABLE_HEIGHT)
         seen = sorted(item.name for stack in stacks.stacks for item in stack)
         if stacks.loose or seen != list(self.scene.names):
             missing = sorted(set(self.scene.names) - set(seen))
@@ -228,6 +272,36 @@ class BlocksStage:
             raise FeatureNotSeenError(f"blocks unseen {missing}, not standing {loose}")
         self._last_look = stacks
         return stacks
+
+    def _detect(self) -> list[SeenObject]:
+        """Every block the head camera sees, by name order: in the centred view, and for
+        a block that view cuts at its edge (or misses) in the view aside on its side
+        (:data:`~scenes.blocks_scene.HEAD_ASIDE`; both sides for a missed block), the
+        head turning back to the middle afterwards.
+
+        Raises:
+            FeatureNotSeenError: If the head does not turn.
+        """
+        data = self.scene.data
+        seen = {item.name: item for item in self.detector.detect(data)}
+        sides = {hand_for(float(item.position[1])) for item in seen.values() if item.clipped}
+        if len(seen) < len(self.scene.names):
+            sides = set(SIDES)
+        if not sides:
+            return list(seen.values())
+        for side in (side for side in SIDES if side in sides):
+            self._turn_head(HEAD_ASIDE if side == SIDES[0] else -HEAD_ASIDE)
+            for item in self.detector.detect(data):
+                first = seen.get(item.name)
+                if first is None or (first.clipped and not item.clipped):
+                    seen[item.name] = item
+        self._turn_head(0.0)
+        return sorted(seen.values(), key=lambda item: item.name)
+
+    def _turn_head(self, pan: float) -> None:
+        turned = self.scene.turn_head(pan)
+        if not turned.done:
+            raise FeatureNotSeenError(f"the head did not turn to {pan} rad: {turned.result.reason}")
 
     def look_afresh(self) -> None:
         """Drop the last look: the next :meth:`look` renders the camera again.
@@ -338,7 +412,8 @@ class BlocksStage:
             destination, surface = onto.position[:2], onto.top
         self._last_look = None  # the arms move
         results = []
-        if hand_for(float(destination[1])) != side:
+        centre = np.array([*destination, surface + block.half_size[2]])
+        if hand_for(float(destination[1])) != side and not self._reaches(side, centre):
             results.append(self._pick_and_place(stacks, side, block, hand_over(), TABLE_HEIGHT))
             if not results[-1].done:
                 return combined(results)
@@ -346,6 +421,26 @@ class BlocksStage:
             side = hand_for(float(destination[1]))
         results.append(self._pick_and_place(stacks, side, block, destination, surface))
         return combined(results)
+
+    def _reaches(self, side: str, centre: np.ndarray) -> bool:
+        """Whether ``side``'s hand puts a block down at ``centre`` ``(3,)`` (m) across the
+        middle (a hand reaches about 8 cm past it from a stack's height on): the put's
+        poses above it and :data:`REACH_MARGIN` below it solve.
+
+        Such a move needs no hand-over: the other hand reaching down to the hand-over
+        place passes its forearm over this side's innermost place and once knocked the
+        four-high stack standing there over."""
+        arms = self.scene.arms
+        up = np.array([0.0, 0.0, 1.0])
+        poses = (centre + APPROACH_HEIGHT * up, centre - REACH_MARGIN * up)
+        for yaw in wrist_sides(0.0):
+            try:
+                for position in poses:
+                    arms.solve({side: HandTarget(position, top_down_rotation(yaw))})
+            except UnreachableTargetError:
+                continue
+            return True
+        return False
 
     def _free_place(self, objects: list[SeenObject], side: str) -> np.ndarray | None:
         """The free place on ``side`` whose outward neighbours stand lowest (the hand's
@@ -368,7 +463,7 @@ class BlocksStage:
         return places[ranked[0]] if ranked else None
 
     def _seen(self, name: str) -> SeenObject:
-        for item in self.detector.detect(self.scene.data):
+        for item in self._detect():
             if item.name == name:
                 return item
         raise FeatureNotSeenError(f"block {name!r} is not seen")
@@ -430,20 +525,25 @@ class BlocksStage:
                     budget_seconds=MOVE_BUDGET,
                     approach_height=APPROACH_HEIGHT,
                 ),
-                wrist_sides(item.yaw),
+                elbow_order(
+                    wrist_sides(item.yaw), side, float(item.position[1]), stacks, item.name
+                ),
             )
 
         steps = [attempt(block)]
         if steps[-1].done and min(arms.io.fingertip_forces(side)) < REGRIP_FORCE:
-            steps.append(self._put(side, block.position, block.yaw))
+            steps.append(self._put(stacks, side, block, block.position, block.yaw))
             if steps[-1].done:
                 steps.append(self.scene.look(side, _clear_of(stacks)))
             if steps[-1].done:
                 steps.append(attempt(self._seen(block.name)))
         return steps
 
-    def _put(self, side: str, centre: np.ndarray, yaw: float) -> ArmResult:
-        """Put the held block with its centre at ``centre`` squared to ``yaw``."""
+    def _put(
+        self, stacks: Stacks, side: str, block: SeenObject, centre: np.ndarray, yaw: float
+    ) -> ArmResult:
+        """Put the held ``block`` with its centre at ``centre`` squared to ``yaw``, the
+        elbow beside the lower of the ``stacks`` next to it (:func:`elbow_order`)."""
         arms = self.scene.arms
         return first_reachable(
             lambda closing: put(
@@ -454,7 +554,7 @@ class BlocksStage:
                 budget_seconds=MOVE_BUDGET,
                 approach_height=APPROACH_HEIGHT,
             ),
-            wrist_sides(yaw),
+            elbow_order(wrist_sides(yaw), side, float(centre[1]), stacks, block.name),
         )
 
     def _pick_and_place(
@@ -479,7 +579,7 @@ class BlocksStage:
             steps.append(self._carry_over(stacks, side, block, destination))
         if steps[-1].done:
             centre = np.array([*destination, surface + block.half_size[2]])
-            steps.append(self._put(side, centre, 0.0))
+            steps.append(self._put(stacks, side, block, centre, 0.0))
         if steps[-1].done:
             steps.append(self.scene.look(side, _clear_of(stacks)))
         failed = None if steps[-1].done else f"{side} hand: {steps[-1].result.reason}"

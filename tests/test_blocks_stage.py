@@ -3,9 +3,13 @@
 import numpy as np
 import pytest
 
-from scenes.blocks_scene import look_posture
-from scenes.blocks_stage import BlocksStage, Refusal, grasp_yaw
+from perception.objects import POSITION_TOLERANCE, SeenObject, Stacks
+from robot_model.home import ROBOT_PREFIX
+from scenes.blocks_scene import BLOCK_EDGE, HEAD_SETTLED, BlocksScene, look_posture
+from scenes.blocks_stage import BlocksStage, Refusal, elbow_order, grasp_yaw, wrist_sides
+from scenes.errors import BeyondSceneError
 from scenes.physical_env import PhysicalEnv
+from scenes.workbench import TABLE_HEIGHT
 from skills.arm.grasp import grasp
 from skills.result import SkillStatus
 from worlds.blocks import Blocks, BlocksConfig
@@ -139,3 +143,69 @@ def test_the_cross_check_after_a_refused_move_looks_at_the_table_afresh(env, mon
     assert env.stage.look() is env.stage.look() and looks == []  # the reset's look is kept
     assert env.act("MOVT").changed is False  # the focus stack is the single block A
     assert len(looks) >= 1  # a knock meanwhile would have been seen
+
+
+def test_more_blocks_than_the_table_holds_are_beyond_the_scene_before_any_physics():
+    stage = BlocksStage()
+    eleven = Blocks([[chr(ord("A") + i)] for i in range(11)])
+    with pytest.raises(BeyondSceneError, match=r"11 blocks.*valid: 1 to 10 blocks"):
+        PhysicalEnv(stage).check(eleven)
+    with pytest.raises(BeyondSceneError, match="11 blocks"):
+        stage.reset(eleven)
+    assert stage.scene is None  # nothing was built
+    with pytest.raises(BeyondSceneError, match="11 blocks"):
+        BlocksScene([chr(ord("A") + i) for i in range(11)])
+
+
+def test_a_tall_stack_on_the_outermost_place_is_measured_from_a_look_aside(env):
+    env.reset(Blocks([["A", "B"], *[[name] for name in "CDEFGHIJ"]]))  # A, B outermost left
+    for action in ("MOV.C.B", "MOV.D.C"):  # four high there: the centred view cuts C and D
+        env.act(action)
+    stage = env.stage
+    tower = stage.seen.stacks[0]
+    assert [item.name for item in tower] == ["A", "B", "C", "D"]
+    for item in tower:  # from the centred view alone D was 20 mm off (a grasp of it missed)
+        truth = stage.scene.object_pose(item.name)[0]
+        assert np.linalg.norm(item.position - truth) < POSITION_TOLERANCE / 2, item.name
+    head = stage.scene.data.joint(f"{ROBOT_PREFIX}head_pan").qpos[0]
+    assert abs(head) < HEAD_SETTLED  # the head turned back to the middle
+
+
+def test_a_block_goes_onto_a_tall_stack_just_across_the_middle_without_a_hand_over(env):
+    env.reset(Blocks([["A"], ["B"], ["C", "D", "E", "F"], ["G"]]))  # C-F just right of the middle
+    stage = env.stage
+    stage.sticker, stage.focus_block = "B", "C"  # B (just left of the middle) goes onto F
+    right_arm = np.array(stage.scene.arms.reference[7:])
+    assert stage.act("MOVS").done
+    # through the hand-over place the right forearm reaching down knocked C-F over
+    assert stage.seen.names() == (("A",), ("C", "D", "E", "F", "B"), ("G",))
+    np.testing.assert_array_equal(stage.scene.arms.reference[7:], right_arm)  # left hand only
+
+
+def _stack(names: str, y: float) -> tuple[SeenObject, ...]:
+    half = np.full(3, BLOCK_EDGE / 2)
+    return tuple(
+        SeenObject(
+            name, np.array([0.34, y, TABLE_HEIGHT + BLOCK_EDGE * (i + 0.5)]), half, 0.0, True, 99
+        )
+        for i, name in enumerate(names)
+    )
+
+
+def test_the_wrist_side_brings_the_elbow_down_beside_the_lower_neighbour():
+    yaws = wrist_sides(0.0)  # just above zero, just below a half turn
+    tall_inward = Stacks((_stack("BCDEF", -0.144), _stack("A", -0.216)), ())
+    # the right hand putting A's neighbour down at -0.216 once swept its forearm through F
+    assert elbow_order(yaws, "right", -0.216, tall_inward, "Z") == (yaws[1], yaws[0])
+    tall_outward = Stacks((_stack("BCDEF", -0.288),), ())
+    assert elbow_order(yaws, "right", -0.216, tall_outward, "Z") == yaws
+    assert elbow_order(yaws, "left", 0.216, Stacks((_stack("BCDEF", 0.144),), ()), "Z") == yaws
+    assert elbow_order(yaws, "left", 0.216, Stacks((_stack("BCDEF", 0.288),), ()), "Z") == (
+        yaws[1],
+        yaws[0],
+    )
+    assert elbow_order(yaws, "right", -0.216, Stacks((_stack("BCDEF", -0.144),), ()), "F") == (
+        yaws[1],
+        yaws[0],
+    )  # four high without the block moved, still the taller side
+    assert elbow_order(yaws, "right", -0.216, Stacks((), ()), "Z") == yaws  # nothing beside
