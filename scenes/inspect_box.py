@@ -30,12 +30,14 @@ def add_box(worldbody: mjcf.Element, index: int) -> None:
     name = f"box_{index}"
     body = worldbody.add("body", name=name, pos=ROBOT_POSITION + np.array([2.0 + index, 2.0, 0.1]))
     body.add("freejoint", name=name)
+    # The side walls stand on the floor plate, so only the plate touches the rollers.
+    wall_z, wall_half = WALL / 2, half_z - WALL / 2
     walls = (
         ((0.0, 0.0, -half_z + WALL / 2), (half_x, half_y, WALL / 2)),
-        ((half_x - WALL / 2, 0.0, 0.0), (WALL / 2, half_y, half_z)),
-        ((-half_x + WALL / 2, 0.0, 0.0), (WALL / 2, half_y, half_z)),
-        ((0.0, half_y - WALL / 2, 0.0), (half_x, WALL / 2, half_z)),
-        ((0.0, -half_y + WALL / 2, 0.0), (half_x, WALL / 2, half_z)),
+        ((half_x - WALL / 2, 0.0, wall_z), (WALL / 2, half_y, wall_half)),
+        ((-half_x + WALL / 2, 0.0, wall_z), (WALL / 2, half_y, wall_half)),
+        ((0.0, half_y - WALL / 2, wall_z), (half_x, WALL / 2, wall_half)),
+        ((0.0, -half_y + WALL / 2, wall_z), (half_x, WALL / 2, wall_half)),
     )
     mass = BOX_MASS / len(walls)
     for number, (offset, size) in enumerate(walls):

@@ -90,7 +90,7 @@ READY_HAND = (0.40, 0.22, 0.58)
 the boxes at the outgoing positions 0 (the workbench's, 0.55 m high, swept them away)."""
 HEAD_TILT = 0.85
 """Head tilt of the robot looking at the belts, radians (down)."""
-LOOK_ARM = (0.1, 1.5, 0.0, -2.0, 0.0, 1.0, 0.0)
+LOOK_ARM = (-0.6, 0.5, 0.0, -1.6, 0.0, 1.5, 0.0)
 """Left arm joints of the looking posture (arms spread to the sides, out of the head
 camera's view), radians; the right arm mirrors them."""
 MIRRORED_JOINTS = (1, 2, 4, 6)

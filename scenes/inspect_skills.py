@@ -84,7 +84,6 @@ def carry_box(arms: Arms, start: np.ndarray, target: np.ndarray) -> ArmResult:
     start, target = np.asarray(start, dtype=float), np.asarray(target, dtype=float)
     return _in_turn(
         [
-            lambda: park(arms),
             lambda: lift_box(arms, start, 0.0, BOX_HALF),
             lambda: put_box(arms, target, 0.0),
             lambda: park(arms, posture=look_posture()),
@@ -128,7 +127,6 @@ def work_lid(arms: Arms, view: CellView, opening: bool) -> ArmResult:
         swing = partial(_close, arms, hinge, lip, angle)
     return _in_turn(
         [
-            lambda: park(arms),
             lambda: approach_lid(arms, lip, LID_SIDE),
             swing,
             lambda: park(arms, posture=look_posture()),
