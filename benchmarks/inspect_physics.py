@@ -22,7 +22,9 @@ Usage: ``MUJOCO_GL=egl python -m benchmarks.inspect_physics [--arrivals N] [--li
 * **Held-out** (``--held-out N``): the memory-learned policy on ``N`` random instances of
   1 to 6 boxes (sizes cycling 6, 5, ... 1) on physics, every action cross-checked.
 * **Random actions** (``--random N``): uniformly random task actions on random instances
-  of 1 to 6 boxes, every one cross-checked; mismatches counted.
+  of 1 to 6 boxes, every one cross-checked; mismatches counted. Each mismatch also prints
+  a ``replay:`` line (JSON: the instance, the noise generator's state at its reset and
+  the episode's actions), from which :func:`replay` repeats the episode bit for bit.
 
 Learn, held-out and random runs have noisy sensors (:mod:`robot_model.noise`).
 """
@@ -30,8 +32,11 @@ Learn, held-out and random runs have noisy sensors (:mod:`robot_model.noise`).
 from __future__ import annotations
 
 import argparse
+import copy
+import json
 import statistics
 import time
+from typing import Any
 
 import mujoco
 import numpy as np
@@ -53,6 +58,7 @@ from scenes.inspect_scene import InspectScene
 from scenes.inspect_skills import work_lid
 from scenes.workbench import ROBOT_POSITION
 from worlds.box_inspection import Inspect
+from worlds.env import StepResult
 
 START_JITTER = 0.04
 """Largest offset of the queued box from its nominal place along the belt, metres."""
@@ -126,6 +132,43 @@ def lids(runs: int) -> None:
     )
 
 
+class RecordedEnv(TimedEnv):
+    """A TimedEnv that prints a ``replay:`` line when an action raises (see module doc)."""
+
+    def __init__(self, noise: np.random.Generator) -> None:
+        super().__init__("inspect", noise)
+        self.episode: dict[str, Any] = {}
+
+    def reset(self, instance: Inspect) -> None:
+        """Note the instance and the noise generator's state, then reset."""
+        state = copy.deepcopy(self.noise.rng.bit_generator.state)
+        bias = self.noise.gyro_bias
+        self.episode = {"instance": instance.to_json(), "noise": state, "bias": bias, "actions": []}
+        super().reset(instance)
+
+    def act(self, action: str) -> StepResult:
+        """Perform ``action``; print the episode so far if it raises."""
+        self.episode["actions"].append(action)
+        try:
+            return super().act(action)
+        except Exception:
+            print(f"  replay: {json.dumps(self.episode)}", flush=True)
+            raise
+
+
+def replay(line: str) -> None:
+    """Repeat the episode of a ``replay:`` line (its JSON), printing each action; the last
+    one raises again if the mismatch is still there."""
+    episode = json.loads(line.removeprefix("replay:").strip())
+    env = TimedEnv("inspect", np.random.default_rng(0))
+    env.noise.rng.bit_generator.state = episode["noise"]
+    env.noise.gyro_bias = episode["bias"]
+    env.reset(Inspect.from_json(episode["instance"]))
+    for action in episode["actions"]:
+        print(f"  {action}: {env.act(action)}", flush=True)
+    env.close()
+
+
 def main() -> None:
     """Run the measurements the options ask for."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -135,7 +178,11 @@ def main() -> None:
     parser.add_argument("--held-out", type=int, default=0)
     parser.add_argument("--random", type=int, default=0)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--replay", help="a replay: line of a random run, to repeat")
     options = parser.parse_args()
+    if options.replay:
+        replay(options.replay)
+        return
     rng = np.random.default_rng(options.seed)
     if options.arrivals:
         arrivals(options.arrivals, rng)
@@ -153,8 +200,12 @@ def main() -> None:
     if options.held_out:
         sizes = [MAX_BOXES - k % MAX_BOXES for k in range(options.held_out)]
         held_out(Inspect, None, sizes, rng, make, report)
+
+    def recorded() -> RecordedEnv:
+        return RecordedEnv(np.random.default_rng(options.seed))
+
     if options.random:
-        random_actions(Inspect, None, options.random, (1, MAX_BOXES), rng, make, report)
+        random_actions(Inspect, None, options.random, (1, MAX_BOXES), rng, recorded, report)
 
 
 if __name__ == "__main__":
