@@ -87,12 +87,18 @@ BUTTON_TOP = 0.42
 """Height of the buttons' caps above the floor, metres."""
 READY_HAND = (0.40, 0.22, 0.58)
 """Left hand position of the cell's ready posture (the right one mirrored), metres: above
-the boxes at the outgoing positions 0 (the workbench's, 0.55 m high, swept them away)."""
+the boxes at the outgoing positions 0, hands pointing down. It is the scene's nominal
+posture, from which an IK solve that fails from the current joints is retried
+(:meth:`skills.arm.arms.Arms.solve`); the skills themselves start and end in the looking
+posture."""
 HEAD_TILT = 0.85
 """Head tilt of the robot looking at the belts, radians (down)."""
 LOOK_ARM = (-0.6, 0.5, 0.0, -1.6, 0.0, 1.5, 0.0)
-"""Left arm joints of the looking posture (arms spread to the sides, out of the head
-camera's view), radians; the right arm mirrors them."""
+"""Left arm joints of the looking posture, radians; the right arm mirrors them. The hands
+stand 0.63 m high beside the belts (base ``(0.41, +-0.40)``), out of the head camera's
+view, and every skill starts and ends here: of the
+postures out of view, the one nearest the skills' own ends (0.8 s of arm travel instead
+of 1.1 s with the arms spread straight out)."""
 MIRRORED_JOINTS = (1, 2, 4, 6)
 """Arm joints whose sign flips from the left arm to the right."""
 IMAGE_SIZE = (160, 120)

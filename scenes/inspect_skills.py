@@ -68,9 +68,9 @@ def carry_box(arms: Arms, start: np.ndarray, target: np.ndarray) -> ArmResult:
     """Carry the closed box standing at ``start`` to ``target`` with both hands, then
     return the arms to the looking posture.
 
-    The arms park in the ready posture, lift the box between the palms
+    Straight from the looking posture the hands lift the box between the palms
     (:func:`skills.arm.bimanual.lift_box`, squares to the belts), put it down
-    (:func:`skills.arm.bimanual.put_box`) and spread to the looking posture.
+    (:func:`skills.arm.bimanual.put_box`) and the arms spread to the looking posture.
 
     Args:
         arms: The arm controller.
@@ -106,9 +106,9 @@ def work_lid(arms: Arms, view: CellView, opening: bool) -> ArmResult:
     """Open (``opening``) or close the lid of the inspection box the camera sees.
 
     The hinge and lip come from the box as seen (:func:`scenes.inspect_layout.box_centre`),
-    the closing angle from the lid's seen top; the arms park in the ready posture, the
-    hand approaches (:func:`approach_lid`), the lid skill swings the lid and the arms
-    spread to the looking posture.
+    the closing angle from the lid's seen top; the hand approaches straight from the
+    looking posture (:func:`approach_lid`), the lid skill swings the lid and the arms
+    spread to the looking posture again.
 
     Args:
         arms: The arm controller.
