@@ -96,9 +96,9 @@ HEAD_TILT = 0.85
 LOOK_ARM = (-0.6, 0.5, 0.0, -1.6, 0.0, 1.5, 0.0)
 """Left arm joints of the looking posture, radians; the right arm mirrors them. The hands
 stand 0.63 m high beside the belts (base ``(0.41, +-0.40)``), out of the head camera's
-view, and every skill starts and ends here: of the
-postures out of view, the one nearest the skills' own ends (0.8 s of arm travel instead
-of 1.1 s with the arms spread straight out)."""
+view, and every skill starts and ends here: of the postures out of view, the one nearest
+the skills' own ends (0.8 s of arm travel instead of 1.1 s with the arms spread straight
+out)."""
 MIRRORED_JOINTS = (1, 2, 4, 6)
 """Arm joints whose sign flips from the left arm to the right."""
 IMAGE_SIZE = (160, 120)
