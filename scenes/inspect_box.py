@@ -23,6 +23,15 @@ from scenes.inspect_layout import (
 )
 from scenes.workbench import ROBOT_POSITION
 
+LID_FRICTION_SOLREF = (0.004, 1.0)
+"""Time constant (s) and damping ratio of the lid hinge's dry friction (MuJoCo's soft
+``frictionloss`` constraint): the stiffest the 2 ms step allows."""
+LID_FRICTION_SOLIMP = (0.999, 0.9999, 0.001, 0.5, 2.0)
+"""Impedance of that friction: near 1, so the constraint hardly yields. With MuJoCo's
+defaults (0.02 s; 0.9 to 0.95) an open lid crept shut under its own weight, 0.17-0.33 rad
+in 4 s from 1.15-0.65 rad, and a few presses of the button later the contents were hidden;
+with these it creeps under 1 mrad in 4 s."""
+
 
 def add_box(worldbody: mjcf.Element, index: int) -> None:
     """Add box ``index`` (body, freejoint ``box_<index>``) parked off the belts."""
@@ -72,6 +81,8 @@ def add_box(worldbody: mjcf.Element, index: int) -> None:
         range=(0.0, 2.0),
         damping=0.05,
         frictionloss=LID_HINGE_FRICTION,
+        solreffriction=LID_FRICTION_SOLREF,
+        solimpfriction=LID_FRICTION_SOLIMP,
     )
     lid.add(
         "geom",

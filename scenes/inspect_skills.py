@@ -91,8 +91,10 @@ def carry_box(arms: Arms, start: np.ndarray, target: np.ndarray) -> ArmResult:
     )
 
 
-OPEN_ANGLE = 1.2
-"""Angle the lid skill opens a lid by, radians (the stiff hinge stops it a little short)."""
+OPEN_ANGLE = 0.9
+"""Angle the lid skill opens a lid by, radians: the hinge holds the lid where the hand
+leaves it (0.67-0.89 rad measured), where the camera sees the contents and the hand
+reaches the lid's edge from above to close it (at 1.2 rad the lid stood out of reach)."""
 CLOSE_REACH = 0.95
 """Lid angle the hand reaches the edge of from the front, radians (a lid opened to about
 1.1 rad is out of its reach from above)."""

@@ -56,13 +56,20 @@ def test_a_box_carried_to_its_belt_and_sent_on_solves_the_instance_every_action_
     assert env.act("NEXT").complete
 
 
-def test_the_carry_and_the_belts_run_bit_identically_from_the_same_reset_and_noise_seed():
+EVERY_SKILL = ("O", "C", "MOV_NOK", "NEXT", "REWIND_NOK", "RETURN_NOK")
+"""An episode of one box that runs every skill of the stage once, each checked."""
+
+
+def test_every_skill_and_the_belts_run_bit_identically_from_the_same_reset_and_noise_seed():
     runs = []
     for _ in range(2):
         physical = PhysicalEnv(InspectStage(), np.random.default_rng(0))
         physical.reset(Inspect(["nok"]))
-        physical.act("MOV_NOK")
-        runs.append(np.array(physical.stage.scene.data.qpos))
+        states = []
+        for action in EVERY_SKILL:
+            assert physical.act(action).changed, action
+            states.append(np.array(physical.stage.scene.data.qpos))
+        runs.append(np.array(states))
         physical.close()
     assert np.array_equal(runs[0], runs[1])
 
