@@ -26,7 +26,12 @@ Usage: ``MUJOCO_GL=egl python -m benchmarks.inspect_physics [--arrivals N] [--li
   a ``replay:`` line (JSON: the instance, the noise generator's state at its reset and
   the episode's actions), from which :func:`replay` repeats the episode bit for bit.
 
-Learn, held-out and random runs have noisy sensors (:mod:`robot_model.noise`).
+* **Timing** (``--timing N``): the memory-learned policy on ``N`` random belts of 3 boxes;
+  the wall and CPU (``time.process_time``) seconds of each action, perception included,
+  and the load average: on a machine shared with other jobs the CPU seconds are what an
+  idle machine's wall time would be.
+
+Learn, held-out, random and timing runs have noisy sensors (:mod:`robot_model.noise`).
 """
 
 from __future__ import annotations
@@ -34,6 +39,7 @@ from __future__ import annotations
 import argparse
 import copy
 import json
+import os
 import statistics
 import time
 from typing import Any
@@ -42,6 +48,9 @@ import mujoco
 import numpy as np
 
 from benchmarks.physics_runs import TimedEnv, held_out, learn_on_both, random_actions, wall_line
+from learner.executor import execute
+from learner.learn import learn
+from learner.options import LearnOptions
 from perception.box_inspection import CellView, read_cell
 from perception.levelled_camera import LevelledCamera
 from perception.objects import ObjectDetector
@@ -156,6 +165,35 @@ class RecordedEnv(TimedEnv):
             raise
 
 
+class CpuTimedEnv(TimedEnv):
+    """A TimedEnv that also records the CPU seconds of each action (``time.process_time``)."""
+
+    def __init__(self, noise: np.random.Generator) -> None:
+        super().__init__("inspect", noise)
+        self.cpu: list[float] = []
+
+    def act(self, action: str) -> StepResult:
+        """Time one action's CPU, skills and perception together."""
+        began = time.process_time()
+        outcome = super().act(action)
+        self.cpu.append(time.process_time() - began)
+        return outcome
+
+
+def timing(belts: int, rng: np.random.Generator) -> None:
+    """Print the wall and CPU seconds per action of the memory policy on ``belts`` random
+    belts of 3 boxes (noisy sensors), with the load average."""
+    policy = learn(Inspect, None, LearnOptions(algo="memory")).policy
+    env = CpuTimedEnv(np.random.default_rng(0))
+    for _ in range(belts):
+        execute(policy, env, Inspect.random(rng, 3, None))
+    env.close()
+    print(
+        f"timing: {wall_line(env)}; CPU per action median {statistics.median(env.cpu):.2f} s, "
+        f"max {max(env.cpu):.2f} s; load average {os.getloadavg()[0]:.1f}"
+    )
+
+
 def replay(line: str) -> None:
     """Repeat the episode of a ``replay:`` line (its JSON), printing each action; the last
     one raises again if the mismatch is still there."""
@@ -177,6 +215,7 @@ def main() -> None:
     parser.add_argument("--learn", action="store_true")
     parser.add_argument("--held-out", type=int, default=0)
     parser.add_argument("--random", type=int, default=0)
+    parser.add_argument("--timing", type=int, default=0)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--replay", help="a replay: line of a random run, to repeat")
     options = parser.parse_args()
@@ -200,6 +239,9 @@ def main() -> None:
     if options.held_out:
         sizes = [MAX_BOXES - k % MAX_BOXES for k in range(options.held_out)]
         held_out(Inspect, None, sizes, rng, make, report)
+
+    if options.timing:
+        timing(options.timing, rng)
 
     def recorded() -> RecordedEnv:
         return RecordedEnv(np.random.default_rng(options.seed))
