@@ -23,6 +23,15 @@ from scenes.inspect_layout import (
 )
 from scenes.workbench import ROBOT_POSITION
 
+LID_FRICTION_SOLREF = (0.004, 1.0)
+"""Time constant (s) and damping ratio of the lid hinge's dry friction (MuJoCo's soft
+``frictionloss`` constraint): the stiffest the 2 ms step allows."""
+LID_FRICTION_SOLIMP = (0.999, 0.9999, 0.001, 0.5, 2.0)
+"""Impedance of that friction: near 1, so the constraint hardly yields. With MuJoCo's
+defaults (0.02 s; 0.9 to 0.95) an open lid crept shut under its own weight, 0.17-0.33 rad
+in 4 s from 1.15-0.65 rad, and a few presses of the button later the contents were hidden;
+with these it creeps under 1 mrad in 4 s."""
+
 
 def add_box(worldbody: mjcf.Element, index: int) -> None:
     """Add box ``index`` (body, freejoint ``box_<index>``) parked off the belts."""
@@ -30,12 +39,14 @@ def add_box(worldbody: mjcf.Element, index: int) -> None:
     name = f"box_{index}"
     body = worldbody.add("body", name=name, pos=ROBOT_POSITION + np.array([2.0 + index, 2.0, 0.1]))
     body.add("freejoint", name=name)
+    # The side walls stand on the floor plate, so only the plate touches the rollers.
+    wall_z, wall_half = WALL / 2, half_z - WALL / 2
     walls = (
         ((0.0, 0.0, -half_z + WALL / 2), (half_x, half_y, WALL / 2)),
-        ((half_x - WALL / 2, 0.0, 0.0), (WALL / 2, half_y, half_z)),
-        ((-half_x + WALL / 2, 0.0, 0.0), (WALL / 2, half_y, half_z)),
-        ((0.0, half_y - WALL / 2, 0.0), (half_x, WALL / 2, half_z)),
-        ((0.0, -half_y + WALL / 2, 0.0), (half_x, WALL / 2, half_z)),
+        ((half_x - WALL / 2, 0.0, wall_z), (WALL / 2, half_y, wall_half)),
+        ((-half_x + WALL / 2, 0.0, wall_z), (WALL / 2, half_y, wall_half)),
+        ((0.0, half_y - WALL / 2, wall_z), (half_x, WALL / 2, wall_half)),
+        ((0.0, -half_y + WALL / 2, wall_z), (half_x, WALL / 2, wall_half)),
     )
     mass = BOX_MASS / len(walls)
     for number, (offset, size) in enumerate(walls):
@@ -70,6 +81,8 @@ def add_box(worldbody: mjcf.Element, index: int) -> None:
         range=(0.0, 2.0),
         damping=0.05,
         frictionloss=LID_HINGE_FRICTION,
+        solreffriction=LID_FRICTION_SOLREF,
+        solimpfriction=LID_FRICTION_SOLIMP,
     )
     lid.add(
         "geom",

@@ -68,9 +68,9 @@ def carry_box(arms: Arms, start: np.ndarray, target: np.ndarray) -> ArmResult:
     """Carry the closed box standing at ``start`` to ``target`` with both hands, then
     return the arms to the looking posture.
 
-    The arms park in the ready posture, lift the box between the palms
+    Straight from the looking posture the hands lift the box between the palms
     (:func:`skills.arm.bimanual.lift_box`, squares to the belts), put it down
-    (:func:`skills.arm.bimanual.put_box`) and spread to the looking posture.
+    (:func:`skills.arm.bimanual.put_box`) and the arms spread to the looking posture.
 
     Args:
         arms: The arm controller.
@@ -84,7 +84,6 @@ def carry_box(arms: Arms, start: np.ndarray, target: np.ndarray) -> ArmResult:
     start, target = np.asarray(start, dtype=float), np.asarray(target, dtype=float)
     return _in_turn(
         [
-            lambda: park(arms),
             lambda: lift_box(arms, start, 0.0, BOX_HALF),
             lambda: put_box(arms, target, 0.0),
             lambda: park(arms, posture=look_posture()),
@@ -92,8 +91,10 @@ def carry_box(arms: Arms, start: np.ndarray, target: np.ndarray) -> ArmResult:
     )
 
 
-OPEN_ANGLE = 1.2
-"""Angle the lid skill opens a lid by, radians (the stiff hinge stops it a little short)."""
+OPEN_ANGLE = 0.9
+"""Angle the lid skill opens a lid by, radians: the hinge holds the lid where the hand
+leaves it (0.67-0.89 rad measured), where the camera sees the contents and the hand
+reaches the lid's edge from above to close it (at 1.2 rad the lid stood out of reach)."""
 CLOSE_REACH = 0.95
 """Lid angle the hand reaches the edge of from the front, radians (a lid opened to about
 1.1 rad is out of its reach from above)."""
@@ -107,9 +108,9 @@ def work_lid(arms: Arms, view: CellView, opening: bool) -> ArmResult:
     """Open (``opening``) or close the lid of the inspection box the camera sees.
 
     The hinge and lip come from the box as seen (:func:`scenes.inspect_layout.box_centre`),
-    the closing angle from the lid's seen top; the arms park in the ready posture, the
-    hand approaches (:func:`approach_lid`), the lid skill swings the lid and the arms
-    spread to the looking posture.
+    the closing angle from the lid's seen top; the hand approaches straight from the
+    looking posture (:func:`approach_lid`), the lid skill swings the lid and the arms
+    spread to the looking posture again.
 
     Args:
         arms: The arm controller.
@@ -128,7 +129,6 @@ def work_lid(arms: Arms, view: CellView, opening: bool) -> ArmResult:
         swing = partial(_close, arms, hinge, lip, angle)
     return _in_turn(
         [
-            lambda: park(arms),
             lambda: approach_lid(arms, lip, LID_SIDE),
             swing,
             lambda: park(arms, posture=look_posture()),
