@@ -53,8 +53,12 @@ CELL_WIDTH = 0.04
 CELL_HEIGHT = 0.05
 """Height of a board cell, metres."""
 RIGHT_COLUMN_Y = -0.12
-"""Base-frame y of the least significant column's centre at reset, metres: the right hand
-writes from y = -0.12 to +0.16 on this board."""
+"""Base-frame y of the least significant column's centre at reset, metres."""
+LEFT_REACH_Y = 0.16
+"""Base-frame y of the left-most column centre the marker hand reaches from its stance, m."""
+MAX_SUM_DIGITS = round((LEFT_REACH_Y - RIGHT_COLUMN_Y) / CELL_WIDTH)
+"""Most digits of a sum the board holds within reach (7: the hand rests at every column
+from the least significant one to the one left of the sum; addends of up to 6 bits)."""
 CARRY_ROW, ADDEND1_ROW, ADDEND2_ROW, RESULT_ROW = range(4)
 """The board's rows, top to bottom."""
 REST_STANDOFF = 0.06

@@ -37,12 +37,13 @@ from scenes.binary_add import (
     CARRY_ROW,
     ERASER_SIDE,
     MARKER_SIDE,
+    MAX_SUM_DIGITS,
     RESULT_ROW,
     VIDEO_CAMERA,
     BinaryAddScene,
     resting_target,
 )
-from scenes.errors import NoFocusActionsError
+from scenes.errors import BeyondSceneError, NoFocusActionsError
 from scenes.ink_board import ERASER_TOOL_LENGTH, MARKER_TOOL_LENGTH
 from scenes.stage import Percept
 from skills.arm.ik import SIDES
@@ -110,8 +111,27 @@ class BinaryAddStage:
             reader.renderer.close()
         self._scenes.clear()
 
+    def check(self, world: BinaryAdd) -> None:
+        """Check that the board holds ``world``'s sum within the marker hand's reach.
+
+        Raises:
+            BeyondSceneError: If the sum has more than :data:`MAX_SUM_DIGITS` digits.
+        """
+        digits = len(world.sum_digits)
+        if digits > MAX_SUM_DIGITS:
+            raise BeyondSceneError(
+                f"binary_add sums of {digits} digits ({world.bits}-bit addends) are beyond "
+                f"the MuJoCo whiteboard (the marker hand reaches {MAX_SUM_DIGITS} digit "
+                f"columns from its stance); valid: sums of 1 to {MAX_SUM_DIGITS} digits"
+            )
+
     def reset(self, world: BinaryAdd) -> None:
-        """Set the board of ``world`` up with a fresh sheet and the robot ready."""
+        """Set the board of ``world`` up with a fresh sheet and the robot ready.
+
+        Raises:
+            BeyondSceneError: If the sum is wider than the hand reaches.
+        """
+        self.check(world)
         start = world.start()
         if start.width not in self._scenes:
             scene = BinaryAddScene(start.width)

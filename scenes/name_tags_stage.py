@@ -38,7 +38,7 @@ from perception.levelled_camera import Capture, LevelledCamera
 from perception.objects import ObjectDetector, SeenObject
 from perception.rfid import RfidReader
 from robot_model.tiles import tile_centre
-from scenes.errors import NoFocusActionsError
+from scenes.errors import BeyondSceneError, NoFocusActionsError
 from scenes.name_tags import (
     FACING_Y,
     PLACE_SPACING,
@@ -91,6 +91,8 @@ PUT_BUDGET = 6.0
 """Simulated-time budget of putting a tag down, seconds."""
 VIEW_SPAN = 0.45
 """Farthest place from the facing one, along the row, the head camera sees whole, metres."""
+MAX_TAGS = 1 + int(VIEW_SPAN / PLACE_SPACING)
+"""Longest row the robot perceives whole from every station (7 tags)."""
 CLOSING_YAW = np.pi / 2
 """Direction the fingers close along on a tag lying on its place, radians about the base's
 +z: along the row, across the tag's narrow width (on its long faces; held by its two small
@@ -143,8 +145,26 @@ class NameTagsStage:
             detector.close()
         self._scenes.clear()
 
+    def check(self, world: NameTags) -> None:
+        """Check that the head camera sees ``world``'s whole row from every station.
+
+        Raises:
+            BeyondSceneError: If the row has more than :data:`MAX_TAGS` tags.
+        """
+        if world.size() > MAX_TAGS:
+            raise BeyondSceneError(
+                f"name_tags rows of {world.size()} tags are beyond the MuJoCo table (the "
+                f"head camera sees places up to {VIEW_SPAN} m along the row from the "
+                f"facing one); valid: 2 to {MAX_TAGS} tags"
+            )
+
     def reset(self, world: NameTags) -> None:
-        """Set the tags on their start places and the robot at station 0, hands empty."""
+        """Set the tags on their start places and the robot at station 0, hands empty.
+
+        Raises:
+            BeyondSceneError: If the row is longer than the robot perceives whole.
+        """
+        self.check(world)
         key = tuple(sorted(world.names))
         if key not in self._scenes:
             scene = NameTagsScene(key)

@@ -3,6 +3,7 @@
 import pytest
 
 from scenes.binary_add_stage import Refusal
+from scenes.errors import BeyondSceneError
 from scenes.registry import make_env
 from skills.result import SkillStatus
 from tests.physics_checks import trajectory
@@ -46,3 +47,11 @@ def test_an_episode_run_twice_is_bit_identical_in_the_same_and_in_a_new_stage(en
     other = make_env("binary_add")
     assert trajectory(other, world, actions) == once
     other.close()
+
+
+def test_a_sum_wider_than_the_marker_hand_reaches_is_refused_before_any_physics(env):
+    env.check(BinaryAdd("111111", "000001"))  # 7 digits: the widest the board holds
+    with pytest.raises(BeyondSceneError, match=r"sums of 8 digits .* valid: sums of 1 to 7"):
+        env.check(BinaryAdd("1111111", "0000001"))
+    with pytest.raises(BeyondSceneError, match="sums of 19 digits"):
+        env.reset(BinaryAdd("1" * 18, "1" * 18))
