@@ -79,5 +79,5 @@ def test_a_row_of_five_or_seven_tags_is_seen_whole_beside_the_robots_blue_wrists
 def test_a_row_longer_than_the_head_camera_sees_whole_is_refused_before_any_physics(env):
     names = ["Hal", "Gus", "Fay", "Eve", "Dan", "Cal", "Bob", "Ann"]
     env.check(NameTags(names[1:]))
-    with pytest.raises(BeyondSceneError, match="rows of 8 tags .* valid: 2 to 7 tags"):
+    with pytest.raises(BeyondSceneError, match=r"rows of 8 tags .* valid: 2 to 7 tags"):
         env.reset(NameTags(names))
