@@ -2,7 +2,7 @@
 
 Usage: ``MUJOCO_GL=egl python -m benchmarks.binary_add_physics [--learn]
 [--held-out N] [--random N] [--variants compound,carry] [--algos memory,reversing]
-[--seed S]``.
+[--seed S] [--noise on|off]``.
 
 * ``--learn``: learns with ``memory`` and ``reversing`` on both backends for each variant
   and prints whether policy, physical actions and episodes agree, and the wall time.
@@ -13,14 +13,18 @@ Usage: ``MUJOCO_GL=egl python -m benchmarks.binary_add_physics [--learn]
   of 1 to 6 bits, a new sum every 20 actions; counts perception mismatches (the run
   carries on after one with a new sum).
 
-Every part prints the wall time per physical action (perception included; median and
-90th percentile), the simulated seconds per written digit or carry mark, how many were
-written and read back as predicted, and the recogniser's smallest margin per symbol.
+The robot's sensors are noisy (:mod:`robot_model.noise`, as in ``deictic learn --backend
+mujoco``) unless ``--noise off``. Every part prints the wall time per physical action
+(perception included; median and 90th percentile), the simulated seconds per written
+digit or carry mark, how many were written and read back as predicted, the recogniser's
+smallest margin per symbol, and the CPU seconds of the process since the part's env was
+made.
 """
 
 from __future__ import annotations
 
 import argparse
+import functools
 import statistics
 import time
 
@@ -34,8 +38,10 @@ from worlds.env import StepResult
 class WritingEnv(TimedEnv):
     """A timed PhysicalEnv that also counts the digits and carry marks written."""
 
-    def __init__(self) -> None:
-        super().__init__("binary_add")
+    def __init__(self, noise: np.random.Generator | None = None) -> None:
+        super().__init__("binary_add", noise)
+        self.cpu_began = time.process_time()
+        """Process CPU seconds when the env was made."""
         self.write_seconds: list[float] = []
         self.written = 0
         """Digits and carry marks written and read back as predicted."""
@@ -63,7 +69,8 @@ def report(env: WritingEnv) -> None:
     print(
         f"  {wall_line(env)}; simulated per written symbol median {digit:.2f} s; "
         f"{env.written} digits and carry marks written and read back; smallest margins "
-        f"{ {symbol: round(margin, 3) for symbol, margin in env.stage.margins.items()} }",
+        f"{ {symbol: round(margin, 3) for symbol, margin in env.stage.margins.items()} }; "
+        f"CPU {time.process_time() - env.cpu_began:.0f} s",
         flush=True,
     )
 
@@ -77,20 +84,23 @@ def main() -> None:
     parser.add_argument("--variants", default="compound,carry")
     parser.add_argument("--algos", default="memory,reversing", help="learners of --learn")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--noise", choices=("on", "off"), default="on")
     args = parser.parse_args()
     rng = np.random.default_rng(args.seed)
+    noise = np.random.default_rng(args.seed + 1) if args.noise == "on" else None
+    make = functools.partial(WritingEnv, noise)
     variants = args.variants.split(",")
     began = time.perf_counter()
     if args.learn:
         for variant in variants:
-            learn_on_both(BinaryAdd, variant, WritingEnv, report, tuple(args.algos.split(",")))
+            learn_on_both(BinaryAdd, variant, make, report, tuple(args.algos.split(",")))
     if args.held_out:
         for variant in variants:
             sizes = [5 + index % 2 for index in range(args.held_out)]
-            held_out(BinaryAdd, variant, sizes, rng, WritingEnv, report)
+            held_out(BinaryAdd, variant, sizes, rng, make, report)
     if args.random:
         for variant in variants:
-            random_actions(BinaryAdd, variant, args.random, (1, 6), rng, WritingEnv, report)
+            random_actions(BinaryAdd, variant, args.random, (1, 6), rng, make, report)
     print(f"total wall {time.perf_counter() - began:.0f} s")
 
 

@@ -1,7 +1,7 @@
 """name_tags on the MuJoCo backend: learning, held-out rows, random actions.
 
 Usage: ``MUJOCO_GL=egl python -m benchmarks.name_tags_physics [--learn] [--held-out N]
-[--random N] [--seed S]``.
+[--random N] [--seed S] [--noise on|off]``.
 
 * ``--learn``: learns with ``memory`` and ``reversing`` on both backends and prints
   whether policy, physical actions and episodes agree, and the wall time.
@@ -10,12 +10,15 @@ Usage: ``MUJOCO_GL=egl python -m benchmarks.name_tags_physics [--learn] [--held-
 * ``--random N``: ``N`` random actions on random rows of 2 to 7 tags, a new row every 20
   actions; counts perception mismatches (the run carries on with a new row).
 
-Every part prints the wall time per physical action (perception included).
+The robot's sensors are noisy (:mod:`robot_model.noise`, as in ``deictic learn --backend
+mujoco``) unless ``--noise off``. Every part prints the wall time per physical action
+(perception included) and the CPU seconds of the process since the part's env was made.
 """
 
 from __future__ import annotations
 
 import argparse
+import functools
 import time
 
 import numpy as np
@@ -24,14 +27,18 @@ from benchmarks.physics_runs import TimedEnv, held_out, learn_on_both, random_ac
 from worlds.name_tags import NameTags
 
 
-def make() -> TimedEnv:
-    """A timed env on a new name-tags stage."""
-    return TimedEnv("name_tags")
+class CpuTimedEnv(TimedEnv):
+    """A timed env on a new name-tags stage that notes the process CPU time it was made at."""
+
+    def __init__(self, noise: np.random.Generator | None = None) -> None:
+        super().__init__("name_tags", noise)
+        self.cpu_began = time.process_time()
+        """Process CPU seconds when the env was made."""
 
 
-def report(env: TimedEnv) -> None:
-    """Print the wall times."""
-    print(f"  {wall_line(env)}", flush=True)
+def report(env: CpuTimedEnv) -> None:
+    """Print the wall times and the CPU seconds since the env was made."""
+    print(f"  {wall_line(env)}; CPU {time.process_time() - env.cpu_began:.0f} s", flush=True)
 
 
 def main() -> None:
@@ -41,8 +48,11 @@ def main() -> None:
     parser.add_argument("--held-out", type=int, default=0)
     parser.add_argument("--random", type=int, default=0)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--noise", choices=("on", "off"), default="on")
     args = parser.parse_args()
     rng = np.random.default_rng(args.seed)
+    noise = np.random.default_rng(args.seed + 1) if args.noise == "on" else None
+    make = functools.partial(CpuTimedEnv, noise)
     began = time.perf_counter()
     if args.learn:
         learn_on_both(NameTags, None, make, report)

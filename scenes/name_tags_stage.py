@@ -97,6 +97,9 @@ CLOSING_YAW = np.pi / 2
 """Direction the fingers close along on a tag lying on its place, radians about the base's
 +z: along the row, across the tag's narrow width (on its long faces; held by its two small
 ends it pivoted between the fingertips and came loose while carried)."""
+SCENES_KEPT = 4
+"""Compiled scenes (with their renderers, about 160 MB each) kept for reuse; the least
+recently used one is closed when another set of names needs a scene."""
 SIDES = {"L": "left", "R": "right"}
 
 
@@ -166,7 +169,11 @@ class NameTagsStage:
         """
         self.check(world)
         key = tuple(sorted(world.names))
-        if key not in self._scenes:
+        if key in self._scenes:
+            self._scenes[key] = self._scenes.pop(key)  # the most recently used comes last
+        else:
+            if len(self._scenes) >= SCENES_KEPT:
+                self._scenes.pop(next(iter(self._scenes)))[1].close()
             scene = NameTagsScene(key)
             camera = LevelledCamera(scene.model, scene.prefix, "head_rgbd", *PERCEPTION_IMAGE_SIZE)
             region = work_region(scene.places)

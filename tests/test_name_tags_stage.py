@@ -3,8 +3,8 @@
 import pytest
 
 from scenes.errors import BeyondSceneError
-from scenes.name_tags_stage import Refusal
-from scenes.registry import make_env
+from scenes.name_tags_stage import SCENES_KEPT, Refusal
+from scenes.registry import make_env, make_stage
 from skills.arm.grasp_assist import TOUCH_THRESHOLD
 from skills.result import SkillStatus
 from tests.physics_checks import trajectory
@@ -81,3 +81,17 @@ def test_a_row_longer_than_the_head_camera_sees_whole_is_refused_before_any_phys
     env.check(NameTags(names[1:]))
     with pytest.raises(BeyondSceneError, match=r"rows of 8 tags .* valid: 2 to 7 tags"):
         env.reset(NameTags(names))
+
+
+def test_a_stage_keeps_a_few_scenes_and_rebuilds_one_it_closed_as_it_was():
+    stage = make_stage("name_tags")
+    rows = [NameTags([first, "Zed"]) for first in ("Ann", "Bob", "Cal", "Dan", "Eve")]
+    try:
+        for world in rows:
+            stage.reset(world)
+            assert stage.perceive().config == world.start()
+        assert len(stage._scenes) == SCENES_KEPT
+        stage.reset(rows[0])  # its scene was closed: built afresh
+        assert stage.perceive().config == rows[0].start()
+    finally:
+        stage.close()
