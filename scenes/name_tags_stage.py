@@ -38,7 +38,7 @@ from perception.levelled_camera import Capture, LevelledCamera
 from perception.objects import ObjectDetector, SeenObject
 from perception.rfid import RfidReader
 from robot_model.tiles import tile_centre
-from scenes.errors import NoFocusActionsError
+from scenes.errors import BeyondSceneError, NoFocusActionsError
 from scenes.name_tags import (
     FACING_Y,
     PLACE_SPACING,
@@ -91,10 +91,15 @@ PUT_BUDGET = 6.0
 """Simulated-time budget of putting a tag down, seconds."""
 VIEW_SPAN = 0.45
 """Farthest place from the facing one, along the row, the head camera sees whole, metres."""
+MAX_TAGS = 1 + int(VIEW_SPAN / PLACE_SPACING)
+"""Longest row the robot perceives whole from every station (7 tags)."""
 CLOSING_YAW = np.pi / 2
 """Direction the fingers close along on a tag lying on its place, radians about the base's
 +z: along the row, across the tag's narrow width (on its long faces; held by its two small
 ends it pivoted between the fingertips and came loose while carried)."""
+SCENES_KEPT = 4
+"""Compiled scenes (with their renderers, about 160 MB each) kept for reuse; the least
+recently used one is closed when another set of names needs a scene."""
 SIDES = {"L": "left", "R": "right"}
 
 
@@ -143,10 +148,32 @@ class NameTagsStage:
             detector.close()
         self._scenes.clear()
 
+    def check(self, world: NameTags) -> None:
+        """Check that the head camera sees ``world``'s whole row from every station.
+
+        Raises:
+            BeyondSceneError: If the row has more than :data:`MAX_TAGS` tags.
+        """
+        if world.size() > MAX_TAGS:
+            raise BeyondSceneError(
+                f"name_tags rows of {world.size()} tags are beyond the MuJoCo table (the "
+                f"head camera sees places up to {VIEW_SPAN} m along the row from the "
+                f"facing one); valid: 2 to {MAX_TAGS} tags"
+            )
+
     def reset(self, world: NameTags) -> None:
-        """Set the tags on their start places and the robot at station 0, hands empty."""
+        """Set the tags on their start places and the robot at station 0, hands empty.
+
+        Raises:
+            BeyondSceneError: If the row is longer than the robot perceives whole.
+        """
+        self.check(world)
         key = tuple(sorted(world.names))
-        if key not in self._scenes:
+        if key in self._scenes:
+            self._scenes[key] = self._scenes.pop(key)  # the most recently used comes last
+        else:
+            if len(self._scenes) >= SCENES_KEPT:
+                self._scenes.pop(next(iter(self._scenes)))[1].close()
             scene = NameTagsScene(key)
             camera = LevelledCamera(scene.model, scene.prefix, "head_rgbd", *PERCEPTION_IMAGE_SIZE)
             region = work_region(scene.places)

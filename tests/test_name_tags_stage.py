@@ -2,8 +2,9 @@
 
 import pytest
 
-from scenes.name_tags_stage import Refusal
-from scenes.registry import make_env
+from scenes.errors import BeyondSceneError
+from scenes.name_tags_stage import SCENES_KEPT, Refusal
+from scenes.registry import make_env, make_stage
 from skills.arm.grasp_assist import TOUCH_THRESHOLD
 from skills.result import SkillStatus
 from tests.physics_checks import trajectory
@@ -73,3 +74,24 @@ def test_a_row_of_five_or_seven_tags_is_seen_whole_beside_the_robots_blue_wrists
     world = NameTags(["Gus", "Fay", "Eve", "Dan", "Cal", "Bob", "Ann"][:count])
     env.reset(world)
     assert env.stage.perceive().config.table == tuple(world.names)
+
+
+def test_a_row_longer_than_the_head_camera_sees_whole_is_refused_before_any_physics(env):
+    names = ["Hal", "Gus", "Fay", "Eve", "Dan", "Cal", "Bob", "Ann"]
+    env.check(NameTags(names[1:]))
+    with pytest.raises(BeyondSceneError, match=r"rows of 8 tags .* valid: 2 to 7 tags"):
+        env.reset(NameTags(names))
+
+
+def test_a_stage_keeps_a_few_scenes_and_rebuilds_one_it_closed_as_it_was():
+    stage = make_stage("name_tags")
+    rows = [NameTags([first, "Zed"]) for first in ("Ann", "Bob", "Cal", "Dan", "Eve")]
+    try:
+        for world in rows:
+            stage.reset(world)
+            assert stage.perceive().config == world.start()
+        assert len(stage._scenes) == SCENES_KEPT
+        stage.reset(rows[0])  # its scene was closed: built afresh
+        assert stage.perceive().config == rows[0].start()
+    finally:
+        stage.close()
