@@ -129,7 +129,9 @@ class GreenBoxStage:
             hand_reader = f"{ROBOT_PREFIX}{WORK_SIDE}_hand_rfid_reader"
             perception = AislePerception(
                 model,
-                ObjectDetector(camera, LEGEND, faced_region()),
+                # each run of one colour is its own region: a colour that recurs higher
+                # up the stack (R, Y, R) is several runs, not one object
+                ObjectDetector(camera, LEGEND, faced_region(), one_per_colour=False),
                 RfidReader(model, base_reader, PLACE_TAG_RANGE, PLACE_TAG_PREFIX),
                 RfidReader(model, hand_reader, HAND_TAG_RANGE),
                 scene.load_cells(),

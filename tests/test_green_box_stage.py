@@ -78,3 +78,8 @@ def test_the_left_hand_closes_just_above_zero_on_a_square_box():
     assert closing_yaw(-0.05) == pytest.approx(0.01)
     assert closing_yaw(0.2) == pytest.approx(0.2)
     assert closing_yaw(-0.4) == pytest.approx(-0.4 + np.pi / 2)
+
+
+def test_a_colour_that_recurs_higher_up_a_stack_is_read_run_by_run(env):
+    env.reset(GreenBox(["RYRRG", "", "", "", ""], 5))  # PhysicalEnv checks the reset
+    assert env.state().pallets[0] == "RYRRG"
