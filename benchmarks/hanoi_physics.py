@@ -2,10 +2,12 @@
 perception error, and the wall time of a move against a raw ``mj_step`` replay.
 
 Usage: ``MUJOCO_GL=egl python -m benchmarks.hanoi_physics [--actions 2000] [--held-out 4,5]
-[--replay K] [--seed 0]``.
+[--replay K] [--seed 0] [--noise off]``. The robot's sensors are noisy
+(:mod:`robot_model.noise`) in the random moves and the held-out runs; ``--noise off``:
+ideal sensors. Each part prints its wall and CPU seconds and the load average.
 
 * ``--actions N``: N uniformly random moves (``MLR`` ... ``MFR``, legal and refused
-  mixed) on instances of 1 to 4 boxes (a new one every 20 moves or at a failure), each
+  mixed) on instances of 1 to 5 boxes (a new one every 20 moves or at a failure), each
   cross-checked by :class:`~scenes.physical_env.PhysicalEnv`
   (:func:`benchmarks.physics_runs.random_actions`); prints the mismatches, the wall time
   per move (perception included; of all moves and of those that changed the world, as a
@@ -22,7 +24,10 @@ Usage: ``MUJOCO_GL=egl python -m benchmarks.hanoi_physics [--actions 2000] [--he
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
+import time
+from collections.abc import Callable
 
 import numpy as np
 
@@ -116,6 +121,17 @@ def replay_ratio(count: int, rng: np.random.Generator) -> None:
     print(replay_line(ratios, "legal moves"), flush=True)
 
 
+def timed(part: str, run: Callable[[], None]) -> None:
+    """Run one part of the benchmark and print its wall and CPU seconds and the load."""
+    began, cpu = time.perf_counter(), time.process_time()
+    run()
+    print(
+        f"{part}: {time.perf_counter() - began:.0f} s wall, {time.process_time() - cpu:.0f} s "
+        f"CPU, load average {os.getloadavg()[0]:.1f} at the end",
+        flush=True,
+    )
+
+
 def main() -> None:
     """Run and print the figures."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -123,14 +139,19 @@ def main() -> None:
     parser.add_argument("--held-out", default="", help="numbers of boxes, comma-separated")
     parser.add_argument("--replay", type=int, default=0)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--noise", choices=("on", "off"), default="on")
     args = parser.parse_args()
     rng = np.random.default_rng(args.seed)
-    make = lambda: TimedEnv("hanoi")  # noqa: E731 - the benchmarks' env factory
+    noise = np.random.default_rng(args.seed + 1) if args.noise == "on" else None
+    make = lambda: TimedEnv("hanoi", noise)  # noqa: E731 - the benchmarks' env factory
     if args.held_out:
         sizes = [int(boxes) for boxes in args.held_out.split(",")]
-        held_out(Hanoi, None, sizes, rng, make, lambda env: print(wall_line(env)))
+        timed(
+            "held-out",
+            lambda: held_out(Hanoi, None, sizes, rng, make, lambda env: print(wall_line(env))),
+        )
     if args.replay:
-        replay_ratio(args.replay, rng)
+        timed("replay", lambda: replay_ratio(args.replay, rng))
     if args.actions:
         errors: Errors = []
 
@@ -139,15 +160,18 @@ def main() -> None:
             if len(env.seconds) % PROGRESS_EVERY == 0:
                 print_moves(env, errors)
 
-        random_actions(
-            Hanoi,
-            None,
-            args.actions,
-            SIZES,
-            rng,
-            make,
-            lambda env: print_moves(env, errors),
-            measure=measure,
+        timed(
+            "random moves",
+            lambda: random_actions(
+                Hanoi,
+                None,
+                args.actions,
+                SIZES,
+                rng,
+                make,
+                lambda env: print_moves(env, errors),
+                measure=measure,
+            ),
         )
 
 

@@ -48,9 +48,9 @@ from skills.base.turn import TurnInPlace
 from skills.result import SkillResult, SkillStatus, combined, refused_as, refused_for
 from worlds.hanoi import PALLETS, Hanoi, HanoiConfig, move_blocker, move_pallets
 
-MAX_BOXES = 4
-"""Most boxes staged: with five, the 50 mm box slipped from the hand on its way to the
-empty pallet (``object lost``), so the fifth size is built but not staged."""
+MAX_BOXES = len(EDGES)
+"""Most boxes staged: one of each size the warehouse builds (the 50 mm box, the widest,
+opens each finger 37 mm of the 40 mm the gripper allows)."""
 TURN_SETTLED = 0.02
 """Heading error under which the robot already faces a pallet (no turn), radians."""
 
@@ -102,8 +102,8 @@ class HanoiStage:
         """
         if world.boxes > MAX_BOXES:
             raise BeyondSceneError(
-                f"hanoi with {world.boxes} boxes is beyond the MuJoCo warehouse (the "
-                f"largest box slips from the hand); valid: 1 to {MAX_BOXES} boxes"
+                f"hanoi with {world.boxes} boxes is beyond the MuJoCo warehouse (it builds "
+                f"boxes of {len(EDGES)} sizes); valid: 1 to {MAX_BOXES} boxes"
             )
 
     def reset(self, world: Hanoi) -> None:

@@ -56,9 +56,10 @@ def test_moves_from_an_empty_pallet_or_onto_a_smaller_box_are_refused_and_nothin
     np.testing.assert_array_equal(_box_positions(stage), before)
 
 
-def test_more_than_four_boxes_are_beyond_the_scene(env):
-    with pytest.raises(BeyondSceneError, match="valid: 1 to 4 boxes"):
-        env.check(Hanoi(5))
+def test_more_than_five_boxes_are_beyond_the_scene(env):
+    env.check(Hanoi(5))
+    with pytest.raises(BeyondSceneError, match="valid: 1 to 5 boxes"):
+        env.check(Hanoi(6))
 
 
 def test_the_same_move_from_the_same_start_gives_bit_identical_trajectories(env):
