@@ -74,3 +74,18 @@ def test_the_same_move_from_the_same_start_gives_bit_identical_trajectories(env)
         trajectories.append(np.array(recorded))
     assert trajectories[0].shape == trajectories[1].shape
     np.testing.assert_array_equal(trajectories[0], trajectories[1])
+
+
+def test_the_widest_box_is_carried_one_handed_from_source_onto_the_empty_destination(env):
+    env.reset(Hanoi(5))
+    stage = env.stage
+    widest = len(EDGES) - 1
+    others = tuple(range(widest - 1, -1, -1))
+    stage.scene.reset([(widest,), others, ()], DESTINATION)  # the 50 mm box alone on Source
+    stage.record, stage._sighting = [(widest,), others, ()], None
+    assert stage.act("MRF").done  # from the right (Source) onto the faced Destination
+    assert stage.perceive().config == HanoiConfig(((), (4, 3, 2, 1), (5,)), DESTINATION)
+    box = stage.scene.data.body(box_name(widest)).xpos
+    np.testing.assert_allclose(
+        box, [*pallet_xy(DESTINATION), DECK_TOP + EDGES[widest] / 2], atol=0.01
+    )
