@@ -1,8 +1,8 @@
 """green_box on the MuJoCo backend: random actions cross-checked, wall time, perception error.
 
 Usage: ``MUJOCO_GL=egl python -m benchmarks.green_box_physics [--actions 2000] [--seed 0]
-[--max-size 8] [--noise off]``. Draws random instances (2 to ``--max-size`` boxes, 5
-colours) and performs uniformly random actions of the world (``NXT``, ``U``, ``G``,
+[--max-size 8] [--noise off] [--replay K]``. Draws random instances (2 to ``--max-size``
+boxes, 5 colours) and performs uniformly random actions of the world (``NXT``, ``U``, ``G``,
 ``PP``, ``PS``: legal and illegal mixed) on the physics backend with the robot's sensors
 noisy (:mod:`robot_model.noise`; ``--noise off``: ideal sensors), every one cross-checked
 by :class:`~scenes.physical_env.PhysicalEnv`, until ``--actions`` physical actions are
@@ -12,7 +12,10 @@ actions (legal, refused), mismatches, wall and CPU seconds, wall time per physic
 (perception included: median, 90th percentile; of all and of those that changed the
 world, as a refused action moves nothing) and the error of the camera's top box of
 the faced stack against the simulator's pose (ground truth, read here only): horizontal
-position, height of the top, yaw (median and max).
+position, height of the top, yaw (median and max). ``--replay K``: first, for K actions
+that were done (``G`` or ``NXT`` from a random start), the ratio of the action's wall and
+CPU time (skills, IK, perception) to a raw ``mj_step`` replay of the same actuator
+commands (:func:`benchmarks.physics_runs.replay_ratios`).
 """
 
 from __future__ import annotations
@@ -24,6 +27,7 @@ import time
 
 import numpy as np
 
+from benchmarks.physics_runs import replay_line, replay_ratios
 from robot_model.home import ROBOT_PREFIX
 from scenes.errors import SceneError
 from scenes.green_box_scene import BOX_EDGE, box_name
@@ -83,6 +87,19 @@ def print_figures(
         )
 
 
+def replay_ratio(count: int, max_size: int, rng: np.random.Generator) -> None:
+    """Print the ratios of done actions' wall and CPU time to a raw ``mj_step`` replay."""
+
+    def draw() -> tuple[GreenBox, str]:
+        instance = GreenBox.random(rng, int(rng.integers(2, max_size + 1)))
+        return instance, ("G", "NXT")[int(rng.integers(2))]
+
+    stage = GreenBoxStage()
+    ratios = replay_ratios(stage, draw, count)
+    stage.close()
+    print(replay_line(ratios, "done actions"), flush=True)
+
+
 def main() -> None:
     """Run and print the figures."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -90,8 +107,11 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--max-size", type=int, default=8)
     parser.add_argument("--noise", choices=("on", "off"), default="on")
+    parser.add_argument("--replay", type=int, default=0)
     args = parser.parse_args()
     rng = np.random.default_rng(args.seed)
+    if args.replay:
+        replay_ratio(args.replay, args.max_size, rng)
     noise = np.random.default_rng(args.seed + 1) if args.noise == "on" else None
     env = PhysicalEnv(GreenBoxStage(), noise)
     seconds: list[float] = []
