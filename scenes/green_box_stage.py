@@ -24,6 +24,7 @@ own rules over the perceived configuration; nothing moves.
 from __future__ import annotations
 
 import enum
+from collections import OrderedDict
 from collections.abc import Callable, Mapping
 from types import MappingProxyType
 from typing import ClassVar
@@ -66,6 +67,10 @@ SQUARING_YAW = 0.15
 """Largest yaw below zero the closing fingers square up, radians."""
 MOVE_BUDGET = 8.0
 """Simulated-time budget of a grasp or a put, seconds."""
+SCENES_KEPT = 8
+"""Most compiled scenes (start arrangements) kept for later resets, the least recently
+used freed first: each holds a model and a rendering context, and random instances are
+all different (a run of 1,250 random actions kept 15 GB of them)."""
 
 
 class Refusal(enum.Enum):
@@ -105,7 +110,9 @@ class GreenBoxStage:
         self.row: list[str] = []
         self.focus_place = 0
         self._sighting: AisleSighting | None = None
-        self._built: dict[tuple[str, ...], tuple[GreenBoxScene, AislePerception]] = {}
+        self._built: OrderedDict[tuple[str, ...], tuple[GreenBoxScene, AislePerception]] = (
+            OrderedDict()
+        )
         self.observer: Callable[[mujoco.MjData], None] | None = None
         """Called after every control period of a skill (videos record through it)."""
 
@@ -119,9 +126,12 @@ class GreenBoxStage:
     def reset(self, world: GreenBox) -> None:
         """Set the boxes out on ``world``'s pallets, the robot at the first stack.
 
-        A scene is built once per start arrangement and reset afterwards.
+        A scene is built once per start arrangement and reset afterwards (the
+        :data:`SCENES_KEPT` most recently used are kept).
         """
         if world.pallets not in self._built:
+            if len(self._built) >= SCENES_KEPT:
+                self._built.popitem(last=False)[1][1].close()
             scene = GreenBoxScene(world.pallets)
             model = scene.model
             camera = LevelledCamera(model, ROBOT_PREFIX, "head_rgbd", *IMAGE_SIZE)
@@ -140,6 +150,7 @@ class GreenBoxStage:
                 BOX_EDGE,
             )
             self._built[world.pallets] = (scene, perception)
+        self._built.move_to_end(world.pallets)
         self.scene, self.perception = self._built[world.pallets]
         start = world.start()
         self.scene.reset(start.robot)

@@ -1,11 +1,13 @@
 """The green-box stage: the aisle perceived, refusals that move nothing, mental focus,
 drives and one-handed moves as the world predicts, bit-identical trajectories."""
 
+import itertools
+
 import numpy as np
 import pytest
 
 from scenes.green_box_scene import BOX_EDGE, DECK_TOP, box_name, pallet_xy
-from scenes.green_box_stage import GreenBoxStage, Refusal, closing_yaw
+from scenes.green_box_stage import SCENES_KEPT, GreenBoxStage, Refusal, closing_yaw
 from scenes.physical_env import PhysicalEnv
 from skills.result import SkillStatus
 from worlds.green_box import GreenBox, GreenBoxConfig
@@ -83,3 +85,18 @@ def test_the_left_hand_closes_just_above_zero_on_a_square_box():
 def test_a_colour_that_recurs_higher_up_a_stack_is_read_run_by_run(env):
     env.reset(GreenBox(["RYRRG", "", "", "", ""], 5))  # PhysicalEnv checks the reset
     assert env.state().pallets[0] == "RYRRG"
+
+
+def test_the_stage_keeps_only_the_most_recently_used_scenes():
+    stage = GreenBoxStage()
+    try:
+        tops = list(itertools.product("RBY", repeat=2))[: SCENES_KEPT + 1]
+        worlds = [GreenBox(["G" + "".join(top), "", ""], 5) for top in tops]
+        for world in worlds:
+            stage.reset(world)
+        assert len(stage._built) == SCENES_KEPT
+        assert worlds[0].pallets not in stage._built  # the least recently used was freed
+        stage.reset(worlds[-1])
+        assert stage.perceive().config.pallets == worlds[-1].pallets
+    finally:
+        stage.close()
