@@ -56,9 +56,10 @@ def test_moves_from_an_empty_pallet_or_onto_a_smaller_box_are_refused_and_nothin
     np.testing.assert_array_equal(_box_positions(stage), before)
 
 
-def test_more_than_four_boxes_are_beyond_the_scene(env):
-    with pytest.raises(BeyondSceneError, match="valid: 1 to 4 boxes"):
-        env.check(Hanoi(5))
+def test_more_than_five_boxes_are_beyond_the_scene(env):
+    env.check(Hanoi(5))
+    with pytest.raises(BeyondSceneError, match="valid: 1 to 5 boxes"):
+        env.check(Hanoi(6))
 
 
 def test_the_same_move_from_the_same_start_gives_bit_identical_trajectories(env):
@@ -73,3 +74,18 @@ def test_the_same_move_from_the_same_start_gives_bit_identical_trajectories(env)
         trajectories.append(np.array(recorded))
     assert trajectories[0].shape == trajectories[1].shape
     np.testing.assert_array_equal(trajectories[0], trajectories[1])
+
+
+def test_the_widest_box_is_carried_one_handed_from_source_onto_the_empty_destination(env):
+    env.reset(Hanoi(5))
+    stage = env.stage
+    widest = len(EDGES) - 1
+    others = tuple(range(widest - 1, -1, -1))
+    stage.scene.reset([(widest,), others, ()], DESTINATION)  # the 50 mm box alone on Source
+    stage.record, stage._sighting = [(widest,), others, ()], None
+    assert stage.act("MRF").done  # from the right (Source) onto the faced Destination
+    assert stage.perceive().config == HanoiConfig(((), (4, 3, 2, 1), (5,)), DESTINATION)
+    box = stage.scene.data.body(box_name(widest)).xpos
+    np.testing.assert_allclose(
+        box, [*pallet_xy(DESTINATION), DECK_TOP + EDGES[widest] / 2], atol=0.01
+    )
