@@ -248,6 +248,10 @@ class NameTagsStage:
     def perceive(self) -> Percept[NameTagsConfig]:
         """Return the perceived configuration, quantities and features."""
         config, _, _, _ = self._sense()
+        seen = {*config.table, config.left, config.right} - {None}
+        missing = sorted(set(self.world.names) - seen)
+        if missing:
+            raise FeatureNotSeenError(f"tags {missing} are seen neither on a place nor in a hand")
         return self._percept(config)
 
     def expected(self, config: NameTagsConfig) -> Percept[NameTagsConfig]:

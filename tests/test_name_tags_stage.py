@@ -1,7 +1,9 @@
 """NameTagsStage: the robot sorts name tags by hand as the symbolic world predicts."""
 
+import mujoco
 import pytest
 
+from perception.errors import FeatureNotSeenError
 from scenes.errors import BeyondSceneError
 from scenes.name_tags_stage import SCENES_KEPT, Refusal
 from scenes.registry import make_env, make_stage
@@ -95,3 +97,13 @@ def test_a_stage_keeps_a_few_scenes_and_rebuilds_one_it_closed_as_it_was():
         assert stage.perceive().config == rows[0].start()
     finally:
         stage.close()
+
+
+def test_a_tag_knocked_off_the_table_is_a_perception_error_naming_it_not_a_type_error(env):
+    env.reset(NameTags(["Bob", "Ann"]))
+    scene = env.stage.scene
+    address = scene.model.joint("tag_Ann").qposadr[0]
+    scene.data.qpos[address : address + 3] = (2.0, 2.0, 0.05)  # the fault: thrown to the floor
+    mujoco.mj_forward(scene.model, scene.data)
+    with pytest.raises(FeatureNotSeenError, match="Ann"):
+        env.stage.perceive()
