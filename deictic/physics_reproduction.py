@@ -65,7 +65,7 @@ class Settings:
 def held_out_sample(cls: type[World[Any]], variant: str, count: int, seed: int) -> list[World]:
     """Return ``count`` held-out instances of ``cls`` drawn without replacement by ``seed``,
     from those its MuJoCo scene can hold (a stage's ``check``; hanoi's pallets take at
-    most 4 boxes, inspect's belt 6)."""
+    most 5 boxes, inspect's belt 6)."""
     from scenes.physical_env import PhysicalEnv
     from scenes.registry import make_stage
 
