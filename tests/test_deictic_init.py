@@ -11,12 +11,13 @@ from deictic.runner import Job, run_jobs
 
 ROOT = Path(__file__).resolve().parent.parent
 REPORT = "import os, sys; print(os.environ['OPENBLAS_NUM_THREADS'], 'numpy' in sys.modules)"
+SET_BY_US = ("OPENBLAS_NUM_THREADS", "MUJOCO_GL", "DISPLAY", "WAYLAND_DISPLAY")
 
 
-def _fresh(package: str, **environment: str) -> str:
-    env = {k: v for k, v in os.environ.items() if k != "OPENBLAS_NUM_THREADS"}
+def _fresh(package: str, report: str = REPORT, **environment: str) -> str:
+    env = {k: v for k, v in os.environ.items() if k not in SET_BY_US}
     env.update(environment)
-    command = [sys.executable, "-c", f"import {package}; {REPORT}"]
+    command = [sys.executable, "-c", f"import {package}; {report}"]
     return subprocess.run(command, cwd=ROOT, env=env, capture_output=True, text=True).stdout
 
 
@@ -32,3 +33,12 @@ def test_a_thread_count_the_user_set_is_kept():
 def test_the_pool_workers_inherit_the_setting():
     jobs = [Job(os.getenv, ("OPENBLAS_NUM_THREADS",), f"job {i}") for i in range(2)]
     assert run_jobs(jobs, workers=2) == [os.environ["OPENBLAS_NUM_THREADS"]] * 2
+
+
+GL_REPORT = "import os; print(os.environ.get('MUJOCO_GL'))"
+
+
+def test_a_machine_without_a_display_renders_through_egl_unless_the_user_chose():
+    assert _fresh("deictic", GL_REPORT) == "egl\n"
+    assert _fresh("deictic", GL_REPORT, MUJOCO_GL="osmesa") == "osmesa\n"
+    assert _fresh("deictic", GL_REPORT, DISPLAY=":0") == "None\n"
