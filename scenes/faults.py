@@ -24,10 +24,12 @@ sensor noise, run afterwards from copies of the generators; the skills are
 deterministic, so the twin is where the scene would be, to well under a millimetre):
 the base more than :data:`POSE_TOLERANCE` or :data:`HEADING_TOLERANCE` from the twin's
 base after the same actions (a push the drive recovered from changes nothing), or a
-knocked object more than :data:`OBJECT_TOLERANCE` from the twin's (a held object carried
-on, or a block the robot moved on, counts only for what the knock did to it); a sensor
-fault changes nothing physical. A *silent* fault changed the configuration and was not
-detected.
+knocked object on another support than the twin's (:func:`support`: fallen off a stack,
+a deck or the belt, out of a hand, onto the floor) or more than :data:`PLACE_TOLERANCE`
+from the twin's (thrown across its support); a knocked object that slid on the same
+support changes nothing (a held object carried on, or a block the robot moved on, counts
+only for what the knock did to it); a sensor fault changes nothing physical. A *silent*
+fault changed the configuration and was not detected.
 
 An error of any other type that escapes a trial (a bug of the stage, not a typed error of
 the cross-check) ends that trial only, as a *stage error* naming the world, the instance
@@ -39,6 +41,7 @@ from __future__ import annotations
 
 import copy
 import math
+import re
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -69,8 +72,16 @@ STRIKE_PERIODS = 10
 """Control periods a push or a knock lasts (0.1 s)."""
 SETTLE_PERIODS = 50
 """Control periods the scene runs after a push or knock at rest (0.5 s)."""
-OBJECT_TOLERANCE = 0.05
-"""Displacement of a knocked object beyond which it has left its place, metres."""
+PLACE_TOLERANCE = 0.3
+"""Displacement of a knocked object beyond which it has left its place even on the same
+support, metres (one spacing of the incoming belt's positions, the closest places a knock
+reaches: green_box's pallets are 0.45 m apart, the blocks table's configuration is its
+stacks, not where on the table they stand)."""
+TOUCH_GAP = 0.001
+"""Gap between two geoms up to which they touch, metres."""
+BELOW = math.cos(math.radians(45.0))
+"""Least upward component of a contact's unit normal, towards the object, for the other
+body to carry it from below (a face inclined at most 45 degrees)."""
 KNOCK_REACH = 1.5
 """Horizontal distance from the base within which an object can be knocked, metres (the
 arms' workspace and the head cameras' near view, the tile-world robot's own and eight
@@ -114,6 +125,21 @@ class FaultOutcome:
         return self.injected and self.changed and not self.detected
 
 
+@dataclass(frozen=True, eq=False)
+class Placement:
+    """Where a trial left the scene, from the simulation state (the judge's view).
+
+    Attributes:
+        base: The base's ``(x, y, heading)``, metres and degrees, shape (3,).
+        target: The knock target's position, metres, shape (3,) (zeros without one).
+        support: The target's :func:`support` (empty without one).
+    """
+
+    base: np.ndarray
+    target: np.ndarray
+    support: frozenset[str]
+
+
 def movable_bodies(model: mujoco.MjModel) -> list[int]:
     """Bodies on a free joint that are not the robot's (the scene's task objects)."""
     return [
@@ -131,6 +157,57 @@ def within_reach(model: mujoco.MjModel, data: mujoco.MjData, base: int) -> list[
         for body in movable_bodies(model)
         if np.linalg.norm(data.xpos[body][:2] - data.xpos[base][:2]) <= KNOCK_REACH
     ]
+
+
+def support(model: mujoco.MjModel, data: mujoco.MjData, body: int) -> frozenset[str]:
+    """What free body ``body`` rests on or is held by, from the simulation's contacts.
+
+    The names of the bodies it touches (within :data:`TOUCH_GAP`) from below (a contact
+    normal at most 45 degrees from vertical, :data:`BELOW`) or that are the robot's (a
+    hand, a finger, the base carrying it), a geom of the world body (a table, the floor)
+    by its own name, a belt's rollers by the belt's (:func:`_support_name`). Read on a
+    copy of ``data`` with MuJoCo's sleeping islands off (a sleeping body has no contacts
+    listed); ``data`` is left as it was.
+    """
+    flags = int(model.opt.enableflags)
+    awake = copy.copy(data)
+    model.opt.enableflags = flags & ~int(mujoco.mjtEnableBit.mjENBL_SLEEP)
+    try:
+        mujoco.mj_forward(model, awake)
+    finally:
+        model.opt.enableflags = flags
+    names = set()
+    for contact in awake.contact[: awake.ncon]:
+        geoms = (int(contact.geom1), int(contact.geom2))
+        roots = [int(model.body_rootid[model.geom_bodyid[g]]) for g in geoms]
+        if contact.dist > TOUCH_GAP or roots.count(body) != 1:
+            continue
+        ours = roots.index(body)  # the normal points from geom1 towards geom2
+        other = geoms[1 - ours]
+        upward = float(contact.frame[2]) * (1.0 if ours == 1 else -1.0)
+        other_body = int(model.geom_bodyid[other])
+        if upward >= BELOW or model.body(other_body).name.startswith(ROBOT_PREFIX):
+            names.add(_support_name(model, other))
+    return frozenset(names)
+
+
+def _support_name(model: mujoco.MjModel, geom: int) -> str:
+    """The name of the support geom ``geom`` belongs to: its own for a geom of the world
+    body, its body's otherwise, and a fixed body's family for one named
+    ``<family>_<index>`` (a belt's rollers are one support)."""
+    body = int(model.geom_bodyid[geom])
+    if body == 0:
+        return model.geom(geom).name or f"geom {geom}"
+    name = model.body(body).name
+    family = re.fullmatch(r"(.+)_\d+", name)
+    return family.group(1) if family and body not in movable_bodies(model) else name
+
+
+def left_its_place(faulted: Placement, twin: Placement) -> bool:
+    """Whether a knocked object ended on another :func:`support` than the twin's, or
+    more than :data:`PLACE_TOLERANCE` from the twin's position."""
+    thrown = np.linalg.norm(faulted.target - twin.target) > PLACE_TOLERANCE
+    return bool(thrown or faulted.support != twin.support)
 
 
 def base_pose_error(model: mujoco.MjModel, data: mujoco.MjData) -> tuple[float, float]:
@@ -236,20 +313,23 @@ class Injector:
         self.data.xfrc_applied[:] = 0.0
         self.env.noise.clear_faults()
 
-    def where(self) -> np.ndarray:
-        """The base's ``(x, y, heading)`` (metres, degrees) and the knock target's
-        position (metres; zeros without a target), from the simulation state."""
+    def where(self) -> Placement:
+        """Where the base and the knock target are, from the simulation state."""
         rotation = self.data.xmat[self.base].reshape(3, 3)
         heading = math.degrees(math.atan2(rotation[1, 0], rotation[0, 0]))
-        target = np.zeros(3) if self.target is None else self.data.xpos[self.target]
-        return np.array([*self.data.xpos[self.base][:2], heading, *target])
+        base = np.array([*self.data.xpos[self.base][:2], heading])
+        if self.target is None:
+            return Placement(base, np.zeros(3), frozenset())
+        target = self.data.xpos[self.target].copy()
+        return Placement(base, target, support(self.model, self.data, self.target))
 
-    def changed(self, faulted: np.ndarray, twin: np.ndarray) -> bool:
-        """Whether this kind of fault left the scene (:meth:`where`) away from its twin's."""
+    def changed(self, faulted: Placement, twin: Placement) -> bool:
+        """Whether this kind of fault left the scene away from its twin's (see the
+        module docstring)."""
         if self.kind == "knock":
-            return bool(np.linalg.norm(faulted[3:] - twin[3:]) > OBJECT_TOLERANCE)
-        turn = abs((faulted[2] - twin[2] + 180.0) % 360.0 - 180.0)
-        moved = float(np.linalg.norm(faulted[:2] - twin[:2]))
+            return left_its_place(faulted, twin)
+        turn = abs((faulted.base[2] - twin.base[2] + 180.0) % 360.0 - 180.0)
+        moved = float(np.linalg.norm(faulted.base[:2] - twin.base[:2]))
         return bool(moved > POSE_TOLERANCE or turn > HEADING_TOLERANCE)
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import copy
 
+import mujoco
 import numpy as np
 
 from deictic.commands.faults import summary
@@ -12,17 +13,20 @@ from scenes.faults import (
     HEADING_TOLERANCE,
     KINDS,
     KNOCK_REACH,
-    OBJECT_TOLERANCE,
+    PLACE_TOLERANCE,
     POSE_TOLERANCE,
     STRIKE_PERIODS,
     FaultOutcome,
     Injector,
+    Placement,
     fault_trials_job,
     faulted_action,
     fitting_instance,
     guarded_trial,
+    left_its_place,
     movable_bodies,
     run_trial,
+    support,
     within_reach,
 )
 from scenes.registry import make_env
@@ -52,7 +56,7 @@ def test_a_trial_run_again_from_copies_of_its_generators_puts_every_body_where_i
     """The twin a knock is judged against (scenes.faults.run_trial) is where the objects
     would be without the knock: the same trial without a fault puts every body within a
     millimetre of where it was (the stage's reset leaves the solver's warm start of the
-    previous run, so not bit for bit), fifty times finer than the knock's tolerance."""
+    previous run, so not bit for bit)."""
     env = make_env("blocks", np.random.default_rng(1))
     rng = np.random.default_rng(5)
     instance = Blocks.random(rng, 4)
@@ -62,7 +66,7 @@ def test_a_trial_run_again_from_copies_of_its_generators_puts_every_body_where_i
     env.noise = copies[1]
     second, _ = faulted_action(env, instance, "knock", copies[0], strike=False)
     assert second.target == first.target
-    assert np.abs(second.data.xpos - positions).max() < OBJECT_TOLERANCE / 50
+    assert np.abs(second.data.xpos - positions).max() < 0.001
     env.close()
 
 
@@ -72,8 +76,10 @@ def test_a_base_away_from_its_twin_beyond_the_tolerance_has_changed_as_a_plain_b
     injector = Injector(env, "push", np.random.default_rng(1))
     here = injector.where()
     assert injector.changed(here, here) is False
-    pushed = here + np.array([POSE_TOLERANCE + 0.01, 0.0, 0.0, 0.0, 0.0, 0.0])
-    turned = here + np.array([0.0, 0.0, HEADING_TOLERANCE + 1.0, 0.0, 0.0, 0.0])
+    pushed_base = here.base + np.array([POSE_TOLERANCE + 0.01, 0.0, 0.0])
+    turned_base = here.base + np.array([0.0, 0.0, HEADING_TOLERANCE + 1.0])
+    pushed = Placement(pushed_base, here.target, here.support)
+    turned = Placement(turned_base, here.target, here.support)
     assert injector.changed(pushed, here) is True
     assert injector.changed(turned, here) is True
     env.close()
@@ -170,3 +176,90 @@ def test_a_knock_strikes_only_objects_in_reach_with_a_speed_of_half_to_two_metre
     impulse = np.linalg.norm(injector._knock_force()) * STRIKE_PERIODS * 0.01  # N s
     assert mass * 0.5 <= impulse <= mass * 2.0
     env.close()
+
+
+PLATE_AND_BLOCKS = """
+<mujoco>
+  <option timestep="0.002"/>
+  <default><geom friction="0.2"/></default>
+  <worldbody>
+    <geom name="floor" type="plane" size="5 5 0.1"/>
+    <body name="plate" pos="0 0 0.2"><geom type="box" size="0.3 0.3 0.02"/></body>
+    <body name="box" pos="0 0 0.27"><freejoint/><geom type="box" size="0.05 0.05 0.05"/></body>
+    <geom name="table" type="box" pos="2 0 0.2" size="0.5 0.5 0.02"/>
+    <body name="lower" pos="2 0 0.27"><freejoint/><geom type="box" size="0.05 0.05 0.05"/></body>
+    <body name="upper" pos="2 0 0.37"><freejoint/><geom type="box" size="0.05 0.05 0.05"/></body>
+    <body name="belt_roller_0" pos="-2 0 0.2"><joint type="hinge" axis="0 1 0"/>
+      <geom type="cylinder" fromto="0 -0.1 0 0 0.1 0" size="0.02"/></body>
+    <body name="belt_roller_1" pos="-1.96 0 0.2"><joint type="hinge" axis="0 1 0"/>
+      <geom type="cylinder" fromto="0 -0.1 0 0 0.1 0" size="0.02"/></body>
+    <body name="belt_roller_2" pos="-1.92 0 0.2"><joint type="hinge" axis="0 1 0"/>
+      <geom type="cylinder" fromto="0 -0.1 0 0 0.1 0" size="0.02"/></body>
+    <body name="belt_roller_3" pos="-1.88 0 0.2"><joint type="hinge" axis="0 1 0"/>
+      <geom type="cylinder" fromto="0 -0.1 0 0 0.1 0" size="0.02"/></body>
+    <body name="parcel" pos="-1.98 0 0.245"><freejoint/>
+      <geom type="box" size="0.025 0.025 0.025"/></body>
+  </worldbody>
+</mujoco>
+"""
+
+
+def knocked(name: str, speed: float) -> tuple[Placement, Placement, float]:
+    """Where body ``name`` of :data:`PLATE_AND_BLOCKS` is at rest (the twin) and 2 s
+    after a horizontal ``speed`` (m/s) along x, and how far it went (metres)."""
+    model = mujoco.MjModel.from_xml_string(PLATE_AND_BLOCKS)
+    data = mujoco.MjData(model)
+    body = model.body(name).id
+    mujoco.mj_step(model, data, nstep=250)
+
+    def placement() -> Placement:
+        return Placement(np.zeros(3), data.xpos[body].copy(), support(model, data, body))
+
+    twin = placement()
+    data.qvel[model.body_dofadr[body]] = speed
+    mujoco.mj_step(model, data, nstep=1000)
+    faulted = placement()
+    return faulted, twin, float(np.linalg.norm(faulted.target - twin.target))
+
+
+def test_a_box_slid_on_its_plate_changed_nothing() -> None:
+    faulted, twin, moved = knocked("box", 0.5)
+    assert twin.support == faulted.support == {"plate"}
+    assert 0.05 < moved < PLACE_TOLERANCE  # beyond the former 5 cm judge
+    assert left_its_place(faulted, twin) is False
+
+
+def test_a_box_pushed_off_its_plate_onto_the_floor_changed_the_configuration() -> None:
+    faulted, twin, _ = knocked("box", 3.0)
+    assert (twin.support, faulted.support) == ({"plate"}, {"floor"})
+    assert left_its_place(faulted, twin) is True
+
+
+def test_a_block_knocked_off_another_block_changed_the_configuration() -> None:
+    faulted, twin, _ = knocked("upper", 1.5)
+    assert twin.support == {"lower"}
+    assert "lower" not in faulted.support
+    assert left_its_place(faulted, twin) is True
+
+
+def test_a_parcel_rolled_along_its_belt_stays_on_the_belt() -> None:
+    faulted, twin, moved = knocked("parcel", 0.5)
+    assert twin.support == faulted.support == {"belt_roller"}
+    assert moved > 0.04  # onto other rollers of the same belt
+    assert left_its_place(faulted, twin) is False
+
+
+def test_a_block_thrown_across_its_support_changed_the_configuration() -> None:
+    twin = Placement(np.zeros(3), np.zeros(3), frozenset({"table"}))
+    thrown = Placement(np.zeros(3), np.array([PLACE_TOLERANCE + 0.01, 0, 0]), twin.support)
+    assert left_its_place(thrown, twin) is True
+
+
+def test_the_support_is_read_from_contacts_of_sleeping_bodies_too() -> None:
+    model = mujoco.MjModel.from_xml_string(PLATE_AND_BLOCKS)
+    model.opt.enableflags |= int(mujoco.mjtEnableBit.mjENBL_SLEEP)
+    data = mujoco.MjData(model)
+    mujoco.mj_step(model, data, nstep=2000)
+    body = model.body("upper").id
+    assert support(model, data, body) == {"lower"}
+    assert int(model.opt.enableflags) & int(mujoco.mjtEnableBit.mjENBL_SLEEP)
