@@ -193,12 +193,16 @@ def support(model: mujoco.MjModel, data: mujoco.MjData, body: int) -> frozenset[
 
 def _support_name(model: mujoco.MjModel, geom: int) -> str:
     """The name of the support geom ``geom`` belongs to: its own for a geom of the world
-    body, its body's otherwise, and a fixed body's family for one named
-    ``<family>_<index>`` (a belt's rollers are one support)."""
+    body, one arm's for the robot's bodies of a side (its fingers and palm hold one box),
+    its body's otherwise, and a fixed body's family for one named ``<family>_<index>``
+    (a belt's rollers are one support)."""
     body = int(model.geom_bodyid[geom])
     if body == 0:
         return model.geom(geom).name or f"geom {geom}"
     name = model.body(body).name
+    arm = re.match(rf"{re.escape(ROBOT_PREFIX)}(left|right)_", name)
+    if arm:
+        return f"{ROBOT_PREFIX}{arm.group(1)} arm"
     family = re.fullmatch(r"(.+)_\d+", name)
     return family.group(1) if family and body not in movable_bodies(model) else name
 

@@ -199,6 +199,12 @@ PLATE_AND_BLOCKS = """
       <geom type="cylinder" fromto="0 -0.1 0 0 0.1 0" size="0.02"/></body>
     <body name="parcel" pos="-1.98 0 0.245"><freejoint/>
       <geom type="box" size="0.025 0.025 0.025"/></body>
+    <body name="deictic_robot/left_finger_a" pos="0 2 0.2">
+      <geom type="box" size="0.03 0.1 0.02"/></body>
+    <body name="deictic_robot/left_palm" pos="0.1 2 0.2">
+      <geom type="box" size="0.03 0.1 0.02"/></body>
+    <body name="held" pos="0.05 2 0.25"><freejoint/>
+      <geom type="box" size="0.05 0.05 0.03"/></body>
   </worldbody>
 </mujoco>
 """
@@ -247,6 +253,13 @@ def test_a_parcel_rolled_along_its_belt_stays_on_the_belt() -> None:
     assert twin.support == faulted.support == {"belt_roller"}
     assert moved > 0.04  # onto other rollers of the same belt
     assert left_its_place(faulted, twin) is False
+
+
+def test_the_fingers_and_palm_of_one_arm_are_one_support() -> None:
+    model = mujoco.MjModel.from_xml_string(PLATE_AND_BLOCKS)
+    data = mujoco.MjData(model)
+    mujoco.mj_step(model, data, nstep=250)
+    assert support(model, data, model.body("held").id) == {"deictic_robot/left arm"}
 
 
 def test_a_block_thrown_across_its_support_changed_the_configuration() -> None:
