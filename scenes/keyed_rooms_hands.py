@@ -19,7 +19,7 @@ import numpy as np
 
 from perception.keyed_rooms import KeyedRoomsPerception
 from scenes.keyed_rooms_keys import KEY_HALF, PEDESTAL_HALF
-from scenes.keyed_rooms_robot import BIN_CENTRE, BIN_HALF
+from scenes.keyed_rooms_robot import BIN_CENTRE, BIN_HALF, BIN_SPOTS
 from skills.arm.arms import Arms
 from skills.arm.drop import drop_into
 from skills.arm.grasp import APPROACH_HEIGHT, closing_yaw, grasp
@@ -39,16 +39,11 @@ RELEASE_GAP = 0.005
 """Gap between a lowered key's bottom and what it is set down on when the hand opens,
 metres (the lowest the hand reaches over the bin's floor is about 1 cm above a key's
 centre there, so a key cannot be pressed down to touch)."""
-BIN_SPOTS = ((-0.028, 0.05), (0.028, 0.05))
-"""Where a hand sets its keys down, ``(x, |y|)`` from the bin's centre, metres (the left
-hand on the left half, the right hand on the right), each key square to the bin: 1.6 cm
-between neighbours and 1.7 cm from the walls along the bin (a key is set down within about
-6 mm of its spot), and room for an open finger on either side across the bin (from the
-wall, and from a key on the other half's spot). A key goes on the spot whose top the bin
-camera sees lowest (the bin's floor, or the key there), so keys pile up, two high, only
-once both spots of a half are taken."""
 SPOT_HALF = 0.015
-"""Half side of the square over a spot whose highest point is the spot's top, metres."""
+"""Half side of the square over a spot (:data:`scenes.keyed_rooms_robot.BIN_SPOTS`) whose
+median height the bin camera reads as the spot's top, metres. A key goes on the spot whose
+top is lowest (the bin's floor, or the key there), so keys pile up, two high, only once
+both spots of a half are taken."""
 BIN_REGION = (
     (BIN_CENTRE[0] - BIN_HALF[0], BIN_CENTRE[0] + BIN_HALF[0]),
     (BIN_CENTRE[1] - BIN_HALF[1], BIN_CENTRE[1] + BIN_HALF[1]),

@@ -27,6 +27,20 @@ BIN_HALF = (0.07, 0.11, 0.04)
 """Inner half sizes of the key bin, metres."""
 BIN_WALL = 0.005
 """Half thickness of the key bin's floor and walls, metres."""
+BIN_SPOTS = ((-0.028, 0.05), (0.028, 0.05))
+"""Where a hand sets its keys down, ``(x, |y|)`` from the bin's centre, metres (the left
+hand on the left half, the right hand on the right), each key square to the bin: 1.6 cm
+between neighbours and 1.7 cm from the walls along the bin (a key is set down within about
+6 mm of its spot), and room for an open finger on either side across the bin (from the
+wall, and from a key on the other half's spot)."""
+POCKET_HALF = 0.026
+"""Half side of the square pocket around each spot, metres: a key (4 cm) set down within
+6 mm of its spot lands inside; the base's turns carry a loose key outward (about 1.3 mm a
+quarter turn, whatever the friction: the contacts hold velocities, not positions), until
+it rests on the pocket's outer ribs."""
+RIB_HEIGHT = 0.003
+"""Height of the ribs around the pockets over the bin's floor, metres: below the open
+fingertips (6 mm over the floor at the least) and below a key being let go (5 mm)."""
 BIN_CAMERA = "key_bin_rgbd"
 """Camera on the base looking straight down into the key bin (name without the prefix)."""
 BIN_CAMERA_HEIGHT = 0.42
@@ -67,6 +81,7 @@ def add_key_bin(robot: mjcf.RootElement) -> None:
         ("left", (0, hy, hz), (hx, t, hz)),
         ("right", (0, -hy, hz), (hx, t, hz)),
     )
+    parts += _ribs(t)
     for name, pos, size in parts:
         holder.add(
             "geom",
@@ -87,3 +102,27 @@ def add_key_bin(robot: mjcf.RootElement) -> None:
         xyaxes=(0, -1, 0, 1, 0, 0),
         fovy=BIN_CAMERA_FOVY,
     )
+
+
+def _ribs(floor: float) -> tuple[tuple[str, tuple, tuple], ...]:
+    """The low ribs on the bin's floor (its top at ``floor`` over the bin's centre, metres)
+    that leave a square pocket of :data:`POCKET_HALF` around each spot: each rib spans the
+    bin's inside, across the strips between and beyond the pockets. Returns
+    ``(name, centre, half sizes)`` of each rib, bin frame, metres."""
+    inside = (BIN_HALF[0] - BIN_WALL, BIN_HALF[1] - BIN_WALL)
+    spots = (
+        sorted({dx for dx, _ in BIN_SPOTS}),
+        sorted({sign * dy for _, dy in BIN_SPOTS for sign in (1.0, -1.0)}),
+    )
+    half_z, z = 0.5 * RIB_HEIGHT, floor + 0.5 * RIB_HEIGHT
+    ribs = []
+    for axis, (limit, centres) in enumerate(zip(inside, spots, strict=True)):
+        edges = [-limit, *(c + s * POCKET_HALF for c in centres for s in (-1.0, 1.0)), limit]
+        for index in range(0, len(edges), 2):
+            low, high = edges[index], edges[index + 1]
+            if high - low < 1e-4:
+                continue
+            centre, half = [0.0, 0.0], [inside[0], inside[1]]
+            centre[axis], half[axis] = 0.5 * (low + high), 0.5 * (high - low)
+            ribs.append((f"rib_{'xy'[axis]}{index // 2}", (*centre, z), (*half, half_z)))
+    return tuple(ribs)

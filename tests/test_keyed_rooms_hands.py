@@ -1,12 +1,13 @@
 """The keyed-rooms robot's hands: compound results, a put-back without its key refused, keys
-set down on their spots in the bin and put back from there."""
+set down on their spots in the bin, kept in their pockets while the robot turns, and put
+back from there."""
 
 import numpy as np
 import pytest
 
-from scenes.keyed_rooms_hands import BIN_SPOTS, then
+from scenes.keyed_rooms_hands import then
 from scenes.keyed_rooms_keys import KEY_HALF, PEDESTAL_HALF
-from scenes.keyed_rooms_robot import BIN_CENTRE, BIN_WALL
+from scenes.keyed_rooms_robot import BIN_CENTRE, BIN_SPOTS, BIN_WALL, POCKET_HALF
 from scenes.keyed_rooms_stage import KeyedRoomsStage
 from scenes.physical_env import PhysicalEnv
 from skills.result import SkillResult, SkillStatus
@@ -58,7 +59,7 @@ def three_keys() -> PhysicalEnv:
     env.close()
 
 
-def test_picked_keys_are_set_down_each_on_a_spot_of_the_bin_and_put_back_from_there(
+def test_picked_keys_are_set_down_on_spots_stay_in_their_pockets_as_the_robot_turns_and_go_back(
     three_keys: PhysicalEnv,
 ) -> None:
     env = three_keys
@@ -72,6 +73,13 @@ def test_picked_keys_are_set_down_each_on_a_spot_of_the_bin_and_put_back_from_th
         where = _in_base(env, f"key_{key}")
         assert min(np.linalg.norm(where[:2] - spot) for spot in spots) < 0.01
         assert abs(where[2] - (BIN_CENTRE[2] + BIN_WALL + KEY_HALF[2])) < 0.003  # not piled
+    for turn in "LR" * 6:  # the turns carry loose keys outward, the pockets' ribs stop them
+        assert env.act(turn).changed
+    slack = POCKET_HALF - KEY_HALF[0] + 0.001
+    for key in range(3):
+        where = _in_base(env, f"key_{key}")
+        assert min(np.abs(where[:2] - spot).max() for spot in spots) < slack
+        assert abs(where[2] - (BIN_CENTRE[2] + BIN_WALL + KEY_HALF[2])) < 0.003
     assert env.act("D").changed and env.state().held == ()
     for key in range(3):
         on_pedestal = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]

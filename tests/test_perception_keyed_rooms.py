@@ -11,7 +11,7 @@ from scenes.keyed_rooms import compile_scene
 from scenes.keyed_rooms_keys import KEY_HALF
 from scenes.keyed_rooms_layout import TAG_PREFIX
 from scenes.keyed_rooms_paint import PAINT_HUES, paint_rgb
-from scenes.keyed_rooms_robot import BIN_CAMERA, BIN_CENTRE, BIN_HALF
+from scenes.keyed_rooms_robot import BIN_CAMERA, BIN_CENTRE, BIN_HALF, BIN_SPOTS
 from worlds.keyed_rooms import KeyedRooms
 
 ROOM = {
@@ -119,9 +119,10 @@ def test_the_bin_camera_sees_a_keys_top_over_its_spot_and_the_floor_over_an_empt
     x, y = scene.placement.centre(scene.placement.global_tile(0, (1, 2)))  # robot faces east
     address = model.jnt_qposadr[model.joint("key_1").id]
     floor = BIN_CENTRE[2] + 0.005
-    data.qpos[address : address + 3] = (x + BIN_CENTRE[0], y + 0.045, floor + KEY_HALF[2])
+    (dx, dy) = BIN_SPOTS[1]  # the front spots, in their pockets
+    data.qpos[address : address + 3] = (x + BIN_CENTRE[0] + dx, y + dy, floor + KEY_HALF[2])
     mujoco.mj_forward(model, data)
-    spots = ((BIN_CENTRE[0], 0.045), (BIN_CENTRE[0], -0.045))
+    spots = ((BIN_CENTRE[0] + dx, dy), (BIN_CENTRE[0] + dx, -dy))
     with noise.sensing(noise.SensorNoise(np.random.default_rng(3)) if noisy else None):
         key_top, empty = perception.bin_surface(data, spots, 0.015)
     assert abs(key_top - (floor + 2 * KEY_HALF[2])) < 0.003
