@@ -137,13 +137,18 @@ class KeyHands:
 
     def _lift(self, side: str, height: float = BIN_LIFT, holding: bool = True) -> SkillResult:
         """Lift ``side``'s hand (and what it holds, if ``holding``) ``height`` (metres)
-        straight up; nothing to do for a height below 1 cm."""
+        straight up; nothing to do for a height below 1 cm. Where the straight line leaves
+        the arm's reach (a key grasped at its pocket's edge), a joint move to the lifted pose
+        solved from the nominal posture (a held key stays held: ``park``)."""
         if height < 0.01:
             return SkillResult(SkillStatus.DONE, "", 0.0, 0)
-        lift = MovePhase(
-            lambda arms: arms.line_path(side, np.array([0.0, 0.0, height])),
-            holding=(side,) if holding else (),
-        )
+        try:
+            path = self.arms.line_path(side, np.array([0.0, 0.0, height]))
+        except UnreachableTargetError:
+            position, rotation = self.arms.kinematics.hand_pose(side, self.arms.reference)
+            lifted = position + np.array([0.0, 0.0, height])
+            return self._hand_to(side, HandTarget(lifted, rotation))
+        lift = MovePhase(path, holding=(side,) if holding else ())
         return run_phases(self.arms, [lift], GRASP_BUDGET).result
 
     def _at_pedestal(

@@ -84,3 +84,12 @@ def test_picked_keys_are_set_down_on_spots_stay_in_their_pockets_as_the_robot_tu
     for key in range(3):
         on_pedestal = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]
         assert abs(_in_base(env, f"key_{key}")[2] - on_pedestal) < 0.003
+
+
+def test_a_lift_beyond_the_arms_reach_is_refused_without_moving() -> None:
+    stage = KeyedRoomsStage()
+    stage.reset(KeyedRooms.from_json(ROOM))
+    result = stage.hands._lift("left", 1.0)  # neither the straight line nor a joint move
+    assert result.status is SkillStatus.REFUSED and "IK did not converge" in result.reason
+    assert result.steps == 0
+    stage.close()
