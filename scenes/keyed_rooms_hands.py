@@ -19,7 +19,7 @@ import numpy as np
 
 from perception.keyed_rooms import KeyedRoomsPerception
 from scenes.keyed_rooms_keys import KEY_HALF, PEDESTAL_HALF
-from scenes.keyed_rooms_robot import BIN_CENTRE, BIN_HALF, BIN_SPOTS
+from scenes.keyed_rooms_robot import BIN_CENTRE, BIN_HALF, pocket_centres
 from skills.arm.arms import Arms
 from skills.arm.drop import drop_into
 from skills.arm.grasp import APPROACH_HEIGHT, closing_yaw, grasp
@@ -108,11 +108,12 @@ class KeyHands:
         return self._at_pedestal(east, north, steps)
 
     def _into_bin(self, side: str, sign: float) -> SkillResult:
-        """Set the key held in ``side``'s hand (``sign`` 1 left, -1 right) down on the
-        lowest of its half's spots in the bin (as the bin camera sees them), square to the
-        bin: lowered to :data:`RELEASE_GAP` above it, let go, the open hand lifted clear of the
-        walls."""
-        spots = [(BIN_CENTRE[0] + dx, BIN_CENTRE[1] + sign * dy) for dx, dy in BIN_SPOTS]
+        """Set the key held in ``side``'s hand (``sign`` 1 left, -1 right) down at the
+        centre of the lowest of its half's pockets in the bin (as the bin camera sees them),
+        square to the bin: lowered to :data:`RELEASE_GAP` above it, let go, the open hand
+        lifted clear of the walls."""
+        half = pocket_centres()[:2] if sign > 0 else pocket_centres()[2:]
+        spots = [(BIN_CENTRE[0] + dx, BIN_CENTRE[1] + dy) for dx, dy in half]
         tops = self.perception.bin_surface(self.data, tuple(spots), SPOT_HALF)
         lowest = int(np.argmin(tops))
         (x, y), centre = spots[lowest], tops[lowest] + KEY_HALF[2] + RELEASE_GAP

@@ -10,6 +10,8 @@ import math
 
 from dm_control import mjcf
 
+from scenes.keyed_rooms_keys import KEY_HALF
+
 TORSO_LIFT = 0.1
 """Torso lift of the robot in this world, metres: the hands reach the pedestal tops."""
 CORNER_CAMERAS = tuple(f"base_corner_{name}_rgbd" for name in ("fl", "bl", "br", "fr"))
@@ -33,11 +35,13 @@ hand on the left half, the right hand on the right), each key square to the bin:
 between neighbours and 1.7 cm from the walls along the bin (a key is set down within about
 6 mm of its spot), and room for an open finger on either side across the bin (from the
 wall, and from a key on the other half's spot)."""
-POCKET_HALF = 0.026
-"""Half side of the square pocket around each spot, metres: a key (4 cm) set down within
-6 mm of its spot lands inside; the base's turns carry a loose key outward (about 1.3 mm a
-quarter turn, whatever the friction: the contacts hold velocities, not positions), until
-it rests on the pocket's outer ribs."""
+POCKET_SLACK = 0.006
+"""Room a key has in its pocket along and across the bin, metres: the pocket around each
+spot is :data:`POCKET_SLACK` wider than a key on its inner sides (towards the base's axis
+and the bin's middle), and a hand sets a key down at the pocket's centre
+(:func:`pocket_centres`), within about 6 mm. The base's turns carry a loose key outward
+(about 1.3 mm a quarter turn, whatever the friction: the contacts hold velocities, not
+positions), until it rests on the pocket's outer ribs: on its spot."""
 RIB_HEIGHT = 0.003
 """Height of the ribs around the pockets over the bin's floor, metres: below the open
 fingertips (6 mm over the floor at the least) and below a key being let go (5 mm)."""
@@ -106,18 +110,17 @@ def add_key_bin(robot: mjcf.RootElement) -> None:
 
 def _ribs(floor: float) -> tuple[tuple[str, tuple, tuple], ...]:
     """The low ribs on the bin's floor (its top at ``floor`` over the bin's centre, metres)
-    that leave a square pocket of :data:`POCKET_HALF` around each spot: each rib spans the
+    that leave a square pocket around each spot (:data:`POCKET_SLACK`): each rib spans the
     bin's inside, across the strips between and beyond the pockets. Returns
     ``(name, centre, half sizes)`` of each rib, bin frame, metres."""
     inside = (BIN_HALF[0] - BIN_WALL, BIN_HALF[1] - BIN_WALL)
-    spots = (
-        sorted({dx for dx, _ in BIN_SPOTS}),
-        sorted({sign * dy for _, dy in BIN_SPOTS for sign in (1.0, -1.0)}),
-    )
+    centres = pocket_centres()
+    spots = (sorted({x for x, _ in centres}), sorted({y for _, y in centres}))
+    pocket = KEY_HALF[0] + POCKET_SLACK
     half_z, z = 0.5 * RIB_HEIGHT, floor + 0.5 * RIB_HEIGHT
     ribs = []
-    for axis, (limit, centres) in enumerate(zip(inside, spots, strict=True)):
-        edges = [-limit, *(c + s * POCKET_HALF for c in centres for s in (-1.0, 1.0)), limit]
+    for axis, (limit, lines) in enumerate(zip(inside, spots, strict=True)):
+        edges = [-limit, *(c + s * pocket for c in lines for s in (-1.0, 1.0)), limit]
         for index in range(0, len(edges), 2):
             low, high = edges[index], edges[index + 1]
             if high - low < 1e-4:
@@ -126,3 +129,14 @@ def _ribs(floor: float) -> tuple[tuple[str, tuple, tuple], ...]:
             centre[axis], half[axis] = 0.5 * (low + high), 0.5 * (high - low)
             ribs.append((f"rib_{'xy'[axis]}{index // 2}", (*centre, z), (*half, half_z)))
     return tuple(ribs)
+
+
+def pocket_centres() -> tuple[tuple[float, float], ...]:
+    """The centres ``(x, y)`` of the bin's four pockets from the bin's centre, metres: each
+    spot of :data:`BIN_SPOTS` (left half, then right) moved :data:`POCKET_SLACK` towards the
+    base's axis and the bin's middle."""
+    return tuple(
+        (dx - POCKET_SLACK, sign * (dy - POCKET_SLACK))
+        for sign in (1.0, -1.0)
+        for dx, dy in BIN_SPOTS
+    )

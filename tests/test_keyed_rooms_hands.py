@@ -7,7 +7,7 @@ import pytest
 
 from scenes.keyed_rooms_hands import then
 from scenes.keyed_rooms_keys import KEY_HALF, PEDESTAL_HALF
-from scenes.keyed_rooms_robot import BIN_CENTRE, BIN_SPOTS, BIN_WALL, POCKET_HALF
+from scenes.keyed_rooms_robot import BIN_CENTRE, BIN_WALL, POCKET_SLACK, pocket_centres
 from scenes.keyed_rooms_stage import KeyedRoomsStage
 from scenes.physical_env import PhysicalEnv
 from skills.result import SkillResult, SkillStatus
@@ -64,22 +64,21 @@ def test_picked_keys_are_set_down_on_spots_stay_in_their_pockets_as_the_robot_tu
 ) -> None:
     env = three_keys
     assert env.act("P").changed and env.state().held == (0, 1, 2)
-    spots = [
-        np.array([BIN_CENTRE[0] + dx, BIN_CENTRE[1] + sign * dy])
-        for dx, dy in BIN_SPOTS
-        for sign in (1.0, -1.0)
-    ]
-    for key in range(3):
-        where = _in_base(env, f"key_{key}")
-        assert min(np.linalg.norm(where[:2] - spot) for spot in spots) < 0.01
-        assert abs(where[2] - (BIN_CENTRE[2] + BIN_WALL + KEY_HALF[2])) < 0.003  # not piled
+    pockets = [np.array([BIN_CENTRE[0] + x, BIN_CENTRE[1] + y]) for x, y in pocket_centres()]
+
+    def in_pockets() -> bool:
+        """Whether each key lies flat on the bin's floor inside a pocket."""
+        flat = BIN_CENTRE[2] + BIN_WALL + KEY_HALF[2]
+        return all(
+            min(np.abs(where[:2] - pocket).max() for pocket in pockets) < POCKET_SLACK + 0.001
+            and abs(where[2] - flat) < 0.003  # not piled
+            for where in (_in_base(env, f"key_{key}") for key in range(3))
+        )
+
+    assert in_pockets()
     for turn in "LR" * 6:  # the turns carry loose keys outward, the pockets' ribs stop them
         assert env.act(turn).changed
-    slack = POCKET_HALF - KEY_HALF[0] + 0.001
-    for key in range(3):
-        where = _in_base(env, f"key_{key}")
-        assert min(np.abs(where[:2] - spot).max() for spot in spots) < slack
-        assert abs(where[2] - (BIN_CENTRE[2] + BIN_WALL + KEY_HALF[2])) < 0.003
+    assert in_pockets()
     assert env.act("D").changed and env.state().held == ()
     for key in range(3):
         on_pedestal = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]
