@@ -19,7 +19,7 @@ import numpy as np
 
 from perception.keyed_rooms import KeyedRoomsPerception
 from scenes.keyed_rooms_keys import KEY_HALF, PEDESTAL_HALF
-from scenes.keyed_rooms_robot import BIN_CENTRE, BIN_HALF, pocket_centres
+from scenes.keyed_rooms_robot import BIN_CENTRE, BIN_HALF, BIN_WALL, pocket_centres
 from skills.arm.arms import Arms
 from skills.arm.drop import drop_into
 from skills.arm.grasp import APPROACH_HEIGHT, closing_yaw, grasp
@@ -50,7 +50,8 @@ BIN_REGION = (
 )
 """The bin's inside, ``((x_low, x_high), (y_low, y_high))`` in the base frame, metres."""
 BIN_LIFT = 0.1
-"""Straight lift of a hand with a key taken out of the bin, metres (clearing the walls)."""
+"""Straight lift of a hand with a key taken out of the bin's floor, metres (clearing the
+walls; a key taken off another lifts a key's height less)."""
 BIN_ATTEMPTS = 2
 """Grasps tried on a key in the bin before D fails."""
 GRASP_BUDGET = 8.0
@@ -233,7 +234,9 @@ class KeyHands:
         )
         if not caught.done:
             return caught
-        return then(caught, self._lift(side))
+        # a key that lay on another lifts that much less: to the height of one from the floor
+        piled = centre[2] - (BIN_CENTRE[2] + BIN_WALL + KEY_HALF[2]) > KEY_HALF[2]
+        return then(caught, self._lift(side, BIN_LIFT - (2 * KEY_HALF[2] if piled else 0.0)))
 
 
 def _in_base(east: float, north: float, yaw: float) -> tuple[float, float]:
