@@ -19,7 +19,7 @@ import numpy as np
 
 from perception.keyed_rooms import KeyedRoomsPerception
 from scenes.keyed_rooms_keys import KEY_HALF, PEDESTAL_HALF
-from scenes.keyed_rooms_robot import BIN_CENTRE, BIN_HALF
+from scenes.keyed_rooms_robot import BIN_CENTRE, BIN_HALF, BIN_WALL, pocket_centres
 from skills.arm.arms import Arms
 from skills.arm.drop import drop_into
 from skills.arm.grasp import APPROACH_HEIGHT, closing_yaw, grasp
@@ -39,23 +39,19 @@ RELEASE_GAP = 0.005
 """Gap between a lowered key's bottom and what it is set down on when the hand opens,
 metres (the lowest the hand reaches over the bin's floor is about 1 cm above a key's
 centre there, so a key cannot be pressed down to touch)."""
-BIN_SPOTS = ((-0.028, 0.05), (0.028, 0.05))
-"""Where a hand sets its keys down, ``(x, |y|)`` from the bin's centre, metres (the left
-hand on the left half, the right hand on the right), each key square to the bin: 1.6 cm
-between neighbours and 1.7 cm from the walls along the bin (a key is set down within about
-6 mm of its spot), and room for an open finger on either side across the bin (from the
-wall, and from a key on the other half's spot). A key goes on the spot whose top the bin
-camera sees lowest (the bin's floor, or the key there), so keys pile up, two high, only
-once both spots of a half are taken."""
 SPOT_HALF = 0.015
-"""Half side of the square over a spot whose highest point is the spot's top, metres."""
+"""Half side of the square over a spot (:data:`scenes.keyed_rooms_robot.BIN_SPOTS`) whose
+median height the bin camera reads as the spot's top, metres. A key goes on the spot whose
+top is lowest (the bin's floor, or the key there), so keys pile up, two high, only once
+both spots of a half are taken."""
 BIN_REGION = (
     (BIN_CENTRE[0] - BIN_HALF[0], BIN_CENTRE[0] + BIN_HALF[0]),
     (BIN_CENTRE[1] - BIN_HALF[1], BIN_CENTRE[1] + BIN_HALF[1]),
 )
 """The bin's inside, ``((x_low, x_high), (y_low, y_high))`` in the base frame, metres."""
 BIN_LIFT = 0.1
-"""Straight lift of a hand with a key taken out of the bin, metres (clearing the walls)."""
+"""Straight lift of a hand with a key taken out of the bin's floor, metres (clearing the
+walls; a key taken off another lifts a key's height less)."""
 BIN_ATTEMPTS = 2
 """Grasps tried on a key in the bin before D fails."""
 GRASP_BUDGET = 8.0
@@ -113,11 +109,12 @@ class KeyHands:
         return self._at_pedestal(east, north, steps)
 
     def _into_bin(self, side: str, sign: float) -> SkillResult:
-        """Set the key held in ``side``'s hand (``sign`` 1 left, -1 right) down on the
-        lowest of its half's spots in the bin (as the bin camera sees them), square to the
-        bin: lowered to :data:`RELEASE_GAP` above it, let go, the open hand lifted clear of the
-        walls."""
-        spots = [(BIN_CENTRE[0] + dx, BIN_CENTRE[1] + sign * dy) for dx, dy in BIN_SPOTS]
+        """Set the key held in ``side``'s hand (``sign`` 1 left, -1 right) down at the
+        centre of the lowest of its half's pockets in the bin (as the bin camera sees them),
+        square to the bin: lowered to :data:`RELEASE_GAP` above it, let go, the open hand
+        lifted clear of the walls."""
+        half = pocket_centres()[:2] if sign > 0 else pocket_centres()[2:]
+        spots = [(BIN_CENTRE[0] + dx, BIN_CENTRE[1] + dy) for dx, dy in half]
         tops = self.perception.bin_surface(self.data, tuple(spots), SPOT_HALF)
         lowest = int(np.argmin(tops))
         (x, y), centre = spots[lowest], tops[lowest] + KEY_HALF[2] + RELEASE_GAP
@@ -142,13 +139,18 @@ class KeyHands:
 
     def _lift(self, side: str, height: float = BIN_LIFT, holding: bool = True) -> SkillResult:
         """Lift ``side``'s hand (and what it holds, if ``holding``) ``height`` (metres)
-        straight up; nothing to do for a height below 1 cm."""
+        straight up; nothing to do for a height below 1 cm. Where the straight line leaves
+        the arm's reach (a key grasped at its pocket's edge), a joint move to the lifted pose
+        solved from the nominal posture (a held key stays held: ``park``)."""
         if height < 0.01:
             return SkillResult(SkillStatus.DONE, "", 0.0, 0)
-        lift = MovePhase(
-            lambda arms: arms.line_path(side, np.array([0.0, 0.0, height])),
-            holding=(side,) if holding else (),
-        )
+        try:
+            path = self.arms.line_path(side, np.array([0.0, 0.0, height]))
+        except UnreachableTargetError:
+            position, rotation = self.arms.kinematics.hand_pose(side, self.arms.reference)
+            lifted = position + np.array([0.0, 0.0, height])
+            return self._hand_to(side, HandTarget(lifted, rotation))
+        lift = MovePhase(path, holding=(side,) if holding else ())
         return run_phases(self.arms, [lift], GRASP_BUDGET).result
 
     def _at_pedestal(
@@ -232,7 +234,9 @@ class KeyHands:
         )
         if not caught.done:
             return caught
-        return then(caught, self._lift(side))
+        # a key that lay on another lifts that much less: to the height of one from the floor
+        piled = centre[2] - (BIN_CENTRE[2] + BIN_WALL + KEY_HALF[2]) > KEY_HALF[2]
+        return then(caught, self._lift(side, BIN_LIFT - (2 * KEY_HALF[2] if piled else 0.0)))
 
 
 def _in_base(east: float, north: float, yaw: float) -> tuple[float, float]:

@@ -10,6 +10,8 @@ import math
 
 from dm_control import mjcf
 
+from scenes.keyed_rooms_keys import KEY_HALF
+
 TORSO_LIFT = 0.1
 """Torso lift of the robot in this world, metres: the hands reach the pedestal tops."""
 CORNER_CAMERAS = tuple(f"base_corner_{name}_rgbd" for name in ("fl", "bl", "br", "fr"))
@@ -27,6 +29,22 @@ BIN_HALF = (0.07, 0.11, 0.04)
 """Inner half sizes of the key bin, metres."""
 BIN_WALL = 0.005
 """Half thickness of the key bin's floor and walls, metres."""
+BIN_SPOTS = ((-0.028, 0.05), (0.028, 0.05))
+"""Where a hand sets its keys down, ``(x, |y|)`` from the bin's centre, metres (the left
+hand on the left half, the right hand on the right), each key square to the bin: 1.6 cm
+between neighbours and 1.7 cm from the walls along the bin (a key is set down within about
+6 mm of its spot), and room for an open finger on either side across the bin (from the
+wall, and from a key on the other half's spot)."""
+POCKET_SLACK = 0.006
+"""Room a key has in its pocket along and across the bin, metres: the pocket around each
+spot is :data:`POCKET_SLACK` wider than a key on its inner sides (towards the base's axis
+and the bin's middle), and a hand sets a key down at the pocket's centre
+(:func:`pocket_centres`), within about 6 mm. The base's turns carry a loose key outward
+(about 1.3 mm a quarter turn, whatever the friction: the contacts hold velocities, not
+positions), until it rests on the pocket's outer ribs: on its spot."""
+RIB_HEIGHT = 0.003
+"""Height of the ribs around the pockets over the bin's floor, metres: below the open
+fingertips (6 mm over the floor at the least) and below a key being let go (5 mm)."""
 BIN_CAMERA = "key_bin_rgbd"
 """Camera on the base looking straight down into the key bin (name without the prefix)."""
 BIN_CAMERA_HEIGHT = 0.42
@@ -67,6 +85,7 @@ def add_key_bin(robot: mjcf.RootElement) -> None:
         ("left", (0, hy, hz), (hx, t, hz)),
         ("right", (0, -hy, hz), (hx, t, hz)),
     )
+    parts += _ribs(t)
     for name, pos, size in parts:
         holder.add(
             "geom",
@@ -86,4 +105,38 @@ def add_key_bin(robot: mjcf.RootElement) -> None:
         pos=(x, y, z + BIN_CAMERA_HEIGHT),
         xyaxes=(0, -1, 0, 1, 0, 0),
         fovy=BIN_CAMERA_FOVY,
+    )
+
+
+def _ribs(floor: float) -> tuple[tuple[str, tuple, tuple], ...]:
+    """The low ribs on the bin's floor (its top at ``floor`` over the bin's centre, metres)
+    that leave a square pocket around each spot (:data:`POCKET_SLACK`): each rib spans the
+    bin's inside, across the strips between and beyond the pockets. Returns
+    ``(name, centre, half sizes)`` of each rib, bin frame, metres."""
+    inside = (BIN_HALF[0] - BIN_WALL, BIN_HALF[1] - BIN_WALL)
+    centres = pocket_centres()
+    spots = (sorted({x for x, _ in centres}), sorted({y for _, y in centres}))
+    pocket = KEY_HALF[0] + POCKET_SLACK
+    half_z, z = 0.5 * RIB_HEIGHT, floor + 0.5 * RIB_HEIGHT
+    ribs = []
+    for axis, (limit, lines) in enumerate(zip(inside, spots, strict=True)):
+        edges = [-limit, *(c + s * pocket for c in lines for s in (-1.0, 1.0)), limit]
+        for index in range(0, len(edges), 2):
+            low, high = edges[index], edges[index + 1]
+            if high - low < 1e-4:
+                continue
+            centre, half = [0.0, 0.0], [inside[0], inside[1]]
+            centre[axis], half[axis] = 0.5 * (low + high), 0.5 * (high - low)
+            ribs.append((f"rib_{'xy'[axis]}{index // 2}", (*centre, z), (*half, half_z)))
+    return tuple(ribs)
+
+
+def pocket_centres() -> tuple[tuple[float, float], ...]:
+    """The centres ``(x, y)`` of the bin's four pockets from the bin's centre, metres: each
+    spot of :data:`BIN_SPOTS` (left half, then right) moved :data:`POCKET_SLACK` towards the
+    base's axis and the bin's middle."""
+    return tuple(
+        (dx - POCKET_SLACK, sign * (dy - POCKET_SLACK))
+        for sign in (1.0, -1.0)
+        for dx, dy in BIN_SPOTS
     )

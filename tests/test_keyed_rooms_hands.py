@@ -1,12 +1,13 @@
 """The keyed-rooms robot's hands: compound results, a put-back without its key refused, keys
-set down on their spots in the bin and put back from there."""
+set down on their spots in the bin, kept in their pockets while the robot turns, and put
+back from there."""
 
 import numpy as np
 import pytest
 
-from scenes.keyed_rooms_hands import BIN_SPOTS, then
+from scenes.keyed_rooms_hands import then
 from scenes.keyed_rooms_keys import KEY_HALF, PEDESTAL_HALF
-from scenes.keyed_rooms_robot import BIN_CENTRE, BIN_WALL
+from scenes.keyed_rooms_robot import BIN_CENTRE, BIN_WALL, POCKET_SLACK, pocket_centres
 from scenes.keyed_rooms_stage import KeyedRoomsStage
 from scenes.physical_env import PhysicalEnv
 from skills.result import SkillResult, SkillStatus
@@ -58,21 +59,36 @@ def three_keys() -> PhysicalEnv:
     env.close()
 
 
-def test_picked_keys_are_set_down_each_on_a_spot_of_the_bin_and_put_back_from_there(
+def test_picked_keys_are_set_down_on_spots_stay_in_their_pockets_as_the_robot_turns_and_go_back(
     three_keys: PhysicalEnv,
 ) -> None:
     env = three_keys
     assert env.act("P").changed and env.state().held == (0, 1, 2)
-    spots = [
-        np.array([BIN_CENTRE[0] + dx, BIN_CENTRE[1] + sign * dy])
-        for dx, dy in BIN_SPOTS
-        for sign in (1.0, -1.0)
-    ]
-    for key in range(3):
-        where = _in_base(env, f"key_{key}")
-        assert min(np.linalg.norm(where[:2] - spot) for spot in spots) < 0.01
-        assert abs(where[2] - (BIN_CENTRE[2] + BIN_WALL + KEY_HALF[2])) < 0.003  # not piled
+    pockets = [np.array([BIN_CENTRE[0] + x, BIN_CENTRE[1] + y]) for x, y in pocket_centres()]
+
+    def in_pockets() -> bool:
+        """Whether each key lies flat on the bin's floor inside a pocket."""
+        flat = BIN_CENTRE[2] + BIN_WALL + KEY_HALF[2]
+        return all(
+            min(np.abs(where[:2] - pocket).max() for pocket in pockets) < POCKET_SLACK + 0.001
+            and abs(where[2] - flat) < 0.003  # not piled
+            for where in (_in_base(env, f"key_{key}") for key in range(3))
+        )
+
+    assert in_pockets()
+    for turn in "LR" * 6:  # the turns carry loose keys outward, the pockets' ribs stop them
+        assert env.act(turn).changed
+    assert in_pockets()
     assert env.act("D").changed and env.state().held == ()
     for key in range(3):
         on_pedestal = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]
         assert abs(_in_base(env, f"key_{key}")[2] - on_pedestal) < 0.003
+
+
+def test_a_lift_beyond_the_arms_reach_is_refused_without_moving() -> None:
+    stage = KeyedRoomsStage()
+    stage.reset(KeyedRooms.from_json(ROOM))
+    result = stage.hands._lift("left", 1.0)  # neither the straight line nor a joint move
+    assert result.status is SkillStatus.REFUSED and "IK did not converge" in result.reason
+    assert result.steps == 0
+    stage.close()
