@@ -130,6 +130,17 @@ def test_a_tall_stack_stays_standing_while_a_block_goes_through_the_hand_over_pl
     assert stage.seen.names() == (("D", "B", "A"), ("E",), ("G", "F", "C"))
 
 
+def test_a_block_handed_over_onto_a_five_high_stack_beside_the_middle_leaves_it_standing(env):
+    env.reset(Blocks([["A"], ["D", "F", "B", "C", "E"]]))  # two places either side
+    stage = env.stage
+    stage.sticker, stage.focus_block = "A", "E"  # A (left) goes onto E through the hand-over
+    assert stage.act("MOVS").done
+    # the situation where learning memory on physics stopped (the right hand reaching
+    # down to the hand-over place knocked E off); set out fresh, the move passes, and a
+    # hand-over place 3 cm nearer the robot, or a hand first brought above it, knock E off
+    assert stage.seen.names() == (("D", "F", "B", "C", "E", "A"),)
+
+
 def test_the_cross_check_after_a_refused_move_looks_at_the_table_afresh(env, monkeypatch):
     env.reset(Blocks([["A"], ["B", "C"]]))
     detect = env.stage.detector.detect
