@@ -1,7 +1,7 @@
 """Blocks on the MuJoCo backend: random actions, perception errors, learning, held-out runs.
 
 Usage: ``MUJOCO_GL=egl python -m benchmarks.stacking_physics [--actions N] [--seed S]
-[--noise on|off] [--replay K] [--learn] [--algos A,B] [--held-out K]``.
+[--noise on|off] [--replay K] [--learn] [--algos A,B] [--held-out K] [--episode N]``.
 
 * Random actions (:func:`benchmarks.physics_runs.random_episodes`): random instances of
   2 to 7 blocks (``Blocks.random``), a new one every :data:`EPISODE` actions or after a
@@ -19,6 +19,10 @@ Usage: ``MUJOCO_GL=egl python -m benchmarks.stacking_physics [--actions N] [--se
   and episodes agree.
 * ``--held-out K``: the memory-learned policy on K random instances of 5 to 7 blocks on
   physics, every action cross-checked.
+* ``--episode N``: learns blocks with the first of ``--algos`` on the symbolic backend,
+  then acts out its episode N (from 1) alone on physics from a fresh scene, every action
+  cross-checked (ideal sensors); prints each move's outcome, or the stop. A stop of a
+  learning run on physics is replayed in seconds this way.
 """
 
 from __future__ import annotations
@@ -37,10 +41,14 @@ from benchmarks.physics_runs import (
     replay_line,
     replay_ratios,
 )
+from learner.learn import learn
+from learner.options import LearnOptions
 from scenes.blocks_stage import BlocksStage
+from scenes.errors import SceneError
 from scenes.physical_env import PhysicalEnv
+from skills.errors import SkillError
 from worlds.blocks import Blocks
-from worlds.env import StepResult
+from worlds.env import StepResult, SymbolicEnv
 
 EPISODE = 30
 """Random actions on one instance before the next."""
@@ -158,6 +166,44 @@ def replay_ratio(count: int, rng: np.random.Generator) -> None:
     print(replay_line(ratios, "MOVT"), flush=True)
 
 
+class EpisodeLog(SymbolicEnv):
+    """A symbolic env that records each episode's instance and actions, in order."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.episodes: list[tuple[Blocks, list[str]]] = []
+
+    def reset(self, instance: Blocks) -> None:
+        """Start a new episode record, then reset."""
+        self.episodes.append((instance, []))
+        super().reset(instance)
+
+    def act(self, action: str) -> StepResult:
+        """Record ``action`` in the current episode, then act."""
+        self.episodes[-1][1].append(action)
+        return super().act(action)
+
+
+def replay_episode(algo: str, number: int) -> None:
+    """Act out episode ``number`` (from 1) of learning ``algo`` symbolically, alone on
+    physics from a fresh scene; print each move's outcome, or where it stops."""
+    log = EpisodeLog()
+    learn(Blocks, None, LearnOptions(algo=algo), env=log)
+    instance, actions = log.episodes[number - 1]
+    env = PhysicalEnv(BlocksStage())
+    print(f"{algo} episode {number} of {len(log.episodes)}: {instance.stacks}", flush=True)
+    try:
+        env.reset(instance)
+        for action in actions:
+            env.act(action)
+            if instance.action(action).kind == "physical":
+                print(f"  {action} -> {env.state()}", flush=True)
+        print(f"episode {number} passed: {env.counters.physical_actions} physical actions")
+    except (SceneError, SkillError) as error:
+        print(f"episode {number} stopped after {env.counters.physical_actions} physical: {error}")
+    env.close()
+
+
 def _report(env: TimedEnv) -> None:
     seconds = sorted(env.moving)
     if seconds:
@@ -174,6 +220,7 @@ def main() -> None:
     parser.add_argument("--learn", action="store_true")
     parser.add_argument("--algos", default="memory,reversing")
     parser.add_argument("--held-out", type=int, default=0)
+    parser.add_argument("--episode", type=int, default=0)
     args = parser.parse_args()
     rng = np.random.default_rng(args.seed)
     if args.actions:
@@ -186,6 +233,8 @@ def main() -> None:
             Blocks, None, lambda: BlocksTimedEnv(None), _report, tuple(args.algos.split(","))
         )
         print(f"learning on both backends: {time.process_time() - cpu:.0f} s of CPU")
+    if args.episode:
+        replay_episode(args.algos.split(",")[0], args.episode)
     if args.held_out:
         sizes = [
             int(s) for s in rng.integers(HELD_OUT_SIZES[0], HELD_OUT_SIZES[1] + 1, args.held_out)
