@@ -436,7 +436,7 @@ def fitting_instance(
 ) -> World[Any]:
     """A random instance of ``cls`` of size :data:`SIZE`, or of the largest smaller size
     whose first draw the scene holds (:meth:`PhysicalEnv.check`; hanoi's pallets take
-    at most 4 boxes); of size 1 if none does (its reset then says why)."""
+    at most 5 boxes); of size 1 if none does (its reset then says why)."""
     for size in range(SIZE, 0, -1):
         instance = cls.random(rng, size)
         try:

@@ -8,6 +8,7 @@ import mujoco
 import numpy as np
 
 from deictic.commands.faults import summary
+from scenes import faults
 from scenes.errors import PerceptionMismatchError
 from scenes.faults import (
     HEADING_TOLERANCE,
@@ -29,6 +30,7 @@ from scenes.faults import (
     support,
     within_reach,
 )
+from scenes.hanoi_stage import MAX_BOXES
 from scenes.registry import make_env
 from worlds.blocks import Blocks
 from worlds.hanoi import Hanoi
@@ -149,11 +151,12 @@ def test_a_chunk_goes_on_after_a_stage_error_with_a_fresh_env(monkeypatch) -> No
     assert calls[1] is not calls[0]
 
 
-def test_a_trial_instance_is_the_largest_size_the_scene_holds() -> None:
+def test_a_trial_instance_is_the_largest_size_the_scene_holds(monkeypatch) -> None:
+    monkeypatch.setattr(faults, "SIZE", MAX_BOXES + 1)  # one box beyond the pallets
     env = make_env("hanoi", np.random.default_rng(0))
     instance = fitting_instance(env, Hanoi, np.random.default_rng(0))
     env.check(instance)  # held: no BeyondSceneError
-    assert instance.boxes == 4  # 5 boxes are beyond the warehouse's pallets
+    assert instance.boxes == MAX_BOXES
     env.close()
 
 
