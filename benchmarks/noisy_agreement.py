@@ -13,7 +13,9 @@ arm, head, torso and gripper encoders and the fingertip touch sensors). Every re
 cross-checked against the symbolic model; a mismatch (or a failed skill, or a skill
 error) is counted, printed, and the run goes on with a new instance. Prints per world
 the actions, the mismatches and the wall time (a world stopped by an unexpected error
-is reported and the next one runs); exits 1 if any world had a mismatch.
+is reported and the next one runs), and the wall time per physical action (focus actions
+left out), all of them and those that changed the world; exits 1 if any world had a
+mismatch.
 """
 
 from __future__ import annotations
@@ -24,7 +26,7 @@ import time
 
 import numpy as np
 
-from benchmarks.physics_runs import TimedEnv, random_episodes, wall_line
+from benchmarks.physics_runs import TimedEnv, physical_line, random_episodes, wall_line
 from learner.held_out_sets import held_out
 from scenes.errors import BeyondSceneError
 from scenes.registry import scene_worlds
@@ -66,7 +68,7 @@ def agreement(
     print(
         f"{world} (noise {'on' if noise else 'off'}): {done} random actions on "
         f"{env.counters.episodes} episodes, {len(mismatches)} mismatches, "
-        f"{time.perf_counter() - began:.0f} s wall; {wall_line(env)}",
+        f"{time.perf_counter() - began:.0f} s wall; {wall_line(env)}; {physical_line(env)}",
         flush=True,
     )
     env.close()

@@ -35,15 +35,21 @@ class TimedEnv(PhysicalEnv):
         super().__init__(make_stage(world), noise)
         self.seconds: list[float] = []
         self.moving: list[float] = []
-        """Wall seconds of the actions that changed the configuration (the robot moved)."""
+        """Wall seconds of the actions that changed the configuration (focus included)."""
+        self.physical: list[tuple[float, bool]] = []
+        """Wall seconds of each physical action (not focus), and whether it changed the
+        configuration (a refused one does not)."""
 
     def act(self, action: str) -> StepResult:
         """Time one action, skills and perception together."""
+        physical = self.world.action(action).kind == "physical"
         began = time.perf_counter()
         outcome = super().act(action)
         self.seconds.append(time.perf_counter() - began)
         if outcome.changed:
             self.moving.append(self.seconds[-1])
+        if physical:
+            self.physical.append((self.seconds[-1], outcome.changed))
         return outcome
 
 
@@ -58,6 +64,24 @@ def wall_line(env: TimedEnv) -> str:
         f"{env.counters.sim_seconds / len(seconds):.2f} s per action; {len(env.moving)} "
         f"moving actions, wall median {statistics.median(env.moving or [float('nan')]):.2f} s"
     )
+
+
+def physical_line(env: TimedEnv) -> str:
+    """The wall time per physical action of ``env`` (median, 90th percentile, max), all
+    of them and those that changed the configuration (a refused one changes nothing)."""
+
+    def figures(seconds: list[float]) -> str:
+        if not seconds:
+            return "none"
+        ordered = sorted(seconds)
+        return (
+            f"{len(ordered)}, wall median {statistics.median(ordered):.2f} s, "
+            f"p90 {ordered[int(0.9 * len(ordered))]:.2f} s, max {ordered[-1]:.2f} s"
+        )
+
+    every = [seconds for seconds, _ in env.physical]
+    moved = [seconds for seconds, changed in env.physical if changed]
+    return f"physical actions {figures(every)}; of them changed the world {figures(moved)}"
 
 
 def learn_on_both(
