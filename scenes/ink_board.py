@@ -66,6 +66,13 @@ flat and it cannot pivot between them)."""
 ERASER_HALF_SIZE: tuple[float, float, float] = (0.02, 0.012, 0.04)
 """Half extents of the eraser block (pad face = x-y face at -z), in metres."""
 
+TOOL_END_SOLREF: tuple[float, float] = (0.004, 1.0)
+"""Contact time constant (s) and damping ratio of a tool's end on the board: as stiff as the
+2 ms timestep allows, so the board, not the contact's softness, stops the end."""
+
+TOOL_END_SOLIMP: tuple[float, float, float] = (0.95, 0.99, 0.001)
+"""Contact impedance of a tool's end on the board (as the robot's fingertips)."""
+
 FIDUCIAL_GAP: float = 0.025
 """Height of the fiducials' centres above the grid's top edge, in metres."""
 
@@ -241,6 +248,9 @@ def add_marker(worldbody: mjcf.Element, position: np.ndarray) -> None:
         mass=0.005,
         rgba=(0.05, 0.05, 0.3, 1),
         friction=(0.1, 0.005, 0.0001),
+        priority=1,
+        solref=TOOL_END_SOLREF,
+        solimp=TOOL_END_SOLIMP,
     )
 
 

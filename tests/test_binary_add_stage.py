@@ -5,6 +5,7 @@ import pytest
 from scenes.binary_add_stage import Refusal
 from scenes.errors import BeyondSceneError
 from scenes.registry import make_env
+from skills.arm import write
 from skills.result import SkillStatus
 from tests.physics_checks import trajectory
 from worlds.binary_add import BinaryAdd
@@ -29,6 +30,17 @@ def test_writing_a_sum_with_carry_marks_and_refusals_agrees_with_the_symbolic_wo
         assert env.descriptor() == symbolic.descriptor()
     assert world.is_goal(env.state())
     assert min(env.stage.margins.values()) > 0.3
+
+
+def test_a_carry_mark_is_pressed_on_hard_enough_to_be_felt_through_noisy_encoders(env, monkeypatch):
+    """The hand lags its reference by 2.5 times the contact threshold when the tip presses
+    on the carry row (a soft tip contact once left 0.37 mm, which encoder noise pushed under
+    the 0.3 mm threshold: "no contact in phase 3")."""
+    monkeypatch.setattr(write, "CONTACT_LAG", 2.5 * write.CONTACT_LAG)
+    env.reset(BinaryAdd("10", "00", "carry"))
+    env.act("W1C")
+    assert env.state().result == ("1", None)
+    assert env.state().carries == (False, True, False)
 
 
 def test_an_illegal_action_is_refused_with_the_reason_the_robot_saw(env):
