@@ -2,7 +2,7 @@
 
 Usage: ``MUJOCO_GL=egl python -m benchmarks.binary_add_physics [--learn]
 [--held-out N] [--random N] [--variants compound,carry] [--algos memory,reversing]
-[--seed S] [--noise on|off]``.
+[--seed S] [--noise on|off] [--replay ADDENDS:ACTIONS [--replays N]]``.
 
 * ``--learn``: learns with ``memory`` and ``reversing`` on both backends for each variant
   and prints whether policy, physical actions and episodes agree, and the wall time.
@@ -12,6 +12,11 @@ Usage: ``MUJOCO_GL=egl python -m benchmarks.binary_add_physics [--learn]
 * ``--random N``: ``N`` random actions per variant (the world's actions) on random sums
   of 1 to 6 bits, a new sum every 20 actions; counts perception mismatches (the run
   carries on after one with a new sum).
+* ``--replay 0010,0000:W1,W0,W1C``: one episode (the addends, then the actions from the
+  reset) on each variant, ``--replays N`` times, the n-th with sensor noise seeded
+  ``seed + 1 + n`` (``--seed 5 --replays 1`` draws the noise of seed 6); prints each
+  replay's outcome and how many failed. A random run's episode is found without physics
+  by drawing its instances and actions from the ``--seed`` generator as the run does.
 
 The robot's sensors are noisy (:mod:`robot_model.noise`, as in ``deictic learn --backend
 mujoco``) unless ``--noise off``. Every part prints the wall time per physical action
@@ -31,6 +36,8 @@ import time
 import numpy as np
 
 from benchmarks.physics_runs import TimedEnv, held_out, learn_on_both, random_actions, wall_line
+from scenes.errors import SceneError
+from skills.errors import SkillError
 from worlds.binary_add import BinaryAdd, BinaryAddConfig
 from worlds.env import StepResult
 
@@ -75,6 +82,30 @@ def report(env: WritingEnv) -> None:
     )
 
 
+def replay(variant: str, episode: str, seeds: range, noisy: bool) -> None:
+    """Replay one episode (``ADDENDS:ACTIONS``) with the sensor noise of each seed (ideal
+    sensors unless ``noisy``)."""
+    addends, actions = episode.split(":")
+    failed = 0
+    for seed in seeds:
+        env = WritingEnv(np.random.default_rng(seed) if noisy else None)
+        env.reset(BinaryAdd(*addends.split(","), variant))
+        try:
+            for action in actions.split(","):
+                env.act(action)
+            outcome = f"done, {env.state()}"
+        except (SceneError, SkillError) as error:
+            failed += 1
+            outcome = f"{type(error).__name__}: {error}"
+        print(
+            f"  replay {variant} noise seed {seed}: {outcome}; CPU "
+            f"{time.process_time() - env.cpu_began:.1f} s",
+            flush=True,
+        )
+        env.close()
+    print(f"replay {variant} {episode}: {failed} of {len(seeds)} failed")
+
+
 def main() -> None:
     """Run the parts asked for."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -85,6 +116,8 @@ def main() -> None:
     parser.add_argument("--algos", default="memory,reversing", help="learners of --learn")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--noise", choices=("on", "off"), default="on")
+    parser.add_argument("--replay", default="", help="ADDENDS:ACTIONS, e.g. 10,00:W1,W0C")
+    parser.add_argument("--replays", type=int, default=1, help="noise seeds of --replay")
     args = parser.parse_args()
     rng = np.random.default_rng(args.seed)
     noise = np.random.default_rng(args.seed + 1) if args.noise == "on" else None
@@ -101,6 +134,10 @@ def main() -> None:
     if args.random:
         for variant in variants:
             random_actions(BinaryAdd, variant, args.random, (1, 6), rng, make, report)
+    if args.replay:
+        seeds = range(args.seed + 1, args.seed + 1 + args.replays)
+        for variant in variants:
+            replay(variant, args.replay, seeds, args.noise == "on")
     print(f"total wall {time.perf_counter() - began:.0f} s")
 
 

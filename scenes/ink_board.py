@@ -66,12 +66,14 @@ flat and it cannot pivot between them)."""
 ERASER_HALF_SIZE: tuple[float, float, float] = (0.02, 0.012, 0.04)
 """Half extents of the eraser block (pad face = x-y face at -z), in metres."""
 
-TOOL_END_SOLREF: tuple[float, float] = (0.004, 1.0)
-"""Contact time constant (s) and damping ratio of a tool's end on the board: as stiff as the
-2 ms timestep allows, so the board, not the contact's softness, stops the end."""
+MARKER_TIP_SOLREF: tuple[float, float] = (0.004, 1.0)
+"""Contact time constant (s) and damping ratio of the marker tip on the board: as stiff as
+the 2 ms timestep allows, so the board, not the contact's softness, stops the tip (MuJoCo's
+default, 0.02 s, let the 5 g tip sink 3.7 mm into the board: the press was felt by a hand lag
+of only 0.37 mm, which encoder noise could push under ``skills.arm.write.CONTACT_LAG``)."""
 
-TOOL_END_SOLIMP: tuple[float, float, float] = (0.95, 0.99, 0.001)
-"""Contact impedance of a tool's end on the board (as the robot's fingertips)."""
+MARKER_TIP_SOLIMP: tuple[float, float, float] = (0.95, 0.99, 0.001)
+"""Contact impedance of the marker tip on the board (as the robot's fingertips)."""
 
 FIDUCIAL_GAP: float = 0.025
 """Height of the fiducials' centres above the grid's top edge, in metres."""
@@ -249,8 +251,8 @@ def add_marker(worldbody: mjcf.Element, position: np.ndarray) -> None:
         rgba=(0.05, 0.05, 0.3, 1),
         friction=(0.1, 0.005, 0.0001),
         priority=1,
-        solref=TOOL_END_SOLREF,
-        solimp=TOOL_END_SOLIMP,
+        solref=MARKER_TIP_SOLREF,
+        solimp=MARKER_TIP_SOLIMP,
     )
 
 
