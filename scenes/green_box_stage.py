@@ -24,7 +24,6 @@ own rules over the perceived configuration; nothing moves.
 from __future__ import annotations
 
 import enum
-from collections import OrderedDict
 from collections.abc import Callable, Mapping
 from types import MappingProxyType
 from typing import ClassVar
@@ -37,6 +36,7 @@ from perception.levelled_camera import LevelledCamera
 from perception.objects import ObjectDetector
 from perception.rfid import RfidReader
 from robot_model.home import ROBOT_PREFIX
+from scenes.built_scenes import BuiltScenes
 from scenes.green_box_scene import (
     BOX_EDGE,
     DECK_TOP,
@@ -90,6 +90,28 @@ def closing_yaw(yaw: float) -> float:
     return square + np.pi / 2 if square < -SQUARING_YAW else max(square, CLOSING_YAW)
 
 
+def _build(pallets: tuple[str, ...]) -> tuple[GreenBoxScene, AislePerception]:
+    """Build the aisle of ``pallets`` and the robot's perception of it."""
+    scene = GreenBoxScene(pallets)
+    model = scene.model
+    camera = LevelledCamera(model, ROBOT_PREFIX, "head_rgbd", *IMAGE_SIZE)
+    base_reader = f"{ROBOT_PREFIX}base_rfid_reader"
+    hand_reader = f"{ROBOT_PREFIX}{WORK_SIDE}_hand_rfid_reader"
+    perception = AislePerception(
+        model,
+        # each run of one colour is its own region: a colour that recurs higher up the
+        # stack (R, Y, R) is several runs, not one object
+        ObjectDetector(camera, LEGEND, faced_region(), one_per_colour=False),
+        RfidReader(model, base_reader, PLACE_TAG_RANGE, PLACE_TAG_PREFIX),
+        RfidReader(model, hand_reader, HAND_TAG_RANGE),
+        scene.load_cells(),
+        scene.box_weight(),
+        DECK_TOP,
+        BOX_EDGE,
+    )
+    return scene, perception
+
+
 class GreenBoxStage:
     """The robot in the aisle of a green-box instance."""
 
@@ -110,17 +132,15 @@ class GreenBoxStage:
         self.row: list[str] = []
         self.focus_place = 0
         self._sighting: AisleSighting | None = None
-        self._built: OrderedDict[tuple[str, ...], tuple[GreenBoxScene, AislePerception]] = (
-            OrderedDict()
+        self._built: BuiltScenes[tuple[str, ...], tuple[GreenBoxScene, AislePerception]] = (
+            BuiltScenes(SCENES_KEPT, lambda built: built[1].close())
         )
         self.observer: Callable[[mujoco.MjData], None] | None = None
         """Called after every control period of a skill (videos record through it)."""
 
     def close(self) -> None:
         """Free the rendering contexts of every scene built."""
-        for _, perception in self._built.values():
-            perception.close()
-        self._built.clear()
+        self._built.close()
         self.scene = self.perception = None
 
     def reset(self, world: GreenBox) -> None:
@@ -129,29 +149,7 @@ class GreenBoxStage:
         A scene is built once per start arrangement and reset afterwards (the
         :data:`SCENES_KEPT` most recently used are kept).
         """
-        if world.pallets not in self._built:
-            if len(self._built) >= SCENES_KEPT:
-                self._built.popitem(last=False)[1][1].close()
-            scene = GreenBoxScene(world.pallets)
-            model = scene.model
-            camera = LevelledCamera(model, ROBOT_PREFIX, "head_rgbd", *IMAGE_SIZE)
-            base_reader = f"{ROBOT_PREFIX}base_rfid_reader"
-            hand_reader = f"{ROBOT_PREFIX}{WORK_SIDE}_hand_rfid_reader"
-            perception = AislePerception(
-                model,
-                # each run of one colour is its own region: a colour that recurs higher
-                # up the stack (R, Y, R) is several runs, not one object
-                ObjectDetector(camera, LEGEND, faced_region(), one_per_colour=False),
-                RfidReader(model, base_reader, PLACE_TAG_RANGE, PLACE_TAG_PREFIX),
-                RfidReader(model, hand_reader, HAND_TAG_RANGE),
-                scene.load_cells(),
-                scene.box_weight(),
-                DECK_TOP,
-                BOX_EDGE,
-            )
-            self._built[world.pallets] = (scene, perception)
-        self._built.move_to_end(world.pallets)
-        self.scene, self.perception = self._built[world.pallets]
+        self.scene, self.perception = self._built.get(world.pallets, lambda: _build(world.pallets))
         start = world.start()
         self.scene.reset(start.robot)
         self.scene.arms.runner.observer = self._observe

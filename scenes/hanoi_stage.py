@@ -37,6 +37,7 @@ from perception.levelled_camera import LevelledCamera
 from perception.objects import ObjectDetector, SeenObject
 from perception.rfid import RfidReader
 from robot_model.home import ROBOT_PREFIX
+from scenes.built_scenes import BuiltScenes
 from scenes.errors import BeyondSceneError
 from scenes.green_box_scene import DECK_TOP, IMAGE_SIZE, WORK_SIDE, faced_region, look
 from scenes.green_box_stage import CLOSING_YAW, HAND_TAG_RANGE, MOVE_BUDGET, closing_yaw
@@ -64,6 +65,23 @@ class Refusal(enum.Enum):
     ONTO_SMALLER = "the camera saw a smaller box on top of the pallet it should go on"
 
 
+def _build(boxes: int) -> tuple[HanoiScene, WarehousePerception]:
+    """Build the warehouse of ``boxes`` boxes and the robot's perception of it."""
+    scene = HanoiScene(boxes)
+    camera = LevelledCamera(scene.model, ROBOT_PREFIX, "head_rgbd", *IMAGE_SIZE)
+    hand_reader = f"{ROBOT_PREFIX}{WORK_SIDE}_hand_rfid_reader"
+    perception = WarehousePerception(
+        scene.model,
+        ObjectDetector(camera, LEGEND, faced_region()),
+        RfidReader(scene.model, hand_reader, HAND_TAG_RANGE),
+        scene.load_cells(),
+        scene.box_weight(),
+        DECK_TOP,
+        EDGES,
+    )
+    return scene, perception
+
+
 class HanoiStage:
     """The robot among the three pallets of a hanoi instance."""
 
@@ -83,15 +101,15 @@ class HanoiStage:
         self.world: Hanoi | None = None
         self.record: Stacks = []
         self._sighting: WarehouseSighting | None = None
-        self._built: dict[int, tuple[HanoiScene, WarehousePerception]] = {}
+        self._built: BuiltScenes[int, tuple[HanoiScene, WarehousePerception]] = BuiltScenes(
+            MAX_BOXES, lambda built: built[1].close()
+        )
         self.observer: Callable[[mujoco.MjData], None] | None = None
         """Called after every control period of a skill (videos record through it)."""
 
     def close(self) -> None:
         """Free the rendering contexts of every scene built."""
-        for _, perception in self._built.values():
-            perception.close()
-        self._built.clear()
+        self._built.close()
         self.scene = self.perception = None
 
     def check(self, world: Hanoi) -> None:
@@ -112,21 +130,7 @@ class HanoiStage:
         A scene is built once per number of boxes and reset afterwards.
         """
         self.check(world)
-        if world.boxes not in self._built:
-            scene = HanoiScene(world.boxes)
-            camera = LevelledCamera(scene.model, ROBOT_PREFIX, "head_rgbd", *IMAGE_SIZE)
-            hand_reader = f"{ROBOT_PREFIX}{WORK_SIDE}_hand_rfid_reader"
-            perception = WarehousePerception(
-                scene.model,
-                ObjectDetector(camera, LEGEND, faced_region()),
-                RfidReader(scene.model, hand_reader, HAND_TAG_RANGE),
-                scene.load_cells(),
-                scene.box_weight(),
-                DECK_TOP,
-                EDGES,
-            )
-            self._built[world.boxes] = (scene, perception)
-        self.scene, self.perception = self._built[world.boxes]
+        self.scene, self.perception = self._built.get(world.boxes, lambda: _build(world.boxes))
         self.world = world
         start = world.start()
         rank = {size: index for index, size in enumerate(world.sizes)}
