@@ -52,10 +52,12 @@ SIZES = (1, MAX_BOXES)
 PROGRESS_EVERY = 50
 """Random moves between two printings of the figures so far."""
 
-Errors = list[tuple[float, float, float, float]]
+BoxErrors = list[tuple[float, float, float, float]]
+Errors = list[tuple[float, float, float, float, int, str]]
+"""Box errors, each with the number of actions done and the configuration then."""
 
 
-def faced_errors(stage: HanoiStage) -> Errors:
+def faced_errors(stage: HanoiStage) -> BoxErrors:
     """Errors of every box the camera sees on the faced pallet against the simulator:
     horizontal centre (m), top height (m), yaw (rad, modulo a quarter turn), edge (m).
 
@@ -101,9 +103,11 @@ def print_moves(env: TimedEnv, errors: Errors) -> None:
         values = np.array([e[index] for e in errors])
         if len(values):
             scale, unit = (1.0, "rad") if name == "yaw" else (1000.0, "mm")
+            worst = int(values.argmax())
             print(
                 f"box {name} error: median {scale * np.median(values):.4g} {unit}, "
-                f"max {scale * values.max():.4g} {unit} ({len(values)} boxes seen)",
+                f"max {scale * values.max():.4g} {unit} ({len(values)} boxes seen; the max "
+                f"after action {errors[worst][4]}, {errors[worst][5]})",
                 flush=True,
             )
 
@@ -156,7 +160,8 @@ def main() -> None:
         errors: Errors = []
 
         def measure(env: TimedEnv) -> None:
-            errors.extend(faced_errors(env.stage))
+            where = str(env.state())
+            errors.extend((*error, len(env.seconds), where) for error in faced_errors(env.stage))
             if len(env.seconds) % PROGRESS_EVERY == 0:
                 print_moves(env, errors)
 
