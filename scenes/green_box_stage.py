@@ -164,6 +164,14 @@ class GreenBoxStage:
             self.observer(data)
 
     # ------------------------------------------------------------ perception
+    def look_afresh(self) -> None:
+        """Drop the last reading: the next :meth:`sight` reads the sensors again.
+
+        The physics env calls this before every cross-check, so that a box knocked off a pallet by
+        anything but the robot's own skills is seen (:class:`~scenes.stage.Stage`).
+        """
+        self._sighting = None
+
     def sight(self) -> AisleSighting:
         """The sensors' reading now (the last one while nothing has moved)."""
         if self._sighting is None:

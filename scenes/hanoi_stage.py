@@ -145,6 +145,14 @@ class HanoiStage:
             self.observer(data)
 
     # ------------------------------------------------------------ perception
+    def look_afresh(self) -> None:
+        """Drop the last reading: the next :meth:`sight` reads the sensors again.
+
+        The physics env calls this before every cross-check, so that a box knocked off a pallet by
+        anything but the robot's own skills is seen (:class:`~scenes.stage.Stage`).
+        """
+        self._sighting = None
+
     def sight(self) -> WarehouseSighting:
         """The sensors' reading now (the last one while nothing has moved); the faced
         stack goes into the record."""

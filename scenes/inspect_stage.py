@@ -146,6 +146,14 @@ class InspectStage:
             self.observer(data)
 
     # ------------------------------------------------------------ perception
+    def look_afresh(self) -> None:
+        """Drop the last reading: the next :meth:`sight` reads the sensors again.
+
+        The physics env calls this before every cross-check, so that a box knocked along a belt by
+        anything but the robot's own skills is seen (:class:`~scenes.stage.Stage`).
+        """
+        self._view = None
+
     def sight(self) -> CellView:
         """The camera's reading of the cell now (the last one while nothing has moved)."""
         if self._view is None:

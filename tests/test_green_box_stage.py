@@ -6,10 +6,12 @@ import itertools
 import numpy as np
 import pytest
 
+from scenes.errors import PerceptionMismatchError
 from scenes.green_box_scene import BOX_EDGE, DECK_TOP, box_name, pallet_xy
 from scenes.green_box_stage import SCENES_KEPT, GreenBoxStage, Refusal, closing_yaw
 from scenes.physical_env import PhysicalEnv
 from skills.result import SkillStatus
+from tests.physics_checks import knock_to
 from worlds.green_box import GreenBox, GreenBoxConfig
 
 
@@ -30,6 +32,15 @@ def test_the_start_is_perceived_with_the_robot_at_the_first_stack(env):
     assert env.state() == GreenBoxConfig(("", "GR"), robot=1)
 
 
+def test_a_box_knocked_off_a_pallet_while_an_action_is_refused_is_seen_by_the_cross_check(env):
+    env.reset(GreenBox(["RG", ""], 3))
+    scene = env.stage.scene
+    beyond = np.add(pallet_xy(0), (0.4, 0.0))  # farther from the aisle than the deck
+    knock_to(scene.model, scene.data, box_name(1), np.array([*beyond, BOX_EDGE / 2]))
+    with pytest.raises(PerceptionMismatchError):
+        env.act("PS")  # refused (nothing held), then cross-checked
+
+
 def test_illegal_actions_are_refused_with_their_reason_and_nothing_moves(env):
     env.reset(GreenBox(["RG", ""], 3))
     stage = env.stage
@@ -44,10 +55,11 @@ def test_illegal_actions_are_refused_with_their_reason_and_nothing_moves(env):
 
 def test_focus_actions_are_mental(env):
     env.reset(GreenBox(["RG", ""], 3))
+    physical = env.counters.physical_actions
     for _ in range(3):
         env.act("U")
     assert env.state().focus == 3
-    assert env.counters.physical_actions == 0
+    assert env.counters.physical_actions == physical
 
 
 def test_g_and_pp_carry_the_top_box_to_the_empty_pallet_as_predicted(env):

@@ -5,13 +5,14 @@ bit-identical trajectories."""
 import numpy as np
 import pytest
 
-from scenes.errors import BeyondSceneError
+from scenes.errors import BeyondSceneError, PerceptionMismatchError
 from scenes.green_box_scene import DECK_TOP, box_name
-from scenes.hanoi_scene import EDGES, pallet_xy
+from scenes.hanoi_scene import CENTRE, EDGES, pallet_xy
 from scenes.hanoi_stage import HanoiStage, Refusal
 from scenes.physical_env import PhysicalEnv
 from skills.result import SkillStatus
-from worlds.hanoi import DESTINATION, TEMPORARY, Hanoi, HanoiConfig
+from tests.physics_checks import knock_to
+from worlds.hanoi import DESTINATION, SOURCE, TEMPORARY, Hanoi, HanoiConfig
 
 
 @pytest.fixture(scope="module")
@@ -54,6 +55,16 @@ def test_moves_from_an_empty_pallet_or_onto_a_smaller_box_are_refused_and_nothin
     assert from_empty.reason.startswith(Refusal.EMPTY_PALLET.name)
     assert all(r.status is SkillStatus.REFUSED and r.steps == 0 for r in (onto_smaller, from_empty))
     np.testing.assert_array_equal(_box_positions(stage), before)
+
+
+def test_a_box_knocked_off_a_pallet_while_a_move_is_refused_is_seen_by_the_cross_check(env):
+    env.reset(Hanoi(3))
+    scene = env.stage.scene
+    deck, centre = np.array(pallet_xy(SOURCE)), np.array(CENTRE)
+    beyond = deck + 0.3 * (deck - centre) / np.linalg.norm(deck - centre)
+    knock_to(scene.model, scene.data, box_name(0), np.array([*beyond, EDGES[0] / 2]))
+    with pytest.raises(PerceptionMismatchError, match="loads perceived"):
+        env.act("MFL")  # refused (Destination, faced, is empty), then cross-checked
 
 
 def test_more_than_five_boxes_are_beyond_the_scene(env):

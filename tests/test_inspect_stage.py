@@ -1,10 +1,11 @@
 import numpy as np
 import pytest
 
-from scenes.errors import BeyondSceneError, NoFocusActionsError
+from scenes.errors import BeyondSceneError, NoFocusActionsError, PerceptionMismatchError
 from scenes.inspect_stage import InspectStage
 from scenes.physical_env import PhysicalEnv
 from skills.result import SkillStatus
+from tests.inspect_helpers import clear_inspection
 from worlds.box_inspection import Inspect
 
 
@@ -47,6 +48,13 @@ def test_an_illegal_action_is_refused_from_what_the_sensors_say(env, before, act
     result = env.stage.act(action)
     assert result.status is SkillStatus.REFUSED
     assert result.reason.startswith(reason)
+
+
+def test_a_box_knocked_off_the_belt_while_an_action_is_refused_is_seen_by_the_cross_check(env):
+    env.reset(Inspect(["ok"]))
+    clear_inspection(env.stage.scene)  # box 0 knocked off, by something other than the robot
+    with pytest.raises(PerceptionMismatchError):
+        env.act("C")  # refused (the lid is closed), then cross-checked
 
 
 def test_a_box_carried_to_its_belt_and_sent_on_solves_the_instance_every_action_checked(env):
