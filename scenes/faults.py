@@ -24,10 +24,12 @@ sensor noise, run afterwards from copies of the generators; the skills are
 deterministic, so the twin is where the scene would be, to well under a millimetre):
 the base more than :data:`POSE_TOLERANCE` or :data:`HEADING_TOLERANCE` from the twin's
 base after the same actions (a push the drive recovered from changes nothing), or a
-knocked object on another support than the twin's (:func:`support`: fallen off a stack,
-a deck or the belt, out of a hand, onto the floor) or more than :data:`PLACE_TOLERANCE`
-from the twin's (thrown across its support); a knocked object that slid on the same
-support changes nothing (a held object carried on, or a block the robot moved on, counts
+knocked object off a support of the twin's (:func:`support`: fallen off a stack,
+a deck or the belt, out of a hand, onto the floor), onto another movable object or the
+robot, or more than :data:`PLACE_TOLERANCE` from the twin's (thrown across its support)
+(:func:`left_its_place`); a knocked object that slid on the same support, touching at
+most a fixed support besides (a neighbouring belt's rollers), changes nothing
+(a held object carried on, or a block the robot moved on, counts
 only for what the knock did to it); a sensor fault changes nothing physical. A *silent*
 fault changed the configuration and was not detected.
 
@@ -207,11 +209,18 @@ def _support_name(model: mujoco.MjModel, geom: int) -> str:
     return family.group(1) if family and body not in movable_bodies(model) else name
 
 
-def left_its_place(faulted: Placement, twin: Placement) -> bool:
-    """Whether a knocked object ended on another :func:`support` than the twin's, or
-    more than :data:`PLACE_TOLERANCE` from the twin's position."""
+def left_its_place(
+    faulted: Placement, twin: Placement, movable: frozenset[str] = frozenset()
+) -> bool:
+    """Whether a knocked object left the twin's place: more than :data:`PLACE_TOLERANCE`
+    from the twin's position, off one of the twin's :func:`support` s, or onto another
+    movable object (one of ``movable``, the names of the scene's free bodies) or the
+    robot. Still on all of the twin's supports, it may also touch a support fixed in the
+    scene (a box slid aside on its belt onto the rollers of the next belt as well)."""
     thrown = np.linalg.norm(faulted.target - twin.target) > PLACE_TOLERANCE
-    return bool(thrown or faulted.support != twin.support)
+    gained = faulted.support - twin.support
+    onto_movable = any(name in movable or name.startswith(ROBOT_PREFIX) for name in gained)
+    return bool(thrown or not twin.support <= faulted.support or onto_movable)
 
 
 def base_pose_error(model: mujoco.MjModel, data: mujoco.MjData) -> tuple[float, float]:
@@ -331,7 +340,8 @@ class Injector:
         """Whether this kind of fault left the scene away from its twin's (see the
         module docstring)."""
         if self.kind == "knock":
-            return left_its_place(faulted, twin)
+            movable = frozenset(self.model.body(b).name for b in movable_bodies(self.model))
+            return left_its_place(faulted, twin, movable)
         turn = abs((faulted.base[2] - twin.base[2] + 180.0) % 360.0 - 180.0)
         moved = float(np.linalg.norm(faulted.base[:2] - twin.base[:2]))
         return bool(moved > POSE_TOLERANCE or turn > HEADING_TOLERANCE)

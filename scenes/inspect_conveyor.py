@@ -27,6 +27,7 @@ from scenes.inspect_layout import (
     BELT_Y,
     BOX_HALF,
     BUTTONS,
+    LINE_POSITIONS,
     OUT_X,
     PICK_X,
     PITCH,
@@ -35,6 +36,7 @@ from scenes.inspect_layout import (
     ROLLER_HALF_LENGTH,
     ROLLER_RADIUS,
     ROLLER_SPACING,
+    slot,
 )
 from scenes.workbench import ROBOT_POSITION
 
@@ -85,21 +87,50 @@ def add_belt(worldbody: mjcf.Element, root: mjcf.RootElement, belt: str) -> None
 
 
 def _add_beam(
-    worldbody: mjcf.Element, root: mjcf.RootElement, name: str, x: float, y: float, toward: float
+    worldbody: mjcf.Element,
+    root: mjcf.RootElement | None,
+    name: str,
+    x: float,
+    y: float,
+    toward: float,
 ) -> None:
-    """A light barrier at base ``(x, y)``, box mid-height, shining along ``toward`` * +y."""
+    """A light barrier at base ``(x, y)``, box mid-height, shining along ``toward`` * +y:
+    a site, and a rangefinder sensor on it unless ``root`` is ``None`` (a barrier the
+    robot's perception reads by casting its ray,
+    :class:`~perception.light_barriers.LightBarriers`)."""
     position = ROBOT_POSITION + np.array([x, y, BELT_TOP + BOX_HALF[2]])
     zaxis = (0, toward, 0)
-    worldbody.add("site", name=f"beam_{name}", pos=position, zaxis=zaxis, size=(0.004,), group=4)
-    root.sensor.add("rangefinder", name=f"beam_{name}", site=f"beam_{name}")
+    sensor = beam_sensor(name)
+    worldbody.add("site", name=sensor, pos=position, zaxis=zaxis, size=(0.004,), group=4)
+    if root is not None:
+        root.sensor.add("rangefinder", name=sensor, site=sensor)
+
+
+def beam_sensor(name: str) -> str:
+    """The name of light barrier ``name``'s site (and of its rangefinder sensor)."""
+    return f"beam_{name}"
 
 
 def add_beams(worldbody: mjcf.Element, root: mjcf.RootElement) -> None:
-    """The conveyor's three light barriers: ``in`` just behind the pick pose's front
-    edge, ``ok_0`` and ``nok_0`` across the outgoing positions 0."""
+    """The conveyor's light barriers: ``in`` just behind the pick pose's front edge,
+    ``ok_0`` and ``nok_0`` across the outgoing positions 0, and ``line_<belt>_<k>``
+    across every position ``k`` down each belt (:data:`LINE_POSITIONS`), which the
+    robot's perception reads when it perceives (:func:`line_beam`; no sensor, so no ray
+    is cast at every physics step)."""
     _add_beam(worldbody, root, "in", PICK_X - BOX_HALF[0] + BEAM_LEAD, -0.08, 1.0)
     _add_beam(worldbody, root, "ok_0", OUT_X, 0.08, 1.0)
     _add_beam(worldbody, root, "nok_0", OUT_X, -0.08, -1.0)
+    for belt, positions in LINE_POSITIONS.items():
+        toward = -1.0 if belt == "nok" else 1.0
+        for position in range(1, positions + 1):
+            x, y = slot(belt, position)[0], BELT_Y[belt] - 0.08 * toward
+            _add_beam(worldbody, None, line_beam(belt, position), x, y, toward)
+
+
+def line_beam(belt: str, position: int) -> str:
+    """The name of the light barrier across ``position`` (1 or more) of ``belt``
+    (:func:`beam_sensor` names its sensor)."""
+    return f"line_{belt}_{position}"
 
 
 @dataclass
@@ -143,7 +174,7 @@ class Conveyor:
         self._encoder = {belt: int(model.joint(f"{belt}_roller_0").qposadr[0]) for belt in BELT_Y}
         self._buttons = {name: int(model.joint(name).qposadr[0]) for name in BUTTONS}
         self._beams = {
-            name: int(model.sensor_adr[model.sensor(f"beam_{name}").id])
+            name: int(model.sensor_adr[model.sensor(beam_sensor(name)).id])
             for name in ("in", "ok_0", "nok_0")
         }
         self.runs: dict[str, _Run] = {}

@@ -67,6 +67,9 @@ BELT_END = OUT_X + (MAX_BOXES + 0.5) * PITCH
 (positions 1 to :data:`MAX_BOXES`)."""
 BEAM_REACH = 0.10
 """A light barrier is broken when its ray meets something nearer than this, metres."""
+LINE_POSITIONS = {"in": MAX_BOXES - 1, "ok": MAX_BOXES, "nok": MAX_BOXES}
+"""How many positions down each belt (from position 1, beyond the camera's work region)
+have a light barrier: every place a box of the instance can wait or be sent to."""
 BEAM_LEAD = 0.0015
 """How far the inspection barrier stands behind the pick pose's front edge, metres: a
 box breaking it coasts on about this far while the rollers stop."""

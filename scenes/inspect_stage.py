@@ -36,13 +36,18 @@ import numpy as np
 
 from perception.box_inspection import CellView, read_cell
 from perception.levelled_camera import LevelledCamera
+from perception.light_barriers import LightBarriers
 from perception.objects import ObjectDetector
 from robot_model.home import ROBOT_PREFIX
+from scenes.built_scenes import BuiltScenes
 from scenes.errors import BeyondSceneError, NoFocusActionsError
+from scenes.inspect_conveyor import beam_sensor, line_beam
 from scenes.inspect_layout import (
+    BEAM_REACH,
     CELL_LOOK,
     IMAGE_SIZE,
     LEGEND,
+    LINE_POSITIONS,
     MAX_BOXES,
     REGION,
     RETURN_SETBACK,
@@ -78,6 +83,46 @@ def places(view: CellView) -> Places:
     return Places(view.box_at_inspection, ok_box is not None, nok_box is not None)
 
 
+LINE_BEAMS = tuple(
+    (belt, position) for belt, count in LINE_POSITIONS.items() for position in range(1, count + 1)
+)
+"""The positions down the belts that a light barrier watches, ``(belt, position)``."""
+
+
+def _build(boxes: int) -> tuple[InspectScene, ObjectDetector, LightBarriers]:
+    """Build the cell of ``boxes`` boxes, the head camera's detector and the barriers."""
+    scene = InspectScene(boxes)
+    camera = LevelledCamera(scene.model, ROBOT_PREFIX, "head_rgbd", *IMAGE_SIZE)
+    names = [beam_sensor(line_beam(belt, position)) for belt, position in LINE_BEAMS]
+    return (
+        scene,
+        ObjectDetector(camera, LEGEND, REGION),
+        LightBarriers(scene.model, names, BEAM_REACH),
+    )
+
+
+def down_the_line(broken: tuple[bool, ...]) -> dict[str, tuple[bool, ...]]:
+    """The barriers' readings (in :data:`LINE_BEAMS` order) per belt, position 1 first."""
+    return {
+        belt: tuple(b for (of, _), b in zip(LINE_BEAMS, broken, strict=True) if of == belt)
+        for belt in LINE_POSITIONS
+    }
+
+
+def expected_down_the_line(config: InspectConfig) -> dict[str, tuple[bool, ...]]:
+    """Which positions down each belt hold a box in ``config``, position 1 first: the
+    queue waits from position 1 of the incoming belt on, an outgoing belt's boxes where
+    its tuple has them."""
+    holds = {"in": (None, *config.queue), "ok": config.ok_belt, "nok": config.nok_belt}
+    return {
+        belt: tuple(
+            position < len(holds[belt]) and holds[belt][position] is not None
+            for position in range(1, count + 1)
+        )
+        for belt, count in LINE_POSITIONS.items()
+    }
+
+
 class InspectStage:
     """The robot at the inspection cell of an inspect instance."""
 
@@ -97,16 +142,17 @@ class InspectStage:
         self.world: Inspect | None = None
         self.record: Record | None = None
         self._view: CellView | None = None
-        self._built: dict[int, tuple[InspectScene, LevelledCamera, ObjectDetector]] = {}
+        self.barriers: LightBarriers | None = None
+        self._built: BuiltScenes[int, tuple[InspectScene, ObjectDetector, LightBarriers]] = (
+            BuiltScenes(MAX_BOXES, lambda built: built[1].camera.close())
+        )
         self.observer: Callable[[mujoco.MjData], None] | None = None
         """Called after every control period of a skill (videos record through it)."""
 
     def close(self) -> None:
         """Free the rendering contexts of every scene built."""
-        for _, camera, _ in self._built.values():
-            camera.close()
-        self._built.clear()
-        self.scene = self.detector = None
+        self._built.close()
+        self.scene = self.detector = self.barriers = None
 
     def check(self, world: Inspect) -> None:
         """Check that the cell holds ``world``'s boxes.
@@ -130,11 +176,7 @@ class InspectStage:
         """
         self.check(world)
         count = world.size()
-        if count not in self._built:
-            scene = InspectScene(count)
-            camera = LevelledCamera(scene.model, ROBOT_PREFIX, "head_rgbd", *IMAGE_SIZE)
-            self._built[count] = (scene, camera, ObjectDetector(camera, LEGEND, REGION))
-        self.scene, _, self.detector = self._built[count]
+        self.scene, self.detector, self.barriers = self._built.get(count, lambda: _build(count))
         self.scene.arrange(world.contents)
         self.scene.arms.runner.observer = self._observe
         self.world = world
@@ -175,7 +217,8 @@ class InspectStage:
         """Return the perceived configuration, the camera's quantities and the features."""
         view = self.sight()
         seen = places(view)
-        quantities = self._quantities(seen, view.lid_open, view.contents)
+        line = down_the_line(self.barriers.broken(self.scene.data))
+        quantities = self._quantities(seen, view.lid_open, view.contents, line)
         return Percept(self._config(view), quantities, view.features)
 
     def expected(self, config: InspectConfig) -> Percept[InspectConfig]:
@@ -187,16 +230,22 @@ class InspectStage:
         )
         features = self.world.features(config)
         contents = features[3] if features[2] else None
-        return Percept(config, self._quantities(seen, features[2], contents), features)
+        line = expected_down_the_line(config)
+        return Percept(config, self._quantities(seen, features[2], contents, line), features)
 
     @staticmethod
-    def _quantities(seen: Places, lid_open: bool, contents: str | None) -> dict[str, object]:
+    def _quantities(
+        seen: Places, lid_open: bool, contents: str | None, line: dict[str, tuple[bool, ...]]
+    ) -> dict[str, object]:
         return {
             "box at inspection": seen.inspection,
             "box at Ok position 0": seen.ok,
             "box at NotOk position 0": seen.nok,
             "lid open": lid_open,
             "contents seen": contents,
+            "barriers broken down the incoming belt": line["in"],
+            "barriers broken down the Ok belt": line["ok"],
+            "barriers broken down the NotOk belt": line["nok"],
         }
 
     # ----------------------------------------------------------- the actions

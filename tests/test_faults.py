@@ -6,6 +6,7 @@ import copy
 
 import mujoco
 import numpy as np
+import pytest
 
 from deictic.commands.faults import summary
 from scenes import faults
@@ -256,6 +257,25 @@ def test_a_parcel_rolled_along_its_belt_stays_on_the_belt() -> None:
     assert twin.support == faulted.support == {"belt_roller"}
     assert moved > 0.04  # onto other rollers of the same belt
     assert left_its_place(faulted, twin) is False
+
+
+def test_a_box_slid_aside_onto_the_next_belts_rollers_as_well_stays_in_its_place() -> None:
+    twin = Placement(np.zeros(3), np.zeros(3), frozenset({"in_roller"}))
+    aside = Placement(
+        np.zeros(3), np.array([0.0, 0.05, 0.0]), frozenset({"in_roller", "ok_roller"})
+    )
+    assert left_its_place(aside, twin, frozenset({"box_1"})) is False
+
+
+@pytest.mark.parametrize(
+    "ended_on",
+    [{"ok_roller"}, {"in_roller", "box_1"}, {"in_roller", "deictic_robot/left arm"}],
+    ids=["off its belt", "onto another box", "onto the robot"],
+)
+def test_a_box_off_its_support_or_onto_a_movable_one_left_its_place(ended_on: set[str]) -> None:
+    twin = Placement(np.zeros(3), np.zeros(3), frozenset({"in_roller"}))
+    faulted = Placement(np.zeros(3), np.zeros(3), frozenset(ended_on))
+    assert left_its_place(faulted, twin, frozenset({"box_1"})) is True
 
 
 def test_the_fingers_and_palm_of_one_arm_are_one_support() -> None:

@@ -5,7 +5,7 @@ from scenes.errors import BeyondSceneError, NoFocusActionsError, PerceptionMisma
 from scenes.inspect_stage import InspectStage
 from scenes.physical_env import PhysicalEnv
 from skills.result import SkillStatus
-from tests.inspect_helpers import clear_inspection
+from tests.inspect_helpers import clear_inspection, place
 from worlds.box_inspection import Inspect
 
 
@@ -54,6 +54,17 @@ def test_a_box_knocked_off_the_belt_while_an_action_is_refused_is_seen_by_the_cr
     env.reset(Inspect(["ok"]))
     clear_inspection(env.stage.scene)  # box 0 knocked off, by something other than the robot
     with pytest.raises(PerceptionMismatchError):
+        env.act("C")  # refused (the lid is closed), then cross-checked
+
+
+def test_a_box_knocked_off_down_the_line_out_of_the_cameras_view_is_missed_by_its_barrier(env):
+    env.reset(Inspect(["ok", "nok"]))
+    assert env.stage.perceive().quantities["barriers broken down the incoming belt"][:2] == (
+        True,
+        False,
+    )
+    place(env.stage.scene, "box_1", np.array([0.0, 1.0, 0.1]))  # the queue's box knocked off
+    with pytest.raises(PerceptionMismatchError, match="down the incoming belt"):
         env.act("C")  # refused (the lid is closed), then cross-checked
 
 
