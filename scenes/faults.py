@@ -210,14 +210,19 @@ def _support_name(model: mujoco.MjModel, geom: int) -> str:
 
 
 def left_its_place(
-    faulted: Placement, twin: Placement, movable: frozenset[str] = frozenset()
+    faulted: Placement,
+    twin: Placement,
+    movable: frozenset[str] = frozenset(),
+    tolerance: float = PLACE_TOLERANCE,
 ) -> bool:
-    """Whether a knocked object left the twin's place: more than :data:`PLACE_TOLERANCE`
-    from the twin's position, off one of the twin's :func:`support` s, or onto another
-    movable object (one of ``movable``, the names of the scene's free bodies) or the
-    robot. Still on all of the twin's supports, it may also touch a support fixed in the
-    scene (a box slid aside on its belt onto the rollers of the next belt as well)."""
-    thrown = np.linalg.norm(faulted.target - twin.target) > PLACE_TOLERANCE
+    """Whether a knocked object left the twin's place: more than ``tolerance`` metres
+    from the twin's position (a stage whose places are closer than
+    :data:`PLACE_TOLERANCE` names its own, ``place_tolerance``), off one of the twin's
+    :func:`support` s, or onto another movable object (one of ``movable``, the names of
+    the scene's free bodies) or the robot. Still on all of the twin's supports, it may
+    also touch a support fixed in the scene (a box slid aside on its belt onto the
+    rollers of the next belt as well)."""
+    thrown = np.linalg.norm(faulted.target - twin.target) > tolerance
     gained = faulted.support - twin.support
     onto_movable = any(name in movable or name.startswith(ROBOT_PREFIX) for name in gained)
     return bool(thrown or not twin.support <= faulted.support or onto_movable)
@@ -341,7 +346,8 @@ class Injector:
         module docstring)."""
         if self.kind == "knock":
             movable = frozenset(self.model.body(b).name for b in movable_bodies(self.model))
-            return left_its_place(faulted, twin, movable)
+            tolerance = getattr(self.env.stage, "place_tolerance", PLACE_TOLERANCE)
+            return left_its_place(faulted, twin, movable, tolerance)
         turn = abs((faulted.base[2] - twin.base[2] + 180.0) % 360.0 - 180.0)
         moved = float(np.linalg.norm(faulted.base[:2] - twin.base[:2]))
         return bool(moved > POSE_TOLERANCE or turn > HEADING_TOLERANCE)

@@ -291,6 +291,13 @@ def test_a_block_thrown_across_its_support_changed_the_configuration() -> None:
     assert left_its_place(thrown, twin) is True
 
 
+def test_a_stage_with_closer_places_judges_a_slide_to_the_next_place_by_its_own_tolerance() -> None:
+    twin = Placement(np.zeros(3), np.zeros(3), frozenset({"table"}))
+    slid = Placement(np.zeros(3), np.array([0.07, 0, 0]), twin.support)  # one place along
+    assert left_its_place(slid, twin) is False
+    assert left_its_place(slid, twin, tolerance=0.035) is True
+
+
 def test_the_support_is_read_from_contacts_of_sleeping_bodies_too() -> None:
     model = mujoco.MjModel.from_xml_string(PLATE_AND_BLOCKS)
     model.opt.enableflags |= int(mujoco.mjtEnableBit.mjENBL_SLEEP)
