@@ -56,9 +56,20 @@ RIGHT_COLUMN_Y = -0.12
 """Base-frame y of the least significant column's centre at reset, metres."""
 LEFT_REACH_Y = 0.16
 """Base-frame y of the left-most column centre the marker hand reaches from its stance, m."""
-MAX_SUM_DIGITS = round((LEFT_REACH_Y - RIGHT_COLUMN_Y) / CELL_WIDTH)
-"""Most digits of a sum the board holds within reach (7: the hand rests at every column
-from the least significant one to the one left of the sum; addends of up to 6 bits)."""
+REACH_DIGITS = round((LEFT_REACH_Y - RIGHT_COLUMN_Y) / CELL_WIDTH)
+"""Widest sum the marker hand works on from one stance (7: it rests at every column from
+the least significant one to the one left of the sum; addends of up to 6 bits)."""
+STANCE_STEP = REACH_DIGITS - 1
+"""Columns between neighbouring stances along the board (6): stance ``k`` stands where
+stance 0 stood relative to column ``k * STANCE_STEP``, so neighbouring stances share a
+column."""
+STANCE_CELL = (BoardSpec.surface_x, RIGHT_COLUMN_Y)
+"""Base-frame ``(x, y)`` of the result cell of column ``k * STANCE_STEP`` when the base
+stands at stance ``k``, metres (at stance 0, the one it starts at, the least significant
+column's)."""
+MAX_SUM_DIGITS = 12
+"""Most digits of a sum the board holds (13 columns, 0.52 m: the head camera sees every
+cell and both fiducials from each stance; addends of up to 11 bits)."""
 CARRY_ROW, ADDEND1_ROW, ADDEND2_ROW, RESULT_ROW = range(4)
 """The board's rows, top to bottom."""
 REST_STANDOFF = 0.06
@@ -120,6 +131,33 @@ def printed_ink(spec: BoardSpec, config: BinaryAddConfig) -> np.ndarray:
     return ink
 
 
+def stance_reaches(stance: int, column: int, width: int) -> bool:
+    """Whether the marker hand works at symbolic ``column`` of a ``width``-digit sum from
+    ``stance``: it writes at ``REACH_DIGITS`` columns (and the carry cell left of the last),
+    and rests at the column left of the sum one further."""
+    first = stance * STANCE_STEP
+    last = first + REACH_DIGITS - 1 + (1 if column == width else 0)
+    return first <= column <= last
+
+
+def stance_for(column: int, width: int, current: int) -> int:
+    """The stance from which the hand works at ``column``: ``current`` if it reaches it,
+    else the nearest one that does."""
+    stances = [k for k in range(width // STANCE_STEP + 1) if stance_reaches(k, column, width)]
+    return min(stances, key=lambda k: abs(k - current))
+
+
+def head_pan(width: int, stance: int) -> float:
+    """The head pan (radians, + to the left) at ``stance`` before a ``width``-digit sum:
+    straight ahead while the sum is within one stance's reach, else towards the board's
+    middle, so the head camera sees every cell and both fiducials."""
+    if width <= REACH_DIGITS:
+        return 0.0
+    spec = board_spec(width)
+    middle = (spec.left_y + RIGHT_COLUMN_Y) / 2 - stance * STANCE_STEP * CELL_WIDTH
+    return float(np.arctan2(middle, spec.surface_x))
+
+
 def resting_target(cell_centre: np.ndarray, normal: np.ndarray) -> HandTarget:
     """Return the marker hand's resting pose for the column of a result cell (base frame).
 
@@ -157,7 +195,8 @@ class BinaryAddScene:
             arena, (lambda model: InkBoard(model, spec, ROBOT_POSITION),), self._posture
         )
         self.board: InkBoard = self.workbench.mechanism(InkBoard)
-        middle = 0.5 * (spec.cell_centre(0, RESULT_ROW) + spec.cell_centre(spec.columns - 1, 0))
+        reach = board_spec(min(width, REACH_DIGITS))  # the part of the board one stance works on
+        middle = 0.5 * (reach.cell_centre(0, RESULT_ROW) + reach.cell_centre(reach.columns - 1, 0))
         up = middle - (ERASER_UP_STANDOFF + ERASER_TOOL_LENGTH) * BOARD_NORMAL
         right = np.cross(BOARD_NORMAL, np.array([0.0, 0.0, 1.0]))
         arms = self.workbench.arms
@@ -165,9 +204,9 @@ class BinaryAddScene:
             {ERASER_SIDE: HandTarget(up, hand_rotation(BOARD_NORMAL, right))},
             seed=arms.nominal_posture,
         )
-        """Joint positions (14,) with the eraser raised to face the middle of the board (the
-        wipes' inverse kinematics starts from there; from the low ready posture it misses
-        the board's right end)."""
+        """Joint positions (14,) with the eraser raised to face the middle of the board's part
+        a stance works on (the wipes' inverse kinematics starts from there; from the low
+        ready posture it misses the board's right end)."""
 
     @property
     def model(self):
@@ -200,6 +239,11 @@ class BinaryAddScene:
             raise ValueError(f"a scene of width {self.width} cannot hold a sum of {config.width}")
         workbench = self.workbench
         workbench.reset()
+        pan = head_pan(self.width, 0)
+        if pan:  # a wide board: the head looks at its middle
+            model, data = self.model, workbench.data
+            data.qpos[model.joint(f"{ROBOT_PREFIX}head_pan").qposadr[0]] = pan
+            data.ctrl[model.actuator(f"{ROBOT_PREFIX}head_pan").id] = pan
         self.board.set_ink(printed_ink(self.spec, config))
         workbench.hold_tool("marker", MARKER_SIDE, MARKER_GRIP_DEPTH, MARKER_HALF_WIDTH)
         workbench.hold_tool("eraser", ERASER_SIDE, ERASER_GRIP_DEPTH, ERASER_HALF_SIZE[1])

@@ -35,22 +35,29 @@ from scenes.binary_add import (
     ADDEND1_ROW,
     ADDEND2_ROW,
     CARRY_ROW,
+    CELL_WIDTH,
     ERASER_SIDE,
     MARKER_SIDE,
     MAX_SUM_DIGITS,
     RESULT_ROW,
+    STANCE_CELL,
+    STANCE_STEP,
     VIDEO_CAMERA,
     BinaryAddScene,
+    head_pan,
     resting_target,
+    stance_for,
 )
 from scenes.errors import BeyondSceneError, NoFocusActionsError
 from scenes.ink_board import ERASER_TOOL_LENGTH, MARKER_TOOL_LENGTH
+from scenes.row_stance import drive_to_stance, stance_in_odometry
 from scenes.stage import Percept
 from skills.arm.ik import SIDES
 from skills.arm.motion import MovePhase, run_phases
 from skills.arm.park import park
 from skills.arm.result import ArmFailure, ArmResult
 from skills.arm.write import BoardCell, erase, write
+from skills.base.mobile_base import MobileBase, make_mobile_base
 from skills.errors import UnreachableTargetError
 from skills.result import SkillResult, SkillStatus, refused_as
 from worlds.binary_add import BinaryAdd, BinaryAddConfig, add_info
@@ -61,6 +68,8 @@ MOVE_BUDGET = 3.0
 """Simulated-time budget of moving the marker hand to a column, seconds."""
 COLUMN_TOLERANCE = 0.3
 """Largest distance of the marker tip from a column's centre line, in cell widths."""
+STANCE_TOLERANCE = 0.25
+"""Largest distance of the base from a stance along the board, in stance steps."""
 
 _DIGITS = {InkSymbol.ZERO: "0", InkSymbol.ONE: "1"}
 
@@ -99,6 +108,7 @@ class BinaryAddStage:
         """The recogniser's smallest margin per symbol read (``"0"``, ``"carry"``, ...)."""
         self._last_look: tuple[tuple[int, float], tuple[BoardView, dict[str, object]]] | None
         self._last_look = None
+        self._base: MobileBase | None = None
 
     @property
     def scene(self) -> BinaryAddScene:
@@ -112,7 +122,7 @@ class BinaryAddStage:
         self._scenes.clear()
 
     def check(self, world: BinaryAdd) -> None:
-        """Check that the board holds ``world``'s sum within the marker hand's reach.
+        """Check that the board holds ``world``'s sum (the head camera sees it whole).
 
         Raises:
             BeyondSceneError: If the sum has more than :data:`MAX_SUM_DIGITS` digits.
@@ -121,15 +131,15 @@ class BinaryAddStage:
         if digits > MAX_SUM_DIGITS:
             raise BeyondSceneError(
                 f"binary_add sums of {digits} digits ({world.bits}-bit addends) are beyond "
-                f"the MuJoCo whiteboard (the marker hand reaches {MAX_SUM_DIGITS} digit "
-                f"columns from its stance); valid: sums of 1 to {MAX_SUM_DIGITS} digits"
+                f"the MuJoCo whiteboard (the head camera sees {MAX_SUM_DIGITS + 1} columns "
+                f"whole from each stance); valid: sums of 1 to {MAX_SUM_DIGITS} digits"
             )
 
     def reset(self, world: BinaryAdd) -> None:
         """Set the board of ``world`` up with a fresh sheet and the robot ready.
 
         Raises:
-            BeyondSceneError: If the sum is wider than the hand reaches.
+            BeyondSceneError: If the sum is wider than the board holds.
         """
         self.check(world)
         start = world.start()
@@ -143,6 +153,8 @@ class BinaryAddStage:
         self._scene, self._reader = self._scenes[start.width]
         self._scene.reset(start)
         self._scene.workbench.arms.runner.observer = self._observe
+        model, data = self._scene.model, self._scene.data
+        self._base = make_mobile_base(model, data, (0, 0), 0.0, 90.0, observer=self._observe)
         self.world = world
         self._last_look = None
 
@@ -266,7 +278,16 @@ class BinaryAddStage:
                 return refused_as(Refusal.LEFT_OF_SUM, "no addend digits under the hand")
             if action == "R" and hand == 0:
                 return refused_as(Refusal.RIGHT_END, "no board column right of the hand")
-            return self._rest(view, hand + (1 if action == "L" else -1)).result
+            column = hand + (1 if action == "L" else -1)
+            stance = stance_for(column, config.width, self._stance(view))
+            if stance == self._stance(view):
+                return self._rest(view, column).result
+            return _in_sequence(  # the base moves along the board first, then looks again
+                [
+                    lambda: ArmResult(self._move_base(view, stance, config.width)),
+                    lambda: self._rest(self._reader.look(self.scene.data), column),
+                ]
+            )
         if hand >= config.width:
             return refused_as(Refusal.LEFT_OF_SUM, "no result cell under the hand")
         result_cell = self._cell(view, hand, RESULT_ROW)
@@ -322,6 +343,39 @@ class BinaryAddStage:
         centre = board.cell_centre(board.form.columns - 1 - column, row)
         form = board.form
         return BoardCell(centre, form.cell_width / 2, form.cell_height / 2, board.normal)
+
+    @staticmethod
+    def _stance(view: BoardView) -> int:
+        """The stance the base stands at, from where the board's least significant column
+        is seen (``STANCE_CELL`` at stance 0, one ``STANCE_STEP`` of columns further right
+        per stance).
+
+        Raises:
+            FeatureNotSeenError: If the base stands between stances.
+        """
+        board = view.board
+        seen = board.cell_centre(board.form.columns - 1, RESULT_ROW)
+        stance = (STANCE_CELL[1] - float(seen[1])) / (STANCE_STEP * CELL_WIDTH)
+        if abs(stance - round(stance)) > STANCE_TOLERANCE:
+            raise FeatureNotSeenError(f"the base stands between stances ({stance:.2f})")
+        return round(stance)
+
+    def _move_base(self, view: BoardView, stance: int, width: int) -> SkillResult:
+        """Drive the base along the board to ``stance``, computed from the board seen in
+        ``view`` (its column ``stance * STANCE_STEP`` comes to ``STANCE_CELL``, the base
+        facing the board's normal); the head turns to the board's middle meanwhile."""
+        board = view.board
+        cell = board.cell_centre(board.form.columns - 1 - stance * STANCE_STEP, RESULT_ROW)
+        heading = float(np.arctan2(board.normal[1], board.normal[0]))
+        rotation = np.array(
+            [[np.cos(heading), -np.sin(heading)], [np.sin(heading), np.cos(heading)]]
+        )
+        odometry = self._base.odometry
+        odometry.update()  # the arms' motions since the last drive
+        target = stance_in_odometry(odometry, cell[:2] - rotation @ STANCE_CELL, heading)
+        model = self.scene.model
+        self.scene.data.ctrl[model.actuator(f"{ROBOT_PREFIX}head_pan").id] = head_pan(width, stance)
+        return drive_to_stance(self._base, target)
 
     def _rest(self, view: BoardView, column: int) -> ArmResult:
         """Move the marker hand to rest at ``column`` (a joint move, the marker held)."""
