@@ -61,9 +61,40 @@ def test_an_episode_run_twice_is_bit_identical_in_the_same_and_in_a_new_stage(en
     other.close()
 
 
-def test_a_sum_wider_than_the_marker_hand_reaches_is_refused_before_any_physics(env):
-    env.check(BinaryAdd("111111", "000001"))  # 7 digits: the widest the board holds
-    with pytest.raises(BeyondSceneError, match=r"sums of 8 digits .* valid: sums of 1 to 7"):
-        env.check(BinaryAdd("1111111", "0000001"))
+def test_a_sum_wider_than_the_board_holds_is_refused_before_any_physics(env):
+    env.check(BinaryAdd("1" * 11, "0" * 10 + "1"))  # 12 digits: the widest the board holds
+    with pytest.raises(BeyondSceneError, match=r"sums of 13 digits .* valid: sums of 1 to 12"):
+        env.check(BinaryAdd("1" * 12, "0" * 11 + "1"))
     with pytest.raises(BeyondSceneError, match="sums of 19 digits"):
         env.reset(BinaryAdd("1" * 18, "1" * 18))
+
+
+def test_a_sum_wider_than_the_hand_reaches_moves_the_base_along_the_board_to_write_its_far_digit(
+    env,
+):
+    """From column 6 (the last the hand writes at from the first stance, the carry cell one
+    further left) ``L`` drives the base along the board; the far digit and its carry mark
+    are written there; ``R`` to column 6 stays (both stances reach it) and on to column 5
+    drives back, every action cross-checked."""
+    world = BinaryAdd("1000000", "1000000", "carry")  # 8 digits: 1000000 + 1000000 = 10000000
+    symbolic = SymbolicEnv()
+    env.reset(world)
+    symbolic.reset(world)
+    base = env.stage.scene.model.body(env.stage.scene.base_body).id
+    start = env.stage.scene.data.xpos[base].copy()  # the test's view, not the robot's
+    for action in ("L",) * 6 + ("W0C", "L", "W1", "R", "R"):
+        assert env.act(action) == symbolic.act(action), action
+        assert env.state() == symbolic.state()
+        if action == "W0C":
+            assert env.stage.scene.data.xpos[base][1] == pytest.approx(start[1], abs=0.01)
+        if action == "W1":  # at the second stance: six columns (0.24 m) to the left
+            assert env.stage.scene.data.xpos[base][1] - start[1] == pytest.approx(0.24, abs=0.01)
+    assert env.state().result[6:] == ("0", "1")
+    assert env.stage.scene.data.xpos[base][1] == pytest.approx(start[1], abs=0.01)
+
+
+def test_an_episode_with_a_base_move_run_twice_is_bit_identical_in_a_new_stage(env):
+    world, actions = BinaryAdd("1000000", "0000000"), ("L",) * 7 + ("W1", "R")
+    other = make_env("binary_add")
+    assert trajectory(other, world, actions) == trajectory(env, world, actions)
+    other.close()
