@@ -1,14 +1,16 @@
 """name_tags on the MuJoCo backend: learning, held-out rows, random actions.
 
 Usage: ``MUJOCO_GL=egl python -m benchmarks.name_tags_physics [--learn] [--held-out N]
-[--random N] [--seed S] [--noise on|off]``.
+[--held-out-sizes LO,HI] [--random N] [--sizes LO,HI] [--seed S] [--noise on|off]``.
 
 * ``--learn``: learns with ``memory`` and ``reversing`` on both backends and prints
   whether policy, physical actions and episodes agree, and the wall time.
-* ``--held-out N``: runs the policy learned by ``memory`` on ``N`` random rows of 5 to 7
-  tags on physics, every action cross-checked.
-* ``--random N``: ``N`` random actions on random rows of 2 to 7 tags, a new row every 20
-  actions; counts perception mismatches (the run carries on with a new row).
+* ``--held-out N``: runs the policy learned by ``memory`` on ``N`` random rows of
+  ``--held-out-sizes`` tags (5 to 7 unless given; the sizes cycle) on physics, every action
+  cross-checked.
+* ``--random N``: ``N`` random actions on random rows of ``--sizes`` tags (2 to 7 unless
+  given), a new row every 20 actions; counts perception mismatches (the run carries on
+  with a new row).
 
 The robot's sensors are noisy (:mod:`robot_model.noise`, as in ``deictic learn --backend
 mujoco``) unless ``--noise off``. Every part prints the wall time per physical action
@@ -24,6 +26,7 @@ import time
 import numpy as np
 
 from benchmarks.physics_runs import TimedEnv, held_out, learn_on_both, random_actions, wall_line
+from scenes.name_tags_stage import MAX_TAGS
 from worlds.name_tags import NameTags
 
 
@@ -41,12 +44,25 @@ def report(env: CpuTimedEnv) -> None:
     print(f"  {wall_line(env)}; CPU {time.process_time() - env.cpu_began:.0f} s", flush=True)
 
 
+def sizes_range(text: str) -> tuple[int, int]:
+    """Parse ``LO,HI`` (numbers of tags, 2 <= LO <= HI <= ``MAX_TAGS``)."""
+    try:
+        low, high = (int(part) for part in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not LO,HI") from None
+    if not 2 <= low <= high <= MAX_TAGS:
+        raise argparse.ArgumentTypeError(f"{text!r}: valid rows have 2 to {MAX_TAGS} tags")
+    return low, high
+
+
 def main() -> None:
     """Run the parts asked for."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--learn", action="store_true")
     parser.add_argument("--held-out", type=int, default=0)
+    parser.add_argument("--held-out-sizes", type=sizes_range, default=(5, 7))
     parser.add_argument("--random", type=int, default=0)
+    parser.add_argument("--sizes", type=sizes_range, default=(2, 7))
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--noise", choices=("on", "off"), default="on")
     args = parser.parse_args()
@@ -57,10 +73,11 @@ def main() -> None:
     if args.learn:
         learn_on_both(NameTags, None, make, report)
     if args.held_out:
-        sizes = [5 + index % 3 for index in range(args.held_out)]
+        low, high = args.held_out_sizes
+        sizes = [low + index % (high - low + 1) for index in range(args.held_out)]
         held_out(NameTags, None, sizes, rng, make, report)
     if args.random:
-        random_actions(NameTags, None, args.random, (2, 7), rng, make, report)
+        random_actions(NameTags, None, args.random, args.sizes, rng, make, report)
     print(f"total wall {time.perf_counter() - began:.0f} s")
 
 

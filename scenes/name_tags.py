@@ -24,7 +24,7 @@ import numpy as np
 
 from perception.objects import ColourLegend, WorkRegion, spread_colours
 from robot_model.home import ROBOT_PREFIX
-from robot_model.specs import ACCENT_RGB
+from robot_model.specs import ACCENT_RGB, FOOTPRINT_RADIUS
 from scenes.workbench import (
     ROBOT_POSITION,
     TABLE_HEIGHT,
@@ -55,15 +55,23 @@ STRAIGHT_VIEW = 0.36
 looking straight ahead, metres."""
 HEAD_TILT = 0.7
 """Head tilt at this table, radians down: the head camera sees the row of places."""
-CARRY_HAND = (0.2, 0.4, 0.55)
+CARRY_HAND = (0.15, 0.3, 0.5)
 """Left hand position of the carry posture (the right one mirrored), base frame, metres:
 behind and below every line of sight from the head camera to the row (at 0.3 m ahead and
-0.3 m out, the right hand and the tag in it hid the far end of a seven-tag row)."""
+0.3 m out, the right hand and the tag in it hid the far end of a seven-tag row; at 0.2 m
+ahead, 0.4 m out and 0.55 m up the right arm hid places 9 to 11 of twelve from station 0;
+at 0.1 m ahead, 0.25 m out and 0.45 m up, grasps of the twelve-tag row now and then lost
+the tag on the way to the carry posture)."""
 OVER_PLACE_HAND = (PLACE_X, FACING_Y, 0.55)
 """Hand position over the facing place where grasps and puts start, base frame, metres."""
 VIDEO_CAMERA = "table_view"
 """The scene camera of videos: beyond the table's far left corner, looking down at the row
 and at the robot behind it."""
+TABLE_NEAR = FOOTPRINT_RADIUS + 0.02
+"""Base-frame x of the table's near edge (its front face reaches the floor), metres: the
+base turns in place at every station, and its footprint clears the table by 2 cm (with the
+edge at the footprint's radius, 1.2 mm of drift towards the table put the bumper ring's
+corner on it)."""
 TABLE_MARGIN = 0.035
 """Table beyond the outermost places' centres, metres: it ends 2 cm past the end tags, so
 the robot sees where the row ends."""
@@ -82,7 +90,7 @@ def work_region(places: int) -> WorkRegion:
     """Return the table top in the base frame of a robot at station 0."""
     return WorkRegion(
         TABLE_HEIGHT,
-        TABLE_X,
+        (TABLE_NEAR, TABLE_X[1]),
         (FACING_Y - (places - 1) * PLACE_SPACING - TABLE_MARGIN, FACING_Y + TABLE_MARGIN),
     )
 
@@ -94,11 +102,15 @@ def place_y(place: float) -> float:
 
 def head_pan(places: int, station: int) -> float:
     """The head pan (radians, + to the left) at ``station`` for a row of ``places``: straight
-    ahead while the row's ends lie within ``STRAIGHT_VIEW`` of the facing place, else
-    towards the row's middle, so the whole row stays in view (looking straight ahead, the
-    far end tag of seven lay across the image's edge)."""
+    ahead while the row's ends lie within ``STRAIGHT_VIEW`` of the facing place, else midway
+    between the directions of the row's two ends, so the whole row stays in view (looking
+    straight ahead, the far end tag of seven lay across the image's edge; looking at the
+    row's middle from an end station of twelve, the neighbouring place lay across the
+    other edge)."""
     if max(station, places - 1 - station) * PLACE_SPACING <= STRAIGHT_VIEW:
         return 0.0
+    ends = (place_y(0), place_y(places - 1))
+    return float(np.mean([np.arctan2(y - place_y(station) + FACING_Y, PLACE_X) for y in ends]))
     middle = place_y((places - 1) / 2) - place_y(station) + FACING_Y
     return float(np.arctan2(middle, PLACE_X))
 

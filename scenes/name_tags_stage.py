@@ -89,10 +89,10 @@ RELEASE_HEIGHT = 0.003
 """Height above its resting pose at which a put tag is let go, metres."""
 PUT_BUDGET = 6.0
 """Simulated-time budget of putting a tag down, seconds."""
-VIEW_SPAN = 0.45
+MAX_TAGS = 12
+"""Longest row the robot perceives whole from every station (the head pans to see it)."""
+VIEW_SPAN = (MAX_TAGS - 1) * PLACE_SPACING
 """Farthest place from the facing one, along the row, the head camera sees whole, metres."""
-MAX_TAGS = 1 + int(VIEW_SPAN / PLACE_SPACING)
-"""Longest row the robot perceives whole from every station (7 tags)."""
 CLOSING_YAW = np.pi / 2
 """Direction the fingers close along on a tag lying on its place, radians about the base's
 +z: along the row, across the tag's narrow width (on its long faces; held by its two small
@@ -157,7 +157,7 @@ class NameTagsStage:
         if world.size() > MAX_TAGS:
             raise BeyondSceneError(
                 f"name_tags rows of {world.size()} tags are beyond the MuJoCo table (the "
-                f"head camera sees places up to {VIEW_SPAN} m along the row from the "
+                f"head camera sees places up to {VIEW_SPAN:.2f} m along the row from the "
                 f"facing one); valid: 2 to {MAX_TAGS} tags"
             )
 

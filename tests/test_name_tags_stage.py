@@ -5,6 +5,7 @@ import pytest
 
 from perception.errors import FeatureNotSeenError
 from scenes.errors import BeyondSceneError
+from scenes.name_tags import PLACE_SPACING
 from scenes.name_tags_stage import SCENES_KEPT, Refusal
 from scenes.registry import make_env, make_stage
 from skills.arm.grasp_assist import TOUCH_THRESHOLD
@@ -71,17 +72,38 @@ def test_both_fingertips_stay_pressed_on_carried_tags_while_the_base_drives(env)
     assert min(weakest.values()) >= TOUCH_THRESHOLD, weakest
 
 
-@pytest.mark.parametrize("count", [5, 7])
-def test_a_row_of_five_or_seven_tags_is_seen_whole_beside_the_robots_blue_wrists(env, count):
-    world = NameTags(["Gus", "Fay", "Eve", "Dan", "Cal", "Bob", "Ann"][:count])
+NAMES = ("Lea", "Kim", "Jan", "Ivy", "Hal", "Gus", "Fay", "Eve", "Dan", "Cal", "Bob", "Ann")
+
+
+@pytest.mark.parametrize("count", [5, 7, 12])
+def test_a_row_of_five_seven_or_twelve_tags_is_seen_whole_beside_the_robots_blue_wrists(env, count):
+    world = NameTags(NAMES[-count:])
     env.reset(world)
     assert env.stage.perceive().config.table == tuple(world.names)
 
 
+def test_the_base_drives_along_a_row_longer_than_the_arms_reach_and_grasps_at_its_far_end(env):
+    """Nine tags (0.56 m from the first place to the last, where the hands reach only the
+    facing place): ``R`` drives the base eight stations along the table, and there ``G``
+    and ``PL`` work, every action cross-checked with the whole row in view."""
+    world = NameTags(NAMES[-9:])
+    symbolic = SymbolicEnv()
+    env.reset(world)
+    symbolic.reset(world)
+    scene = env.stage.scene
+    base = scene.model.body(f"{scene.prefix}base").id
+    start = scene.data.xpos[base].copy()  # the test's view, not the robot's
+    for action in ("R",) * 8 + ("R", "G", "PL"):
+        assert env.act(action) == symbolic.act(action), action
+        assert env.state() == symbolic.state()
+    assert start[1] - scene.data.xpos[base][1] == pytest.approx(8 * PLACE_SPACING, abs=0.005)
+    assert env.state().robot == 8
+
+
 def test_a_row_longer_than_the_head_camera_sees_whole_is_refused_before_any_physics(env):
-    names = ["Hal", "Gus", "Fay", "Eve", "Dan", "Cal", "Bob", "Ann"]
+    names = ("Mia", *NAMES)
     env.check(NameTags(names[1:]))
-    with pytest.raises(BeyondSceneError, match=r"rows of 8 tags .* valid: 2 to 7 tags"):
+    with pytest.raises(BeyondSceneError, match=r"rows of 13 tags .* valid: 2 to 12 tags"):
         env.reset(NameTags(names))
 
 
@@ -107,3 +129,10 @@ def test_a_tag_knocked_off_the_table_is_a_perception_error_naming_it_not_a_type_
     mujoco.mj_forward(scene.model, scene.data)
     with pytest.raises(FeatureNotSeenError, match="Ann"):
         env.stage.perceive()
+
+
+def test_an_episode_on_a_long_row_run_twice_is_bit_identical_in_a_new_stage(env):
+    world, actions = NameTags(NAMES[-9:]), ("R", "G", "R")
+    other = make_env("name_tags")
+    assert trajectory(other, world, actions) == trajectory(env, world, actions)
+    other.close()
