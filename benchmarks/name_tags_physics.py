@@ -12,6 +12,8 @@ Usage: ``MUJOCO_GL=egl python -m benchmarks.name_tags_physics [--learn] [--held-
   given), a new row every 20 actions; counts perception mismatches (the run carries on
   with a new row).
 
+Every part also prints the wall time of the actions that drove the base (median, max).
+
 The robot's sensors are noisy (:mod:`robot_model.noise`, as in ``deictic learn --backend
 mujoco``) unless ``--noise off``. Every part prints the wall time per physical action
 (perception included) and the CPU seconds of the process since the part's env was made.
@@ -25,8 +27,17 @@ import time
 
 import numpy as np
 
-from benchmarks.physics_runs import TimedEnv, held_out, learn_on_both, random_actions, wall_line
+from benchmarks.physics_runs import (
+    TimedEnv,
+    base_line,
+    held_out,
+    learn_on_both,
+    random_actions,
+    sizes_range,
+    wall_line,
+)
 from scenes.name_tags_stage import MAX_TAGS
+from worlds.env import StepResult
 from worlds.name_tags import NameTags
 
 
@@ -37,22 +48,29 @@ class CpuTimedEnv(TimedEnv):
         super().__init__("name_tags", noise)
         self.cpu_began = time.process_time()
         """Process CPU seconds when the env was made."""
+        self.base_moving: list[float] = []
+        """Wall seconds of the actions that drove the base to another station (``R``, ``L``)."""
+
+    def act(self, action: str) -> StepResult:
+        """Time the action; note it among the base's drives if it was one."""
+        outcome = super().act(action)
+        if action in ("R", "L") and outcome.changed:
+            self.base_moving.append(self.seconds[-1])
+        return outcome
 
 
 def report(env: CpuTimedEnv) -> None:
     """Print the wall times and the CPU seconds since the env was made."""
-    print(f"  {wall_line(env)}; CPU {time.process_time() - env.cpu_began:.0f} s", flush=True)
+    print(
+        f"  {wall_line(env)}; {base_line(env.base_moving)}; "
+        f"CPU {time.process_time() - env.cpu_began:.0f} s",
+        flush=True,
+    )
 
 
-def sizes_range(text: str) -> tuple[int, int]:
-    """Parse ``LO,HI`` (numbers of tags, 2 <= LO <= HI <= ``MAX_TAGS``)."""
-    try:
-        low, high = (int(part) for part in text.split(","))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not LO,HI") from None
-    if not 2 <= low <= high <= MAX_TAGS:
-        raise argparse.ArgumentTypeError(f"{text!r}: valid rows have 2 to {MAX_TAGS} tags")
-    return low, high
+def tags_range(text: str) -> tuple[int, int]:
+    """Parse ``LO,HI`` numbers of tags (rows of up to ``MAX_TAGS``)."""
+    return sizes_range(text, 2, MAX_TAGS)
 
 
 def main() -> None:
@@ -60,9 +78,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--learn", action="store_true")
     parser.add_argument("--held-out", type=int, default=0)
-    parser.add_argument("--held-out-sizes", type=sizes_range, default=(5, 7))
+    parser.add_argument("--held-out-sizes", type=tags_range, default=(5, 7))
     parser.add_argument("--random", type=int, default=0)
-    parser.add_argument("--sizes", type=sizes_range, default=(2, 7))
+    parser.add_argument("--sizes", type=tags_range, default=(2, 7))
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--noise", choices=("on", "off"), default="on")
     args = parser.parse_args()

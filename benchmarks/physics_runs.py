@@ -3,6 +3,7 @@ with the learned policy, random actions; wall time per action on a timed Physica
 
 from __future__ import annotations
 
+import argparse
 import statistics
 import time
 from collections.abc import Callable
@@ -64,6 +65,31 @@ def wall_line(env: TimedEnv) -> str:
         f"{env.counters.sim_seconds / len(seconds):.2f} s per action; {len(env.moving)} "
         f"moving actions, wall median {statistics.median(env.moving or [float('nan')]):.2f} s"
     )
+
+
+def base_line(seconds: list[float]) -> str:
+    """The count, median and maximum wall seconds of the actions that drove the base."""
+    if not seconds:
+        return "no base moves"
+    return (
+        f"{len(seconds)} base-moving actions, wall median {statistics.median(seconds):.2f} s, "
+        f"max {max(seconds):.2f} s"
+    )
+
+
+def sizes_range(text: str, low: int, high: int) -> tuple[int, int]:
+    """Parse a command-line range ``LO,HI`` of instance sizes within ``low..high``.
+
+    Raises:
+        argparse.ArgumentTypeError: If ``text`` is not two numbers in order in the range.
+    """
+    try:
+        first, last = (int(part) for part in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not LO,HI") from None
+    if not low <= first <= last <= high:
+        raise argparse.ArgumentTypeError(f"{text!r}: valid sizes are {low} to {high}")
+    return first, last
 
 
 def physical_line(env: TimedEnv) -> str:

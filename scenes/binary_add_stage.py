@@ -109,6 +109,8 @@ class BinaryAddStage:
         self._last_look: tuple[tuple[int, float], tuple[BoardView, dict[str, object]]] | None
         self._last_look = None
         self._base: MobileBase | None = None
+        self.base_moves = 0
+        """Drives of the base along the board to another stance since the stage was made."""
 
     @property
     def scene(self) -> BinaryAddScene:
@@ -375,6 +377,7 @@ class BinaryAddStage:
         target = stance_in_odometry(odometry, cell[:2] - rotation @ STANCE_CELL, heading)
         model = self.scene.model
         self.scene.data.ctrl[model.actuator(f"{ROBOT_PREFIX}head_pan").id] = head_pan(width, stance)
+        self.base_moves += 1
         return drive_to_stance(self._base, target)
 
     def _rest(self, view: BoardView, column: int) -> ArmResult:

@@ -1,6 +1,10 @@
 """benchmarks.physics_runs: the timed env keeps physical actions apart from focus ones."""
 
-from benchmarks.physics_runs import TimedEnv, physical_line
+import argparse
+
+import pytest
+
+from benchmarks.physics_runs import TimedEnv, base_line, physical_line, sizes_range
 from worlds.green_box import GreenBox
 
 
@@ -13,3 +17,15 @@ def test_the_timed_env_times_physical_actions_apart_from_focus_ones_and_marks_re
     assert env.physical[0][1] is False and env.physical[1][1] is True
     assert physical_line(env).startswith("physical actions 2, wall median")
     env.close()
+
+
+def test_a_range_of_sizes_is_read_from_the_command_line_within_its_bounds():
+    assert sizes_range("8,12", 2, 12) == (8, 12)
+    for bad in ("8", "12,8", "1,5", "8,13", "a,b"):
+        with pytest.raises(argparse.ArgumentTypeError, match=bad):
+            sizes_range(bad, 2, 12)
+
+
+def test_the_base_line_gives_the_count_median_and_maximum_of_the_base_moves():
+    assert base_line([]) == "no base moves"
+    assert base_line([0.5, 0.9, 0.7]) == "3 base-moving actions, wall median 0.70 s, max 0.90 s"
