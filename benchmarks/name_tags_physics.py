@@ -1,7 +1,8 @@
 """name_tags on the MuJoCo backend: learning, held-out rows, random actions.
 
 Usage: ``MUJOCO_GL=egl python -m benchmarks.name_tags_physics [--learn] [--held-out N]
-[--held-out-sizes LO,HI] [--random N] [--sizes LO,HI] [--seed S] [--noise on|off]``.
+[--held-out-sizes LO,HI] [--random N] [--sizes LO,HI] [--episode-actions N] [--seed S]
+[--noise on|off]``.
 
 * ``--learn``: learns with ``memory`` and ``reversing`` on both backends and prints
   whether policy, physical actions and episodes agree, and the wall time.
@@ -9,8 +10,8 @@ Usage: ``MUJOCO_GL=egl python -m benchmarks.name_tags_physics [--learn] [--held-
   ``--held-out-sizes`` tags (5 to 7 unless given; the sizes cycle) on physics, every action
   cross-checked.
 * ``--random N``: ``N`` random actions on random rows of ``--sizes`` tags (2 to 7 unless
-  given), a new row every 20 actions; counts perception mismatches (the run carries on
-  with a new row).
+  given), a new row every 20 actions (``--episode-actions``); counts perception
+  mismatches (the run carries on with a new row).
 
 Every part also prints the wall time of the actions that drove the base (median, max).
 
@@ -81,6 +82,7 @@ def main() -> None:
     parser.add_argument("--held-out-sizes", type=tags_range, default=(5, 7))
     parser.add_argument("--random", type=int, default=0)
     parser.add_argument("--sizes", type=tags_range, default=(2, 7))
+    parser.add_argument("--episode-actions", type=int, default=20, help="of --random")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--noise", choices=("on", "off"), default="on")
     args = parser.parse_args()
@@ -95,7 +97,9 @@ def main() -> None:
         sizes = [low + index % (high - low + 1) for index in range(args.held_out)]
         held_out(NameTags, None, sizes, rng, make, report)
     if args.random:
-        random_actions(NameTags, None, args.random, args.sizes, rng, make, report)
+        random_actions(
+            NameTags, None, args.random, args.sizes, rng, make, report, args.episode_actions
+        )
     print(f"total wall {time.perf_counter() - began:.0f} s")
 
 
