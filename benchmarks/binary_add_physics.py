@@ -2,8 +2,9 @@
 
 Usage: ``MUJOCO_GL=egl python -m benchmarks.binary_add_physics [--learn]
 [--held-out N] [--held-out-bits LO,HI] [--random N] [--bits LO,HI]
-[--episode-actions N] [--variants compound,carry] [--algos memory,reversing] [--seed S]
-[--noise on|off] [--replay ADDENDS:ACTIONS [--replays N]]``.
+[--episode-actions N] [--lean-left ODDS] [--variants compound,carry]
+[--algos memory,reversing] [--seed S] [--noise on|off] [--replay ADDENDS:ACTIONS
+[--replays N]]``.
 
 * ``--learn``: learns with ``memory`` and ``reversing`` on both backends for each variant
   and prints whether policy, physical actions and episodes agree, and the wall time.
@@ -13,8 +14,10 @@ Usage: ``MUJOCO_GL=egl python -m benchmarks.binary_add_physics [--learn]
   cross-checked.
 * ``--random N``: ``N`` random actions per variant (the world's actions) on random sums
   of ``--bits`` addend bits (1 to 6 unless given), a new sum every 20 actions
-  (``--episode-actions``); counts perception mismatches (the run carries on after one
-  with a new sum).
+  (``--episode-actions``), ``L`` drawn ``--lean-left`` times as often as each other
+  action (1 unless given: the hand then seldom gets far enough left on a wide sum for the
+  base to move); counts perception mismatches (the run carries on after one with a new
+  sum).
 * ``--replay 0010,0000:W1,W0,W1C``: one episode (the addends, then the actions from the
   reset) on each variant, ``--replays N`` times, the n-th with sensor noise seeded
   ``seed + 1 + n`` (``--seed 5 --replays 1`` draws the noise of seed 6); prints each
@@ -141,6 +144,7 @@ def main() -> None:
     parser.add_argument("--variants", default="compound,carry")
     parser.add_argument("--algos", default="memory,reversing", help="learners of --learn")
     parser.add_argument("--episode-actions", type=int, default=20, help="of --random")
+    parser.add_argument("--lean-left", type=float, default=1.0, help="odds of L in --random")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--noise", choices=("on", "off"), default="on")
     parser.add_argument("--replay", default="", help="ADDENDS:ACTIONS, e.g. 10,00:W1,W0C")
@@ -162,7 +166,15 @@ def main() -> None:
     if args.random:
         for variant in variants:
             random_actions(
-                BinaryAdd, variant, args.random, args.bits, rng, make, report, args.episode_actions
+                BinaryAdd,
+                variant,
+                args.random,
+                args.bits,
+                rng,
+                make,
+                report,
+                args.episode_actions,
+                weights=None if args.lean_left == 1.0 else {"L": args.lean_left},
             )
     if args.replay:
         seeds = range(args.seed + 1, args.seed + 1 + args.replays)

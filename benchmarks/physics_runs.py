@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 import statistics
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from typing import Any
 
 import mujoco
@@ -175,11 +175,13 @@ def random_actions(
     report: Callable,
     episode_actions: int = 20,
     measure: Callable[[PhysicalEnv], None] | None = None,
+    weights: Mapping[str, float] | None = None,
 ) -> None:
     """``count`` random actions on random instances, every one cross-checked.
 
     A mismatch (or a failed skill) is counted and the run goes on with a new instance;
-    ``measure`` (if given) is called after every action that passed the check.
+    ``measure`` (if given) is called after every action that passed the check; actions
+    are drawn as :func:`random_episodes` draws them (``weights``).
     """
     env = make()
     done, mismatches = random_episodes(
@@ -189,6 +191,7 @@ def random_actions(
         rng,
         episode_actions,
         measure,
+        weights,
     )
     print(f"random {world.name} {variant}: {done} actions, {len(mismatches)} mismatches")
     for mismatch in mismatches[:5]:
@@ -204,13 +207,15 @@ def random_episodes(
     rng: np.random.Generator,
     episode_actions: int = 20,
     measure: Callable[[PhysicalEnv], None] | None = None,
+    weights: Mapping[str, float] | None = None,
 ) -> tuple[int, list[str]]:
     """Perform ``count`` random actions (physical and focus) on ``env``, every one
     cross-checked, in episodes of ``episode_actions`` on instances from ``draw``.
 
     A mismatch, a failed skill or a skill error (such as an unreachable arm target) is
     counted, printed, and the run goes on with a new instance; ``measure`` (if given) is
-    called after every action that passed the check.
+    called after every action that passed the check. Actions are drawn uniformly, or in
+    proportion to ``weights`` (by action name; 1 for a name not in it) if given.
 
     Returns:
         The actions performed and the mismatch messages.
@@ -223,8 +228,12 @@ def random_episodes(
         try:
             env.reset(instance)
             names = [action.name for action in instance.actions]
+            odds = None if weights is None else np.array([weights.get(n, 1.0) for n in names])
             for _ in range(min(episode_actions, count - done)):
-                action = names[int(rng.integers(len(names)))]
+                if odds is None:
+                    action = names[int(rng.integers(len(names)))]
+                else:
+                    action = names[int(rng.choice(len(names), p=odds / odds.sum()))]
                 where = f"{instance.to_json()}, action {done}"
                 done += 1
                 env.act(action)

@@ -1,10 +1,20 @@
 """benchmarks.physics_runs: the timed env keeps physical actions apart from focus ones."""
 
 import argparse
+import functools
 
+import numpy as np
 import pytest
 
-from benchmarks.physics_runs import TimedEnv, base_line, physical_line, sizes_range
+from benchmarks.physics_runs import (
+    TimedEnv,
+    base_line,
+    physical_line,
+    random_episodes,
+    sizes_range,
+)
+from worlds.binary_add import BinaryAdd
+from worlds.env import SymbolicEnv
 from worlds.green_box import GreenBox
 
 
@@ -29,3 +39,20 @@ def test_a_range_of_sizes_is_read_from_the_command_line_within_its_bounds():
 def test_the_base_line_gives_the_count_median_and_maximum_of_the_base_moves():
     assert base_line([]) == "no base moves"
     assert base_line([0.5, 0.9, 0.7]) == "3 base-moving actions, wall median 0.70 s, max 0.90 s"
+
+
+def test_random_actions_are_drawn_in_proportion_to_the_weights_given():
+    class Recording(SymbolicEnv):
+        def __init__(self) -> None:
+            super().__init__()
+            self.actions: list[str] = []
+
+        def act(self, action):
+            self.actions.append(action)
+            return super().act(action)
+
+    draw = functools.partial(BinaryAdd, "1" * 11, "0" * 11, "carry")
+    leaning, even = Recording(), Recording()
+    random_episodes(leaning, draw, 200, np.random.default_rng(0), 50, weights={"L": 12.0})
+    random_episodes(even, draw, 200, np.random.default_rng(0), 50)
+    assert leaning.actions.count("L") > 100 > 50 > even.actions.count("L")
