@@ -281,8 +281,9 @@ class BinaryAddStage:
             if action == "R" and hand == 0:
                 return refused_as(Refusal.RIGHT_END, "no board column right of the hand")
             column = hand + (1 if action == "L" else -1)
-            stance = stance_for(column, config.width, self._stance(view))
-            if stance == self._stance(view):
+            current = self._stance(view)
+            stance = stance_for(column, config.width, current)
+            if stance == current:
                 return self._rest(view, column).result
             return _in_sequence(  # the base moves along the board first, then looks again
                 [
