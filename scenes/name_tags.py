@@ -111,8 +111,6 @@ def head_pan(places: int, station: int) -> float:
         return 0.0
     ends = (place_y(0), place_y(places - 1))
     return float(np.mean([np.arctan2(y - place_y(station) + FACING_Y, PLACE_X) for y in ends]))
-    middle = place_y((places - 1) / 2) - place_y(station) + FACING_Y
-    return float(np.arctan2(middle, PLACE_X))
 
 
 def carry_posture(kinematics: ArmKinematics) -> np.ndarray:

@@ -238,9 +238,6 @@ class NameTagsStage:
             if place in places or not 0 <= place < self.scene.places:
                 raise FeatureNotSeenError(f"tag {seen.name} seen on place {place}")
             places[place] = seen
-        for place in range(self.scene.places):
-            if abs(place - facing) * PLACE_SPACING > VIEW_SPAN:
-                raise FeatureNotSeenError(f"place {place} is out of the head camera's view")
         table = tuple(places[p].name if p in places else None for p in range(self.scene.places))
         config = NameTagsConfig(table, facing, hands["left"], hands["right"])
         return config, places, shift * PLACE_SPACING, capture
