@@ -1,9 +1,12 @@
 """The binary-addition world acted out by the robot with a marker on a whiteboard (5.5).
 
 A :class:`BinaryAddStage` keeps one compiled :class:`~scenes.binary_add.BinaryAddScene`
-per sum width and maps the world's actions onto arm skills:
+per sum width and maps the world's actions onto arm and base skills:
 
-* ``L`` / ``R``: the marker hand moves to rest at the next column to the left / right;
+* ``L`` / ``R``: the marker hand moves to rest at the next column to the left / right; if
+  the base's stance does not reach that column (sums wider than
+  :data:`~scenes.binary_add.REACH_DIGITS`), the base first drives along the board to one
+  that does (:mod:`scenes.row_stance`), its target computed from the board seen;
 * ``W0``, ``W1`` (and ``W0.s``, ``W1.q``, ... of the compound variant): the digit is written
   into the result cell under the hand (a different digit there is wiped first with the
   eraser in the left hand); ``W0C`` / ``W1C`` then also make a carry mark above the next
