@@ -70,8 +70,9 @@ and at the robot behind it."""
 TABLE_NEAR = FOOTPRINT_RADIUS + 0.02
 """Base-frame x of the table's near edge (its front face reaches the floor), metres: the
 base turns in place at every station, and its footprint clears the table by 2 cm (with the
-edge at the footprint's radius, 1.2 mm of drift towards the table put the bumper ring's
-corner on it)."""
+edge at the footprint's radius, 0.28 m, the left bumper, facing the table after the
+quarter turn towards the next station, touched it once the base had drifted 1.2 mm
+towards the table)."""
 TABLE_MARGIN = 0.035
 """Table beyond the outermost places' centres, metres: it ends 2 cm past the end tags, so
 the robot sees where the row ends."""
