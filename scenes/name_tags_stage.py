@@ -125,6 +125,9 @@ class NameTagsStage:
     """Nothing is drawn translucent in videos."""
     video_cameras: tuple[str, ...] = (VIDEO_CAMERA,)
     """The camera beyond the table, looking at the row and the robot."""
+    place_tolerance: float = PLACE_SPACING / 2
+    """A tag knocked farther than this from where it would be has left its place, metres
+    (half the places' spacing: the judge of ``deictic faults``, :mod:`scenes.faults`)."""
 
     def __init__(self) -> None:
         self._scenes: dict[tuple[str, ...], tuple[NameTagsScene, ObjectDetector]] = {}
