@@ -1,12 +1,15 @@
 """The keyed-rooms robot's hands: a key picked from its pedestal into the bin, and back.
 
-``pick``: a quarter turn first if the pedestal stands behind the robot, a one-hand
-top-down grasp on the pedestal (GraspAssist), the key carried over the bin's walls, lowered
-onto a spot of the bin and let go just above it (so it lies square to the bin where the
-hand put it), the arms back to their tucked posture and the turn undone. ``put_back``: the
-same quarter turn, the bin camera locates the key of the colour in the bin, the hand above
-it (a joint move), a grasp, a lift clear of the bin's walls, a put on the pedestal, the
-arms tucked, the turn undone.
+``pick``: the bin camera finds the half of the bin with the lowest pocket (so the piles
+grow evenly over all four pockets); the robot turns (by up to two quarter turns) so that the
+pedestal stands front-left or front-right, on that half's side; a one-hand top-down grasp on
+the pedestal (GraspAssist), the key carried over the bin's side wall, lowered onto that
+half's lowest pocket and let go just above it (so it lies square to the bin where the hand
+put it), the arms back to their tucked posture and the turns undone. ``put_back``: the bin
+camera locates the key of the colour in the bin; the same turns bring the pedestal to the
+side of the half the key lies in; the hand above it (a joint move), a grasp, a lift clear of
+the bin's walls, out over the side wall, a put on the pedestal, the arms tucked, the turns
+undone. Each hand works only in its own half of the bin.
 """
 
 from __future__ import annotations
@@ -33,25 +36,28 @@ from skills.errors import UnreachableTargetError
 from skills.result import SkillResult, SkillStatus
 
 ACROSS_HEIGHT = 0.425
-"""Height of the hand over the base when it carries a key across to the bin, metres: the
-key passes over the bin's walls; the hand comes down from there onto the spot."""
+"""Height of the hand over the base when it carries a key into or out of the bin, metres:
+the key passes over the bin's walls (2 cm over the front and back walls); the hand comes
+down from there onto the spot."""
+BESIDE_BIN = 0.045
+"""How far beyond the bin's side wall a hand carrying a key passes on its way between the
+bin and a pedestal, metres: from there the key crosses only the low side wall (a joint
+move between two poses at one height dips; over the bin's front corner it would catch the
+front wall)."""
 RELEASE_GAP = 0.005
 """Gap between a lowered key's bottom and what it is set down on when the hand opens,
 metres (the lowest the hand reaches over the bin's floor is about 1 cm above a key's
 centre there, so a key cannot be pressed down to touch)."""
 SPOT_HALF = 0.015
-"""Half side of the square over a spot (:data:`scenes.keyed_rooms_robot.BIN_SPOTS`) whose
-median height the bin camera reads as the spot's top, metres. A key goes on the spot whose
-top is lowest (the bin's floor, or the key there), so keys pile up, two high, only once
-both spots of a half are taken."""
+"""Half side of the square over a pocket whose median height the bin camera reads as the
+pocket's top, metres. A key goes into the half with the lowest pocket (the bin's floor, or
+the top of the pile there), onto that half's lower pocket, so the piles of the four
+pockets never differ by more than one key (16 keys in four piles of four)."""
 BIN_REGION = (
     (BIN_CENTRE[0] - BIN_HALF[0], BIN_CENTRE[0] + BIN_HALF[0]),
     (BIN_CENTRE[1] - BIN_HALF[1], BIN_CENTRE[1] + BIN_HALF[1]),
 )
 """The bin's inside, ``((x_low, x_high), (y_low, y_high))`` in the base frame, metres."""
-BIN_LIFT = 0.1
-"""Straight lift of a hand with a key taken out of the bin's floor, metres (clearing the
-walls; a key taken off another lifts a key's height less)."""
 BIN_ATTEMPTS = 2
 """Grasps tried on a key in the bin before D fails."""
 GRASP_BUDGET = 8.0
@@ -86,8 +92,14 @@ class KeyHands:
         self.tucked, self.ready = tucked, ready
 
     def pick(self, east: float, north: float) -> SkillResult:
-        """Turn so the key at (east, north) (levelled, metres) is in front, pick it from its
-        pedestal, drop it into the bin, turn back."""
+        """Turn so the key at (east, north) (levelled, metres) is in front on the side of the
+        bin's half with the lowest pocket, pick it from its pedestal, drop it into that
+        half, turn back."""
+        levels = self._pocket_levels()
+        _, y = _in_base(east, north, self.perception.yaw(self.data))
+        own = 1.0 if y > 0.0 else -1.0
+        mine, other = (levels[:2], levels[2:]) if own > 0 else (levels[2:], levels[:2])
+        sign = own if min(mine) <= min(other) else -own
 
         def steps(side: str, sign: float, x: float, y: float) -> list[Step]:
             height = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]
@@ -103,10 +115,33 @@ class KeyHands:
                         GRASP_BUDGET,
                     ).result
                 ),
+                lambda: self._lift(side, ACROSS_HEIGHT - self._hand_height(side)),
+                lambda: self._beside_bin(side, sign),
                 lambda: self._into_bin(side, sign),
             ]
 
-        return self._at_pedestal(east, north, steps)
+        return self._at_pedestal(east, north, sign, steps)
+
+    def _pocket_levels(self) -> list[int]:
+        """How many keys lie in each pocket (:func:`pocket_centres` order), from the height
+        of what the bin camera sees over it."""
+        spots = tuple((BIN_CENTRE[0] + dx, BIN_CENTRE[1] + dy) for dx, dy in pocket_centres())
+        tops = self.perception.bin_surface(self.data, spots, SPOT_HALF)
+        floor = BIN_CENTRE[2] + BIN_WALL
+        return [max(0, round((top - floor) / (2 * KEY_HALF[2]))) for top in tops]
+
+    def _hand_height(self, side: str) -> float:
+        """Height of ``side``'s hand over the base (encoders), metres."""
+        return float(self.arms.kinematics.hand_pose(side, self.arms.reference)[0][2])
+
+    def _beside_bin(self, side: str, sign: float) -> SkillResult:
+        """Carry what ``side``'s hand holds (``sign`` 1 left, -1 right) to
+        :data:`BESIDE_BIN` beyond the bin's side wall on its side, at
+        :data:`ACROSS_HEIGHT`, pointing down."""
+        beside = np.array(
+            [BIN_CENTRE[0], BIN_CENTRE[1] + sign * (BIN_HALF[1] + BESIDE_BIN), ACROSS_HEIGHT]
+        )
+        return self._hand_to(side, HandTarget(beside, top_down_rotation(0.5 * math.pi)))
 
     def _into_bin(self, side: str, sign: float) -> SkillResult:
         """Set the key held in ``side``'s hand (``sign`` 1 left, -1 right) down at the
@@ -118,11 +153,7 @@ class KeyHands:
         tops = self.perception.bin_surface(self.data, tuple(spots), SPOT_HALF)
         lowest = int(np.argmin(tops))
         (x, y), centre = spots[lowest], tops[lowest] + KEY_HALF[2] + RELEASE_GAP
-        start = self.arms.kinematics.hand_pose(side, self.arms.reference)[0]
-        total = self._lift(side, ACROSS_HEIGHT - start[2])
-        if not total.done:
-            return total
-        total = then(total, drop_into(self.arms, side, np.array([x, y, centre])).result)
+        total = drop_into(self.arms, side, np.array([x, y, centre])).result
         if not total.done:
             return total
         return then(total, self._lift(side, ACROSS_HEIGHT - centre, holding=False))
@@ -137,7 +168,7 @@ class KeyHands:
             return SkillResult(SkillStatus.REFUSED, str(error), 0.0, 0)
         return park(self.arms, (side,), posture).result
 
-    def _lift(self, side: str, height: float = BIN_LIFT, holding: bool = True) -> SkillResult:
+    def _lift(self, side: str, height: float, holding: bool = True) -> SkillResult:
         """Lift ``side``'s hand (and what it holds, if ``holding``) ``height`` (metres)
         straight up; nothing to do for a height below 1 cm. Where the straight line leaves
         the arm's reach (a key grasped at its pocket's edge), a joint move to the lifted pose
@@ -154,24 +185,27 @@ class KeyHands:
         return run_phases(self.arms, [lift], GRASP_BUDGET).result
 
     def _at_pedestal(
-        self, east: float, north: float, steps: Callable[[str, float, float, float], list[Step]]
+        self,
+        east: float,
+        north: float,
+        sign: float,
+        steps: Callable[[str, float, float, float], list[Step]],
     ) -> SkillResult:
-        """Turn a quarter if the pedestal at (east, north) (levelled, metres) stands behind
-        the robot, run ``steps(side, sign, x, y)`` of the hand on its side (``x, y`` in the
-        base frame, metres), park the arms and undo the turn."""
+        """Turn so the pedestal at (east, north) (levelled, metres) stands front-left
+        (``sign`` 1) or front-right (-1), run ``steps(side, sign, x, y)`` of the hand on that
+        side (``x, y`` in the base frame, metres), park the arms and undo the turns."""
         x, y = _in_base(east, north, self.perception.yaw(self.data))
-        turn = None
-        if x < 0.0:
-            turn = "L" if y > 0.0 else "R"
-            result = self.base.actions.act(turn)
-            if not result.done:
-                return result
-            x, y = _in_base(east, north, self.perception.yaw(self.data))
-        side, sign = (SIDES[0], 1.0) if y > 0.0 else (SIDES[1], -1.0)
-        run = [*steps(side, sign, x, y), lambda: park(self.arms, posture=self.tucked).result]
-        if turn is not None:
-            run.append(lambda: self.base.actions.act("R" if turn == "L" else "L"))
+        turns = quarter_turns(x, y, sign)
         total = SkillResult(SkillStatus.DONE, "", 0.0, 0)
+        for turn in turns:
+            total = then(total, self.base.actions.act(turn))
+            if not total.done:
+                return total
+        x, y = _in_base(east, north, self.perception.yaw(self.data))
+        side = SIDES[0] if sign > 0 else SIDES[1]
+        run = [*steps(side, sign, x, y), lambda: park(self.arms, posture=self.tucked).result]
+        undo = "".join("R" if turn == "L" else "L" for turn in reversed(turns))
+        run += [lambda turn=turn: self.base.actions.act(turn) for turn in undo]
         for step in run:
             total = then(total, step())
             if not total.done:
@@ -182,11 +216,16 @@ class KeyHands:
         """Take the key of ``colour`` out of the bin and put it on the pedestal at (east,
         north) (levelled, metres), turning first if the pedestal stands behind."""
 
+        seen = self.perception.bin_key(self.data, colour, BIN_REGION)
+        if seen is None:
+            return SkillResult(SkillStatus.FAILED, f"no {colour} key seen in the bin", 0.0, 0)
+        sign = 1.0 if seen.top[1] > BIN_CENTRE[1] else -1.0
+
         def steps(side: str, sign: float, x: float, y: float) -> list[Step]:
-            del sign  # the key comes from wherever it lies in the bin
             height = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]
             return [
                 lambda: self._grasp_from_bin(side, colour),
+                lambda: self._beside_bin(side, sign),
                 lambda: (
                     put(
                         self.arms, side, np.array([x, y, height]), math.atan2(y, x), GRASP_BUDGET
@@ -194,7 +233,7 @@ class KeyHands:
                 ),
             ]
 
-        return self._at_pedestal(east, north, steps)
+        return self._at_pedestal(east, north, sign, steps)
 
     def _grasp_from_bin(self, side: str, colour: str) -> SkillResult:
         """Take the key of ``colour`` out of the bin; after a grasp that closed on nothing
@@ -214,7 +253,8 @@ class KeyHands:
     def _grasp_in_bin(self, side: str, colour: str) -> SkillResult:
         """Find the key of ``colour`` with the bin camera; bring ``side``'s hand above it
         (a joint move solved from the nominal posture: the tucked hand is too high for a
-        straight transfer), grasp it and lift it clear of the walls."""
+        straight transfer), grasp it and lift it to :data:`ACROSS_HEIGHT`, clear of the
+        walls."""
         seen = self.perception.bin_key(self.data, colour, BIN_REGION)
         if seen is None:
             return SkillResult(SkillStatus.FAILED, f"no {colour} key seen in the bin", 0.0, 0)
@@ -234,9 +274,16 @@ class KeyHands:
         )
         if not caught.done:
             return caught
-        # a key that lay on another lifts that much less: to the height of one from the floor
-        piled = centre[2] - (BIN_CENTRE[2] + BIN_WALL + KEY_HALF[2]) > KEY_HALF[2]
-        return then(caught, self._lift(side, BIN_LIFT - (2 * KEY_HALF[2] if piled else 0.0)))
+        return then(caught, self._lift(side, ACROSS_HEIGHT - self._hand_height(side)))
+
+
+def quarter_turns(x: float, y: float, sign: float) -> str:
+    """The turns (``L``, ``R``; at most two) that bring a pedestal at ``(x, y)`` (base frame,
+    metres, near a diagonal) to the front-left (``sign`` 1) or front-right (-1) diagonal: an
+    ``L`` turns the robot a quarter to the left, so its bearing drops 90 degrees."""
+    bearing = math.degrees(math.atan2(y, x))
+    quarters = round((bearing - 45.0 * sign) / 90.0) % 4
+    return "R" if quarters == 3 else "L" * quarters
 
 
 def _in_base(east: float, north: float, yaw: float) -> tuple[float, float]:

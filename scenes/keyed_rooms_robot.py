@@ -26,7 +26,12 @@ CORNER_FOVY = 60.0
 BIN_CENTRE = (0.19, 0.0, 0.235)
 """Centre of the key bin's floor on the robot's base, base frame, metres."""
 BIN_HALF = (0.07, 0.11, 0.04)
-"""Inner half sizes of the key bin, metres."""
+"""Inner half sizes of the key bin, metres (the height is that of its side walls)."""
+END_WALL_HEIGHT = 0.15
+"""Height of the bin's front and back walls over its floor, metres: above a pile of four
+keys (the base's starts and stops push a pile's upper keys along the bin, onto these walls,
+not over them); the side walls, where the arms reach in, stay :data:`BIN_HALF` ``[2]``
+twice as high as a key."""
 BIN_WALL = 0.005
 """Half thickness of the key bin's floor and walls, metres."""
 BIN_SPOTS = ((-0.028, 0.05), (0.028, 0.05))
@@ -80,8 +85,8 @@ def add_key_bin(robot: mjcf.RootElement) -> None:
     holder = base.add("body", name="key_bin", pos=BIN_CENTRE)
     parts = (
         ("floor", (0, 0, 0), (hx, hy, t)),
-        ("front", (hx, 0, hz), (t, hy, hz)),
-        ("back", (-hx, 0, hz), (t, hy, hz)),
+        ("front", (hx, 0, 0.5 * END_WALL_HEIGHT), (t, hy, 0.5 * END_WALL_HEIGHT)),
+        ("back", (-hx, 0, 0.5 * END_WALL_HEIGHT), (t, hy, 0.5 * END_WALL_HEIGHT)),
         ("left", (0, hy, hz), (hx, t, hz)),
         ("right", (0, -hy, hz), (hx, t, hz)),
     )
