@@ -1,13 +1,25 @@
-"""The keyed-rooms robot's hands: compound results, a put-back without its key refused, keys
-set down on their spots in the bin, kept in their pockets while the robot turns, and put
-back from there."""
+"""The keyed-rooms robot's hands: compound results, the turns that bring a pedestal to a
+hand, a put-back without its key refused, keys set down on their spots in the bin, kept in
+their pockets while the robot turns, and put back from there; a piled key put back by the
+hand of its half; a key set onto the lower half of a full bin, the piles kept in the bin
+while the robot drives."""
 
+import math
+
+import mujoco
 import numpy as np
 import pytest
 
-from scenes.keyed_rooms_hands import then
+from scenes.keyed_rooms_hands import quarter_turns, then
 from scenes.keyed_rooms_keys import KEY_HALF, PEDESTAL_HALF
-from scenes.keyed_rooms_robot import BIN_CENTRE, BIN_WALL, POCKET_SLACK, pocket_centres
+from scenes.keyed_rooms_robot import (
+    BIN_CENTRE,
+    BIN_HALF,
+    BIN_SPOTS,
+    BIN_WALL,
+    POCKET_SLACK,
+    pocket_centres,
+)
 from scenes.keyed_rooms_stage import KeyedRoomsStage
 from scenes.physical_env import PhysicalEnv
 from skills.result import SkillResult, SkillStatus
@@ -39,6 +51,84 @@ def test_two_skills_run_in_turn_add_their_times_and_end_with_the_seconds_status(
     first = SkillResult(SkillStatus.DONE, "", 1.5, 750)
     second = SkillResult(SkillStatus.FAILED, "object lost", 0.5, 250)
     assert then(first, second) == SkillResult(SkillStatus.FAILED, "object lost", 2.0, 1000)
+
+
+@pytest.mark.parametrize(
+    ("x", "y", "sign", "turns"),
+    [
+        (0.36, 0.36, 1.0, ""),
+        (0.36, 0.36, -1.0, "L"),
+        (-0.36, 0.36, 1.0, "L"),
+        (-0.36, 0.36, -1.0, "LL"),
+        (0.36, -0.36, 1.0, "R"),
+        (0.36, -0.36, -1.0, ""),
+        (-0.36, -0.36, 1.0, "LL"),
+        (-0.36, -0.36, -1.0, "R"),
+    ],
+)
+def test_the_turns_bring_a_pedestal_to_the_front_on_the_chosen_hands_side(
+    x: float, y: float, sign: float, turns: str
+) -> None:
+    assert quarter_turns(x, y, sign) == turns
+    bearing = math.degrees(math.atan2(y, x)) - 90.0 * (turns.count("L") - turns.count("R"))
+    assert (bearing - 45.0 * sign) % 360.0 == pytest.approx(0.0)
+
+
+def _into_bin(env: PhysicalEnv, piles: dict[int, list[int]]) -> None:
+    """A reset for the test: ``piles[pocket]`` (pocket in :data:`BIN_SPOTS` order, left half
+    then right) lie in the bin, bottom first, on their spots, square to the bin."""
+    model, data = env.stage.scene.model, env.stage.scene.data
+    base = data.body("deictic_robot/base")
+    turn, spots = base.xmat.reshape(3, 3), [(x, s * y) for s in (1, -1) for x, y in BIN_SPOTS]
+    yaw = math.atan2(turn[1, 0], turn[0, 0])
+    for pocket, keys in piles.items():
+        for level, key in enumerate(keys):
+            x, y = spots[pocket]
+            z = BIN_CENTRE[2] + BIN_WALL + (2 * level + 1) * KEY_HALF[2] + 0.0005 * level
+            address = model.jnt_qposadr[model.joint(f"key_{key}").id]
+            data.qpos[address : address + 3] = base.xpos + turn @ (BIN_CENTRE[0] + x, y, z)
+            data.qpos[address + 3 : address + 7] = (math.cos(yaw / 2), 0, 0, math.sin(yaw / 2))
+    mujoco.mj_forward(model, data)
+
+
+def test_a_key_piled_in_the_left_half_goes_back_to_a_pedestal_on_the_right_by_the_left_hand() -> (
+    None
+):
+    env = PhysicalEnv(KeyedRoomsStage())
+    env.reset(KeyedRooms.from_json(ROOM))  # facing east, the red key's pedestal ahead right
+    _into_bin(env, {0: [0, 1]})  # the red key on the blue one, in the left rear pocket
+    stage = env.stage
+    result = stage.hands.put_back("red", 0.36, -0.36)  # the robot turns right, then back
+    assert result.done, result.reason
+    on_pedestal = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]
+    assert abs(_in_base(env, "key_1")[2] - on_pedestal) < 0.003
+    assert np.allclose(_in_base(env, "key_1")[:2], (0.36, -0.36), atol=0.01)
+    assert stage.perception.heading(stage.scene.data) == 2
+    env.close()
+
+
+def test_a_key_goes_onto_the_lower_half_of_a_full_bin_and_the_piles_stay_in_the_bin_driving() -> (
+    None
+):
+    env = PhysicalEnv(KeyedRoomsStage())
+    world = KeyedRooms.training_examples()[0]
+    env.reset(world)
+    stage = env.stage
+    stage.place(0, (2, 1), 2)  # on the teal key's tile facing east: its pedestal front-right
+    # 11 keys of the other rooms: the right half three high, the left half three and two
+    _into_bin(env, {0: [2, 3, 4], 1: [5, 6], 2: [7, 8, 9], 3: [10, 11, 12]})
+    assert stage.act("P").done  # a turn right, the left hand, and back
+    floor = BIN_CENTRE[2] + BIN_WALL
+    teal = _in_base(env, "key_0")
+    assert teal[1] > 0.0 and abs(teal[2] - (floor + 5 * KEY_HALF[2])) < 0.003
+    for action in "FBLR":
+        assert stage.act(action).done
+    inside = [
+        abs(where[0] - BIN_CENTRE[0]) < BIN_HALF[0] and abs(where[1]) < BIN_HALF[1]
+        for where in (_in_base(env, f"key_{key}") for key in (0, *range(2, 13)))
+    ]
+    assert all(inside)
+    env.close()
 
 
 def test_putting_back_a_key_the_bin_camera_does_not_see_fails_before_moving() -> None:
