@@ -26,6 +26,13 @@ KEY_MASS = 0.03
 """Mass of a key, kg."""
 
 
+def pedestal_spot(east: float, north: float) -> tuple[float, float]:
+    """The pedestal nearest a levelled offset ``(east, north)`` from a tile's centre
+    (metres): the corner of the tile on that side, :data:`KEY_SPOT` from both centre lines
+    (the robot's map of where pedestals stand)."""
+    return (math.copysign(KEY_SPOT, east), math.copysign(KEY_SPOT, north))
+
+
 def add_keys(body: mjcf.Element, world: KeyedRooms, place: Placement) -> list[str]:
     """Add the pedestals and keys; return the key bodies' names."""
     names = []

@@ -38,6 +38,7 @@ from scenes.errors import SceneError
 from scenes.keyed_rooms import CompiledScene, compile_scene
 from scenes.keyed_rooms_doors import DoorLocks
 from scenes.keyed_rooms_hands import KeyHands, then
+from scenes.keyed_rooms_keys import pedestal_spot
 from scenes.keyed_rooms_layout import OUTSIDE_TAG, TAG_PREFIX
 from scenes.keyed_rooms_paint import PAINT_HUES
 from scenes.keyed_rooms_robot import BIN_CAMERA, CORNER_CAMERAS
@@ -120,7 +121,9 @@ class KeyedRoomsStage:
         self._held_colours: list[str] = []
         self._stood: dict[int, tuple[float, float]] = {}
         """Where each held key stood when picked: levelled ``(east, north)`` from the
-        centre of its tile, metres (as the cameras saw it)."""
+        centre of its tile, metres (the pedestal of the corner where the cameras saw it:
+        a key put back where it was seen from a robot a little off its tile's centre
+        could miss the pedestal's 6 cm top)."""
         self._focus: int | None = None
         self._room = 0
         self._look: Look | None = None
@@ -265,7 +268,7 @@ class KeyedRoomsStage:
                 return total
             self._held.append(index)
             self._held_colours.append(seen.colour)
-            self._stood[index] = (seen.east, seen.north)
+            self._stood[index] = pedestal_spot(seen.east, seen.north)
         self._look = None
         if self._focus in {index for index, _ in here}:
             self._focus = self._next_floor_key(self._focus)

@@ -8,6 +8,7 @@ import pytest
 from scenes.keyed_rooms import compile_scene
 from scenes.keyed_rooms_door_frame import DOOR_TRAVEL
 from scenes.keyed_rooms_doors import CLOSE_DELAY, DoorLocks
+from scenes.keyed_rooms_keys import pedestal_spot
 from scenes.keyed_rooms_layout import TAG_PREFIX, Placement
 from scenes.keyed_rooms_robot import BIN_CENTRE
 from worlds.keyed_rooms import KeyedRooms
@@ -112,3 +113,13 @@ def test_a_door_opening_for_its_key_run_twice_from_one_reset_is_bit_identical(sc
         runs.append(np.array(data.qpos))
     assert runs[0][slide] > 0.9 * DOOR_TRAVEL
     assert np.array_equal(runs[0], runs[1])
+
+
+@pytest.mark.parametrize(
+    ("seen", "spot"),
+    [((0.33, -0.33), (0.36, -0.36)), ((-0.37, 0.35), (-0.36, 0.36)), ((0.4, 0.3), (0.36, 0.36))],
+)
+def test_a_key_seen_near_a_corner_goes_back_to_that_corners_pedestal(
+    seen: tuple[float, float], spot: tuple[float, float]
+) -> None:
+    assert pedestal_spot(*seen) == pytest.approx(spot)
