@@ -36,6 +36,15 @@ from perception.levelled_camera import LevelledCamera
 from perception.objects import ObjectDetector, SeenObject, Stacks, build_stacks, free_places
 from perception.rfid import RfidReader
 from robot_model.home import ROBOT_PREFIX
+from scenes.blocks_hands import (
+    FOREARM_REACH,
+    ApproachPlanner,
+    elbow_order,
+    first_reachable,
+    grasp_pose,
+    hand_for,
+    wrist_sides,
+)
 from scenes.blocks_scene import (
     BLOCK_EDGE,
     HEAD_ASIDE,
@@ -52,7 +61,7 @@ from skills.arm.grasp import grasp, held_as_measured
 from skills.arm.ik import SIDES, HandTarget, line_targets, top_down_rotation
 from skills.arm.motion import MovePhase, run_phases
 from skills.arm.put import put
-from skills.arm.result import ArmFailure, ArmResult
+from skills.arm.result import ArmResult
 from skills.errors import UnreachableTargetError
 from skills.result import SkillResult, SkillStatus, combined, refused_for
 from worlds.blocks import Blocks, BlocksConfig
@@ -69,14 +78,9 @@ above a block's top (the arm skills' default is 7 cm; the transfers clear every 
 MOVE_BUDGET = 8.0
 """Simulated-time budget of each grasp and each put, seconds (a transfer from the
 looking posture is long)."""
-
-
-CLOSING_YAW = 0.01
-"""Closing direction of the left hand on a block square to the row, and the yaw the
-left hand puts blocks down with, radians (just above zero: ``grasp.closing_yaw``
-keeps it); the right hand's is its mirror image."""
-SQUARING_YAW = 0.15
-"""Largest yaw below zero the closing fingers square up, radians."""
+APPROACH_BUDGET = 6.0
+"""Simulated-time budget of a hand's way in above a grasp when it is not the grasp's
+own transfer (:class:`~scenes.blocks_hands.ApproachPlanner`), seconds."""
 
 
 CARRY_CLEARANCE = 0.03
@@ -85,8 +89,6 @@ CARRY_BUDGET = 4.0
 """Simulated-time budget of lifting a grasped block clear and carrying it over, seconds."""
 
 
-FOREARM_REACH = 0.1
-"""How far outward of the hand a forearm reaching down passes over the row, metres."""
 REACH_MARGIN = 0.025
 """Depth below a put's target its hand must reach for the put to go across the middle
 without a hand-over, metres (the put's guarded descent goes 1.5 cm below the target)."""
@@ -105,71 +107,6 @@ class Refusal(enum.Enum):
     SINGLE_BLOCK = "the focus stack is a single block on the table"
     TARGET_NOT_CLEAR = "the target block has another block on it"
     ONTO_ITSELF = "a block cannot go onto itself"
-
-
-def hand_for(y: float) -> str:
-    """The hand on the side of the table where ``y`` lies (left for ``y >= 0``)."""
-    return SIDES[0] if y >= 0 else SIDES[1]
-
-
-def grasp_yaw(yaw: float, side: str) -> float:
-    """The closing direction of a hand's fingers on a block of ``yaw``, radians.
-
-    The fingers close along the row's normal (+x), so the open fingers stay clear of
-    the neighbouring places: the block's yaw turned by quarter turns into
-    ``[-pi/4, pi/4)``. The left hand reaches high stacks only with its wrist turned
-    to a closing direction just above zero, the right hand just below a half turn (the
-    mirror image), so a yaw a little on the wrong side of zero (up to
-    :data:`SQUARING_YAW`) is taken as :data:`CLOSING_YAW`: the closing fingers square
-    the block up.
-    """
-    mirror = 1.0 if side == SIDES[0] else -1.0
-    square = float((mirror * yaw + np.pi / 4) % (np.pi / 2) - np.pi / 4)
-    closing = square + np.pi / 2 if square < -SQUARING_YAW else max(square, CLOSING_YAW)
-    return closing if mirror > 0 else np.pi - closing
-
-
-def wrist_sides(yaw: float) -> tuple[float, float]:
-    """The closing directions to try on a block of ``yaw``, radians: just above zero
-    (the fingers grip most evenly), then just below a half turn (reaches higher with the
-    right hand); see :func:`grasp_yaw`."""
-    return grasp_yaw(yaw, SIDES[0]), grasp_yaw(yaw, SIDES[1])
-
-
-def elbow_order(
-    yaws: tuple[float, float], side: str, y: float, stacks: Stacks, moved: str
-) -> tuple[float, float]:
-    """The closing directions ``yaws`` (:func:`wrist_sides`) ordered so that ``side``'s
-    elbow comes down beside the lower of the stacks next to ``y`` (m).
-
-    With its wrist on its own side (the left hand closing just above zero, the right
-    just below a half turn) a hand's elbow comes down outward of it, with the wrist on
-    the other side inward of it (a right hand putting a block down beside a five-high
-    stack swept its forearm through that stack). Stacks within :data:`FOREARM_REACH`
-    count, without the block ``moved``; equal heights keep ``yaws``.
-    """
-    inward = -1.0 if side == SIDES[0] else 1.0
-    tops = {True: TABLE_HEIGHT, False: TABLE_HEIGHT}
-    """Tallest top beside ``y``: inward (True) and outward (False), metres."""
-    for stack in stacks.stacks:
-        rest = [item for item in stack if item.name != moved]
-        if rest:
-            offset = (float(rest[-1].position[1]) - y) * inward
-            if BLOCK_EDGE < abs(offset) <= FOREARM_REACH:
-                tops[offset > 0] = max(tops[offset > 0], rest[-1].top)
-    own, other = yaws if side == SIDES[0] else yaws[::-1]
-    if tops[True] != tops[False]:
-        return (own, other) if tops[True] > tops[False] else (other, own)
-    return yaws
-
-
-def first_reachable(skill: Callable[[float], ArmResult], yaws: tuple[float, ...]) -> ArmResult:
-    """Run ``skill`` with the first of ``yaws`` it does not refuse as out of reach."""
-    for yaw in yaws[:-1]:
-        result = skill(yaw)
-        if result.failure is not ArmFailure.UNREACHABLE:
-            return result
-    return skill(yaws[-1])
 
 
 class BlocksStage:
@@ -512,10 +449,14 @@ class BlocksStage:
         and grasp it once more."""
         arms = self.scene.arms
 
-        def attempt(item: SeenObject) -> ArmResult:
+        def attempt(item: SeenObject) -> list[ArmResult]:
             size = item.half_size
-            return first_reachable(
-                lambda yaw: grasp(
+            yaws = elbow_order(
+                wrist_sides(item.yaw), side, float(item.position[1]), stacks, item.name
+            )
+
+            def skill(yaw: float) -> ArmResult:
+                return grasp(
                     arms,
                     side,
                     item.position,
@@ -524,19 +465,32 @@ class BlocksStage:
                     size[2],
                     budget_seconds=MOVE_BUDGET,
                     approach_height=APPROACH_HEIGHT,
-                ),
-                elbow_order(
-                    wrist_sides(item.yaw), side, float(item.position[1]), stacks, item.name
-                ),
-            )
+                )
 
-        steps = [attempt(block)]
+            index = self._find(stacks, item.name)[0]
+            worked = stacks.stacks[index]
+            others = [
+                i for stack in stacks.stacks[:index] + stacks.stacks[index + 1 :] for i in stack
+            ]
+            approach = ApproachPlanner(arms).plan(
+                side, lambda yaw: grasp_pose(item, yaw), APPROACH_HEIGHT, yaws, others, worked
+            )
+            if approach is None:  # nothing reaches: the skill refuses
+                return [first_reachable(skill, yaws)]
+            steps = []
+            if approach.moves:
+                steps.append(run_phases(arms, [*map(MovePhase, approach.moves)], APPROACH_BUDGET))
+                if not steps[-1].done:
+                    return steps
+            return [*steps, skill(approach.yaw)]
+
+        steps = attempt(block)
         if steps[-1].done and min(arms.io.fingertip_forces(side)) < REGRIP_FORCE:
             steps.append(self._put(stacks, side, block, block.position, block.yaw))
             if steps[-1].done:
                 steps.append(self.scene.look(side, _clear_of(stacks)))
             if steps[-1].done:
-                steps.append(attempt(self._seen(block.name)))
+                steps += attempt(self._seen(block.name))
         return steps
 
     def _put(

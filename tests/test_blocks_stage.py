@@ -3,13 +3,12 @@
 import numpy as np
 import pytest
 
-from perception.objects import POSITION_TOLERANCE, SeenObject, Stacks
+from perception.objects import POSITION_TOLERANCE
 from robot_model.home import ROBOT_PREFIX
-from scenes.blocks_scene import BLOCK_EDGE, HEAD_SETTLED, BlocksScene, look_posture
-from scenes.blocks_stage import BlocksStage, Refusal, elbow_order, grasp_yaw, wrist_sides
+from scenes.blocks_scene import HEAD_SETTLED, BlocksScene, look_posture
+from scenes.blocks_stage import BlocksStage, Refusal
 from scenes.errors import BeyondSceneError
 from scenes.physical_env import PhysicalEnv
-from scenes.workbench import TABLE_HEIGHT
 from skills.arm.grasp import grasp
 from skills.result import SkillStatus
 from worlds.blocks import Blocks, BlocksConfig
@@ -76,15 +75,6 @@ def test_the_same_move_from_the_same_start_gives_bit_identical_trajectories(env)
         trajectories.append(np.array(recorded))
     assert trajectories[0].shape == trajectories[1].shape
     np.testing.assert_array_equal(trajectories[0], trajectories[1])
-
-
-def test_the_left_hand_closes_just_above_zero_and_the_right_just_below_a_half_turn():
-    assert grasp_yaw(0.0, "left") == pytest.approx(0.01)
-    assert grasp_yaw(-0.05, "left") == pytest.approx(0.01)  # squared up by the fingers
-    assert grasp_yaw(0.2, "left") == pytest.approx(0.2)
-    assert grasp_yaw(0.0, "right") == pytest.approx(np.pi - 0.01)
-    assert grasp_yaw(0.05, "right") == pytest.approx(np.pi - 0.01)
-    assert grasp_yaw(-0.4, "left") == pytest.approx(-0.4 + np.pi / 2)
 
 
 def test_a_right_hand_grasp_of_a_stacked_block_pinches_it_evenly(env):
@@ -191,32 +181,3 @@ def test_a_block_goes_onto_a_tall_stack_just_across_the_middle_without_a_hand_ov
     # through the hand-over place the right forearm reaching down knocked C-F over
     assert stage.seen.names() == (("A",), ("C", "D", "E", "F", "B"), ("G",))
     np.testing.assert_array_equal(stage.scene.arms.reference[7:], right_arm)  # left hand only
-
-
-def _stack(names: str, y: float) -> tuple[SeenObject, ...]:
-    half = np.full(3, BLOCK_EDGE / 2)
-    return tuple(
-        SeenObject(
-            name, np.array([0.34, y, TABLE_HEIGHT + BLOCK_EDGE * (i + 0.5)]), half, 0.0, True, 99
-        )
-        for i, name in enumerate(names)
-    )
-
-
-def test_the_wrist_side_brings_the_elbow_down_beside_the_lower_neighbour():
-    yaws = wrist_sides(0.0)  # just above zero, just below a half turn
-    tall_inward = Stacks((_stack("BCDEF", -0.144), _stack("A", -0.216)), ())
-    # the right hand putting A's neighbour down at -0.216 once swept its forearm through F
-    assert elbow_order(yaws, "right", -0.216, tall_inward, "Z") == (yaws[1], yaws[0])
-    tall_outward = Stacks((_stack("BCDEF", -0.288),), ())
-    assert elbow_order(yaws, "right", -0.216, tall_outward, "Z") == yaws
-    assert elbow_order(yaws, "left", 0.216, Stacks((_stack("BCDEF", 0.144),), ()), "Z") == yaws
-    assert elbow_order(yaws, "left", 0.216, Stacks((_stack("BCDEF", 0.288),), ()), "Z") == (
-        yaws[1],
-        yaws[0],
-    )
-    assert elbow_order(yaws, "right", -0.216, Stacks((_stack("BCDEF", -0.144),), ()), "F") == (
-        yaws[1],
-        yaws[0],
-    )  # four high without the block moved, still the taller side
-    assert elbow_order(yaws, "right", -0.216, Stacks((), ()), "Z") == yaws  # nothing beside

@@ -1,0 +1,143 @@
+"""How far an arm keeps from the perceived blocks along a planned motion.
+
+The robot checks a motion before it makes it, with its own arm model
+(:class:`skills.arm.ik.ArmKinematics`: forward kinematics over the fourteen arm joints)
+and the blocks its head camera saw (:class:`perception.objects.SeenObject` boxes): each
+collision geom of the arm from the elbow out is covered by spheres
+(:func:`cover_spheres`), and the clearance of a joint path is the least distance of
+any sphere from any block's box, over configurations sampled along the path at most
+:data:`SAMPLE_STEP` apart. Joint moves are straight lines in joint space
+(:class:`skills.arm.trajectory.JointTrajectory`), so the samples follow the reference
+the servos track.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import mujoco
+import numpy as np
+
+from perception.objects import SeenObject
+from skills.arm.ik import SIDES, ArmKinematics
+
+ARM_PARTS = ("elbow", "forearm", "wrist", "palm", "finger_a", "finger_b")
+"""Geoms of one arm (``<side>_<part>``) checked against the blocks: the upper arm stays
+at shoulder height, above every stack the hands reach."""
+HAND_PARTS = ("palm", "finger_a", "finger_b")
+"""Parts that reach in among the blocks of the stack they work on (not checked against
+that stack)."""
+SAMPLE_STEP = 0.03
+"""Largest joint change between two checked configurations of a path, radians (the
+fingertips move at most about 2 cm)."""
+
+
+def cover_spheres(geom_type: int, size: np.ndarray) -> tuple[np.ndarray, float]:
+    """Centres ``(K, 3)`` in the geom's frame and the radius (m) of spheres that cover a
+    geom of MuJoCo type ``geom_type`` and ``size`` (its MuJoCo size parameters, m).
+
+    Raises:
+        ValueError: For a geom type other than a sphere, capsule, cylinder or box.
+    """
+    if geom_type == mujoco.mjtGeom.mjGEOM_SPHERE:
+        return np.zeros((1, 3)), float(size[0])
+    if geom_type == mujoco.mjtGeom.mjGEOM_CAPSULE:
+        radius, half_length, axis = float(size[0]), float(size[1]), 2
+    elif geom_type == mujoco.mjtGeom.mjGEOM_CYLINDER:
+        return np.zeros((1, 3)), float(np.hypot(size[0], size[1]))
+    elif geom_type == mujoco.mjtGeom.mjGEOM_BOX:
+        axis = int(np.argmax(size[:3]))
+        radius = float(np.hypot(*np.delete(size[:3], axis)))
+        half_length = float(size[axis])
+    else:
+        raise ValueError(f"no sphere cover for geom type {geom_type}")
+    count = int(np.ceil(2 * half_length / radius)) + 1
+    centres = np.zeros((count, 3))
+    centres[:, axis] = np.linspace(-half_length, half_length, count)
+    return centres, radius
+
+
+def box_distances(points: np.ndarray, box: SeenObject) -> np.ndarray:
+    """Distances ``(K,)`` (m) of ``points`` ``(K, 3)`` from ``box``'s upright box (0 inside)."""
+    offset = points - box.position
+    cos, sin = np.cos(box.yaw), np.sin(box.yaw)
+    local = np.column_stack(
+        [cos * offset[:, 0] + sin * offset[:, 1], -sin * offset[:, 0] + cos * offset[:, 1]]
+    )
+    local = np.column_stack([local, offset[:, 2]])
+    outside = np.maximum(np.abs(local) - box.half_size, 0.0)
+    return np.linalg.norm(outside, axis=1)
+
+
+class ArmClearance:
+    """Clearance of each arm from boxes, through the robot's own arm model.
+
+    Args:
+        kinematics: The arm model (its torso lift as set for planning).
+    """
+
+    def __init__(self, kinematics: ArmKinematics) -> None:
+        self.kinematics = kinematics
+        model = kinematics.model
+        self._data = mujoco.MjData(model)
+        self._parts: dict[str, list[tuple[int, np.ndarray, float, bool]]] = {}
+        """Per side: geom id, sphere centres in the geom frame, radius, whether a hand part."""
+        for side in SIDES:
+            self._parts[side] = []
+            for part in ARM_PARTS:
+                geom = model.geom(f"{side}_{part}")
+                centres, radius = cover_spheres(int(geom.type[0]), geom.size)
+                self._parts[side].append((geom.id, centres, radius, part in HAND_PARTS))
+
+    def spheres(self, side: str, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Centres ``(K, 3)`` (base frame, m), radii ``(K,)`` and hand flags ``(K,)`` of the
+        spheres covering ``side``'s arm at joints ``q`` ``(14,)``."""
+        data = self._data
+        data.qpos[:] = q
+        mujoco.mj_kinematics(self.kinematics.model, data)
+        centres, radii, hand = [], [], []
+        for geom, local, radius, is_hand in self._parts[side]:
+            rotation = data.geom_xmat[geom].reshape(3, 3)
+            centres.append(data.geom_xpos[geom] + local @ rotation.T)
+            radii.append(np.full(len(local), radius))
+            hand.append(np.full(len(local), is_hand))
+        return np.vstack(centres), np.concatenate(radii), np.concatenate(hand)
+
+    def at(
+        self,
+        side: str,
+        q: np.ndarray,
+        blocks: Sequence[SeenObject],
+        worked: Sequence[SeenObject] = (),
+    ) -> float:
+        """Least distance (m, negative when overlapping) of ``side``'s arm at ``q``
+        ``(14,)`` from ``blocks``; the hand parts are not checked against ``worked`` (the
+        stack the hand grasps from or puts onto), the rest of the arm is."""
+        centres, radii, hand = self.spheres(side, q)
+        least = np.inf
+        for box in blocks:
+            distance = box_distances(centres, box) - radii
+            least = min(least, float(distance.min()))
+        for box in worked:
+            distance = box_distances(centres[~hand], box) - radii[~hand]
+            least = min(least, float(distance.min()))
+        return least
+
+    def along(
+        self,
+        side: str,
+        start: np.ndarray,
+        path: np.ndarray,
+        blocks: Sequence[SeenObject],
+        worked: Sequence[SeenObject] = (),
+    ) -> float:
+        """Least clearance (m, :meth:`at`) of ``side``'s arm moving from ``start`` ``(14,)``
+        through the joint waypoints ``path`` ``(K, 14)`` in straight joint-space lines."""
+        least, previous = np.inf, np.asarray(start, dtype=float)
+        for waypoint in np.atleast_2d(path):
+            count = max(1, int(np.ceil(np.abs(waypoint - previous).max() / SAMPLE_STEP)))
+            for fraction in np.arange(1, count + 1) / count:
+                q = previous + fraction * (waypoint - previous)
+                least = min(least, self.at(side, q, blocks, worked))
+            previous = waypoint
+        return least

@@ -1,0 +1,214 @@
+"""Which hand, which wrist side and which way in: the blocks stage's choices for a grasp.
+
+A block is grasped by the hand on its side of the table (:func:`hand_for`), the fingers
+closing along the row's normal with the wrist on one of two sides
+(:func:`wrist_sides`), the side whose elbow comes down beside the lower neighbour
+first (:func:`elbow_order`).
+
+The hand comes in from the looking posture by the way the robot's own arm model
+finds clear of the perceived blocks (:func:`grasp_approach`): the grasp skill's own
+transfer (up, a joint move across, down) when it keeps :data:`CLEAR_MARGIN` from
+every block, else a joint move straight to the pose above the grasp, else a joint
+move to the front of the row (:data:`FRONT_X`, nearer the robot, where no stack
+stands) and a straight line in from there; the descent to the grasp is checked too.
+"""
+
+from __future__ import annotations
+
+import contextlib
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from perception.objects import SeenObject, Stacks
+from scenes.blocks_clearance import ArmClearance
+from scenes.blocks_scene import BLOCK_EDGE, smooth_prefix
+from scenes.workbench import TABLE_HEIGHT
+from skills.arm.arms import Arms
+from skills.arm.grasp import FINGER_BELOW_HAND, SURFACE_CLEARANCE, closing_yaw
+from skills.arm.ik import SIDES, HandTarget, line_targets, top_down_rotation
+from skills.arm.result import ArmFailure, ArmResult
+from skills.errors import UnreachableTargetError
+
+CLOSING_YAW = 0.01
+"""Closing direction of the left hand on a block square to the row, and the yaw the
+left hand puts blocks down with, radians (just above zero: ``grasp.closing_yaw``
+keeps it); the right hand's is its mirror image."""
+SQUARING_YAW = 0.15
+"""Largest yaw below zero the closing fingers square up, radians."""
+FOREARM_REACH = 0.1
+"""How far outward of the hand a forearm reaching down passes over the row, metres."""
+CLEAR_MARGIN = 0.01
+"""Least clearance of an arm from every block along an approach it takes as it is,
+metres (perceived poses are within 3 mm, the servos track within a few mm)."""
+FRONT_X = 0.16
+"""Distance ahead of the base of the front of the row, where a hand comes down before
+going straight in to a grasp, metres (the row's blocks start at 0.32 m)."""
+
+
+def hand_for(y: float) -> str:
+    """The hand on the side of the table where ``y`` lies (left for ``y >= 0``)."""
+    return SIDES[0] if y >= 0 else SIDES[1]
+
+
+def grasp_yaw(yaw: float, side: str) -> float:
+    """The closing direction of a hand's fingers on a block of ``yaw``, radians.
+
+    The fingers close along the row's normal (+x), so the open fingers stay clear of
+    the neighbouring places: the block's yaw turned by quarter turns into
+    ``[-pi/4, pi/4)``. The left hand reaches high stacks only with its wrist turned
+    to a closing direction just above zero, the right hand just below a half turn (the
+    mirror image), so a yaw a little on the wrong side of zero (up to
+    :data:`SQUARING_YAW`) is taken as :data:`CLOSING_YAW`: the closing fingers square
+    the block up.
+    """
+    mirror = 1.0 if side == SIDES[0] else -1.0
+    square = float((mirror * yaw + np.pi / 4) % (np.pi / 2) - np.pi / 4)
+    closing = square + np.pi / 2 if square < -SQUARING_YAW else max(square, CLOSING_YAW)
+    return closing if mirror > 0 else np.pi - closing
+
+
+def wrist_sides(yaw: float) -> tuple[float, float]:
+    """The closing directions to try on a block of ``yaw``, radians: just above zero
+    (the fingers grip most evenly), then just below a half turn (reaches higher with the
+    right hand); see :func:`grasp_yaw`."""
+    return grasp_yaw(yaw, SIDES[0]), grasp_yaw(yaw, SIDES[1])
+
+
+def elbow_order(
+    yaws: tuple[float, float], side: str, y: float, stacks: Stacks, moved: str
+) -> tuple[float, float]:
+    """The closing directions ``yaws`` (:func:`wrist_sides`) ordered so that ``side``'s
+    elbow comes down beside the lower of the stacks next to ``y`` (m).
+
+    With its wrist on its own side (the left hand closing just above zero, the right
+    just below a half turn) a hand's elbow comes down outward of it, with the wrist on
+    the other side inward of it (a right hand putting a block down beside a five-high
+    stack swept its forearm through that stack). Stacks within :data:`FOREARM_REACH`
+    count, without the block ``moved``; equal heights keep ``yaws``.
+    """
+    inward = -1.0 if side == SIDES[0] else 1.0
+    tops = {True: TABLE_HEIGHT, False: TABLE_HEIGHT}
+    """Tallest top beside ``y``: inward (True) and outward (False), metres."""
+    for stack in stacks.stacks:
+        rest = [item for item in stack if item.name != moved]
+        if rest:
+            offset = (float(rest[-1].position[1]) - y) * inward
+            if BLOCK_EDGE < abs(offset) <= FOREARM_REACH:
+                tops[offset > 0] = max(tops[offset > 0], rest[-1].top)
+    own, other = yaws if side == SIDES[0] else yaws[::-1]
+    if tops[True] != tops[False]:
+        return (own, other) if tops[True] > tops[False] else (other, own)
+    return yaws
+
+
+def first_reachable(skill: Callable[[float], ArmResult], yaws: tuple[float, ...]) -> ArmResult:
+    """Run ``skill`` with the first of ``yaws`` it does not refuse as out of reach."""
+    for yaw in yaws[:-1]:
+        result = skill(yaw)
+        if result.failure is not ArmFailure.UNREACHABLE:
+            return result
+    return skill(yaws[-1])
+
+
+def grasp_pose(item: SeenObject, yaw: float) -> HandTarget:
+    """The hand pose of :func:`skills.arm.grasp.grasp` on ``item`` closing along ``yaw``
+    (radians): at its centre, the fingertips above the surface it stands on."""
+    bottom = item.bottom + FINGER_BELOW_HAND + SURFACE_CLEARANCE
+    position = np.array([*item.position[:2], max(float(item.position[2]), bottom)])
+    return HandTarget(position, top_down_rotation(closing_yaw(yaw)))
+
+
+@dataclass(frozen=True)
+class Approach:
+    """A way in to a grasp, planned before the arm moves.
+
+    Attributes:
+        yaw: The grasp's closing direction, radians.
+        moves: Joint targets ``(14,)`` or waypoints ``(K, 14)`` bringing the hand above
+            the grasp before the grasp skill starts; empty for the skill's own transfer.
+        clearance: Least distance of the arm from the blocks on the way in and down, m.
+    """
+
+    yaw: float
+    moves: tuple[np.ndarray, ...]
+    clearance: float
+
+
+class ApproachPlanner:
+    """Plans a hand's way in to a grasp clear of the perceived blocks (module doc).
+
+    Args:
+        arms: The arm controller (its reference is where the hand starts).
+    """
+
+    def __init__(self, arms: Arms) -> None:
+        self.arms = arms
+        self.clearance = ArmClearance(arms.kinematics)
+
+    def _line(self, side: str, start: HandTarget, end: HandTarget, seed: np.ndarray) -> np.ndarray:
+        """Waypoints ``(K, 14)`` of ``side``'s hand in a straight line from ``start``
+        (its pose at ``seed``) to ``end``.
+
+        Raises:
+            UnreachableTargetError: If the IK cannot follow the line smoothly.
+        """
+        arms = self.arms
+        targets = [{side: t} for t in line_targets(start, end, arms.line_spacing)]
+        path = arms.solve_path(targets, seed=seed)
+        if len(smooth_prefix(seed, path)) < len(path):
+            raise UnreachableTargetError("the IK turns the wrist over along the line")
+        return path
+
+    def _ways_in(self, side: str, above: HandTarget) -> list[tuple[np.ndarray, ...] | None]:
+        """The candidate moves to ``above`` in order (None: the skill's own transfer)."""
+        arms, start = self.arms, self.arms.reference
+        ways: list[tuple[np.ndarray, ...] | None] = [None]
+        with contextlib.suppress(UnreachableTargetError):
+            ways.append((arms.solve({side: above}, seed=start),))
+        front = HandTarget(np.array([FRONT_X, *above.position[1:]]), above.rotation)
+        try:
+            at_front = arms.solve({side: front}, seed=start)
+            ways.append((at_front, self._line(side, front, above, at_front)))
+        except UnreachableTargetError:
+            pass
+        return ways
+
+    def _moves_of(self, side: str, way: tuple[np.ndarray, ...] | None, above: HandTarget):
+        """The joint moves of ``way`` (the skill's transfer planned as it will plan it)."""
+        return tuple(self.arms.transfer(side, above)) if way is None else way
+
+    def plan(
+        self,
+        side: str,
+        grasp_pose: Callable[[float], HandTarget],
+        approach_height: float,
+        yaws: Sequence[float],
+        blocks: Sequence[SeenObject],
+        worked: Sequence[SeenObject],
+    ) -> Approach | None:
+        """The first way in (by ``yaws``, then :meth:`_ways_in`'s order) that keeps
+        :data:`CLEAR_MARGIN` from ``blocks`` (and the arm but the hand from ``worked``,
+        the stack grasped from) down to the hand pose ``grasp_pose(yaw)``; else the
+        clearest; None if nothing reaches.
+        """
+        best: Approach | None = None
+        for yaw in yaws:
+            target = grasp_pose(yaw)
+            above = target.shifted([0.0, 0.0, approach_height])
+            for way in self._ways_in(side, above):
+                try:
+                    moves = self._moves_of(side, way, above)
+                    last = moves[-1] if moves[-1].ndim == 1 else moves[-1][-1]
+                    descent = self._line(side, above, target, last)
+                except UnreachableTargetError:
+                    continue
+                path = np.vstack([*(np.atleast_2d(move) for move in moves), descent])
+                clear = self.clearance.along(side, self.arms.reference, path, blocks, worked)
+                approach = Approach(yaw, () if way is None else way, clear)
+                if clear >= CLEAR_MARGIN:
+                    return approach
+                if best is None or clear > best.clearance:
+                    best = approach
+        return best
