@@ -43,6 +43,10 @@ YAW_TOLERANCE = np.deg2rad(8.0)
 """Largest error of a perceived yaw (top visible), radians."""
 SUPPORT_GAP = 0.012
 """Largest gap between an object's bottom and its support's top, metres."""
+COVERED_TOP_SLACK = 0.006
+"""Further gap allowed under a support whose top is covered, metres: its top is then
+its highest side pixels, below the blended boundary line the colour masks' opening
+drops (a block 12.1 mm above a covered block it stood on was seen loose)."""
 SURFACE_CLEARANCE = 0.004
 """Points less than this above the work surface are the surface, metres."""
 TOP_BAND = 0.005
@@ -386,8 +390,8 @@ def build_stacks(objects: Sequence[SeenObject], surface_height: float) -> Stacks
 
     An object stands on the surface when its bottom is within :data:`SUPPORT_GAP` of
     it, and on another object when its bottom is within :data:`SUPPORT_GAP` of that
-    object's top and its centre lies in that object's footprint (grown by
-    :data:`POSITION_TOLERANCE`).
+    object's top (and :data:`COVERED_TOP_SLACK` more when that top is covered) and its
+    centre lies in that object's footprint (grown by :data:`POSITION_TOLERANCE`).
     """
     stacks: list[list[SeenObject]] = []
     loose = []
@@ -397,7 +401,8 @@ def build_stacks(objects: Sequence[SeenObject], surface_height: float) -> Stacks
             continue
         for stack in stacks:
             below = stack[-1]
-            if abs(item.bottom - below.top) <= SUPPORT_GAP and below.covers(
+            gap = SUPPORT_GAP + (0.0 if below.top_visible else COVERED_TOP_SLACK)
+            if abs(item.bottom - below.top) <= gap and below.covers(
                 item.position, POSITION_TOLERANCE
             ):
                 stack.append(item)

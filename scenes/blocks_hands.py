@@ -19,6 +19,7 @@ import contextlib
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
+import mink
 import numpy as np
 
 from perception.objects import SeenObject, Stacks
@@ -42,6 +43,8 @@ FOREARM_REACH = 0.1
 CLEAR_MARGIN = 0.01
 """Least clearance of an arm from every block along an approach it takes as it is,
 metres (perceived poses are within 3 mm, the servos track within a few mm)."""
+TURN_STEP = 0.1
+"""Largest turn of the hand between two waypoints of a line that turns it, radians."""
 FRONT_X = 0.16
 """Distance ahead of the base of the front of the row, where a hand comes down before
 going straight in to a grasp, metres (the row's blocks start at 0.32 m)."""
@@ -112,6 +115,23 @@ def first_reachable(skill: Callable[[float], ArmResult], yaws: tuple[float, ...]
     return skill(yaws[-1])
 
 
+def turning_targets(start: HandTarget, end: HandTarget, spacing: float) -> list[HandTarget]:
+    """Hand targets along the straight line from ``start`` to ``end`` (start excluded),
+    the orientation turning evenly (geodesic interpolation) from ``start``'s to ``end``'s;
+    at most ``spacing`` (m) and :data:`TURN_STEP` apart."""
+    first, last = mink.SO3.from_matrix(start.rotation), mink.SO3.from_matrix(end.rotation)
+    angle = float(np.linalg.norm(first.inverse().multiply(last).log()))
+    distance = float(np.linalg.norm(end.position - start.position))
+    count = max(1, int(np.ceil(distance / spacing)), int(np.ceil(angle / TURN_STEP)))
+    return [
+        HandTarget(
+            start.position + (end.position - start.position) * k / count,
+            first.interpolate(last, k / count).as_matrix(),
+        )
+        for k in range(1, count + 1)
+    ]
+
+
 def grasp_pose(item: SeenObject, yaw: float) -> HandTarget:
     """The hand pose of :func:`skills.arm.grasp.grasp` on ``item`` closing along ``yaw``
     (radians): at its centre, the fingertips above the surface it stands on."""
@@ -147,37 +167,65 @@ class ApproachPlanner:
         self.arms = arms
         self.clearance = ArmClearance(arms.kinematics)
 
-    def _line(self, side: str, start: HandTarget, end: HandTarget, seed: np.ndarray) -> np.ndarray:
+    def _line(
+        self, side: str, start: HandTarget, end: HandTarget, seed: np.ndarray, turning=False
+    ) -> np.ndarray:
         """Waypoints ``(K, 14)`` of ``side``'s hand in a straight line from ``start``
-        (its pose at ``seed``) to ``end``.
+        (its pose at ``seed``) to ``end``, keeping ``end``'s orientation or ``turning``
+        (:func:`turning_targets`).
 
         Raises:
             UnreachableTargetError: If the IK cannot follow the line smoothly.
         """
         arms = self.arms
-        targets = [{side: t} for t in line_targets(start, end, arms.line_spacing)]
+        along = turning_targets if turning else line_targets
+        targets = [{side: t} for t in along(start, end, arms.line_spacing)]
         path = arms.solve_path(targets, seed=seed)
         if len(smooth_prefix(seed, path)) < len(path):
             raise UnreachableTargetError("the IK turns the wrist over along the line")
         return path
 
-    def _ways_in(self, side: str, above: HandTarget) -> list[tuple[np.ndarray, ...] | None]:
-        """The candidate moves to ``above`` in order (None: the skill's own transfer)."""
+    def _ways_in(self, side: str, above: HandTarget) -> list[tuple[np.ndarray, ...]]:
+        """The joint moves to ``above`` other than the skill's own transfer: a line at
+        the higher of the hand's and ``above``'s heights, the hand turning, then down (the
+        transfer's joint move across sags); a joint move straight there; a joint move to
+        the front of the row and a line in."""
         arms, start = self.arms, self.arms.reference
-        ways: list[tuple[np.ndarray, ...] | None] = [None]
+        ways = []
+        here = HandTarget(*arms.kinematics.hand_pose(side, start))
+        height = max(here.position[2], above.position[2])
+        over = HandTarget(np.array([*above.position[:2], height]), above.rotation)
+        with contextlib.suppress(UnreachableTargetError):
+            across = self._line(side, here, over, start, turning=True)
+            down = height - above.position[2] > arms.line_spacing
+            ways.append((across, self._line(side, over, above, across[-1])) if down else (across,))
         with contextlib.suppress(UnreachableTargetError):
             ways.append((arms.solve({side: above}, seed=start),))
         front = HandTarget(np.array([FRONT_X, *above.position[1:]]), above.rotation)
-        try:
+        with contextlib.suppress(UnreachableTargetError):
             at_front = arms.solve({side: front}, seed=start)
             ways.append((at_front, self._line(side, front, above, at_front)))
-        except UnreachableTargetError:
-            pass
         return ways
 
-    def _moves_of(self, side: str, way: tuple[np.ndarray, ...] | None, above: HandTarget):
-        """The joint moves of ``way`` (the skill's transfer planned as it will plan it)."""
-        return tuple(self.arms.transfer(side, above)) if way is None else way
+    def _checked(
+        self,
+        side: str,
+        yaw: float,
+        moves: tuple[np.ndarray, ...],
+        target: HandTarget,
+        blocks: Sequence[SeenObject],
+        worked: Sequence[SeenObject],
+    ) -> float:
+        """Clearance (m) of ``moves`` and the descent from their end to ``target``.
+
+        Raises:
+            UnreachableTargetError: If the descent is out of reach.
+        """
+        last = moves[-1] if moves[-1].ndim == 1 else moves[-1][-1]
+        above = HandTarget(*self.arms.kinematics.hand_pose(side, last))
+        descent = self._line(side, above, target, last)
+        path = np.vstack([*(np.atleast_2d(move) for move in moves), descent])
+        return self.clearance.along(side, self.arms.reference, path, blocks, worked)
 
     def plan(
         self,
@@ -188,27 +236,37 @@ class ApproachPlanner:
         blocks: Sequence[SeenObject],
         worked: Sequence[SeenObject],
     ) -> Approach | None:
-        """The first way in (by ``yaws``, then :meth:`_ways_in`'s order) that keeps
-        :data:`CLEAR_MARGIN` from ``blocks`` (and the arm but the hand from ``worked``,
-        the stack grasped from) down to the hand pose ``grasp_pose(yaw)``; else the
-        clearest; None if nothing reaches.
+        """The way in to the hand pose ``grasp_pose(yaw)`` for one of ``yaws``.
+
+        The ways are tried in order: for each yaw whose grasp skill's own transfer
+        reaches (the skill's choice: such a wrist also reaches the carry's heights),
+        that transfer, then :meth:`_ways_in`; then :meth:`_ways_in` of the other yaws.
+        The first that keeps :data:`CLEAR_MARGIN` from ``blocks`` (and, but for the
+        hand, from ``worked``, the stack grasped from) down to the grasp is taken; if
+        none does, the skill's own choice unless it touches a block, else the clearest.
+        None if nothing reaches.
         """
-        best: Approach | None = None
+        reached, others = [], []
         for yaw in yaws:
             target = grasp_pose(yaw)
             above = target.shifted([0.0, 0.0, approach_height])
-            for way in self._ways_in(side, above):
+            try:
+                reached.append((yaw, target, above, tuple(self.arms.transfer(side, above))))
+            except UnreachableTargetError:
+                others.append((yaw, target, above, None))
+        tried: list[Approach] = []
+        for yaw, target, above, transfer in [*reached, *others]:
+            ways = [] if transfer is None else [transfer]
+            for moves in [*ways, *self._ways_in(side, above)]:
                 try:
-                    moves = self._moves_of(side, way, above)
-                    last = moves[-1] if moves[-1].ndim == 1 else moves[-1][-1]
-                    descent = self._line(side, above, target, last)
+                    clear = self._checked(side, yaw, moves, target, blocks, worked)
                 except UnreachableTargetError:
                     continue
-                path = np.vstack([*(np.atleast_2d(move) for move in moves), descent])
-                clear = self.clearance.along(side, self.arms.reference, path, blocks, worked)
-                approach = Approach(yaw, () if way is None else way, clear)
+                tried.append(Approach(yaw, () if moves is transfer else moves, clear))
                 if clear >= CLEAR_MARGIN:
-                    return approach
-                if best is None or clear > best.clearance:
-                    best = approach
-        return best
+                    return tried[-1]
+        if not tried:
+            return None
+        if not tried[0].moves and tried[0].clearance >= 0.0:
+            return tried[0]
+        return max(tried, key=lambda approach: approach.clearance)

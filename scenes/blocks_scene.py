@@ -46,6 +46,11 @@ MAX_BLOCKS = 10
 """Most blocks a scene holds (the places of a wider row would be out of reach)."""
 PLACE_X = 0.34
 """Distance of the row of places ahead of the base, metres (the hands' table band)."""
+HAND_OVER_X = 0.30
+"""Distance of the hand-over place ahead of the base, metres: 4 cm nearer than the row,
+so a hand reaching down to it passes its forearm in front of the innermost places (at
+the row's distance a forearm struck a four-high stack there); its block stands flush
+with the table's near edge."""
 PLACES_HALF_SPAN = 0.36
 """The row runs from ``-PLACES_HALF_SPAN`` (right) to ``+PLACES_HALF_SPAN`` (left), m."""
 HEAD_TILT = 0.75
@@ -103,14 +108,18 @@ def places() -> np.ndarray:
 
 
 def hand_over() -> np.ndarray:
-    """Return the ``(2,)`` hand-over place in the middle of the row, which both hands reach."""
-    return np.array([PLACE_X, 0.0])
+    """Return the ``(2,)`` hand-over place in front of the middle of the row, which both
+    hands reach."""
+    return np.array([HAND_OVER_X, 0.0])
 
 
 def work_region() -> WorkRegion:
-    """The table top as perception's work region (the arms' looking posture lies outside)."""
+    """The table top as perception's work region (the arms' looking posture lies outside),
+    a block's edge deeper towards the robot than the table: the near face of the block
+    on the hand-over place stands at the table's edge, and without it that block was
+    seen as its top face alone."""
     half_span = PLACES_HALF_SPAN + BLOCK_EDGE
-    return WorkRegion(TABLE_HEIGHT, TABLE_X, (-half_span, half_span))
+    return WorkRegion(TABLE_HEIGHT, (TABLE_X[0] - BLOCK_EDGE, TABLE_X[1]), (-half_span, half_span))
 
 
 def check_size(blocks: int) -> None:

@@ -10,6 +10,7 @@ from perception.objects import (
     YAW_TOLERANCE,
     ColourLegend,
     ObjectDetector,
+    SeenObject,
     WorkRegion,
     build_stacks,
     free_places,
@@ -99,6 +100,22 @@ def test_a_raised_box_is_loose_not_stacked():
     detector.close()
     assert stacks.stacks == ()
     assert [item.name for item in stacks.loose] == ["A"]
+
+
+def _box(name: str, bottom: float, height: float, top_visible: bool) -> SeenObject:
+    half = np.array([0.02, 0.02, height / 2])
+    return SeenObject(name, np.array([0.4, 0.0, bottom + height / 2]), half, 0.0, top_visible, 99)
+
+
+def test_a_box_above_a_covered_box_stands_on_it_within_a_wider_gap():
+    # a covered box's top is measured from its sides, a few millimetres low
+    covered = _box("A", TABLE_TOP, 0.033, top_visible=False)
+    visible = _box("A", TABLE_TOP, 0.033, top_visible=True)
+    above = _box("B", TABLE_TOP + 0.033 + 0.015, 0.035, top_visible=True)
+    assert build_stacks([covered, above], TABLE_TOP).names() == (("A", "B"),)
+    assert [item.name for item in build_stacks([visible, above], TABLE_TOP).loose] == ["B"]
+    high = _box("B", TABLE_TOP + 0.033 + 0.02, 0.035, top_visible=True)
+    assert [item.name for item in build_stacks([covered, high], TABLE_TOP).loose] == ["B"]
 
 
 def test_free_places_are_those_no_footprint_comes_near():
