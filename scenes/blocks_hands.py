@@ -24,7 +24,7 @@ import numpy as np
 
 from perception.objects import SeenObject, Stacks
 from scenes.blocks_clearance import ArmClearance
-from scenes.blocks_scene import BLOCK_EDGE, smooth_prefix
+from scenes.blocks_scene import BLOCK_EDGE, BlocksScene, looking, smooth_prefix
 from scenes.workbench import TABLE_HEIGHT
 from skills.arm.arms import Arms
 from skills.arm.grasp import FINGER_BELOW_HAND, SURFACE_CLEARANCE, closing_yaw
@@ -210,7 +210,6 @@ class ApproachPlanner:
     def _checked(
         self,
         side: str,
-        yaw: float,
         moves: tuple[np.ndarray, ...],
         target: HandTarget,
         blocks: Sequence[SeenObject],
@@ -226,6 +225,40 @@ class ApproachPlanner:
         descent = self._line(side, above, target, last)
         path = np.vstack([*(np.atleast_2d(move) for move in moves), descent])
         return self.clearance.along(side, self.arms.reference, path, blocks, worked)
+
+    def put_clearance(
+        self,
+        side: str,
+        target: HandTarget,
+        approach_height: float,
+        blocks: Sequence[SeenObject],
+        worked: Sequence[SeenObject] = (),
+    ) -> float:
+        """Clearance (m) of ``side``'s arm on the put skill's way from where it is to
+        ``target`` (its own transfer above it, then down); -inf if out of reach."""
+        above = target.shifted([0.0, 0.0, approach_height])
+        try:
+            moves = tuple(self.arms.transfer(side, above))
+            return self._checked(side, moves, target, blocks, worked)
+        except UnreachableTargetError:
+            return -np.inf
+
+    def descent_clearance(
+        self,
+        side: str,
+        target: HandTarget,
+        approach_height: float,
+        blocks: Sequence[SeenObject],
+    ) -> float:
+        """Clearance (m) of ``side``'s arm coming straight down onto ``target`` from
+        ``approach_height`` above it (the end of a put or a grasp); -inf if out of reach."""
+        above = target.shifted([0.0, 0.0, approach_height])
+        try:
+            start = self.arms.solve({side: above})
+            descent = self._line(side, above, target, start)
+        except UnreachableTargetError:
+            return -np.inf
+        return self.clearance.along(side, start, descent, blocks)
 
     def plan(
         self,
@@ -259,7 +292,7 @@ class ApproachPlanner:
             ways = [] if transfer is None else [transfer]
             for moves in [*ways, *self._ways_in(side, above)]:
                 try:
-                    clear = self._checked(side, yaw, moves, target, blocks, worked)
+                    clear = self._checked(side, moves, target, blocks, worked)
                 except UnreachableTargetError:
                     continue
                 tried.append(Approach(yaw, () if moves is transfer else moves, clear))
@@ -270,3 +303,39 @@ class ApproachPlanner:
         if not tried[0].moves and tried[0].clearance >= 0.0:
             return tried[0]
         return max(tried, key=lambda approach: approach.clearance)
+
+    def way_back(
+        self, scene: BlocksScene, side: str, blocks: Sequence[SeenObject], clear_of: float
+    ) -> list[np.ndarray]:
+        """The moves bringing ``side``'s hand back to the looking posture.
+
+        Tried in order: the scene's own (:meth:`BlocksScene.look_moves`: up, out beyond
+        the row when still below ``clear_of`` (m), a joint move); up and a joint move; up
+        and a line to the looking pose, the hand turning, then a joint move to the
+        posture; up and a line to the front of the row (:data:`FRONT_X`), then a joint
+        move. The first that keeps :data:`CLEAR_MARGIN` from ``blocks`` is taken, else
+        the scene's own unless it touches a block, else the clearest.
+        """
+        arms = self.arms
+        own = scene.look_moves(side, clear_of)
+        up = scene.look_moves(side, TABLE_HEIGHT)[:-1]
+        seed = up[-1][-1] if up else arms.reference
+        here = HandTarget(*arms.kinematics.hand_pose(side, seed))
+        ways = [own, [*up, looking(side, seed)]]
+        ends = (
+            (HandTarget(*arms.kinematics.hand_pose(side, looking(side, seed))), True),
+            (HandTarget(np.array([FRONT_X, *here.position[1:]]), here.rotation), False),
+        )
+        for end, turning in ends:
+            with contextlib.suppress(UnreachableTargetError):
+                line = self._line(side, here, end, seed, turning=turning)
+                ways.append([*up, line, looking(side, line[-1])])
+        tried = []
+        for moves in ways:
+            clear = self.clearance.along(side, arms.reference, np.vstack(moves), blocks)
+            if clear >= CLEAR_MARGIN:
+                return moves
+            tried.append((clear, moves))
+        if tried[0][0] >= 0.0:
+            return own
+        return max(tried, key=lambda tried_way: tried_way[0])[1]

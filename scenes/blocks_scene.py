@@ -96,6 +96,14 @@ def look_posture() -> np.ndarray:
     return np.array([*LOOK_ARM, *right])
 
 
+def looking(side: str, q: np.ndarray) -> np.ndarray:
+    """The joints ``q`` ``(14,)`` with ``side``'s arm in the looking posture."""
+    arm = slice(0, 7) if side == SIDES[0] else slice(7, 14)
+    target = np.array(q, dtype=float)
+    target[arm] = look_posture()[arm]
+    return target
+
+
 def places() -> np.ndarray:
     """Return the ``(MAX_BLOCKS, 2)`` centres ``(x, y)`` of the stack places, metres.
 
@@ -251,7 +259,17 @@ class BlocksScene(Workbench):
         mujoco.mj_forward(model, data)
 
     def look(self, side: str, clear_of: float = TABLE_HEIGHT) -> ArmResult:
-        """Bring one arm back to the looking posture: straight up, then a joint move.
+        """Bring one arm back to the looking posture by :meth:`look_moves`."""
+        return self.look_along(self.look_moves(side, clear_of))
+
+    def look_along(self, moves: Sequence[np.ndarray]) -> ArmResult:
+        """Run ``moves`` (joint targets ``(14,)`` or waypoints ``(K, 14)``) back to the
+        looking posture."""
+        return run_phases(self.arms, [*map(MovePhase, moves)], LOOK_BUDGET)
+
+    def look_moves(self, side: str, clear_of: float = TABLE_HEIGHT) -> list[np.ndarray]:
+        """The moves bringing one arm back to the looking posture: straight up, then a
+        joint move.
 
         The rise goes as high towards :data:`LOOK_HEIGHT` as the IK follows the line
         smoothly (:data:`RISE_JOINT_STEP`). A hand that stays below ``clear_of`` (m, the
@@ -261,20 +279,14 @@ class BlocksScene(Workbench):
         fingers through a tall stack. Everything is planned before the arm moves.
         """
         arms = self.arms
-        arm = slice(0, 7) if side == SIDES[0] else slice(7, 14)
-
-        def posture(arms: Arms) -> np.ndarray:
-            target = np.array(arms.reference)
-            target[arm] = look_posture()[arm]
-            return target
-
         rise = self._rise(side)
         paths = [] if rise is None else [rise]
         seed = arms.reference if rise is None else rise[-1]
         if arms.kinematics.hand_pose(side, seed)[0][2] < clear_of:
             out = self._outward(side, seed)
             paths += [] if out is None else [out]
-        return run_phases(arms, [*map(MovePhase, paths), MovePhase(posture)], LOOK_BUDGET)
+        last = paths[-1][-1] if paths else arms.reference
+        return [*paths, looking(side, last)]
 
     def _outward(self, side: str, seed: np.ndarray) -> np.ndarray | None:
         """Waypoints ``(K, 14)`` moving the hand straight out to :data:`OUTWARD_Y` from its

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import enum
 from collections.abc import Callable, Mapping
+from dataclasses import replace
 from types import MappingProxyType
 from typing import ClassVar
 
@@ -37,6 +38,7 @@ from perception.objects import ObjectDetector, SeenObject, Stacks, build_stacks,
 from perception.rfid import RfidReader
 from robot_model.home import ROBOT_PREFIX
 from scenes.blocks_hands import (
+    CLEAR_MARGIN,
     FOREARM_REACH,
     ApproachPlanner,
     elbow_order,
@@ -60,7 +62,7 @@ from scenes.workbench import TABLE_HEIGHT
 from skills.arm.grasp import grasp, held_as_measured
 from skills.arm.ik import SIDES, HandTarget, line_targets, top_down_rotation
 from skills.arm.motion import MovePhase, run_phases
-from skills.arm.put import put
+from skills.arm.put import object_to_hand, put
 from skills.arm.result import ArmResult
 from skills.errors import UnreachableTargetError
 from skills.result import SkillResult, SkillStatus, combined, refused_for
@@ -341,10 +343,7 @@ class BlocksStage:
         objects = [item for stack in stacks.stacks for item in stack]
         side = hand_for(float(block.position[1]))
         if onto is None:
-            destination = self._free_place(objects, side)
-            if destination is None:  # no free place on this side: the other side's
-                destination = self._free_place(objects, SIDES[1 - SIDES.index(side)])
-            surface = TABLE_HEIGHT
+            destination, surface = self._table_place(objects, block), TABLE_HEIGHT
         else:
             destination, surface = onto.position[:2], onto.top
         self._last_look = None  # the arms move
@@ -379,9 +378,9 @@ class BlocksStage:
             return True
         return False
 
-    def _free_place(self, objects: list[SeenObject], side: str) -> np.ndarray | None:
-        """The free place on ``side`` whose outward neighbours stand lowest (the hand's
-        forearm reaches in over them), nearest the middle among equals."""
+    def _free_places(self, objects: list[SeenObject], side: str) -> list[np.ndarray]:
+        """The free places on ``side``, those whose outward neighbours stand lowest (the
+        hand's forearm reaches in over them) first, nearest the middle among equals."""
         places = self.scene.places
         free = set(free_places(places, objects, BLOCK_EDGE / 2))
         mine = [i for i in free if hand_for(float(places[i, 1])) == side]
@@ -397,7 +396,42 @@ class BlocksStage:
             return max(beside, default=TABLE_HEIGHT)
 
         ranked = sorted(mine, key=lambda i: (outward_top(i), abs(float(places[i, 1]))))
-        return places[ranked[0]] if ranked else None
+        return [places[i] for i in ranked]
+
+    def _table_place(self, objects: list[SeenObject], block: SeenObject) -> np.ndarray:
+        """The free place ``block`` goes to: the first of its side's, then the other
+        side's (:meth:`_free_places`) where the arm model finds a put's way down from the
+        carry's height (:meth:`_carry_over`), with a wrist side, clear of the other blocks by
+        :data:`~scenes.blocks_hands.CLEAR_MARGIN`; else its side's first (a forearm
+        reaching down beside a five-high stack knocked it over)."""
+        side = hand_for(float(block.position[1]))
+        ranked = [
+            *self._free_places(objects, side),
+            *self._free_places(objects, SIDES[1 - SIDES.index(side)]),
+        ]
+        others = [item for item in objects if item.name != block.name]
+        tallest = max((item.top for item in others), default=TABLE_HEIGHT)
+        carried = max(block.position[2], tallest + 2 * block.half_size[2] + CARRY_CLEARANCE)
+        planner = ApproachPlanner(self.scene.arms)
+        for place in ranked:
+            centre = np.array([*place, TABLE_HEIGHT + block.half_size[2]])
+            hand = hand_for(float(place[1]))
+            for yaw in wrist_sides(0.0):
+                target = HandTarget(centre, top_down_rotation(yaw))
+                clear = planner.descent_clearance(hand, target, carried - centre[2], others)
+                if clear >= CLEAR_MARGIN:
+                    return place
+        return ranked[0]
+
+    def _look_back(
+        self, stacks: Stacks, side: str, block: SeenObject, centre: np.ndarray
+    ) -> ArmResult:
+        """Bring ``side``'s arm back to the looking posture clear of the blocks, ``block``
+        now standing at ``centre`` ``(3,)`` (m) (:meth:`ApproachPlanner.way_back`)."""
+        blocks = [item for stack in stacks.stacks for item in stack if item.name != block.name]
+        blocks.append(replace(block, position=np.asarray(centre, dtype=float)))
+        planner = ApproachPlanner(self.scene.arms)
+        return self.scene.look_along(planner.way_back(self.scene, side, blocks, _clear_of(stacks)))
 
     def _seen(self, name: str) -> SeenObject:
         for item in self._detect():
@@ -488,7 +522,7 @@ class BlocksStage:
         if steps[-1].done and min(arms.io.fingertip_forces(side)) < REGRIP_FORCE:
             steps.append(self._put(stacks, side, block, block.position, block.yaw))
             if steps[-1].done:
-                steps.append(self.scene.look(side, _clear_of(stacks)))
+                steps.append(self._look_back(stacks, side, block, block.position))
             if steps[-1].done:
                 steps += attempt(self._seen(block.name))
         return steps
@@ -497,8 +531,21 @@ class BlocksStage:
         self, stacks: Stacks, side: str, block: SeenObject, centre: np.ndarray, yaw: float
     ) -> ArmResult:
         """Put the held ``block`` with its centre at ``centre`` squared to ``yaw``, the
-        elbow beside the lower of the ``stacks`` next to it (:func:`elbow_order`)."""
+        elbow beside the lower of the ``stacks`` next to it (:func:`elbow_order`), unless
+        the arm model finds only the other wrist side's way down clear of the blocks."""
         arms = self.scene.arms
+        yaws = elbow_order(wrist_sides(yaw), side, float(centre[1]), stacks, block.name)
+        others = [item for stack in stacks.stacks for item in stack if item.name != block.name]
+        below = [item for item in others if item.covers(centre, BLOCK_EDGE / 2)]
+        planner = ApproachPlanner(arms)
+
+        def clearance(closing: float) -> float:
+            target = object_to_hand(arms, side, centre, closing)
+            return planner.put_clearance(side, target, APPROACH_HEIGHT, others, below)
+
+        first = clearance(yaws[0])
+        if first < CLEAR_MARGIN and clearance(yaws[1]) > max(first, 0.0):
+            yaws = yaws[::-1]
         return first_reachable(
             lambda closing: put(
                 arms,
@@ -508,7 +555,7 @@ class BlocksStage:
                 budget_seconds=MOVE_BUDGET,
                 approach_height=APPROACH_HEIGHT,
             ),
-            elbow_order(wrist_sides(yaw), side, float(centre[1]), stacks, block.name),
+            yaws,
         )
 
     def _pick_and_place(
@@ -535,7 +582,7 @@ class BlocksStage:
             centre = np.array([*destination, surface + block.half_size[2]])
             steps.append(self._put(stacks, side, block, centre, 0.0))
         if steps[-1].done:
-            steps.append(self.scene.look(side, _clear_of(stacks)))
+            steps.append(self._look_back(stacks, side, block, centre))
         failed = None if steps[-1].done else f"{side} hand: {steps[-1].result.reason}"
         return combined([s.result for s in steps], failed=failed)
 

@@ -125,10 +125,26 @@ def test_a_block_handed_over_onto_a_five_high_stack_beside_the_middle_leaves_it_
     stage = env.stage
     stage.sticker, stage.focus_block = "A", "E"  # A (left) goes onto E through the hand-over
     assert stage.act("MOVS").done
-    # the situation where learning memory on physics stopped (the right hand reaching
-    # down to the hand-over place knocked E off); set out fresh, the move passes, and a
-    # hand-over place 3 cm nearer the robot, or a hand first brought above it, knock E off
     assert stage.seen.names() == (("D", "F", "B", "C", "E", "A"),)
+
+
+def test_the_receiving_hand_comes_in_clear_of_a_five_high_stack_built_by_a_move(env):
+    # D, F, B, C two places right of the middle, E outermost but one right, A innermost left
+    env.reset(Blocks([["G"], ["H"], ["A"], ["D", "F", "B", "C"], ["E"]]))
+    assert env.act("MOV.E.C").changed
+    # A goes onto E through the hand-over place: the right hand's joint move in from the
+    # looking posture sagged and its fingertip knocked E off (learning memory on physics
+    # stopped there); the way in is now checked against the perceived stacks first
+    assert env.act("MOV.A.E").changed
+    assert env.state().stacks == (("D", "F", "B", "C", "E", "A"), ("G",), ("H",))
+
+
+def test_the_receiving_forearm_passes_a_four_high_stack_on_the_innermost_place(env):
+    env.reset(Blocks([["A"], ["C", "F", "H", "E"], ["B"]]))  # C-E innermost left, B right
+    # B goes onto A (third place left) through the hand-over place: the left forearm
+    # reaching down to B struck E (learning reversing on physics stopped there)
+    assert env.act("MOV.B.A").changed
+    assert env.state().stacks == (("A", "B"), ("C", "F", "H", "E"))
 
 
 def test_the_cross_check_after_a_refused_move_looks_at_the_table_afresh(env, monkeypatch):
