@@ -6,7 +6,8 @@ import pytest
 from perception.errors import FeatureNotSeenError
 from perception.in_hand import HEIGHT_TOLERANCE, POSITION_TOLERANCE, YAW_TOLERANCE, WristCamera
 from robot_model.home import ROBOT_PREFIX
-from scenes.blocks_stage import BlocksStage, first_reachable, wrist_sides
+from scenes.blocks_hands import first_reachable, wrist_sides
+from scenes.blocks_stage import BlocksStage
 from scenes.workbench import ROBOT_POSITION
 from skills.arm.grasp import grasp
 from worlds.blocks import Blocks
