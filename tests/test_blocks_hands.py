@@ -16,9 +16,10 @@ from scenes.blocks_hands import (
     turning_targets,
     wrist_sides,
 )
-from scenes.blocks_scene import BLOCK_EDGE, BlocksScene, hand_over
+from scenes.blocks_scene import BlocksScene, hand_over
 from scenes.workbench import TABLE_HEIGHT
 from skills.arm.ik import HandTarget, top_down_rotation
+from tests.blocks_stacks import seen_stack
 
 
 def test_the_left_hand_closes_just_above_zero_and_the_right_just_below_a_half_turn():
@@ -30,29 +31,19 @@ def test_the_left_hand_closes_just_above_zero_and_the_right_just_below_a_half_tu
     assert grasp_yaw(-0.4, "left") == pytest.approx(-0.4 + np.pi / 2)
 
 
-def _stack(names: str, y: float) -> tuple[SeenObject, ...]:
-    half = np.full(3, BLOCK_EDGE / 2)
-    return tuple(
-        SeenObject(
-            name, np.array([0.34, y, TABLE_HEIGHT + BLOCK_EDGE * (i + 0.5)]), half, 0.0, True, 99
-        )
-        for i, name in enumerate(names)
-    )
-
-
 def test_the_wrist_side_brings_the_elbow_down_beside_the_lower_neighbour():
     yaws = wrist_sides(0.0)  # just above zero, just below a half turn
-    tall_inward = Stacks((_stack("BCDEF", -0.144), _stack("A", -0.216)), ())
+    tall_inward = Stacks((seen_stack("BCDEF", -0.144), seen_stack("A", -0.216)), ())
     # the right hand putting A's neighbour down at -0.216 once swept its forearm through F
     assert elbow_order(yaws, "right", -0.216, tall_inward, "Z") == (yaws[1], yaws[0])
-    tall_outward = Stacks((_stack("BCDEF", -0.288),), ())
+    tall_outward = Stacks((seen_stack("BCDEF", -0.288),), ())
     assert elbow_order(yaws, "right", -0.216, tall_outward, "Z") == yaws
-    assert elbow_order(yaws, "left", 0.216, Stacks((_stack("BCDEF", 0.144),), ()), "Z") == yaws
-    assert elbow_order(yaws, "left", 0.216, Stacks((_stack("BCDEF", 0.288),), ()), "Z") == (
+    assert elbow_order(yaws, "left", 0.216, Stacks((seen_stack("BCDEF", 0.144),), ()), "Z") == yaws
+    assert elbow_order(yaws, "left", 0.216, Stacks((seen_stack("BCDEF", 0.288),), ()), "Z") == (
         yaws[1],
         yaws[0],
     )
-    assert elbow_order(yaws, "right", -0.216, Stacks((_stack("BCDEF", -0.144),), ()), "F") == (
+    assert elbow_order(yaws, "right", -0.216, Stacks((seen_stack("BCDEF", -0.144),), ()), "F") == (
         yaws[1],
         yaws[0],
     )  # four high without the block moved, still the taller side
@@ -100,7 +91,10 @@ def test_with_nothing_beside_the_grasp_the_hand_comes_in_by_the_skills_own_trans
 def test_beside_a_four_high_stack_the_receiving_hand_comes_in_another_way_clear_of_it(scene):
     # the reversing run's stop: C-E on the innermost left place, the left hand reaching
     # down to B on the hand-over place by the skill's transfer struck E with its forearm
-    block, stacks = _on_hand_over("B"), Stacks((_stack("A", 0.216), _stack("CFHE", 0.072)), ())
+    block, stacks = (
+        _on_hand_over("B"),
+        Stacks((seen_stack("A", 0.216), seen_stack("CFHE", 0.072)), ()),
+    )
     others = [item for stack in stacks.stacks for item in stack]
     yaws = elbow_order(wrist_sides(0.0), "left", 0.0, stacks, "B")
     planner = ApproachPlanner(scene.arms)
