@@ -36,6 +36,6 @@ def test_a_block_goes_across_when_its_sides_only_free_place_is_beside_a_five_hig
     assert place[1] < 0.0  # a place on the right, not 0.144 on the left
 
 
-def test_a_hand_rises_a_block_and_the_carry_clearance_above_the_tallestseen_stack():
+def test_a_hand_rises_a_block_and_the_carry_clearance_above_the_tallest_stack():
     stacks = Stacks((seen_stack("AB", 0.216), seen_stack("C", -0.072)), ())
     assert _clear_of(stacks) == pytest.approx(TABLE_HEIGHT + 3 * BLOCK_EDGE + CARRY_CLEARANCE)
