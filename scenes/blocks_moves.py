@@ -106,7 +106,7 @@ class BlockMover:
             results.append(self._pick_and_place(stacks, side, block, hand_over(), TABLE_HEIGHT))
             if not results[-1].done:
                 return combined(results)
-            block = self._seen(block.name)
+            block = self._handed_over(block)
             side = hand_for(float(destination[1]))
         results.append(self._pick_and_place(stacks, side, block, destination, surface))
         return combined(results)
@@ -185,6 +185,15 @@ class BlockMover:
         blocks.append(replace(block, position=np.asarray(centre, dtype=float)))
         planner = ApproachPlanner(self.scene.arms)
         return self.scene.look_along(planner.way_back(self.scene, side, blocks, _clear_of(stacks)))
+
+    def _handed_over(self, block: SeenObject) -> SeenObject:
+        """``block`` as seen on the hand-over place after the first hand put it there:
+        where the camera sees it, its size as measured before, standing on the table (the
+        put found the table by touch). The camera sees that block's top face only (its
+        near face stands at the table's edge, outside the work region)."""
+        seen = self._seen(block.name)
+        position = np.array([*seen.position[:2], TABLE_HEIGHT + block.half_size[2]])
+        return replace(seen, position=position, half_size=block.half_size)
 
     def _seen(self, name: str) -> SeenObject:
         for item in self.detect():

@@ -50,7 +50,7 @@ HAND_OVER_X = 0.30
 """Distance of the hand-over place ahead of the base, metres: 4 cm nearer than the row,
 so a hand reaching down to it passes its forearm in front of the innermost places (at
 the row's distance a forearm struck a four-high stack there); its block stands flush
-with the table's near edge."""
+with the table's near edge (the camera sees its top face only)."""
 PLACES_HALF_SPAN = 0.36
 """The row runs from ``-PLACES_HALF_SPAN`` (right) to ``+PLACES_HALF_SPAN`` (left), m."""
 HEAD_TILT = 0.75
@@ -122,12 +122,11 @@ def hand_over() -> np.ndarray:
 
 
 def work_region() -> WorkRegion:
-    """The table top as perception's work region (the arms' looking posture lies outside),
-    a block's edge deeper towards the robot than the table: the near face of the block
-    on the hand-over place stands at the table's edge, and without it that block was
-    seen as its top face alone."""
+    """The table top as perception's work region (the arms' looking posture lies outside:
+    the wrists stand 3 mm nearer than the table's edge, their blue rings once passed for
+    a blue block when the region reached 4 cm nearer)."""
     half_span = PLACES_HALF_SPAN + BLOCK_EDGE
-    return WorkRegion(TABLE_HEIGHT, (TABLE_X[0] - BLOCK_EDGE, TABLE_X[1]), (-half_span, half_span))
+    return WorkRegion(TABLE_HEIGHT, TABLE_X, (-half_span, half_span))
 
 
 def check_size(blocks: int) -> None:
