@@ -45,6 +45,8 @@ CLEAR_MARGIN = 0.01
 metres (perceived poses are within 3 mm, the servos track within a few mm)."""
 TURN_STEP = 0.1
 """Largest turn of the hand between two waypoints of a line that turns it, radians."""
+HIGH_STEP = 0.03
+"""Step between the heights tried for the highest pose above a grasp, metres."""
 FRONT_X = 0.16
 """Distance ahead of the base of the front of the row, where a hand comes down before
 going straight in to a grasp, metres (the row's blocks start at 0.32 m)."""
@@ -188,8 +190,9 @@ class ApproachPlanner:
     def _ways_in(self, side: str, above: HandTarget) -> list[tuple[np.ndarray, ...]]:
         """The joint moves to ``above`` other than the skill's own transfer: a line at
         the higher of the hand's and ``above``'s heights, the hand turning, then down (the
-        transfer's joint move across sags); a joint move straight there; a joint move to
-        the front of the row and a line in."""
+        transfer's joint move across sags); a joint move to the highest pose above
+        ``above`` the hand reaches and a line down; a joint move straight there; a joint
+        move to the front of the row and a line in."""
         arms, start = self.arms, self.arms.reference
         ways = []
         here = HandTarget(*arms.kinematics.hand_pose(side, start))
@@ -199,6 +202,9 @@ class ApproachPlanner:
             across = self._line(side, here, over, start, turning=True)
             down = height - above.position[2] > arms.line_spacing
             ways.append((across, self._line(side, over, above, across[-1])) if down else (across,))
+        highest = self._highest_above(side, above, height)
+        if highest is not None:
+            ways.append(highest)
         with contextlib.suppress(UnreachableTargetError):
             ways.append((arms.solve({side: above}, seed=start),))
         front = HandTarget(np.array([FRONT_X, *above.position[1:]]), above.rotation)
@@ -206,6 +212,22 @@ class ApproachPlanner:
             at_front = arms.solve({side: front}, seed=start)
             ways.append((at_front, self._line(side, front, above, at_front)))
         return ways
+
+    def _highest_above(
+        self, side: str, above: HandTarget, height: float
+    ) -> tuple[np.ndarray, ...] | None:
+        """A joint move to the highest pose straight above ``above`` the hand reaches, at
+        most ``height`` (m; tried :data:`HIGH_STEP` apart), and the line down; None if
+        none is reached above ``above``."""
+        arms = self.arms
+        for top in np.arange(height, above.position[2] + arms.line_spacing, -HIGH_STEP):
+            high = HandTarget(np.array([*above.position[:2], top]), above.rotation)
+            try:
+                at_top = arms.solve({side: high})
+                return at_top, self._line(side, high, above, at_top)
+            except UnreachableTargetError:
+                continue
+        return None
 
     def _checked(
         self,
