@@ -113,3 +113,17 @@ def test_the_way_back_is_the_scenes_own_when_nothing_stands_near(scene):
     assert len(moves) == len(own)
     for planned, expected in zip(moves, own, strict=True):
         np.testing.assert_array_equal(planned, expected)
+
+
+def test_beside_a_three_high_stack_the_hand_comes_down_from_the_highest_pose_above(scene):
+    # the reversing run: every other way in to A on the innermost right place swept the
+    # right forearm, or the joint move in, through B atop D, F, B one place outward
+    block = seen_stack("A", -0.072)
+    stacks = Stacks((block, seen_stack("DFB", -0.144), seen_stack("E", -0.216)), ())
+    others = [item for stack in stacks.stacks[1:] for item in stack]
+    yaws = elbow_order(wrist_sides(0.0), "right", -0.072, stacks, "A")
+    planner = ApproachPlanner(scene.arms)
+    approach = planner.plan(
+        "right", lambda yaw: grasp_pose(block[0], yaw), 0.05, yaws, others, block
+    )
+    assert approach.clearance >= CLEAR_MARGIN
