@@ -46,6 +46,11 @@ MAX_BLOCKS = 10
 """Most blocks a scene holds (the places of a wider row would be out of reach)."""
 PLACE_X = 0.34
 """Distance of the row of places ahead of the base, metres (the hands' table band)."""
+HAND_OVER_X = 0.30
+"""Distance of the hand-over place ahead of the base, metres: 4 cm nearer than the row,
+so a hand reaching down to it passes its forearm in front of the innermost places (at
+the row's distance a forearm struck a four-high stack there); its block stands flush
+with the table's near edge (the camera sees its top face only)."""
 PLACES_HALF_SPAN = 0.36
 """The row runs from ``-PLACES_HALF_SPAN`` (right) to ``+PLACES_HALF_SPAN`` (left), m."""
 HEAD_TILT = 0.75
@@ -91,6 +96,14 @@ def look_posture() -> np.ndarray:
     return np.array([*LOOK_ARM, *right])
 
 
+def looking(side: str, q: np.ndarray) -> np.ndarray:
+    """The joints ``q`` ``(14,)`` with ``side``'s arm in the looking posture."""
+    arm = slice(0, 7) if side == SIDES[0] else slice(7, 14)
+    target = np.array(q, dtype=float)
+    target[arm] = look_posture()[arm]
+    return target
+
+
 def places() -> np.ndarray:
     """Return the ``(MAX_BLOCKS, 2)`` centres ``(x, y)`` of the stack places, metres.
 
@@ -103,12 +116,15 @@ def places() -> np.ndarray:
 
 
 def hand_over() -> np.ndarray:
-    """Return the ``(2,)`` hand-over place in the middle of the row, which both hands reach."""
-    return np.array([PLACE_X, 0.0])
+    """Return the ``(2,)`` hand-over place in front of the middle of the row, which both
+    hands reach."""
+    return np.array([HAND_OVER_X, 0.0])
 
 
 def work_region() -> WorkRegion:
-    """The table top as perception's work region (the arms' looking posture lies outside)."""
+    """The table top as perception's work region (the arms' looking posture lies outside:
+    the wrists stand 3 mm nearer than the table's edge, their blue rings once passed for
+    a blue block when the region reached 4 cm nearer)."""
     half_span = PLACES_HALF_SPAN + BLOCK_EDGE
     return WorkRegion(TABLE_HEIGHT, TABLE_X, (-half_span, half_span))
 
@@ -242,7 +258,17 @@ class BlocksScene(Workbench):
         mujoco.mj_forward(model, data)
 
     def look(self, side: str, clear_of: float = TABLE_HEIGHT) -> ArmResult:
-        """Bring one arm back to the looking posture: straight up, then a joint move.
+        """Bring one arm back to the looking posture by :meth:`look_moves`."""
+        return self.look_along(self.look_moves(side, clear_of))
+
+    def look_along(self, moves: Sequence[np.ndarray]) -> ArmResult:
+        """Run ``moves`` (joint targets ``(14,)`` or waypoints ``(K, 14)``) back to the
+        looking posture."""
+        return run_phases(self.arms, [*map(MovePhase, moves)], LOOK_BUDGET)
+
+    def look_moves(self, side: str, clear_of: float = TABLE_HEIGHT) -> list[np.ndarray]:
+        """The moves bringing one arm back to the looking posture: straight up, then a
+        joint move.
 
         The rise goes as high towards :data:`LOOK_HEIGHT` as the IK follows the line
         smoothly (:data:`RISE_JOINT_STEP`). A hand that stays below ``clear_of`` (m, the
@@ -252,20 +278,14 @@ class BlocksScene(Workbench):
         fingers through a tall stack. Everything is planned before the arm moves.
         """
         arms = self.arms
-        arm = slice(0, 7) if side == SIDES[0] else slice(7, 14)
-
-        def posture(arms: Arms) -> np.ndarray:
-            target = np.array(arms.reference)
-            target[arm] = look_posture()[arm]
-            return target
-
         rise = self._rise(side)
         paths = [] if rise is None else [rise]
         seed = arms.reference if rise is None else rise[-1]
         if arms.kinematics.hand_pose(side, seed)[0][2] < clear_of:
             out = self._outward(side, seed)
             paths += [] if out is None else [out]
-        return run_phases(arms, [*map(MovePhase, paths), MovePhase(posture)], LOOK_BUDGET)
+        last = paths[-1][-1] if paths else arms.reference
+        return [*paths, looking(side, last)]
 
     def _outward(self, side: str, seed: np.ndarray) -> np.ndarray | None:
         """Waypoints ``(K, 14)`` moving the hand straight out to :data:`OUTWARD_Y` from its

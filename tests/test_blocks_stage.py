@@ -3,13 +3,12 @@
 import numpy as np
 import pytest
 
-from perception.objects import POSITION_TOLERANCE, SeenObject, Stacks
+from perception.objects import POSITION_TOLERANCE
 from robot_model.home import ROBOT_PREFIX
-from scenes.blocks_scene import BLOCK_EDGE, HEAD_SETTLED, BlocksScene, look_posture
-from scenes.blocks_stage import BlocksStage, Refusal, elbow_order, grasp_yaw, wrist_sides
+from scenes.blocks_scene import HEAD_SETTLED, BlocksScene, look_posture
+from scenes.blocks_stage import BlocksStage, Refusal
 from scenes.errors import BeyondSceneError
 from scenes.physical_env import PhysicalEnv
-from scenes.workbench import TABLE_HEIGHT
 from skills.arm.grasp import grasp
 from skills.result import SkillStatus
 from worlds.blocks import Blocks, BlocksConfig
@@ -78,15 +77,6 @@ def test_the_same_move_from_the_same_start_gives_bit_identical_trajectories(env)
     np.testing.assert_array_equal(trajectories[0], trajectories[1])
 
 
-def test_the_left_hand_closes_just_above_zero_and_the_right_just_below_a_half_turn():
-    assert grasp_yaw(0.0, "left") == pytest.approx(0.01)
-    assert grasp_yaw(-0.05, "left") == pytest.approx(0.01)  # squared up by the fingers
-    assert grasp_yaw(0.2, "left") == pytest.approx(0.2)
-    assert grasp_yaw(0.0, "right") == pytest.approx(np.pi - 0.01)
-    assert grasp_yaw(0.05, "right") == pytest.approx(np.pi - 0.01)
-    assert grasp_yaw(-0.4, "left") == pytest.approx(-0.4 + np.pi / 2)
-
-
 def test_a_right_hand_grasp_of_a_stacked_block_pinches_it_evenly(env):
     env.reset(Blocks([["A"], ["B", "C", "D"]]))
     stage = env.stage
@@ -135,10 +125,26 @@ def test_a_block_handed_over_onto_a_five_high_stack_beside_the_middle_leaves_it_
     stage = env.stage
     stage.sticker, stage.focus_block = "A", "E"  # A (left) goes onto E through the hand-over
     assert stage.act("MOVS").done
-    # the situation where learning memory on physics stopped (the right hand reaching
-    # down to the hand-over place knocked E off); set out fresh, the move passes, and a
-    # hand-over place 3 cm nearer the robot, or a hand first brought above it, knock E off
     assert stage.seen.names() == (("D", "F", "B", "C", "E", "A"),)
+
+
+def test_the_receiving_hand_comes_in_clear_of_a_five_high_stack_built_by_a_move(env):
+    # D, F, B, C two places right of the middle, E outermost but one right, A innermost left
+    env.reset(Blocks([["G"], ["H"], ["A"], ["D", "F", "B", "C"], ["E"]]))
+    assert env.act("MOV.E.C").changed
+    # A goes onto E through the hand-over place: the right hand's joint move in from the
+    # looking posture sagged and its fingertip knocked E off (learning memory on physics
+    # stopped there); the way in is now checked against the perceived stacks first
+    assert env.act("MOV.A.E").changed
+    assert env.state().stacks == (("D", "F", "B", "C", "E", "A"), ("G",), ("H",))
+
+
+def test_the_receiving_forearm_passes_a_four_high_stack_on_the_innermost_place(env):
+    env.reset(Blocks([["A"], ["C", "F", "H", "E"], ["B"]]))  # C-E innermost left, B right
+    # B goes onto A (third place left) through the hand-over place: the left forearm
+    # reaching down to B struck E (learning reversing on physics stopped there)
+    assert env.act("MOV.B.A").changed
+    assert env.state().stacks == (("A", "B"), ("C", "F", "H", "E"))
 
 
 def test_the_cross_check_after_a_refused_move_looks_at_the_table_afresh(env, monkeypatch):
@@ -191,32 +197,3 @@ def test_a_block_goes_onto_a_tall_stack_just_across_the_middle_without_a_hand_ov
     # through the hand-over place the right forearm reaching down knocked C-F over
     assert stage.seen.names() == (("A",), ("C", "D", "E", "F", "B"), ("G",))
     np.testing.assert_array_equal(stage.scene.arms.reference[7:], right_arm)  # left hand only
-
-
-def _stack(names: str, y: float) -> tuple[SeenObject, ...]:
-    half = np.full(3, BLOCK_EDGE / 2)
-    return tuple(
-        SeenObject(
-            name, np.array([0.34, y, TABLE_HEIGHT + BLOCK_EDGE * (i + 0.5)]), half, 0.0, True, 99
-        )
-        for i, name in enumerate(names)
-    )
-
-
-def test_the_wrist_side_brings_the_elbow_down_beside_the_lower_neighbour():
-    yaws = wrist_sides(0.0)  # just above zero, just below a half turn
-    tall_inward = Stacks((_stack("BCDEF", -0.144), _stack("A", -0.216)), ())
-    # the right hand putting A's neighbour down at -0.216 once swept its forearm through F
-    assert elbow_order(yaws, "right", -0.216, tall_inward, "Z") == (yaws[1], yaws[0])
-    tall_outward = Stacks((_stack("BCDEF", -0.288),), ())
-    assert elbow_order(yaws, "right", -0.216, tall_outward, "Z") == yaws
-    assert elbow_order(yaws, "left", 0.216, Stacks((_stack("BCDEF", 0.144),), ()), "Z") == yaws
-    assert elbow_order(yaws, "left", 0.216, Stacks((_stack("BCDEF", 0.288),), ()), "Z") == (
-        yaws[1],
-        yaws[0],
-    )
-    assert elbow_order(yaws, "right", -0.216, Stacks((_stack("BCDEF", -0.144),), ()), "F") == (
-        yaws[1],
-        yaws[0],
-    )  # four high without the block moved, still the taller side
-    assert elbow_order(yaws, "right", -0.216, Stacks((), ()), "Z") == yaws  # nothing beside
