@@ -132,6 +132,8 @@ class GreenBoxStage:
         self.row: list[str] = []
         self.focus_place = 0
         self._sighting: AisleSighting | None = None
+        self._read_at = -1.0
+        """Simulated time of the last reading, seconds."""
         self._built: BuiltScenes[tuple[str, ...], tuple[GreenBoxScene, AislePerception]] = (
             BuiltScenes(SCENES_KEPT, lambda built: built[1].close())
         )
@@ -165,17 +167,22 @@ class GreenBoxStage:
 
     # ------------------------------------------------------------ perception
     def look_afresh(self) -> None:
-        """Drop the last reading: the next :meth:`sight` reads the sensors again.
+        """Drop the last reading if simulated time has passed since it was taken: the
+        next :meth:`sight` reads the sensors again.
 
         The physics env calls this before every cross-check, so that a box knocked off a pallet by
-        anything but the robot's own skills is seen (:class:`~scenes.stage.Stage`).
+        anything but the robot's own skills is seen (:class:`~scenes.stage.Stage`); a
+        reading taken since the scene last moved still holds (a refused action runs
+        no physics), and is kept.
         """
-        self._sighting = None
+        if self._read_at != self.scene.data.time:
+            self._sighting = None
 
     def sight(self) -> AisleSighting:
         """The sensors' reading now (the last one while nothing has moved)."""
         if self._sighting is None:
             self._sighting = self.perception.sight(self.scene.data)
+            self._read_at = self.scene.data.time
             if self._sighting.place is not None:
                 self.row[self._sighting.place] = self._sighting.stack
         return self._sighting

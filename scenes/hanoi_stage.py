@@ -101,6 +101,8 @@ class HanoiStage:
         self.world: Hanoi | None = None
         self.record: Stacks = []
         self._sighting: WarehouseSighting | None = None
+        self._read_at = -1.0
+        """Simulated time of the last reading, seconds."""
         self._built: BuiltScenes[int, tuple[HanoiScene, WarehousePerception]] = BuiltScenes(
             MAX_BOXES, lambda built: built[1].close()
         )
@@ -146,18 +148,23 @@ class HanoiStage:
 
     # ------------------------------------------------------------ perception
     def look_afresh(self) -> None:
-        """Drop the last reading: the next :meth:`sight` reads the sensors again.
+        """Drop the last reading if simulated time has passed since it was taken: the
+        next :meth:`sight` reads the sensors again.
 
         The physics env calls this before every cross-check, so that a box knocked off a pallet by
-        anything but the robot's own skills is seen (:class:`~scenes.stage.Stage`).
+        anything but the robot's own skills is seen (:class:`~scenes.stage.Stage`); a
+        reading taken since the scene last moved still holds (a refused action runs
+        no physics), and is kept.
         """
-        self._sighting = None
+        if self._read_at != self.scene.data.time:
+            self._sighting = None
 
     def sight(self) -> WarehouseSighting:
         """The sensors' reading now (the last one while nothing has moved); the faced
         stack goes into the record."""
         if self._sighting is None:
             self._sighting = self.perception.sight(self.scene.data)
+            self._read_at = self.scene.data.time
             self.record[self.scene.faced_pallet()] = self._sighting.ranks
         return self._sighting
 

@@ -142,6 +142,8 @@ class InspectStage:
         self.world: Inspect | None = None
         self.record: Record | None = None
         self._view: CellView | None = None
+        self._read_at = -1.0
+        """Simulated time of the last reading, seconds."""
         self.barriers: LightBarriers | None = None
         self._built: BuiltScenes[int, tuple[InspectScene, ObjectDetector, LightBarriers]] = (
             BuiltScenes(MAX_BOXES, lambda built: built[1].camera.close())
@@ -189,17 +191,22 @@ class InspectStage:
 
     # ------------------------------------------------------------ perception
     def look_afresh(self) -> None:
-        """Drop the last reading: the next :meth:`sight` reads the sensors again.
+        """Drop the last reading if simulated time has passed since it was taken: the
+        next :meth:`sight` reads the sensors again.
 
         The physics env calls this before every cross-check, so that a box knocked along a belt by
-        anything but the robot's own skills is seen (:class:`~scenes.stage.Stage`).
+        anything but the robot's own skills is seen (:class:`~scenes.stage.Stage`); a
+        reading taken since the scene last moved still holds (a refused action runs
+        no physics), and is kept.
         """
-        self._view = None
+        if self._read_at != self.scene.data.time:
+            self._view = None
 
     def sight(self) -> CellView:
         """The camera's reading of the cell now (the last one while nothing has moved)."""
         if self._view is None:
             self._view = read_cell(self.detector.detect(self.scene.data), CELL_LOOK)
+            self._read_at = self.scene.data.time
         return self._view
 
     def _config(self, view: CellView) -> InspectConfig:

@@ -20,9 +20,9 @@ def trajectory(env: PhysicalEnv, world: World, actions: tuple[str, ...] | str) -
 
 def knock_to(model: mujoco.MjModel, data: mujoco.MjData, body: str, where: np.ndarray) -> None:
     """Test set-up: the free ``body`` knocked to ``where`` (world frame, shape (3,),
-    metres) by something other than the robot, at rest there."""
+    metres) by something other than the robot, at rest there one physics step later."""
     joint = model.body(body).jntadr[0]
     address, dof = model.jnt_qposadr[joint], model.jnt_dofadr[joint]
     data.qpos[address : address + 3] = where
     data.qvel[dof : dof + 6] = 0.0
-    mujoco.mj_forward(model, data)
+    mujoco.mj_step(model, data)  # a knock takes time

@@ -1,3 +1,4 @@
+import mujoco
 import numpy as np
 import pytest
 
@@ -53,6 +54,7 @@ def test_an_illegal_action_is_refused_from_what_the_sensors_say(env, before, act
 def test_a_box_knocked_off_the_belt_while_an_action_is_refused_is_seen_by_the_cross_check(env):
     env.reset(Inspect(["ok"]))
     clear_inspection(env.stage.scene)  # box 0 knocked off, by something other than the robot
+    mujoco.mj_step(env.stage.scene.model, env.stage.scene.data)  # a knock takes time
     with pytest.raises(PerceptionMismatchError):
         env.act("C")  # refused (the lid is closed), then cross-checked
 
@@ -64,6 +66,7 @@ def test_a_box_knocked_off_down_the_line_out_of_the_cameras_view_is_missed_by_it
         False,
     )
     place(env.stage.scene, "box_1", np.array([0.0, 1.0, 0.1]))  # the queue's box knocked off
+    mujoco.mj_step(env.stage.scene.model, env.stage.scene.data)  # a knock takes time
     with pytest.raises(PerceptionMismatchError, match="down the incoming belt"):
         env.act("C")  # refused (the lid is closed), then cross-checked
 
