@@ -66,7 +66,7 @@ class BlocksTimedEnv(TimedEnv):
 
     def __init__(self, noise: np.random.Generator | None) -> None:
         super().__init__(Blocks.name, noise)
-        self.physical: dict[bool, list[tuple[float, float]]] = {True: [], False: []}
+        self.by_outcome: dict[bool, list[tuple[float, float]]] = {True: [], False: []}
         """``(wall s, CPU s)`` of each physical action: moves (True) and refused (False)."""
 
     def act(self, action: str) -> StepResult:
@@ -74,7 +74,7 @@ class BlocksTimedEnv(TimedEnv):
         cpu = time.process_time()
         outcome = super().act(action)
         if self.world.action(action).kind == "physical":
-            self.physical[outcome.changed].append((self.seconds[-1], time.process_time() - cpu))
+            self.by_outcome[outcome.changed].append((self.seconds[-1], time.process_time() - cpu))
         return outcome
 
 
@@ -110,7 +110,7 @@ def _quantiles(label: str, seconds: list[float]) -> str:
 
 def summary(env: BlocksTimedEnv, mismatches: list[str], errors: Errors) -> None:
     """Print the figures of a random-action run."""
-    moves, refused = env.physical[True], env.physical[False]
+    moves, refused = env.by_outcome[True], env.by_outcome[False]
     print(
         f"random actions: {len(env.seconds)} ({len(moves) + len(refused)} physical: "
         f"{len(moves)} moves, {len(refused)} refused), mismatches or failed skills: "
