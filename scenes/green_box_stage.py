@@ -49,6 +49,7 @@ from scenes.green_box_scene import (
     faced_region,
     stop_xy,
 )
+from scenes.kept_reading import KeptReading
 from scenes.stage import Percept
 from skills.arm.grasp import grasp
 from skills.arm.put import put
@@ -131,9 +132,7 @@ class GreenBoxStage:
         self.world: GreenBox | None = None
         self.row: list[str] = []
         self.focus_place = 0
-        self._sighting: AisleSighting | None = None
-        self._read_at = -1.0
-        """Simulated time of the last reading, seconds."""
+        self._reading: KeptReading[AisleSighting] = KeptReading()
         self._built: BuiltScenes[tuple[str, ...], tuple[GreenBoxScene, AislePerception]] = (
             BuiltScenes(SCENES_KEPT, lambda built: built[1].close())
         )
@@ -159,7 +158,7 @@ class GreenBoxStage:
         self.world = world
         self.row = list(world.pallets)  # the warehouse's inventory of the start
         self.focus_place = start.focus
-        self._sighting = None
+        self._reading.drop()
 
     def _observe(self, data: mujoco.MjData) -> None:
         if self.observer is not None:
@@ -167,25 +166,16 @@ class GreenBoxStage:
 
     # ------------------------------------------------------------ perception
     def look_afresh(self) -> None:
-        """Drop the last reading if simulated time has passed since it was taken: the
-        next :meth:`sight` reads the sensors again.
-
-        The physics env calls this before every cross-check, so that a box knocked off a pallet by
-        anything but the robot's own skills is seen (:class:`~scenes.stage.Stage`); a
-        reading taken since the scene last moved still holds (a refused action runs
-        no physics), and is kept.
-        """
-        if self._read_at != self.scene.data.time:
-            self._sighting = None
+        """Drop the last reading if the scene has moved since (:mod:`scenes.kept_reading`)."""
+        self._reading.drop_if_stale(self.scene.data)
 
     def sight(self) -> AisleSighting:
         """The sensors' reading now (the last one while nothing has moved)."""
-        if self._sighting is None:
-            self._sighting = self.perception.sight(self.scene.data)
-            self._read_at = self.scene.data.time
-            if self._sighting.place is not None:
-                self.row[self._sighting.place] = self._sighting.stack
-        return self._sighting
+        if self._reading.value is None:
+            sighting = self._reading.keep(self.perception.sight(self.scene.data), self.scene.data)
+            if sighting.place is not None:
+                self.row[sighting.place] = sighting.stack
+        return self._reading.value
 
     def _config(self, seen: AisleSighting) -> GreenBoxConfig:
         return GreenBoxConfig(tuple(self.row), seen.place, seen.held, self.focus_place)
@@ -238,7 +228,7 @@ class GreenBoxStage:
             "PP": self._put_on_pallet,
         }[action](seen)
         if result.status is not SkillStatus.REFUSED:
-            self._sighting = None
+            self._reading.drop()
         if result.done:
             self.focus_place = self.world.step(before, action).focus
         return result

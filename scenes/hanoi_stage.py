@@ -42,6 +42,7 @@ from scenes.errors import BeyondSceneError
 from scenes.green_box_scene import DECK_TOP, IMAGE_SIZE, WORK_SIDE, faced_region, look
 from scenes.green_box_stage import CLOSING_YAW, HAND_TAG_RANGE, MOVE_BUDGET, closing_yaw
 from scenes.hanoi_scene import CENTRE, EDGES, LEGEND, HanoiScene, facing_heading, size_tag
+from scenes.kept_reading import KeptReading
 from scenes.stage import Percept
 from skills.arm.grasp import grasp
 from skills.arm.put import put
@@ -100,9 +101,7 @@ class HanoiStage:
         self.perception: WarehousePerception | None = None
         self.world: Hanoi | None = None
         self.record: Stacks = []
-        self._sighting: WarehouseSighting | None = None
-        self._read_at = -1.0
-        """Simulated time of the last reading, seconds."""
+        self._reading: KeptReading[WarehouseSighting] = KeptReading()
         self._built: BuiltScenes[int, tuple[HanoiScene, WarehousePerception]] = BuiltScenes(
             MAX_BOXES, lambda built: built[1].close()
         )
@@ -140,7 +139,7 @@ class HanoiStage:
         self.scene.reset(self.record, start.facing)
         self.scene.arms.runner.observer = self._observe
         self.scene.runner.observer = self._observe
-        self._sighting = None
+        self._reading.drop()
 
     def _observe(self, data: mujoco.MjData) -> None:
         if self.observer is not None:
@@ -148,25 +147,16 @@ class HanoiStage:
 
     # ------------------------------------------------------------ perception
     def look_afresh(self) -> None:
-        """Drop the last reading if simulated time has passed since it was taken: the
-        next :meth:`sight` reads the sensors again.
-
-        The physics env calls this before every cross-check, so that a box knocked off a pallet by
-        anything but the robot's own skills is seen (:class:`~scenes.stage.Stage`); a
-        reading taken since the scene last moved still holds (a refused action runs
-        no physics), and is kept.
-        """
-        if self._read_at != self.scene.data.time:
-            self._sighting = None
+        """Drop the last reading if the scene has moved since (:mod:`scenes.kept_reading`)."""
+        self._reading.drop_if_stale(self.scene.data)
 
     def sight(self) -> WarehouseSighting:
         """The sensors' reading now (the last one while nothing has moved); the faced
         stack goes into the record."""
-        if self._sighting is None:
-            self._sighting = self.perception.sight(self.scene.data)
-            self._read_at = self.scene.data.time
-            self.record[self.scene.faced_pallet()] = self._sighting.ranks
-        return self._sighting
+        if self._reading.value is None:
+            sighting = self._reading.keep(self.perception.sight(self.scene.data), self.scene.data)
+            self.record[self.scene.faced_pallet()] = sighting.ranks
+        return self._reading.value
 
     def _config(self) -> HanoiConfig:
         sizes = self.world.sizes
@@ -218,7 +208,7 @@ class HanoiStage:
                 Refusal.ONTO_SMALLER,
                 f"a {1000 * moved:.0f} mm box onto a {1000 * below:.0f} mm box",
             )
-        self._sighting = None
+        self._reading.drop()
         steps: list[SkillResult] = []
         for part in (
             lambda: self._turn_to(origin),

@@ -57,6 +57,7 @@ from scenes.inspect_layout import (
 from scenes.inspect_record import BELTS, Places, Record, track
 from scenes.inspect_scene import InspectScene
 from scenes.inspect_skills import carry_box, press_button, work_lid
+from scenes.kept_reading import KeptReading
 from scenes.stage import Percept
 from skills.result import SkillResult, SkillStatus, refused_for
 from worlds.box_inspection import Inspect, InspectConfig
@@ -141,9 +142,7 @@ class InspectStage:
         self.detector: ObjectDetector | None = None
         self.world: Inspect | None = None
         self.record: Record | None = None
-        self._view: CellView | None = None
-        self._read_at = -1.0
-        """Simulated time of the last reading, seconds."""
+        self._reading: KeptReading[CellView] = KeptReading()
         self.barriers: LightBarriers | None = None
         self._built: BuiltScenes[int, tuple[InspectScene, ObjectDetector, LightBarriers]] = (
             BuiltScenes(MAX_BOXES, lambda built: built[1].camera.close())
@@ -183,7 +182,7 @@ class InspectStage:
         self.scene.arms.runner.observer = self._observe
         self.world = world
         self.record = Record.manifest(world.names)
-        self._view = None
+        self._reading.drop()
 
     def _observe(self, data: mujoco.MjData) -> None:
         if self.observer is not None:
@@ -191,23 +190,16 @@ class InspectStage:
 
     # ------------------------------------------------------------ perception
     def look_afresh(self) -> None:
-        """Drop the last reading if simulated time has passed since it was taken: the
-        next :meth:`sight` reads the sensors again.
-
-        The physics env calls this before every cross-check, so that a box knocked along a belt by
-        anything but the robot's own skills is seen (:class:`~scenes.stage.Stage`); a
-        reading taken since the scene last moved still holds (a refused action runs
-        no physics), and is kept.
-        """
-        if self._read_at != self.scene.data.time:
-            self._view = None
+        """Drop the last reading if the scene has moved since (:mod:`scenes.kept_reading`)."""
+        self._reading.drop_if_stale(self.scene.data)
 
     def sight(self) -> CellView:
         """The camera's reading of the cell now (the last one while nothing has moved)."""
-        if self._view is None:
-            self._view = read_cell(self.detector.detect(self.scene.data), CELL_LOOK)
-            self._read_at = self.scene.data.time
-        return self._view
+        if self._reading.value is None:
+            self._reading.keep(
+                read_cell(self.detector.detect(self.scene.data), CELL_LOOK), self.scene.data
+            )
+        return self._reading.value
 
     def _config(self, view: CellView) -> InspectConfig:
         record = self.record
@@ -279,7 +271,7 @@ class InspectStage:
         }
         result = handlers[kind]()
         if result.status is not SkillStatus.REFUSED:
-            self._view = None
+            self._reading.drop()
             self.record = track(self.record, action, places(view), places(self.sight()))
         return result
 

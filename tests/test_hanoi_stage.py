@@ -93,7 +93,8 @@ def test_the_widest_box_is_carried_one_handed_from_source_onto_the_empty_destina
     widest = len(EDGES) - 1
     others = tuple(range(widest - 1, -1, -1))
     stage.scene.reset([(widest,), others, ()], DESTINATION)  # the 50 mm box alone on Source
-    stage.record, stage._sighting = [(widest,), others, ()], None
+    stage.record = [(widest,), others, ()]
+    stage._reading.drop()
     assert stage.act("MRF").done  # from the right (Source) onto the faced Destination
     assert stage.perceive().config == HanoiConfig(((), (4, 3, 2, 1), (5,)), DESTINATION)
     box = stage.scene.data.body(box_name(widest)).xpos
