@@ -1,10 +1,12 @@
-"""Offscreen rendering of a model's cameras: RGB, depth and segmentation images.
+"""Offscreen rendering of a model's cameras: RGB and depth images in one pass.
 
 Set ``MUJOCO_GL=egl`` for headless rendering (Mesa's software EGL works on CPU-only
-machines). Perception renders skip shadows and reflections, which cost most of a
-software frame; videos keep them. RGB and depth pass through the sensor noise in force
-(:func:`robot_model.noise.active`), if any (in :meth:`CameraRenderer.render_rgbd` when
-asked).
+machines). A perception render draws what a camera could see and nothing else: no
+shadows or reflections (they cost most of a software frame), no sites and no range
+finders' rays (they are not matter). It draws one fragment a pixel (no multisampling),
+so colour and depth agree at every pixel, and reads both from the same frame: the depth
+is exactly what a separate depth pass would give. RGB and depth pass through the sensor
+noise in force (:func:`robot_model.noise.active`), if any, when asked.
 """
 
 from __future__ import annotations
@@ -14,24 +16,8 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from perception.errors import UnknownSensorError
+from perception.errors import PerceptionError, UnknownSensorError
 from robot_model import noise
-
-
-@dataclass(frozen=True)
-class CameraImages:
-    """One set of images from one camera.
-
-    Attributes:
-        rgb: ``(height, width, 3)`` uint8 colour image.
-        depth: ``(height, width)`` float32 distance along the optical axis, metres.
-        geom_ids: ``(height, width)`` int32 id of the geom seen at each pixel
-            (``-1`` where nothing is seen).
-    """
-
-    rgb: np.ndarray
-    depth: np.ndarray
-    geom_ids: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -50,40 +36,66 @@ class Intrinsics:
 
 
 class CameraRenderer:
-    """Renders named cameras of one model at a fixed resolution.
+    """Renders named perspective cameras of one model at a fixed resolution.
 
     Args:
         model: The compiled model.
-        width: Image width, pixels.
-        height: Image height, pixels.
-        shadows: Keep shadows and reflections (for videos; off for perception).
+        width: Image width, pixels (at most the model's offscreen buffer width).
+        height: Image height, pixels (at most its offscreen buffer height).
+
+    Raises:
+        ValueError: If the size is under 8 x 8 pixels or over the offscreen buffer.
     """
 
-    def __init__(
-        self, model: mujoco.MjModel, width: int = 160, height: int = 120, shadows: bool = False
-    ) -> None:
-        if width < 8 or height < 8:
-            raise ValueError(f"image size {width}x{height} is too small; at least 8x8")
+    def __init__(self, model: mujoco.MjModel, width: int = 160, height: int = 120) -> None:
+        buffer = (int(model.vis.global_.offwidth), int(model.vis.global_.offheight))
+        if width < 8 or height < 8 or width > buffer[0] or height > buffer[1]:
+            raise ValueError(
+                f"image size {width}x{height} is not between 8x8 and the model's offscreen "
+                f"buffer {buffer[0]}x{buffer[1]}"
+            )
         self.model = model
         self.width, self.height = width, height
-        self._renderer = mujoco.Renderer(model, height, width)
+        self._gl = mujoco.GLContext(width, height)
+        self._gl.make_current()
+        samples = model.vis.quality.offsamples
+        model.vis.quality.offsamples = 0  # one fragment a pixel: colour and depth agree
+        try:
+            self._context = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_150)
+        finally:
+            model.vis.quality.offsamples = samples
+        mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._context)
+        self._context.readDepthMap = mujoco.mjtDepthMap.mjDEPTH_ZEROFAR
+        self._scene = mujoco.MjvScene(model, maxgeom=10000)
+        self._scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
+        self._scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = False
         self._options = mujoco.MjvOption()
-        self._shadows = shadows
+        self._options.sitegroup[:] = 0
+        self._options.flags[mujoco.mjtVisFlag.mjVIS_RANGEFINDER] = False
+        self._camera = mujoco.MjvCamera()
+        self._camera.type = mujoco.mjtCamera.mjCAMERA_FIXED
+        self._viewport = mujoco.MjrRect(0, 0, width, height)
+        self._near_far = _near_far(model)
 
     def close(self) -> None:
         """Free the rendering context."""
-        self._renderer.close()
+        self._gl.make_current()
+        self._context.free()
+        self._gl.free()
 
     def camera_id(self, camera: str) -> int:
-        """Return the id of the camera called ``camera``.
+        """Return the id of the perspective camera called ``camera``.
 
         Raises:
             UnknownSensorError: Naming the model's cameras.
+            PerceptionError: If the camera is orthographic.
         """
         index = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_CAMERA, camera)
         if index < 0:
             names = [self.model.camera(i).name for i in range(self.model.ncam)]
             raise UnknownSensorError(f"no camera {camera!r}; cameras: {', '.join(names)}")
+        if self.model.cam_projection[index] != mujoco.mjtProjection.mjPROJ_PERSPECTIVE:
+            raise PerceptionError(f"camera {camera!r} is orthographic; perception needs a pinhole")
         return index
 
     def intrinsics(self, camera: str) -> Intrinsics:
@@ -95,15 +107,15 @@ class CameraRenderer:
     def render_rgbd(
         self, data: mujoco.MjData, camera: str, noisy: bool = False
     ) -> tuple[np.ndarray, np.ndarray]:
-        """Render the RGB and depth images of ``camera`` only (no segmentation pass).
+        """Render the RGB and depth images of ``camera``.
 
         Args:
             data: The simulation state.
             camera: The camera's name.
             noisy: Pass the images through the sensor noise in force
-                (:func:`robot_model.noise.active`), if any, as :meth:`render` does. Off
-                for the perception written for ideal images (:mod:`perception.objects`'s
-                tolerances are for noise-free renders).
+                (:func:`robot_model.noise.active`), if any. Off for the perception written
+                for ideal images (:mod:`perception.objects`'s tolerances are for
+                noise-free renders).
 
         Returns:
             ``(height, width, 3)`` uint8 colour and ``(height, width)`` float32 depth
@@ -114,37 +126,23 @@ class CameraRenderer:
         return (rgb, depth) if model is None else model.frame(rgb, depth)
 
     def _render_ideal(self, data: mujoco.MjData, camera: str) -> tuple[np.ndarray, np.ndarray]:
-        """The noise-free RGB and depth images of ``camera``."""
-        camera_id = self.camera_id(camera)
-        renderer = self._renderer
-        renderer.update_scene(data, camera=camera_id, scene_option=self._options)
-        self._apply_shadows()
-        rgb = renderer.render().copy()
-        renderer.enable_depth_rendering()
-        renderer.update_scene(data, camera=camera_id, scene_option=self._options)
-        depth = renderer.render().astype(np.float32)
-        renderer.disable_depth_rendering()
-        return rgb, depth
-
-    def render(self, data: mujoco.MjData, camera: str) -> CameraImages:
-        """Render RGB, depth and segmentation images of ``camera`` in ``data`` (RGB and
-        depth through the sensor noise in force)."""
-        rgb, depth = self.render_rgbd(data, camera, noisy=True)
-        camera_id = self.camera_id(camera)
-        renderer = self._renderer
-        renderer.enable_segmentation_rendering()
-        renderer.update_scene(data, camera=camera_id, scene_option=self._options)
-        segmentation = renderer.render()
-        renderer.disable_segmentation_rendering()
-        geom_ids = np.where(
-            segmentation[..., 1] == int(mujoco.mjtObj.mjOBJ_GEOM), segmentation[..., 0], -1
-        ).astype(np.int32)
-        return CameraImages(rgb=rgb, depth=depth, geom_ids=geom_ids)
-
-    def _apply_shadows(self) -> None:
-        flags = self._renderer.scene.flags
-        flags[mujoco.mjtRndFlag.mjRND_SHADOW] = self._shadows
-        flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = self._shadows
+        """The noise-free RGB and depth images of ``camera``, from one frame."""
+        self._camera.fixedcamid = self.camera_id(camera)
+        mujoco.mjv_updateScene(
+            self.model,
+            data,
+            self._options,
+            None,
+            self._camera,
+            mujoco.mjtCatBit.mjCAT_ALL,
+            self._scene,
+        )
+        self._gl.make_current()
+        rgb = np.empty((self.height, self.width, 3), dtype=np.uint8)
+        buffer = np.empty((self.height, self.width), dtype=np.float32)
+        mujoco.mjr_render(self._viewport, self._scene, self._context)
+        mujoco.mjr_readPixels(rgb, buffer, self._viewport, self._context)
+        return np.flipud(rgb).copy(), np.flipud(_metres(buffer, *self._near_far)).copy()
 
 
 def camera_points(depth: np.ndarray, intrinsics: Intrinsics) -> np.ndarray:
@@ -163,3 +161,19 @@ def camera_points(depth: np.ndarray, intrinsics: Intrinsics) -> np.ndarray:
     x = (columns - intrinsics.centre_x) / intrinsics.focal * depth
     y = -(rows - intrinsics.centre_y) / intrinsics.focal * depth
     return np.stack([x, y, -depth], axis=-1)
+
+
+def _near_far(model: mujoco.MjModel) -> tuple[np.float32, np.float32]:
+    """The near and far clipping distances of the model's cameras, metres (float32)."""
+    extent = model.stat.extent
+    return np.float32(model.vis.map.znear * extent), np.float32(model.vis.map.zfar * extent)
+
+
+def _metres(buffer: np.ndarray, near: np.float32, far: np.float32) -> np.ndarray:
+    """Turn a reversed-Z depth buffer (0 far, 1 near) of a perspective camera into
+    distances along the optical axis, metres (float32; the coefficients in float32 as
+    OpenGL forms its projection, the division in float64)."""
+    span = far - near
+    offset = np.float32(0.5) * ((far + near) / span) - np.float32(0.5)
+    scale = (np.float32(2) * far * near) / span * np.float32(0.5)
+    return (scale / (buffer.astype(np.float64) + offset)).astype(np.float32)

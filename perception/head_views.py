@@ -144,11 +144,11 @@ class HeadViews:
         level = self.level(data)
         found: dict[str, list[np.ndarray]] = {spec.colour: [] for spec in specs}
         for camera in self.cameras:
-            images = self.renderer.render(data, camera)
-            masks = [(spec, colour_mask(images.rgb, spec.colour)) for spec in specs]
+            rgb, depth = self.renderer.render_rgbd(data, camera, noisy=True)
+            masks = [(spec, colour_mask(rgb, spec.colour)) for spec in specs]
             if not any(mask.any() for _, mask in masks):
                 continue
-            cloud = camera_points(images.depth, self._intrinsics[camera])
+            cloud = camera_points(depth, self._intrinsics[camera])
             pose = self.camera_pose(data, camera)
             for spec, mask in masks:
                 if mask.any():

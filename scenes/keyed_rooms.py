@@ -117,8 +117,13 @@ def _robot_joint(model: mujoco.MjModel) -> int:
 
 
 def compile_scene(world: KeyedRooms) -> CompiledScene:
-    """Build and compile the scene of ``world`` with the robot at its start."""
+    """Build and compile the scene of ``world`` with the robot at its start.
+
+    Bodies at rest sleep (MuJoCo's sleeping islands): the keys on their pedestals cost
+    no contact solving until a hand or another body touches them.
+    """
     model, data = compile_arena(build_scene(world))
+    model.opt.enableflags |= int(mujoco.mjtEnableBit.mjENBL_SLEEP)
     scene = CompiledScene(world, Placement.of(world), model, data)
     x, y, heading = world.start_pose
     scene.reset((x, y), HEADINGS.index(heading))

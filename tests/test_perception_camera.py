@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from perception.camera import CameraRenderer, camera_points
-from perception.errors import UnknownSensorError
+from perception.errors import PerceptionError, UnknownSensorError
 from robot_model import noise
 
 # A camera at the origin, 0.5 m up, looking along +x; a red box 2 m ahead, left of centre.
@@ -33,35 +33,66 @@ def scene():
     renderer.close()
 
 
-def test_segmentation_finds_the_box_left_of_the_image_centre(scene) -> None:
-    model, data, renderer = scene
-    images = renderer.render(data, "eye")
-    box_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "red_box")
-    rows, columns = np.nonzero(images.geom_ids == box_id)
-    assert len(columns) > 0 and columns.mean() < renderer.width / 2
-    assert images.rgb.shape == (72, 96, 3) and images.rgb[rows[0], columns[0], 0] > 150
+def _red(rgb: np.ndarray) -> np.ndarray:
+    return (rgb[..., 0] > 150) & (rgb[..., 1] < 80) & (rgb[..., 2] < 80)
+
+
+def test_the_box_is_seen_red_left_of_the_image_centre(scene) -> None:
+    _, data, renderer = scene
+    rgb, _ = renderer.render_rgbd(data, "eye")
+    _, columns = np.nonzero(_red(rgb))
+    assert rgb.shape == (72, 96, 3) and len(columns) > 0
+    assert columns.mean() < renderer.width / 2
 
 
 def test_depth_back_projects_to_the_box_face_in_the_camera_frame(scene) -> None:
-    model, data, renderer = scene
-    images = renderer.render(data, "eye")
-    box_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "red_box")
-    points = camera_points(images.depth, renderer.intrinsics("eye"))[images.geom_ids == box_id]
+    _, data, renderer = scene
+    rgb, depth = renderer.render_rgbd(data, "eye")
+    points = camera_points(depth, renderer.intrinsics("eye"))[_red(rgb)]
     # Camera frame: x right, y up, -z forward. The face is 1.9 m ahead, 0.3 m to the left.
     assert np.allclose(np.median(-points[:, 2]), 1.9, atol=0.02)
     assert np.allclose(np.median(points[:, 0]), -0.3, atol=0.03)
 
 
+def test_the_one_pass_depth_is_a_separate_depth_pass_bit_for_bit(scene) -> None:
+    model, data, renderer = scene
+    _, depth = renderer.render_rgbd(data, "eye")
+    with mujoco.Renderer(model, 72, 96) as depth_pass:
+        depth_pass.enable_depth_rendering()
+        depth_pass.update_scene(data, camera="eye")
+        reference = depth_pass.render()
+    assert depth.dtype == np.float32 and np.array_equal(depth, reference)
+
+
+def test_sites_and_range_finder_rays_are_not_seen() -> None:
+    site = '<site name="s" pos="2 0.3 1" size="0.3" rgba="0 0 1 1"/>'
+    bare = SCENE.replace("<camera", f"{site}<camera")
+    with_marks = bare.replace(
+        "</worldbody>",
+        '<site name="ray" pos="0.5 -0.3 0.5" zaxis="1 0 0"/></worldbody>'
+        '<sensor><rangefinder site="ray"/></sensor>',
+    )
+    images = []
+    for xml in (SCENE, with_marks):
+        model = mujoco.MjModel.from_xml_string(xml)
+        data = mujoco.MjData(model)
+        mujoco.mj_forward(model, data)
+        renderer = CameraRenderer(model, width=96, height=72)
+        images.append(renderer.render_rgbd(data, "eye"))
+        renderer.close()
+    assert np.array_equal(images[0][0], images[1][0]) and np.array_equal(images[0][1], images[1][1])
+
+
 def test_rendering_twice_gives_identical_images(scene) -> None:
     _, data, renderer = scene
-    first, second = renderer.render(data, "eye"), renderer.render(data, "eye")
-    assert np.array_equal(first.rgb, second.rgb) and np.array_equal(first.depth, second.depth)
+    (rgb, depth), (again_rgb, again_depth) = (renderer.render_rgbd(data, "eye") for _ in "12")
+    assert np.array_equal(rgb, again_rgb) and np.array_equal(depth, again_depth)
 
 
 def test_an_unknown_camera_names_the_model_cameras(scene) -> None:
     _, data, renderer = scene
     with pytest.raises(UnknownSensorError, match="no camera 'nose'; cameras: eye"):
-        renderer.render(data, "nose")
+        renderer.render_rgbd(data, "nose")
 
 
 def test_noisy_rgbd_renders_carry_the_sensor_noise_in_force_drawn_from_its_generator(
@@ -82,3 +113,12 @@ def test_noisy_rgbd_renders_carry_the_sensor_noise_in_force_drawn_from_its_gener
     near = ideal_depth < 3.0  # the box and the floor (the sky's error grows with its depth)
     spread = np.std(depth[near].astype(float) - ideal_depth[near])
     assert 0.015 < spread < 0.022  # the datasheet's 0.017 m and 0.1 % of the depth
+
+
+def test_an_orthographic_camera_is_refused_by_name() -> None:
+    orthographic = SCENE.replace('fovy="60"', 'projection="orthographic" fovy="2"')
+    model = mujoco.MjModel.from_xml_string(orthographic)
+    renderer = CameraRenderer(model, width=96, height=72)
+    with pytest.raises(PerceptionError, match="camera 'eye' is orthographic"):
+        renderer.render_rgbd(mujoco.MjData(model), "eye")
+    renderer.close()
