@@ -109,17 +109,17 @@ def reproduce(settings: Settings) -> dict[str, Any]:
         for variant in get_world(world).variants
         for algo in ALGOS
     ]
-    learning = _run(
+    symbolic = _run(settings, [_learn(settings, run, "symbolic") for run in runs], "learn")
+    physics = _run(
         settings,
         [
-            Job(learn_job, (w, v, a, backend, settings.noise, settings.seed), f"{backend} {w} {a}")
-            for w, v, a in runs
-            for backend in ("symbolic", "mujoco")
+            _learn(settings, run, "mujoco", float(done.result.physical_actions))
+            for run, done in zip(runs, symbolic, strict=True)
         ],
-        "learn",
+        "learn on physics",
     )
-    pairs = list(zip(learning[::2], learning[1::2], strict=True))
-    rows = [learning_row(symbolic, physics) for symbolic, physics in pairs]
+    pairs = list(zip(symbolic, physics, strict=True))
+    rows = [learning_row(on_model, on_robot) for on_model, on_robot in pairs]
     policies = [(p.result.policy, p.result.algo) for _, p in pairs if p.result is not None]
     evaluation = evaluate_on_physics(settings, policies)
     films = film_runs(settings, policies)
@@ -131,6 +131,14 @@ def reproduce(settings: Settings) -> dict[str, Any]:
         "seed": settings.seed,
         "wall_seconds": round(time.perf_counter() - began, 3),
     }
+
+
+def _learn(settings: Settings, run: tuple[str, str, str], backend: str, cost: float = 0.0) -> Job:
+    """The job of learning ``run`` (world, variant, algorithm) on ``backend``; a physics
+    job's ``cost`` is the symbolic run's physical actions (the longest start first)."""
+    world, variant, algo = run
+    arguments = (world, variant, algo, backend, settings.noise, settings.seed)
+    return Job(learn_job, arguments, f"{backend} {world} {algo}", cost)
 
 
 def learning_row(symbolic: LearnedRun, physics: LearnedRun) -> dict[str, Any]:

@@ -42,11 +42,15 @@ class Job:
         function: A module-level function (picklable by reference).
         arguments: Its positional arguments (picklable).
         label: What the job does, for the progress bar and errors.
+        cost: Its expected cost, any unit shared by the jobs of one run: on a pool or a
+            cluster the costlier jobs start first, so that no long job starts last (the
+            results and their order do not depend on it).
     """
 
     function: Callable[..., Any]
     arguments: tuple[Any, ...] = field(default_factory=tuple)
     label: str = ""
+    cost: float = 0.0
 
     def __call__(self) -> Any:
         """Run the job here and return its result."""
@@ -113,7 +117,8 @@ def _run_on_pool(jobs: Sequence[Job], workers: int, bar: tqdm) -> list[Any]:
     context = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(min(workers, len(jobs)), mp_context=context) as pool:
         futures = {
-            pool.submit(job.function, *job.arguments): index for index, job in enumerate(jobs)
+            pool.submit(jobs[index].function, *jobs[index].arguments): index
+            for index in start_order(jobs)
         }
         for future in as_completed(futures):
             results[futures[future]] = future.result()
@@ -136,7 +141,10 @@ def _run_on_ray(jobs: Sequence[Job], address: str | None, bar: tqdm) -> list[Any
             log_to_driver=False,
         )
     task = ray.remote(num_cpus=1)(_call)
-    pending = {task.remote(job.function, job.arguments): index for index, job in enumerate(jobs)}
+    pending = {
+        task.remote(jobs[index].function, jobs[index].arguments): index
+        for index in start_order(jobs)
+    }
     results: list[Any] = [None] * len(jobs)
     while pending:
         done, _ = ray.wait(list(pending), num_returns=1)
@@ -144,6 +152,11 @@ def _run_on_ray(jobs: Sequence[Job], address: str | None, bar: tqdm) -> list[Any
             results[pending.pop(reference)] = ray.get(reference)
             bar.update(1)
     return results
+
+
+def start_order(jobs: Sequence[Job]) -> list[int]:
+    """The jobs' indices, costliest first (equal costs in the jobs' order)."""
+    return sorted(range(len(jobs)), key=lambda index: -jobs[index].cost)
 
 
 def _call(function: Callable[..., Any], arguments: tuple[Any, ...]) -> Any:

@@ -8,7 +8,7 @@ import os
 import pytest
 
 from deictic.jobs import learn_job
-from deictic.runner import Job, run_jobs
+from deictic.runner import Job, run_jobs, start_order
 from learner.errors import UsageError
 
 #: Small symbolic learning jobs: (world, variant, algorithm).
@@ -42,6 +42,12 @@ def test_two_workers_give_the_same_results_as_one_in_job_order() -> None:
     two = untimed(run_jobs(learning_jobs(), workers=2))
     assert one == two
     assert [stats["world"] for stats, _ in two] == ["two_rooms", "hanoi", "inspect"]
+
+
+def test_the_costliest_jobs_start_first_and_results_keep_the_jobs_order() -> None:
+    jobs = [Job(fails, (value,), cost=cost) for value, cost in ((1, 1.0), (3, 5.0), (4, 3.0))]
+    assert start_order([*jobs, Job(fails, (5,))]) == [1, 2, 0, 3]
+    assert run_jobs(jobs, workers=2) == [10, 30, 40]
 
 
 def test_a_job_exception_reaches_the_caller_from_a_pool_worker() -> None:
