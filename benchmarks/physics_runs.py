@@ -248,9 +248,13 @@ def random_episodes(
 
 def replay_ratios(
     stage: Stage[Any], draw: Callable[[], tuple[World[Any], str]], count: int
-) -> tuple[list[float], list[float]]:
+) -> tuple[list[float], list[float], list[bool]]:
     """Ratios of an action's wall and CPU time (skills, IK, perception) to a raw
-    ``mj_step`` replay of the same actuator commands, for ``count`` actions that were done.
+    ``mj_step`` replay of the same trajectory, for ``count`` actions that were done.
+
+    The replay sets, every control period, the actuator commands and the active
+    equality constraints (a grasp's weld) the skills had set, on a copy of the state
+    before the action; it runs neither the skills' control loop nor perception.
 
     Args:
         stage: The stage (its skills call its observer every control period).
@@ -258,10 +262,12 @@ def replay_ratios(
         count: How many done actions to time.
 
     Returns:
-        The wall-time ratios and the CPU-time ratios, ``count`` of each.
+        The wall-time ratios, the CPU-time ratios, and whether each replay ended in the
+        action's bit-identical joint positions, ``count`` of each.
     """
     ratios: list[float] = []
     cpu_ratios: list[float] = []
+    identical: list[bool] = []
     while len(ratios) < count:
         instance, action = draw()
         stage.reset(instance)
@@ -269,30 +275,35 @@ def replay_ratios(
         model, data = stage.scene.model, stage.scene.data
         snapshot = mujoco.MjData(model)
         mujoco.mj_copyData(snapshot, model, data)
-        commands: list[np.ndarray] = []
-        stage.observer = lambda observed, into=commands: into.append(observed.ctrl.copy())
+        periods: list[tuple[np.ndarray, np.ndarray]] = []
+        stage.observer = lambda seen, into=periods: into.append(
+            (seen.ctrl.copy(), seen.eq_active.copy())
+        )
         began, cpu = time.perf_counter(), time.process_time()
         result = stage.act(action)
         stage.perceive()
         wall, cpu = time.perf_counter() - began, time.process_time() - cpu
         stage.observer = None
-        if not result.done or not commands:
+        if not result.done or not periods:
             continue
         steps = stage.scene.arms.runner.control_steps
         began, replay_cpu = time.perf_counter(), time.process_time()
-        for command in commands:
+        for command, welds in periods:
             snapshot.ctrl[:] = command
+            snapshot.eq_active[:] = welds
             mujoco.mj_step(model, snapshot, nstep=steps)
         ratios.append(wall / (time.perf_counter() - began))
         cpu_ratios.append(cpu / (time.process_time() - replay_cpu))
-    return ratios, cpu_ratios
+        identical.append(bool(np.array_equal(snapshot.qpos, data.qpos)))
+    return ratios, cpu_ratios, identical
 
 
-def replay_line(ratios: tuple[list[float], list[float]], what: str) -> str:
+def replay_line(ratios: tuple[list[float], list[float], list[bool]], what: str) -> str:
     """The medians and maxima of :func:`replay_ratios`' wall and CPU ratios over ``what``."""
-    wall, cpu = ratios
+    wall, cpu, identical = ratios
     return (
         f"move / raw mj_step replay over {len(wall)} {what}: wall median "
         f"{statistics.median(wall):.2f}, max {max(wall):.2f}; CPU median "
-        f"{statistics.median(cpu):.2f}, max {max(cpu):.2f}"
+        f"{statistics.median(cpu):.2f}, max {max(cpu):.2f}; "
+        f"{sum(identical)} of {len(identical)} replays bit-identical"
     )

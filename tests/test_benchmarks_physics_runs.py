@@ -11,11 +11,14 @@ from benchmarks.physics_runs import (
     base_line,
     physical_line,
     random_episodes,
+    replay_ratios,
     sizes_range,
 )
+from scenes.hanoi_stage import HanoiStage
 from worlds.binary_add import BinaryAdd
 from worlds.env import SymbolicEnv
 from worlds.green_box import GreenBox
+from worlds.hanoi import Hanoi
 
 
 def test_the_timed_env_times_physical_actions_apart_from_focus_ones_and_marks_refusals():
@@ -56,3 +59,13 @@ def test_random_actions_are_drawn_in_proportion_to_the_weights_given():
     random_episodes(leaning, draw, 200, np.random.default_rng(0), 50, weights={"L": 12.0})
     random_episodes(even, draw, 200, np.random.default_rng(0), 50)
     assert leaning.actions.count("L") > 100 > 50 > even.actions.count("L")
+
+
+def test_a_replay_of_a_grasp_carry_put_with_its_weld_ends_in_the_moves_bit_identical_state():
+    stage = HanoiStage()
+    instance = Hanoi.training_examples()[0]
+    start = instance.start()
+    legal = next(a.name for a in instance.actions if instance.step(start, a.name) != start)
+    wall, cpu, identical = replay_ratios(stage, lambda: (instance, legal), 1)
+    stage.close()
+    assert identical == [True] and wall[0] > 1.0 and cpu[0] > 0.0
