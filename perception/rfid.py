@@ -60,3 +60,51 @@ class RfidReader:
         if distances[nearest] > self.read_range**2:
             return None
         return self.tag_values[nearest]
+
+
+class AreaReader:
+    """Reads every RFID tag inside a box over one reader site, as a reader whose antenna
+    lies under a bin's floor reports each tag in the bin (anti-collision reading).
+
+    Args:
+        model: The compiled model.
+        reader_site: Name of the reader's site (the box's floor centre; its z axis up).
+        half_extents: ``(x, y)`` half sizes of the box's floor in the site's frame, metres.
+        height: How high over the site the box reaches, metres.
+        prefix: Site-name prefix that marks the tags it reads.
+
+    Raises:
+        UnknownSensorError: If the model has no site ``reader_site``.
+        ValueError: If a size is not positive.
+    """
+
+    def __init__(
+        self,
+        model: mujoco.MjModel,
+        reader_site: str,
+        half_extents: tuple[float, float],
+        height: float,
+        prefix: str = TAG_PREFIX,
+    ) -> None:
+        if min(*half_extents, height) <= 0:
+            raise ValueError(f"the box's sizes must be positive, got {half_extents}, {height}")
+        self.reader = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, reader_site)
+        if self.reader < 0:
+            raise UnknownSensorError(f"no reader site {reader_site!r} in the model")
+        names = [model.site(i).name for i in range(model.nsite)]
+        self.tag_sites = np.array([i for i, n in enumerate(names) if n.startswith(prefix)], int)
+        self.tag_values = [names[i][len(prefix) :] for i in self.tag_sites]
+        self.half_extents, self.height = np.asarray(half_extents, float), height
+
+    def read(self, data: mujoco.MjData) -> tuple[str, ...]:
+        """Return the values of the tags inside the box, sorted (each report through a
+        misread fault of the sensor noise in force, if any)."""
+        offsets = data.site_xpos[self.tag_sites] - data.site_xpos[self.reader]
+        local = offsets @ data.site_xmat[self.reader].reshape(3, 3)  # world to site axes
+        inside = np.all(np.abs(local[:, :2]) <= self.half_extents, axis=1)
+        inside &= (local[:, 2] >= 0.0) & (local[:, 2] <= self.height)
+        values = [self.tag_values[i] for i in np.flatnonzero(inside)]
+        model = noise.active()
+        if model is not None:
+            values = [model.rfid(value, self.tag_values) for value in values]
+        return tuple(sorted(value for value in values if value is not None))

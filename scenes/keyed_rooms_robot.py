@@ -50,6 +50,9 @@ positions), until it rests on the pocket's outer ribs: on its spot."""
 RIB_HEIGHT = 0.003
 """Height of the ribs around the pockets over the bin's floor, metres: below the open
 fingertips (6 mm over the floor at the least) and below a key being let go (5 mm)."""
+BIN_READER = "key_bin_rfid_reader"
+"""RFID reader site at the centre of the key bin's floor (name without the prefix): its
+antenna reads every key tag in the bin, up to :data:`END_WALL_HEIGHT` over the floor."""
 BIN_CAMERA = "key_bin_rgbd"
 """Camera on the base looking straight down into the key bin (name without the prefix)."""
 BIN_CAMERA_HEIGHT = 0.42
@@ -78,8 +81,9 @@ def add_corner_cameras(robot: mjcf.RootElement) -> None:
 
 
 def add_key_bin(robot: mjcf.RootElement) -> None:
-    """Add the key bin on the robot's base (a floor and four low walls) and the camera
-    looking down into it (image up is the base's forward direction)."""
+    """Add the key bin on the robot's base (a floor and four low walls), the RFID reader
+    under its floor and the camera looking down into it (image up is the base's forward
+    direction)."""
     base = robot.find("body", "base")
     (hx, hy, hz), t = BIN_HALF, BIN_WALL
     holder = base.add("body", name="key_bin", pos=BIN_CENTRE)
@@ -103,6 +107,7 @@ def add_key_bin(robot: mjcf.RootElement) -> None:
             contype=2,
             conaffinity=1,
         )
+    holder.add("site", name=BIN_READER, pos=(0.0, 0.0, t), size=(0.005,), group=4)
     x, y, z = BIN_CENTRE
     base.add(
         "camera",

@@ -12,6 +12,9 @@ the bin camera locates the key of that colour in the bin, a grasp there, a lift 
 the bin's walls, a put on its pedestal, the arms tucked, the turn undone. ``NK`` moves the
 robot's attention to the next key on the floor of its room; nothing moves. Outside the last
 room only ``B`` moves the robot (the task is over: ``L`` and ``R`` are refused).
+
+The held keys are sensed, not remembered: an RFID reader under the bin's floor reads every
+key tag in the bin (its colour and index), so a key lost from the bin is missed at once.
 """
 
 from __future__ import annotations
@@ -26,6 +29,7 @@ import mujoco
 import numpy as np
 
 from perception.keyed_rooms import KeyedRoomsPerception, Look, door_from_plates
+from perception.rfid import AreaReader
 from robot_model import TILE_SIZE
 from robot_model.home import ROBOT_PREFIX
 from robot_model.specs import (
@@ -38,10 +42,17 @@ from scenes.errors import SceneError
 from scenes.keyed_rooms import CompiledScene, compile_scene
 from scenes.keyed_rooms_doors import DoorLocks
 from scenes.keyed_rooms_hands import KeyHands, then
-from scenes.keyed_rooms_keys import pedestal_spot
+from scenes.keyed_rooms_keys import KEY_TAG_PREFIX, pedestal_spot
 from scenes.keyed_rooms_layout import OUTSIDE_TAG, TAG_PREFIX
 from scenes.keyed_rooms_paint import PAINT_HUES
-from scenes.keyed_rooms_robot import BIN_CAMERA, CORNER_CAMERAS
+from scenes.keyed_rooms_robot import (
+    BIN_CAMERA,
+    BIN_HALF,
+    BIN_READER,
+    BIN_WALL,
+    CORNER_CAMERAS,
+    END_WALL_HEIGHT,
+)
 from scenes.stage import Percept
 from scenes.two_rooms import HEAD_CAMERAS, heading_degrees
 from skills.arm.arms import Arms
@@ -113,6 +124,7 @@ class KeyedRoomsStage:
         self.perception: KeyedRoomsPerception | None = None
         self.world: KeyedRooms | None = None
         self.locks: DoorLocks | None = None
+        self.bin_reader: AreaReader | None = None
         self.observer: Callable[[mujoco.MjData], None] | None = None
         self._base: MobileBase | None = None
         self.hands: KeyHands | None = None
@@ -149,6 +161,10 @@ class KeyedRoomsStage:
                 (BIN_CAMERA, BIN_IMAGE_SIZE),
             )
             self.locks = DoorLocks(self.scene.model, tuple(r.exit.colour for r in world.rooms))
+            inside = (BIN_HALF[0] - BIN_WALL, BIN_HALF[1] - BIN_WALL)
+            self.bin_reader = AreaReader(
+                self.scene.model, ROBOT_PREFIX + BIN_READER, inside, END_WALL_HEIGHT, KEY_TAG_PREFIX
+            )
             self._ready = None
         self.world = world
         x, y, heading = world.start_pose
@@ -390,8 +406,9 @@ class KeyedRoomsStage:
         """Return the perceived configuration, quantities and features."""
         data = self.scene.data
         room = self._perceived_room()
-        held = tuple(sorted(self._held))
-        colours = frozenset(self._held_colours)
+        tags = [value.rsplit("_", 1) for value in self.bin_reader.read(data)]
+        held = tuple(sorted(int(index) for _, index in tags))
+        colours = frozenset(colour for colour, _ in tags)
         if room == len(self.world.rooms):
             config = KeyedRoomsConfig(room, (0, 0), 0, held, None)
             quantities = {"tile": OUTSIDE_TAG, "held": tuple(sorted(colours))}

@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import mujoco
+import numpy as np
 import pytest
 
 from perception.errors import UnknownSensorError
-from perception.rfid import RfidReader
+from perception.rfid import AreaReader, RfidReader
+from robot_model import noise
 
 SCENE = """
 <mujoco>
@@ -36,3 +38,47 @@ def test_a_missing_reader_site_is_an_error() -> None:
     model = mujoco.MjModel.from_xml_string(SCENE)
     with pytest.raises(UnknownSensorError, match="no reader site 'hand'"):
         RfidReader(model, "hand")
+
+
+# A bin turned a quarter turn about z, its reader at the floor's centre; tags in it, above
+# it, beside it and below it.
+BIN = """
+<mujoco>
+  <worldbody>
+    <body name="bin" pos="1 1 0.2" euler="0 0 1.5707963">
+      <site name="bin_reader"/>
+      <site name="rfid_tag_in_a" pos="0.05 0.02 0.03"/>
+      <site name="rfid_tag_in_b" pos="-0.09 0.0 0.14"/>
+      <site name="rfid_tag_over" pos="0 0 0.2"/>
+      <site name="rfid_tag_beside" pos="0 0.08 0.03"/>
+      <site name="rfid_tag_under" pos="0 0 -0.01"/>
+    </body>
+  </worldbody>
+</mujoco>
+"""
+
+
+def test_the_area_reader_reports_every_tag_inside_its_box_in_the_sites_frame() -> None:
+    model = mujoco.MjModel.from_xml_string(BIN)
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    reader = AreaReader(model, "bin_reader", (0.1, 0.05), 0.15)
+    assert reader.read(data) == ("in_a", "in_b")
+
+
+def test_a_misread_changes_one_report_of_the_area_reader() -> None:
+    model = mujoco.MjModel.from_xml_string(BIN)
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    reader = AreaReader(model, "bin_reader", (0.1, 0.05), 0.15)
+    faulty = noise.SensorNoise(np.random.default_rng(0))
+    faulty.misread_next_tag()
+    with noise.sensing(faulty):
+        first, second = reader.read(data), reader.read(data)
+    assert first != ("in_a", "in_b") and second == ("in_a", "in_b")
+
+
+def test_an_area_reader_of_no_size_is_refused() -> None:
+    model = mujoco.MjModel.from_xml_string(BIN)
+    with pytest.raises(ValueError, match="must be positive"):
+        AreaReader(model, "bin_reader", (0.1, 0.0), 0.15)

@@ -5,12 +5,14 @@ import mujoco
 import numpy as np
 import pytest
 
+from perception.rfid import AreaReader
+from robot_model.home import ROBOT_PREFIX
 from scenes.keyed_rooms import compile_scene
 from scenes.keyed_rooms_door_frame import DOOR_TRAVEL
 from scenes.keyed_rooms_doors import CLOSE_DELAY, DoorLocks
-from scenes.keyed_rooms_keys import pedestal_spot
+from scenes.keyed_rooms_keys import KEY_TAG_PREFIX, pedestal_spot
 from scenes.keyed_rooms_layout import TAG_PREFIX, Placement
-from scenes.keyed_rooms_robot import BIN_CENTRE
+from scenes.keyed_rooms_robot import BIN_CENTRE, BIN_READER, END_WALL_HEIGHT
 from worlds.keyed_rooms import KeyedRooms
 
 TWO_ROOMS = {
@@ -123,3 +125,12 @@ def test_a_key_seen_near_a_corner_goes_back_to_that_corners_pedestal(
     seen: tuple[float, float], spot: tuple[float, float]
 ) -> None:
     assert pedestal_spot(*seen) == pytest.approx(spot)
+
+
+def test_the_bin_reader_reads_the_key_in_the_bin_and_none_on_the_pedestals(scene) -> None:
+    bin_reader = ROBOT_PREFIX + BIN_READER
+    reader = AreaReader(scene.model, bin_reader, (0.06, 0.1), END_WALL_HEIGHT, KEY_TAG_PREFIX)
+    scene.reset((3, 1), 2, 0)  # beside the red key's pedestal
+    assert reader.read(scene.data) == ()
+    _key_in_bin(scene, 1, 0, (3, 1), 2)
+    assert reader.read(scene.data) == ("red_1",)
