@@ -38,6 +38,7 @@ from perception.levelled_camera import Capture, LevelledCamera
 from perception.objects import ObjectDetector, SeenObject
 from perception.rfid import RfidReader
 from robot_model.tiles import tile_centre
+from scenes.built_scenes import BuiltScenes
 from scenes.errors import BeyondSceneError, NoFocusActionsError
 from scenes.name_tags import (
     FACING_Y,
@@ -130,7 +131,9 @@ class NameTagsStage:
     (half the places' spacing: the judge of ``deictic faults``, :mod:`scenes.faults`)."""
 
     def __init__(self) -> None:
-        self._scenes: dict[tuple[str, ...], tuple[NameTagsScene, ObjectDetector]] = {}
+        self._scenes: BuiltScenes[tuple[str, ...], tuple[NameTagsScene, ObjectDetector]] = (
+            BuiltScenes(SCENES_KEPT, lambda built: built[1].close())
+        )
         self._scene: NameTagsScene | None = None
         self._detector: ObjectDetector | None = None
         self._base: MobileBase | None = None
@@ -147,9 +150,7 @@ class NameTagsStage:
 
     def close(self) -> None:
         """Free the renderers."""
-        for _, detector in self._scenes.values():
-            detector.close()
-        self._scenes.clear()
+        self._scenes.close()
 
     def check(self, world: NameTags) -> None:
         """Check that the head camera sees ``world``'s whole row from every station.
@@ -172,20 +173,7 @@ class NameTagsStage:
         """
         self.check(world)
         key = tuple(sorted(world.names))
-        if key in self._scenes:
-            self._scenes[key] = self._scenes.pop(key)  # the most recently used comes last
-        else:
-            if len(self._scenes) >= SCENES_KEPT:
-                self._scenes.pop(next(iter(self._scenes)))[1].close()
-            scene = NameTagsScene(key)
-            camera = LevelledCamera(scene.model, scene.prefix, "head_rgbd", *PERCEPTION_IMAGE_SIZE)
-            region = work_region(scene.places)
-            wide = (region.y_range[0] - 1.0, region.y_range[1] + 1.0)  # the base drives along
-            detector = ObjectDetector(
-                camera, scene.legend, type(region)(region.height, region.x_range, wide)
-            )
-            self._scenes[key] = (scene, detector)
-        self._scene, self._detector = self._scenes[key]
+        self._scene, self._detector = self._scenes.get(key, lambda: _build(key))
         scene = self._scene
         scene.reset(world.names)
         model, data = scene.model, scene.data
@@ -422,3 +410,15 @@ def _then(first: SkillResult, second: Callable[[], SkillResult]) -> SkillResult:
     return SkillResult(
         status, after.reason, first.sim_seconds + after.sim_seconds, first.steps + after.steps
     )
+
+
+def _build(names: tuple[str, ...]) -> tuple[NameTagsScene, ObjectDetector]:
+    """Build the scene of a row of ``names`` and its head-camera detector."""
+    scene = NameTagsScene(names)
+    camera = LevelledCamera(scene.model, scene.prefix, "head_rgbd", *PERCEPTION_IMAGE_SIZE)
+    region = work_region(scene.places)
+    wide = (region.y_range[0] - 1.0, region.y_range[1] + 1.0)  # the base drives along
+    detector = ObjectDetector(
+        camera, scene.legend, type(region)(region.height, region.x_range, wide)
+    )
+    return scene, detector
