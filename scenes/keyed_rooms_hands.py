@@ -21,7 +21,7 @@ import mujoco
 import numpy as np
 
 from perception.keyed_rooms import KeyedRoomsPerception
-from scenes.keyed_rooms_keys import KEY_HALF, PEDESTAL_HALF
+from scenes.keyed_rooms_keys import KEY_HALF, KEY_SPOT, PEDESTAL_HALF
 from scenes.keyed_rooms_robot import BIN_CENTRE, BIN_HALF, BIN_WALL, pocket_centres
 from skills.arm.arms import Arms
 from skills.arm.drop import drop_into
@@ -60,6 +60,12 @@ BIN_REGION = (
 """The bin's inside, ``((x_low, x_high), (y_low, y_high))`` in the base frame, metres."""
 BIN_ATTEMPTS = 2
 """Grasps tried on a key in the bin before D fails."""
+OFF_SPOT = 0.02
+"""How far beyond its pedestal's corner spot (:data:`KEY_SPOT` along both base axes after
+the turn) a key may stand before the hand sets out for it from the ready posture, metres.
+A robot a few centimetres off its tile's centre (odometry drift with noisy sensors) sees
+its tile's keys that much farther; a grasp transfer from the tucked posture to beyond the
+spot solves into another arm branch, whose way down then outlasts the grasp's budget."""
 GRASP_BUDGET = 8.0
 """Simulated-time budget of a key grasp from the tucked posture, seconds."""
 
@@ -102,25 +108,29 @@ class KeyHands:
         sign = own if min(mine) <= min(other) else -own
 
         def steps(side: str, sign: float, x: float, y: float) -> list[Step]:
-            height = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]
             return [
-                lambda: (
-                    grasp(
-                        self.arms,
-                        side,
-                        np.array([x, y, height]),
-                        math.atan2(y, x),  # square to two faces: keys stand turned 45 degrees
-                        KEY_HALF[0],
-                        KEY_HALF[2],
-                        GRASP_BUDGET,
-                    ).result
-                ),
+                lambda: self._grasp_on_pedestal(side, x, y),
                 lambda: self._lift(side, ACROSS_HEIGHT - self._hand_height(side)),
                 lambda: self._beside_bin(side, sign),
                 lambda: self._into_bin(side, sign),
             ]
 
         return self._at_pedestal(east, north, sign, steps)
+
+    def _grasp_on_pedestal(self, side: str, x: float, y: float) -> SkillResult:
+        """Grasp the key on the pedestal at ``(x, y)`` (base frame, metres) with ``side``'s
+        hand; from the ready posture when the key stands more than :data:`OFF_SPOT` beyond
+        the corner spot."""
+        total = SkillResult(SkillStatus.DONE, "", 0.0, 0)
+        if max(abs(x), abs(y)) > KEY_SPOT + OFF_SPOT:
+            total = park(self.arms, (side,), self.ready).result
+            if not total.done:
+                return total
+        height = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]
+        centre = np.array([x, y, height])
+        yaw = math.atan2(y, x)  # square to two faces: keys stand turned 45 degrees
+        caught = grasp(self.arms, side, centre, yaw, KEY_HALF[0], KEY_HALF[2], GRASP_BUDGET)
+        return then(total, caught.result)
 
     def _pocket_levels(self) -> list[int]:
         """How many keys lie in each pocket (:func:`pocket_centres` order), from the height
