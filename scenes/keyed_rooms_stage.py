@@ -28,7 +28,7 @@ from typing import Any, ClassVar
 import mujoco
 import numpy as np
 
-from perception.keyed_rooms import KeyedRoomsPerception, Look, door_from_plates
+from perception.keyed_rooms import KeyedRoomsPerception, Look, Seen, door_from_plates
 from perception.rfid import AreaReader
 from robot_model import TILE_SIZE
 from robot_model.home import ROBOT_PREFIX
@@ -45,6 +45,7 @@ from scenes.keyed_rooms_hands import KeyHands, then
 from scenes.keyed_rooms_keys import KEY_TAG_PREFIX, pedestal_spot
 from scenes.keyed_rooms_layout import OUTSIDE_TAG, TAG_PREFIX
 from scenes.keyed_rooms_paint import PAINT_HUES
+from scenes.keyed_rooms_recentre import recentre
 from scenes.keyed_rooms_robot import (
     BIN_CAMERA,
     BIN_HALF,
@@ -273,10 +274,17 @@ class KeyedRoomsStage:
     def _pick(self) -> SkillResult:
         if self._perceived_room() == len(self.world.rooms):
             return SkillResult(SkillStatus.REFUSED, "no key outside", 0.0, 0)
-        here = [(index, seen) for index, seen in self._floor_seen() if _offset(seen) == (0, 0)]
+        here = self._tile_keys_seen()
         if not here:
             return SkillResult(SkillStatus.REFUSED, "no key seen on the robot's tile", 0.0, 0)
-        total = SkillResult(SkillStatus.DONE, "", 0.0, 0)
+        total = self._recentre(here)
+        if not total.done:
+            return total
+        if total.steps:
+            here = self._tile_keys_seen()
+            if not here:
+                lost = SkillResult(SkillStatus.FAILED, "no key seen after re-centring", 0.0, 0)
+                return then(total, lost)
         for index, seen in here:
             result = self.hands.pick(seen.east, seen.north)
             total = then(total, result)
@@ -290,6 +298,19 @@ class KeyedRoomsStage:
             self._focus = self._next_floor_key(self._focus)
         return total
 
+    def _tile_keys_seen(self) -> list[tuple[int, Seen]]:
+        """The keys seen on the pedestals of the robot's tile, with their indices."""
+        return [(index, seen) for index, seen in self._floor_seen() if _offset(seen) == (0, 0)]
+
+    def _recentre(self, here: list[tuple[int, Seen]]) -> SkillResult:
+        """Drive back to the tile's centre if its keys ``here`` put the robot off it
+        (:mod:`scenes.keyed_rooms_recentre`); the last look is dropped if the base moved."""
+        moved = recentre(self._base, [(seen.east, seen.north) for _, seen in here])
+        if moved is None:
+            return SkillResult(SkillStatus.DONE, "", 0.0, 0)
+        self._look = None
+        return moved
+
     def _put_down(self) -> SkillResult:
         """D: put every key lifted from the robot's tile back on its pedestal."""
         room = self._perceived_room()
@@ -300,7 +321,9 @@ class KeyedRoomsStage:
         here = [k for k in here if self.world.keys[k][1].tile == tile]
         if not here:
             return SkillResult(SkillStatus.REFUSED, "no key lifted from this tile held", 0.0, 0)
-        total = SkillResult(SkillStatus.DONE, "", 0.0, 0)
+        total = self._recentre(self._tile_keys_seen())
+        if not total.done:
+            return total
         for index in reversed(here):  # the last picked first: it lies on top of a pile
             colour = self._held_colours[self._held.index(index)]
             result = self.hands.put_back(colour, *self._stood[index])

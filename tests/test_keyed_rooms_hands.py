@@ -185,17 +185,19 @@ def test_a_lift_beyond_the_arms_reach_is_refused_without_moving() -> None:
 
 
 @pytest.mark.parametrize("shift", [(-0.046, 0.0), (0.0, 0.046)])
-def test_a_robot_drifted_off_its_tile_centre_still_picks_its_key_from_the_ready_posture(
+def test_a_robot_drifted_off_its_tile_centre_re_centres_from_its_keys_picks_and_puts_back(
     shift: tuple[float, float],
 ) -> None:
     env = PhysicalEnv(KeyedRoomsStage())
     env.reset(KeyedRooms.from_json(ROOM))  # facing east, the red key's pedestal ahead right
     scene = env.stage.scene
     address = scene.model.joint("deictic_robot/").qposadr[0]
+    centre = scene.data.qpos[address : address + 2].copy()
     scene.data.qpos[address : address + 2] += shift  # the drift: odometry believes the centre
     mujoco.mj_forward(scene.model, scene.data)
-    result = env.stage.act("P")
-    assert result.done, result.reason
+    assert env.act("P").changed  # cross-checked: the red key held, by the bin's reader
     key = _in_base(env, "key_1")
     assert abs(key[0] - BIN_CENTRE[0]) < BIN_HALF[0] and abs(key[1]) < BIN_HALF[1]
+    assert np.hypot(*(scene.data.qpos[address : address + 2] - centre)) < 0.01  # re-centred
+    assert env.act("D").changed  # cross-checked: back on its pedestal, seen there
     env.close()
