@@ -56,6 +56,7 @@ class CellView:
         lid: That box's lid as seen (the highest lid over it), or ``None``.
         outgoing_boxes: The box seen at each outgoing position 0 (in
             :attr:`CellLook.outgoing`'s order), or ``None`` where none is seen.
+        outgoing_lids: The lid seen over each of those boxes (the highest), or ``None``.
     """
 
     box_at_inspection: bool
@@ -65,6 +66,7 @@ class CellView:
     inspection_box: SeenObject | None
     lid: SeenObject | None
     outgoing_boxes: tuple[SeenObject | None, ...] = ()
+    outgoing_lids: tuple[SeenObject | None, ...] = ()
 
     @property
     def lid_top(self) -> float | None:
@@ -92,14 +94,21 @@ def read_cell(objects: Sequence[SeenObject], look: CellLook) -> CellView:
         next((b for b in boxes if _near(b, place, look.match_radius)), None)
         for place in look.outgoing
     )
-    lid, contents = None, None
+    lid, contents = _lid_over(objects, box), None
     if box is not None:
-        lids = [item for item in objects if item.name == "lid" and box.covers(item.position)]
-        lid = max(lids, key=lambda item: item.top) if lids else None
         inside = [
             item.name for item in objects if item.name in CONTENTS and box.covers(item.position)
         ]
         contents = inside[0] if len(inside) == 1 else None
     lid_open = box is not None and (lid is None or lid.top >= look.closed_top + look.open_rise)
     at_outgoing = any(b is not None for b in outgoing)
-    return CellView(box is not None, at_outgoing, lid_open, contents, box, lid, outgoing)
+    lids = tuple(_lid_over(objects, seen) for seen in outgoing)
+    return CellView(box is not None, at_outgoing, lid_open, contents, box, lid, outgoing, lids)
+
+
+def _lid_over(objects: Sequence[SeenObject], box: SeenObject | None) -> SeenObject | None:
+    """The highest lid seen over ``box``, or ``None`` (also when there is no box)."""
+    if box is None:
+        return None
+    lids = [item for item in objects if item.name == "lid" and box.covers(item.position)]
+    return max(lids, key=lambda item: item.top) if lids else None

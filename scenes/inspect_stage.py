@@ -294,12 +294,19 @@ class InspectStage:
         return carry_box(self.scene.arms, start, slot(belt, 0)).result
 
     def _return(self, view: CellView, belt: str) -> SkillResult:
+        """Carry the box at ``belt``'s position 0 back to the inspection position: where the
+        box stands along the belt from its seen faces (its front face, square to the
+        camera, fixes it to a millimetre), across the belt from its closed lid (whose top
+        face the camera sees whole: the box's side faces, seen edge-on, put it up to 1 cm
+        off with noisy images, beyond the right hand's reach at the OK belt)."""
         box = view.outgoing_boxes[BELTS.index(belt)]
         if box is None:
             return refused_for(Refusal.NO_OUTGOING_BOX)
         if view.box_at_inspection:
             return refused_for(Refusal.INSPECTION_BUSY)
-        start = np.array([*box.position[:2], slot(belt, 0)[2]])
+        lid = view.outgoing_lids[BELTS.index(belt)]
+        across = box.position[1] if lid is None else lid.position[1]
+        start = np.array([box.position[0], across, slot(belt, 0)[2]])
         target = slot("in", 0) - np.array([RETURN_SETBACK, 0.0, 0.0])
         return carry_box(self.scene.arms, start, target).result
 

@@ -51,3 +51,12 @@ def test_a_box_with_no_lid_seen_over_it_reads_open():
     view = read_cell(objects, LOOK)
     assert view.features == (False, False, True, "ok")
     assert view.lid_top is None
+
+
+def test_each_outgoing_box_comes_with_the_lid_seen_over_it():
+    objects = [seen("box", 0.43, 0.17, 0.48), seen("lid", 0.40, 0.162, 0.49)]
+    objects.append(seen("box", 0.42, -0.16, 0.48))  # a lid not seen over this one
+    view = read_cell(objects, LOOK)
+    ok_lid, nok_lid = view.outgoing_lids
+    assert ok_lid is not None and ok_lid.position[1] == 0.162
+    assert nok_lid is None
