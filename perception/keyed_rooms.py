@@ -240,8 +240,10 @@ class KeyedRoomsPerception:
         data: mujoco.MjData,
         colour: str,
         region: tuple[tuple[float, float], tuple[float, float]],
+        near: tuple[float, float] | None = None,
     ) -> BinKey | None:
-        """Return the highest key of ``colour`` the bin camera sees, or ``None``.
+        """Return the key of ``colour`` the bin camera sees nearest ``near``, or the highest
+        one without ``near``; ``None`` if it sees none.
 
         The camera looks straight down, so a key shows its top face: each connected patch
         of the paint's pixels is one key's top, back-projected at the patch's median depth
@@ -253,6 +255,8 @@ class KeyedRoomsPerception:
             colour: The key's paint.
             region: ``((x_low, x_high), (y_low, y_high))`` of the bin's inside, base frame,
                 metres (painted points elsewhere, the robot's own, do not count).
+            near: ``(x, y)`` base frame, metres: where the wanted key was set down (two
+                keys of one colour tell apart by where they lie).
         """
         views = self.bin_view
         camera = views.cameras[0]
@@ -271,7 +275,10 @@ class KeyedRoomsPerception:
         tops = [top for top in tops if len(top) >= MIN_TOP_POINTS]
         if not tops:
             return None
-        top = max(tops, key=lambda points: points[0, 2])
+        if near is None:
+            top = max(tops, key=lambda points: points[0, 2])
+        else:
+            top = min(tops, key=lambda points: float(np.hypot(*(points[:, :2].mean(0) - near))))
         (x, y), _, angle = cv2.minAreaRect(top[:, :2].astype(np.float32))
         return BinKey((float(x), float(y), float(top[0, 2])), math.radians(angle))
 

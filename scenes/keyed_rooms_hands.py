@@ -6,21 +6,24 @@ pedestal stands front-left or front-right, on that half's side; a one-hand top-d
 the pedestal (GraspAssist), the key carried over the bin's side wall, lowered onto that
 half's lowest pocket and let go just above it (so it lies square to the bin where the hand
 put it), the arms back to their tucked posture and the turns undone. ``put_back``: the bin
-camera locates the key of the colour in the bin; the same turns bring the pedestal to the
-side of the half the key lies in; the hand above it (a joint move), a grasp, a lift clear of
-the bin's walls, out over the side wall, a put on the pedestal, the arms tucked, the turns
-undone. Each hand works only in its own half of the bin.
+camera locates the key of its colour in the bin (of two such keys, the one lying where the
+hand set it down); the same turns bring the pedestal to the side of the half the key lies
+in; the hand above it (a joint move), a grasp, a lift clear of the bin's walls, the hand's
+RFID reader checking the key's tag, out over the side wall, a put on the pedestal, the arms
+tucked, the turns undone. Each hand works only in its own half of the bin.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
 
 import mujoco
 import numpy as np
 
 from perception.keyed_rooms import KeyedRoomsPerception
+from perception.rfid import RfidReader
 from scenes.keyed_rooms_keys import KEY_HALF, KEY_SPOT, PEDESTAL_HALF
 from scenes.keyed_rooms_robot import BIN_CENTRE, BIN_HALF, BIN_WALL, pocket_centres
 from skills.arm.arms import Arms
@@ -73,6 +76,25 @@ Step = Callable[[], SkillResult]
 """One step of a compound skill."""
 
 
+@dataclass(frozen=True)
+class BinnedKey:
+    """What the robot knows of a key it put into its bin.
+
+    Attributes:
+        colour: The key's paint, as the cameras saw it.
+        tag: The value of the key's RFID tag (``<colour>_<index>``).
+        stood: Where it stood when picked: levelled ``(east, north)`` from its tile's
+            centre, metres.
+        pocket: Where the hand set it down: ``(x, y)`` in the base frame, metres, or
+            ``None`` if unknown (then the highest key of its colour is taken).
+    """
+
+    colour: str
+    tag: str
+    stood: tuple[float, float]
+    pocket: tuple[float, float] | None = None
+
+
 class KeyHands:
     """The arms, base and cameras of the robot handling keys.
 
@@ -83,6 +105,11 @@ class KeyHands:
         data: The simulation state.
         tucked: The arms' tucked posture (14,), radians.
         ready: The nominal posture (14,) IK retries from, radians.
+        tag_readers: Each hand's RFID reader of key tags, by side.
+
+    Attributes:
+        dropped_at: Where the last key picked was set down in the bin: ``(x, y)`` in the
+            base frame, metres; ``None`` before the first.
     """
 
     def __init__(
@@ -93,9 +120,11 @@ class KeyHands:
         data: mujoco.MjData,
         tucked: np.ndarray,
         ready: np.ndarray,
+        tag_readers: Mapping[str, RfidReader],
     ) -> None:
         self.arms, self.base, self.perception, self.data = arms, base, perception, data
-        self.tucked, self.ready = tucked, ready
+        self.tucked, self.ready, self.tag_readers = tucked, ready, tag_readers
+        self.dropped_at: tuple[float, float] | None = None
 
     def pick(self, east: float, north: float) -> SkillResult:
         """Turn so the key at (east, north) (levelled, metres) is in front on the side of the
@@ -166,6 +195,7 @@ class KeyHands:
         total = drop_into(self.arms, side, np.array([x, y, centre])).result
         if not total.done:
             return total
+        self.dropped_at = (x, y)
         return then(total, self._lift(side, ACROSS_HEIGHT - centre, holding=False))
 
     def _hand_to(self, side: str, target: HandTarget) -> SkillResult:
@@ -222,19 +252,19 @@ class KeyHands:
                 return total
         return total
 
-    def put_back(self, colour: str, east: float, north: float) -> SkillResult:
-        """Take the key of ``colour`` out of the bin and put it on the pedestal at (east,
-        north) (levelled, metres), turning first if the pedestal stands behind."""
+    def put_back(self, key: BinnedKey) -> SkillResult:
+        """Take ``key`` out of the bin and put it on the pedestal it stood on, turning first
+        if the pedestal stands behind."""
 
-        seen = self.perception.bin_key(self.data, colour, BIN_REGION)
+        seen = self.perception.bin_key(self.data, key.colour, BIN_REGION, key.pocket)
         if seen is None:
-            return SkillResult(SkillStatus.FAILED, f"no {colour} key seen in the bin", 0.0, 0)
+            return SkillResult(SkillStatus.FAILED, f"no {key.colour} key seen in the bin", 0.0, 0)
         sign = 1.0 if seen.top[1] > BIN_CENTRE[1] else -1.0
 
         def steps(side: str, sign: float, x: float, y: float) -> list[Step]:
             height = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]
             return [
-                lambda: self._grasp_from_bin(side, colour),
+                lambda: self._grasp_from_bin(side, key),
                 lambda: self._beside_bin(side, sign),
                 lambda: (
                     put(
@@ -243,10 +273,10 @@ class KeyHands:
                 ),
             ]
 
-        return self._at_pedestal(east, north, sign, steps)
+        return self._at_pedestal(*key.stood, sign, steps)
 
-    def _grasp_from_bin(self, side: str, colour: str) -> SkillResult:
-        """Take the key of ``colour`` out of the bin; after a grasp that closed on nothing
+    def _grasp_from_bin(self, side: str, key: BinnedKey) -> SkillResult:
+        """Take ``key`` out of the bin; after a grasp that closed on nothing
         (the key sat on another, or the fingers pushed it), tuck the arms so the bin camera
         sees the bin again, and try once more."""
         total = SkillResult(SkillStatus.DONE, "", 0.0, 0)
@@ -255,19 +285,19 @@ class KeyHands:
                 total = then(total, park(self.arms, posture=self.tucked).result)
                 if not total.done:
                     return total
-            total = then(total, self._grasp_in_bin(side, colour))
+            total = then(total, self._grasp_in_bin(side, key))
             if ArmFailure.NOTHING_GRASPED.value not in total.reason:
                 return total
         return total
 
-    def _grasp_in_bin(self, side: str, colour: str) -> SkillResult:
-        """Find the key of ``colour`` with the bin camera; bring ``side``'s hand above it
-        (a joint move solved from the nominal posture: the tucked hand is too high for a
-        straight transfer), grasp it and lift it to :data:`ACROSS_HEIGHT`, clear of the
-        walls."""
-        seen = self.perception.bin_key(self.data, colour, BIN_REGION)
+    def _grasp_in_bin(self, side: str, key: BinnedKey) -> SkillResult:
+        """Find ``key`` with the bin camera; bring ``side``'s hand above it (a joint move
+        solved from the nominal posture: the tucked hand is too high for a straight
+        transfer), grasp it, lift it to :data:`ACROSS_HEIGHT`, clear of the walls, and read
+        its tag: another key's fails."""
+        seen = self.perception.bin_key(self.data, key.colour, BIN_REGION, key.pocket)
         if seen is None:
-            return SkillResult(SkillStatus.FAILED, f"no {colour} key seen in the bin", 0.0, 0)
+            return SkillResult(SkillStatus.FAILED, f"no {key.colour} key seen in the bin", 0.0, 0)
         centre = np.array(seen.top) - np.array([0.0, 0.0, KEY_HALF[2]])
         # close across the bin (along y): the wrist's natural direction, clear of the walls
         yaw = min(
@@ -284,7 +314,14 @@ class KeyHands:
         )
         if not caught.done:
             return caught
-        return then(caught, self._lift(side, ACROSS_HEIGHT - self._hand_height(side)))
+        lifted = then(caught, self._lift(side, ACROSS_HEIGHT - self._hand_height(side)))
+        if not lifted.done:
+            return lifted
+        read = self.tag_readers[side].read(self.data)
+        if read != key.tag:
+            wrong = f"the hand's reader reads key {read}, not {key.tag}"
+            return SkillResult(SkillStatus.FAILED, wrong, lifted.sim_seconds, lifted.steps)
+        return lifted
 
 
 def quarter_turns(x: float, y: float, sign: float) -> str:

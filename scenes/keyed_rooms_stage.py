@@ -29,7 +29,7 @@ import mujoco
 import numpy as np
 
 from perception.keyed_rooms import KeyedRoomsPerception, Look, Seen, door_from_plates
-from perception.rfid import AreaReader
+from perception.rfid import AreaReader, RfidReader
 from robot_model import TILE_SIZE
 from robot_model.home import ROBOT_PREFIX
 from robot_model.specs import (
@@ -41,7 +41,7 @@ from robot_model.specs import (
 from scenes.errors import SceneError
 from scenes.keyed_rooms import CompiledScene, compile_scene
 from scenes.keyed_rooms_doors import DoorLocks
-from scenes.keyed_rooms_hands import KeyHands, then
+from scenes.keyed_rooms_hands import BinnedKey, KeyHands, then
 from scenes.keyed_rooms_keys import KEY_TAG_PREFIX, pedestal_spot
 from scenes.keyed_rooms_layout import OUTSIDE_TAG, TAG_PREFIX
 from scenes.keyed_rooms_paint import PAINT_HUES
@@ -86,6 +86,8 @@ BIN_IMAGE_SIZE = (160, 120)
 across)."""
 READY_HAND = (0.36, 0.36, 0.3)
 """Hand position (base frame, y mirrored) of the nominal posture IK retries from, metres."""
+HAND_TAG_RANGE = 0.05
+"""Read range of a hand's RFID reader: only the tag of the key in the hand, metres."""
 
 
 class Pause:
@@ -130,13 +132,12 @@ class KeyedRoomsStage:
         self._base: MobileBase | None = None
         self.hands: KeyHands | None = None
         self._ready: np.ndarray | None = None
-        self._held: list[int] = []
-        self._held_colours: list[str] = []
-        self._stood: dict[int, tuple[float, float]] = {}
-        """Where each held key stood when picked: levelled ``(east, north)`` from the
-        centre of its tile, metres (the pedestal of the corner where the cameras saw it:
-        a key put back where it was seen from a robot a little off its tile's centre
-        could miss the pedestal's 6 cm top)."""
+        self._tag_readers: dict[str, RfidReader] = {}
+        self._held: dict[int, BinnedKey] = {}
+        """The robot's record of each key it holds, by index, in the order picked: where
+        it stood is the pedestal of the corner where the cameras saw it (a key put back
+        where it was seen from a robot a little off its tile's centre could miss the
+        pedestal's 6 cm top)."""
         self._focus: int | None = None
         self._room = 0
         self._look: Look | None = None
@@ -166,6 +167,11 @@ class KeyedRoomsStage:
             self.bin_reader = AreaReader(
                 self.scene.model, ROBOT_PREFIX + BIN_READER, inside, END_WALL_HEIGHT, KEY_TAG_PREFIX
             )
+            model = self.scene.model
+            self._tag_readers = {
+                side: RfidReader(model, _hand_reader(side), HAND_TAG_RANGE, KEY_TAG_PREFIX)
+                for side in SIDES
+            }
             self._ready = None
         self.world = world
         x, y, heading = world.start_pose
@@ -206,9 +212,10 @@ class KeyedRoomsStage:
             }
             self._ready = arms.kinematics.solve(targets, seed)
         arms.nominal_posture = self._ready
-        self.hands = KeyHands(arms, self._base, self.perception, scene.data, tucked, self._ready)
-        self._held, self._held_colours, self._room = [], [], room
-        self._stood = {}
+        self.hands = KeyHands(
+            arms, self._base, self.perception, scene.data, tucked, self._ready, self._tag_readers
+        )
+        self._held, self._room = {}, room
         self._look = None
         floor = self._floor_keys()
         self._focus = floor[0] if floor else None
@@ -290,9 +297,9 @@ class KeyedRoomsStage:
             total = then(total, result)
             if not result.done:
                 return total
-            self._held.append(index)
-            self._held_colours.append(seen.colour)
-            self._stood[index] = pedestal_spot(seen.east, seen.north)
+            tag = f"{seen.colour}_{index}"
+            stood = pedestal_spot(seen.east, seen.north)
+            self._held[index] = BinnedKey(seen.colour, tag, stood, self.hands.dropped_at)
         self._look = None
         if self._focus in {index for index, _ in here}:
             self._focus = self._next_floor_key(self._focus)
@@ -325,14 +332,11 @@ class KeyedRoomsStage:
         if not total.done:
             return total
         for index in reversed(here):  # the last picked first: it lies on top of a pile
-            colour = self._held_colours[self._held.index(index)]
-            result = self.hands.put_back(colour, *self._stood[index])
+            result = self.hands.put_back(self._held[index])
             total = then(total, result)
             if not result.done:
                 return total
-            self._held_colours.pop(self._held.index(index))
-            self._held.remove(index)
-            del self._stood[index]
+            del self._held[index]
         self._look = None
         if self._focus is None:
             self._focus = here[0]
@@ -497,3 +501,8 @@ def _offset(seen: Any) -> tuple[int, int]:
     """A seen key's tile, as a whole-tile vector from the robot's tile."""
     east, south = seen.tile_offset(TILE_SIZE)
     return (round(east), round(south))
+
+
+def _hand_reader(side: str) -> str:
+    """Name of the RFID reader site in ``side``'s hand."""
+    return f"{ROBOT_PREFIX}{side}_hand_rfid_reader"

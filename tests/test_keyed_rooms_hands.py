@@ -10,7 +10,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from scenes.keyed_rooms_hands import quarter_turns, then
+from scenes.keyed_rooms_hands import BinnedKey, quarter_turns, then
 from scenes.keyed_rooms_keys import KEY_HALF, PEDESTAL_HALF
 from scenes.keyed_rooms_robot import (
     BIN_CENTRE,
@@ -38,6 +38,12 @@ THREE_KEYS = {
     "start": [2, 2, "N"],
 }
 """Three keys on the start tile (its SE, SW and NW corners): two behind the robot."""
+
+TWO_REDS = {
+    "rooms": [{**ROOM["rooms"][0], "keys": [[2, 2, "blue"], [3, 1, "red"], [2, 2, "red"]]}],
+    "start": ROOM["start"],
+}
+"""The room of ``ROOM`` with a second red key (2) in the middle tile."""
 
 
 def _in_base(env: PhysicalEnv, body: str) -> np.ndarray:
@@ -98,12 +104,36 @@ def test_a_key_piled_in_the_left_half_goes_back_to_a_pedestal_on_the_right_by_th
     env.reset(KeyedRooms.from_json(ROOM))  # facing east, the red key's pedestal ahead right
     _into_bin(env, {0: [0, 1]})  # the red key on the blue one, in the left rear pocket
     stage = env.stage
-    result = stage.hands.put_back("red", 0.36, -0.36)  # the robot turns right, then back
+    result = stage.hands.put_back(BinnedKey("red", "red_1", (0.36, -0.36)))  # turns right, back
     assert result.done, result.reason
     on_pedestal = 2 * PEDESTAL_HALF[2] + KEY_HALF[2]
     assert abs(_in_base(env, "key_1")[2] - on_pedestal) < 0.003
     assert np.allclose(_in_base(env, "key_1")[:2], (0.36, -0.36), atol=0.01)
     assert stage.perception.heading(stage.scene.data) == 2
+    env.close()
+
+
+def _spot(pocket: int) -> tuple[float, float]:
+    """Where ``_into_bin`` lays the keys of ``pocket``: ``(x, y)`` in the base frame, metres."""
+    x, y = BIN_SPOTS[pocket % 2]
+    return (BIN_CENTRE[0] + x, y if pocket < 2 else -y)
+
+
+@pytest.mark.parametrize(
+    ("wanted", "pocket", "done"), [("red_1", 2, True), ("red_2", 2, False), ("red_2", 0, True)]
+)
+def test_of_two_keys_of_one_colour_the_hand_takes_the_one_where_it_was_set_down_and_reads_it(
+    wanted: str, pocket: int, done: bool
+) -> None:
+    env = PhysicalEnv(KeyedRoomsStage())
+    env.reset(KeyedRooms.from_json(TWO_REDS))  # facing east, key 1's pedestal ahead right
+    _into_bin(env, {0: [0, 2], 2: [1]})  # red key 2 on the blue one, red key 1 lower
+    result = env.stage.hands.put_back(BinnedKey("red", wanted, (0.36, -0.36), _spot(pocket)))
+    taken = "key_1" if pocket == 2 else "key_2"
+    on_pedestal = np.allclose(_in_base(env, taken)[:2], (0.36, -0.36), atol=0.01)
+    assert result.done is done and on_pedestal is done, result.reason
+    if not done:  # the hand lifted key 1 and read its tag
+        assert "reads key red_1, not red_2" in result.reason
     env.close()
 
 
@@ -134,7 +164,7 @@ def test_a_key_goes_onto_the_lower_half_of_a_full_bin_and_the_piles_stay_in_the_
 def test_putting_back_a_key_the_bin_camera_does_not_see_fails_before_moving() -> None:
     stage = KeyedRoomsStage()
     stage.reset(KeyedRooms.from_json(ROOM))  # facing east, the red key's pedestal ahead right
-    result = stage.hands.put_back("red", 0.36, -0.36)
+    result = stage.hands.put_back(BinnedKey("red", "red_1", (0.36, -0.36)))
     assert result.status is SkillStatus.FAILED and "no red key seen in the bin" in result.reason
     assert result.steps == 0
     stage.close()
