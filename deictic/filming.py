@@ -57,6 +57,13 @@ def labels(policy: Policy, instance: World[Any]) -> list[list[str]]:
     return lines
 
 
+def film_key(world: str) -> str:
+    """The name of a film of ``world``: the key of its sensor noise's seed
+    (:func:`deictic.jobs.noise_generator`), so ``deictic render`` and ``deictic reproduce``
+    draw the same noise."""
+    return f"film {world}"
+
+
 def film(
     policy: Policy,
     instance: World[Any],

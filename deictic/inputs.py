@@ -58,6 +58,31 @@ def check_arguments(args: argparse.Namespace) -> None:
             raise UsageError(f"{shown} {str(value)!r} is empty")
 
 
+#: The values of ``--noise``.
+NOISE_CHOICES = ("on", "off")
+
+
+def add_noise_argument(parser: argparse.ArgumentParser) -> None:
+    """Add ``--noise on|off``: the robot's sensor noise on ``--backend mujoco`` (on by
+    default, drawn from a generator seeded by ``--seed``; off: ideal sensors)."""
+    parser.add_argument(
+        "--noise",
+        default="on",
+        help="--backend mujoco: sensor noise, on (default, seeded by --seed) or off (ideal)",
+    )
+
+
+def noise_on(args: argparse.Namespace) -> bool:
+    """Whether ``--noise`` turns the sensor noise on.
+
+    Raises:
+        UsageError: For a value other than :data:`NOISE_CHOICES`.
+    """
+    if args.noise not in NOISE_CHOICES:
+        raise UsageError(f"--noise {args.noise!r} is unknown; valid: {', '.join(NOISE_CHOICES)}")
+    return args.noise == "on"
+
+
 def add_force_argument(parser: argparse.ArgumentParser) -> None:
     """Add ``--force``: replace a previous run's files in ``--out`` (else refused)."""
     parser.add_argument(

@@ -30,6 +30,12 @@ def job_seed(seed: int, key: str) -> np.random.SeedSequence:
     return np.random.SeedSequence([seed, zlib.crc32(key.encode())])
 
 
+def noise_generator(noise: bool, seed: int, key: str) -> np.random.Generator | None:
+    """Return the sensor-noise generator of the physics job named ``key`` in the run
+    seeded ``seed``, or ``None`` (ideal sensors) when ``noise`` is off."""
+    return np.random.default_rng(job_seed(seed, key)) if noise else None
+
+
 @dataclass
 class LearnedRun:
     """One learning job's outcome.
@@ -62,8 +68,10 @@ class LearnedRun:
         }
 
 
-def _env(backend: str, world: str, noise: bool, seed: np.random.SeedSequence) -> Env:
-    return make_env(backend, world, noise=np.random.default_rng(seed) if noise else None)
+def learn_key(world: str, variant: str, algo: str) -> str:
+    """The name of the job that learns ``world``/``variant`` with ``algo`` (its noise's
+    seed: ``deictic learn`` and ``deictic reproduce`` draw the same noise)."""
+    return f"learn {world} {variant} {algo}"
 
 
 def learn_job(
@@ -85,7 +93,7 @@ def learn_job(
         seed: The run's seed (the noise generator's).
     """
     began = time.perf_counter()
-    env = _env(backend, world, noise, job_seed(seed, f"learn {world} {variant} {algo}"))
+    env = make_env(backend, world, noise_generator(noise, seed, learn_key(world, variant, algo)))
     result, error = None, None
     try:
         result = learn(get_world(world), variant, LearnOptions(algo=algo), env=env)
@@ -133,7 +141,7 @@ def evaluate_job(
         key: The chunk's name; with ``seed`` it seeds the noise.
     """
     began = time.perf_counter()
-    env = _env(backend, policy.world, noise, job_seed(seed, f"evaluate {key}"))
+    env = make_env(backend, policy.world, noise_generator(noise, seed, f"evaluate {key}"))
     try:
         reports = [evaluate_stopping(policy, instance, env) for instance in instances]
     finally:

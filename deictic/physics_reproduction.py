@@ -18,8 +18,15 @@ from typing import Any
 
 import numpy as np
 
-from deictic.filming import film
-from deictic.jobs import LearnedRun, evaluate_job, job_seed, learn_job, merge_reports
+from deictic.filming import film, film_key
+from deictic.jobs import (
+    LearnedRun,
+    evaluate_job,
+    job_seed,
+    learn_job,
+    merge_reports,
+    noise_generator,
+)
 from deictic.outputs import OutputSet
 from deictic.runner import Job, run_jobs
 from learner.held_out_sets import held_out
@@ -213,7 +220,7 @@ def film_job(policy: Policy, instance: World, out: Path, noise: bool, seed: int)
     """Film ``policy`` on ``instance`` into ``out`` (through a temporary file beside it,
     renamed into place when the film is complete; a film of an earlier run is replaced);
     return what was filmed."""
-    rng = np.random.default_rng(job_seed(seed, f"film {policy.world}")) if noise else None
+    rng = noise_generator(noise, seed, film_key(policy.world))
     with OutputSet.single_file(out, force=True) as outputs:
         run, frames = film(policy, instance, outputs.temporary(out.name), (320, 240), noise=rng)
         outputs.commit()

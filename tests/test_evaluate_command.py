@@ -5,11 +5,13 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from deictic.cli import main
 from deictic.commands import evaluate as evaluate_command
 from deictic.commands import learn as learn_command
+from deictic.jobs import job_seed
 from scenes.errors import PerceptionMismatchError
 from worlds.env import StepResult, SymbolicEnv
 
@@ -72,7 +74,7 @@ class StoppingEnv(SymbolicEnv):
 def test_a_run_the_robot_stops_is_a_failure_naming_why_and_the_next_runs_go_on(
     capsys, monkeypatch
 ) -> None:
-    monkeypatch.setattr(evaluate_command, "make_env", lambda backend, world: StoppingEnv())
+    monkeypatch.setattr(evaluate_command, "make_env", lambda backend, world, noise: StoppingEnv())
     status, report = evaluate(capsys, "--random", "3", "--size", "3:7")
     assert status == 1 and report["instances"] == 3 and report["solved"] == 2
     assert "RobotTile perceived (1, 0)" in report["failures"][0]["reason"]
@@ -81,9 +83,40 @@ def test_a_run_the_robot_stops_is_a_failure_naming_why_and_the_next_runs_go_on(
 def test_a_learning_run_the_robot_stops_ends_in_one_line_with_exit_status_1(
     capsys, monkeypatch, tmp_path: Path
 ) -> None:
-    monkeypatch.setattr(learn_command, "make_env", lambda backend, world: StoppingEnv())
+    monkeypatch.setattr(learn_command, "make_env", lambda backend, world, noise: StoppingEnv())
     status = main(["learn", "two_rooms", "--out", str(tmp_path / "run")])
     error = capsys.readouterr().err.rsplit("\r", 1)[-1]  # after the progress bar
     assert status == 1 and error.count("\n") == 1
     assert error.startswith("deictic: error: the robot stopped: after F: RobotTile perceived")
     assert not (tmp_path / "run").exists()
+
+
+@pytest.mark.parametrize(
+    ("argv", "key"),
+    [
+        (("evaluate", "two_rooms", "--policy", "reference", "--random", "1"), "evaluate two_rooms"),
+        (
+            ("learn", "two_rooms", "--algo", "memory", "--out", "{tmp}"),
+            "learn two_rooms default memory",
+        ),
+    ],
+)
+def test_the_sensor_noise_is_on_unless_turned_off_and_seeded_as_in_reproduce(
+    monkeypatch, tmp_path: Path, argv: tuple[str, ...], key: str
+) -> None:
+    generators: list[np.random.Generator | None] = []
+
+    def symbolic(backend: str, world: str, noise: np.random.Generator | None) -> SymbolicEnv:
+        generators.append(noise)
+        return SymbolicEnv()
+
+    command = evaluate_command if argv[0] == "evaluate" else learn_command
+    monkeypatch.setattr(command, "make_env", symbolic)
+    for run, noise in enumerate(("on", "off")):
+        out = str(tmp_path / f"run{run}")
+        assert (
+            main([*(arg.replace("{tmp}", out) for arg in argv), "--seed", "3", "--noise", noise])
+            == 0
+        )
+    same = np.random.default_rng(job_seed(3, key))
+    assert generators[0].integers(2**32) == same.integers(2**32) and generators[1] is None

@@ -1,8 +1,9 @@
 """``deictic evaluate``: run a policy on held-out instances.
 
 ``--backend mujoco`` runs it on the robot (each action by its skills, each descriptor
-perceived, checked against the symbolic model); the report then adds the simulated
-seconds, the wall-clock seconds and the wall-clock seconds per physical action.
+perceived, checked against the symbolic model), with sensor noise seeded by ``--seed``
+(``--noise off``: ideal sensors); the report then adds the simulated seconds, the
+wall-clock seconds and the wall-clock seconds per physical action.
 """
 
 from __future__ import annotations
@@ -19,14 +20,16 @@ from tqdm import tqdm
 
 from deictic.backends import BACKENDS, make_env
 from deictic.inputs import (
+    add_noise_argument,
     add_world_argument,
     load_policy,
+    noise_on,
     parse_range,
     print_json,
     world_class,
 )
 from deictic.interrupt_options import add_interrupt_arguments, interrupting_env
-from deictic.jobs import evaluate_stopping, merge_reports
+from deictic.jobs import evaluate_stopping, merge_reports, noise_generator
 from learner.errors import UsageError
 from learner.evaluate import random_instances, read_instances
 from learner.imitate import read_learned_descriptor
@@ -46,6 +49,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     parser.add_argument("--colours", type=int, help="box colours for green_box (default 5)")
     parser.add_argument("--backend", default="symbolic", help=f"one of {', '.join(BACKENDS)}")
+    add_noise_argument(parser)
     parser.add_argument("--json", action="store_true", help="print a JSON object")
     add_interrupt_arguments(parser)
 
@@ -53,6 +57,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     """Evaluate and print the report."""
     cls = world_class(args)
+    noise = noise_generator(noise_on(args), args.seed, f"evaluate {cls.name}")
     options: dict[str, Any] = {}
     if args.colours is not None:
         if "colours" not in inspect.signature(cls.random).parameters:
@@ -77,7 +82,7 @@ def run(args: argparse.Namespace) -> int:
     if learned is not None:  # a policy learned by imitation carries its descriptor
         first, instances = learned.wrap(first), [learned.wrap(i) for i in instances]
     policy = load_policy(args.policy, first)
-    env = make_env(args.backend, cls.name)
+    env = make_env(args.backend, cls.name, noise)
     started = time.perf_counter()
     try:
         interrupting = interrupting_env(args, policy, first, env)

@@ -3,7 +3,8 @@
 Writes ``DIR/policy.json``, ``DIR/policy.md`` (the seed's table layout) and
 ``DIR/stats.json``; progress goes to stderr. ``--backend mujoco`` learns on the physics
 backend: every action performed by the robot in the world's MuJoCo scene, every
-descriptor perceived (:mod:`deictic.backends`).
+descriptor perceived (:mod:`deictic.backends`), with sensor noise seeded by ``--seed`` as
+in ``deictic reproduce`` (``--noise off``: ideal sensors).
 """
 
 from __future__ import annotations
@@ -17,7 +18,14 @@ from tqdm import tqdm
 from deictic.backends import BACKENDS, make_env
 from deictic.baseline_runs import OUTPUTS as BASELINE_OUTPUTS
 from deictic.baseline_runs import run_baseline
-from deictic.inputs import add_force_argument, add_world_argument, world_class
+from deictic.inputs import (
+    add_force_argument,
+    add_noise_argument,
+    add_world_argument,
+    noise_on,
+    world_class,
+)
+from deictic.jobs import learn_key, noise_generator
 from deictic.outputs import OutputSet, json_text
 from learner.baselines import BASELINES
 from learner.baselines.protocol import Budget
@@ -79,9 +87,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--seed",
         type=int,
         default=0,
-        help="random seed (accepted for uniformity; the learner draws no random numbers)",
+        help="random seed: of the sensor noise on --backend mujoco (the learner draws none)",
     )
     parser.add_argument("--backend", default="symbolic", help=f"one of {', '.join(BACKENDS)}")
+    add_noise_argument(parser)
     parser.add_argument("--max-subpolicies", type=int, default=LearnOptions.max_subpolicies)
     parser.add_argument(
         "--candidate-order",
@@ -170,8 +179,10 @@ def run(args: argparse.Namespace) -> int:
         )
     cls = world_class(args)
     options = options_from(args)
+    variant = cls.check_variant(args.variant)
+    noise = noise_generator(noise_on(args), args.seed, learn_key(cls.name, variant, options.algo))
     with OutputSet(args.out, OUTPUTS, force=args.force) as outputs:
-        env = make_env(args.backend, cls.name)
+        env = make_env(args.backend, cls.name, noise)
         with tqdm(desc=f"learn {cls.name} ({options.algo})", file=sys.stderr, leave=False) as bar:
 
             def progress(index: int, total: int, size: int) -> None:

@@ -2,9 +2,10 @@
 
 * ``deictic render robot --out robot.png`` draws the robot from four views;
 * ``deictic render robot --skill write --out write.mp4`` films one arm skill (H.264);
-* ``deictic render WORLD --policy P --out run.mp4 [--seed S] [--size N] [--instance F]``
-  films the robot performing a policy on the MuJoCo backend in a random (or given)
-  instance (:mod:`deictic.filming`).
+* ``deictic render WORLD --policy P --out run.mp4 [--seed S] [--size N] [--instance F]
+  [--noise on|off]`` films the robot performing a policy on the MuJoCo backend in a random
+  (or given) instance (:mod:`deictic.filming`), its sensors noisy (seeded by ``--seed``)
+  unless ``--noise off``.
 """
 
 from __future__ import annotations
@@ -17,8 +18,9 @@ from typing import Any
 import numpy as np
 
 from deictic.backends import require_scene, use_offscreen_gl
-from deictic.filming import film
-from deictic.inputs import add_force_argument, load_policy
+from deictic.filming import film, film_key
+from deictic.inputs import add_force_argument, add_noise_argument, load_policy, noise_on
+from deictic.jobs import noise_generator
 from deictic.outputs import OutputSet
 from learner.errors import UsageError
 from learner.evaluate import read_instances
@@ -50,7 +52,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--height", type=int, default=480, help="height (of one view), pixels")
     parser.add_argument("--variant", help="WORLD: its action-set variant (default: its first)")
     parser.add_argument("--policy", help="WORLD: 'reference' or a policy.json file")
-    parser.add_argument("--seed", type=int, default=0, help="WORLD: seed of the random instance")
+    parser.add_argument(
+        "--seed", type=int, default=0, help="WORLD: seed of the random instance and the noise"
+    )
+    add_noise_argument(parser)
     parser.add_argument("--size", type=int, default=5, help="WORLD: size of the random instance")
     parser.add_argument("--instance", metavar="FILE", help="WORLD: a JSON instance (first line)")
 
@@ -134,13 +139,14 @@ def _world(args: argparse.Namespace) -> int:
         raise UsageError(f"frame size {args.width}x{args.height}: positive multiples of 16")
     cls = get_world(args.target)
     cls.check_variant(args.variant)
+    noise = noise_generator(noise_on(args), args.seed, film_key(cls.name))
     instance = _instance(args, cls)
     policy = load_policy(args.policy, instance)
     use_offscreen_gl()
     result: list[Any] = []
 
     def draw(path: Path) -> None:
-        result.extend(film(policy, instance, path, (args.width, args.height)))
+        result.extend(film(policy, instance, path, (args.width, args.height), noise))
 
     write_through_temporary(args, draw)
     execution, frames = result

@@ -25,7 +25,7 @@ from typing import Any
 from tqdm import tqdm
 
 from deictic.backends import BACKENDS
-from deictic.inputs import print_json
+from deictic.inputs import add_noise_argument, noise_on, print_json
 from deictic.jobs import learn_job
 from deictic.runner import ENGINES, Job, check_engine, default_workers, run_jobs
 from learner.errors import UsageError
@@ -63,7 +63,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--engine", default="process", help=f"one of {', '.join(ENGINES)}")
     parser.add_argument("--address", help="--engine ray: the cluster's address (default: local)")
-    parser.add_argument("--noise", default="on", help="mujoco: sensor noise, on or off")
+    add_noise_argument(parser)
     parser.add_argument(
         "--instances", type=int, default=8, help="mujoco: held-out instances per world"
     )
@@ -117,8 +117,7 @@ def run_on_physics(args: argparse.Namespace) -> int:
     from deictic import physics_reproduction as physics
     from scenes.registry import scene_worlds
 
-    if args.noise not in ("on", "off"):
-        raise UsageError(f"--noise {args.noise!r} is unknown; valid: on, off")
+    noise = noise_on(args)
     if args.instances < 1:
         raise UsageError(f"--instances {args.instances} must be a positive number")
     worlds = tuple(scene_worlds()) if args.worlds is None else tuple(args.worlds.split(","))
@@ -131,7 +130,7 @@ def run_on_physics(args: argparse.Namespace) -> int:
         worlds,
         args.instances,
         args.seed,
-        args.noise == "on",
+        noise,
         args.out,
         args.workers,
         args.engine,
