@@ -71,15 +71,20 @@ def print_figures(
     seconds: list[float], moved: list[float], errors: list[tuple[float, float, float]]
 ) -> None:
     """Print the wall time per physical action (all, and those that changed the world)
-    and the top box's errors (position, top, yaw: median and max)."""
+    and the top box's errors (position, top, yaw: median and max); a figure with nothing to
+    count is left out."""
     for name, values in (("physical action", seconds), ("action that changed the world", moved)):
-        ordered = sorted(values) or [float("nan")]
+        if not values:
+            continue
+        ordered = sorted(values)
         print(
             f"wall per {name}: median {statistics.median(ordered):.3f} s, "
             f"p90 {ordered[int(0.9 * len(ordered))]:.3f} s, max {ordered[-1]:.3f} s"
         )
     for index, (name, unit) in enumerate((("position", "m"), ("top", "m"), ("yaw", "rad"))):
-        values = [e[index] for e in errors] or [float("nan")]
+        if not errors:
+            break
+        values = [e[index] for e in errors]
         print(
             f"top box {name} error: median {statistics.median(values):.4f} {unit}, "
             f"max {max(values):.4f} {unit} ({len(errors)} sightings)",
