@@ -70,10 +70,12 @@ def film(
     out: Path,
     size: tuple[int, int] = (640, 480),
     noise: np.random.Generator | None = None,
+    shadows: bool = True,
 ) -> tuple[Execution, int]:
     """Film ``policy`` on ``instance`` on the MuJoCo backend into ``out``.
 
-    ``noise`` is the generator of the robot's sensor noise (``None``: ideal sensors).
+    ``noise`` is the generator of the robot's sensor noise (``None``: ideal sensors);
+    ``shadows`` whether the frames have shadows.
 
     Returns:
         The execution record and the number of frames written.
@@ -91,7 +93,7 @@ def film(
         raise RenderFailedError(str(error)) from None
     captions = labels(policy, instance)
     with tqdm(total=len(captions), desc=f"render {instance.name}", file=sys.stderr) as bar:
-        filming = FilmingEnv(env, captions, out, size, bar)
+        filming = FilmingEnv(env, captions, out, size, bar, shadows)
         try:
             run = execute(policy, filming, instance)
             final = "task complete (Q)" if run.solved else f"stopped: {run.reason}"

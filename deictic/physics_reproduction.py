@@ -42,6 +42,9 @@ CHUNK = 4
 COMPARED = ("physical_actions", "mental_actions", "episodes", "trials", "training_cost")
 #: Keys that are timings (they differ from run to run; everything else is bit-identical).
 TIMINGS = frozenset({"wall_seconds", "job_wall_seconds", "wall_per_action"})
+#: Width and height of the films, pixels. They are drawn without shadows: on a software
+#: renderer a frame with them costs about five times as much (``deictic render`` keeps them).
+FILM_SIZE = (320, 240)
 
 
 @dataclass(frozen=True)
@@ -222,7 +225,8 @@ def film_job(policy: Policy, instance: World, out: Path, noise: bool, seed: int)
     return what was filmed."""
     rng = noise_generator(noise, seed, film_key(policy.world))
     with OutputSet.single_file(out, force=True) as outputs:
-        run, frames = film(policy, instance, outputs.temporary(out.name), (320, 240), noise=rng)
+        path = outputs.temporary(out.name)
+        run, frames = film(policy, instance, path, FILM_SIZE, noise=rng, shadows=False)
         outputs.commit()
     return {"world": policy.world, "file": str(out), "frames": frames, "solved": run.solved}
 

@@ -33,16 +33,23 @@ class FilmingEnv(ForwardingEnv):
         out: The MP4 file.
         size: ``(width, height)`` of the frames.
         progress: Updated once per action.
+        shadows: Whether the frames have shadows.
     """
 
     def __init__(
-        self, env: Any, captions: list[list[str]], out: Path, size: tuple[int, int], progress: tqdm
+        self,
+        env: Any,
+        captions: list[list[str]],
+        out: Path,
+        size: tuple[int, int],
+        progress: tqdm,
+        shadows: bool = True,
     ) -> None:
         from scenes.video import Mp4Writer
 
         super().__init__(env)
         self.captions = captions
-        self.size = size
+        self.size, self.shadows = size, shadows
         self.progress = progress
         self.writer = Mp4Writer(out, *size)
         self.camera: Any = None
@@ -56,7 +63,7 @@ class FilmingEnv(ForwardingEnv):
         self.env.reset(instance)
         if self.camera is not None:
             self.camera.close()
-        self.camera = stage_camera(self.env.stage, *self.size)
+        self.camera = stage_camera(self.env.stage, *self.size, self.shadows)
         self.env.stage.observer = self._observe
         self.hold(self.caption)
 

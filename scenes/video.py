@@ -29,7 +29,7 @@ SEE_THROUGH_ALPHA = 0.3
 
 
 class VideoCamera:
-    """Renders video frames of a scene from one MuJoCo camera (shadows on).
+    """Renders video frames of a scene from one MuJoCo camera, with shadows or without.
 
     Args:
         model: The compiled scene.
@@ -38,6 +38,8 @@ class VideoCamera:
         height: Frame height, pixels (a multiple of 16).
         see_through: Materials drawn translucent (alpha :data:`SEE_THROUGH_ALPHA`) in
             the video only, so that what hangs over the robot does not hide it.
+        shadows: Whether frames have shadows (on a software renderer a frame with them
+            costs about five times as much).
 
     Raises:
         SceneError: If the frame size is not a positive multiple of 16.
@@ -50,6 +52,7 @@ class VideoCamera:
         width: int = 640,
         height: int = 480,
         see_through: Sequence[str] = (),
+        shadows: bool = True,
     ) -> None:
         if width % 16 or height % 16 or width <= 0 or height <= 0:
             raise SceneError(f"frame size {width}x{height} must be positive multiples of 16")
@@ -60,6 +63,7 @@ class VideoCamera:
         self._options.flags[mujoco.mjtVisFlag.mjVIS_RANGEFINDER] = False
         self._camera = camera
         self._see_through = [model.material(name).id for name in see_through]
+        self.shadows = shadows
 
     def close(self) -> None:
         """Free the rendering context."""
@@ -74,7 +78,7 @@ class VideoCamera:
         finally:
             self.model.mat_rgba[self._see_through, 3] = alphas
         flags = self._renderer.scene.flags
-        flags[mujoco.mjtRndFlag.mjRND_SHADOW] = True
+        flags[mujoco.mjtRndFlag.mjRND_SHADOW] = self.shadows
         return self._renderer.render().copy()
 
 
@@ -90,6 +94,7 @@ class FollowCamera(VideoCamera):
         elevation: Camera elevation, degrees (negative looks down).
         azimuth: Camera azimuth, degrees.
         see_through: Materials drawn translucent (see :class:`VideoCamera`).
+        shadows: Whether frames have shadows.
     """
 
     def __init__(
@@ -102,13 +107,14 @@ class FollowCamera(VideoCamera):
         elevation: float = -76.0,
         azimuth: float = 90.0,
         see_through: Sequence[str] = (),
+        shadows: bool = True,
     ) -> None:
         camera = mujoco.MjvCamera()
         camera.type = mujoco.mjtCamera.mjCAMERA_TRACKING
         camera.trackbodyid = model.body(body).id
         camera.distance, camera.elevation = distance, elevation
         camera.azimuth = azimuth
-        super().__init__(model, camera, width, height, see_through)
+        super().__init__(model, camera, width, height, see_through, shadows)
 
 
 class SceneCamera(VideoCamera):
@@ -120,6 +126,7 @@ class SceneCamera(VideoCamera):
         width: Frame width, pixels (a multiple of 16).
         height: Frame height, pixels (a multiple of 16).
         see_through: Materials drawn translucent (see :class:`VideoCamera`).
+        shadows: Whether frames have shadows.
     """
 
     def __init__(
@@ -129,23 +136,26 @@ class SceneCamera(VideoCamera):
         width: int = 640,
         height: int = 480,
         see_through: Sequence[str] = (),
+        shadows: bool = True,
     ) -> None:
         camera = mujoco.MjvCamera()
         camera.type = mujoco.mjtCamera.mjCAMERA_FIXED
         camera.fixedcamid = model.camera(name).id
-        super().__init__(model, camera, width, height, see_through)
+        super().__init__(model, camera, width, height, see_through, shadows)
 
 
-def stage_camera(stage: Stage[Any], width: int, height: int) -> VideoCamera:
+def stage_camera(stage: Stage[Any], width: int, height: int, shadows: bool = True) -> VideoCamera:
     """Return the video camera of a stage's current scene: its first ``video_cameras``
     entry, the camera that frames the work; with none, a camera following the robot's base
     from the stage's ``video_view`` (distance, elevation, azimuth) if it has one."""
     scene, see_through = stage.scene, stage.see_through
     if stage.video_cameras:
-        return SceneCamera(scene.model, stage.video_cameras[0], width, height, see_through)
+        name = stage.video_cameras[0]
+        return SceneCamera(scene.model, name, width, height, see_through, shadows)
     view = getattr(stage, "video_view", {})
+    base = ROBOT_PREFIX + "base"
     return FollowCamera(
-        scene.model, ROBOT_PREFIX + "base", width, height, see_through=see_through, **view
+        scene.model, base, width, height, see_through=see_through, shadows=shadows, **view
     )
 
 

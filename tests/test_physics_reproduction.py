@@ -112,8 +112,8 @@ def test_a_film_is_written_beside_its_place_and_renamed_only_when_complete(
     out.write_bytes(b"earlier film")
     written = []
 
-    def fake_film(policy, instance, path, size, noise):
-        assert path != out and path.parent == tmp_path
+    def fake_film(policy, instance, path, size, noise, shadows):
+        assert not shadows and path != out and path.parent == tmp_path
         assert out.read_bytes() == b"earlier film"
         path.write_bytes(b"new film")
         written.append(path)
@@ -127,7 +127,7 @@ def test_a_film_is_written_beside_its_place_and_renamed_only_when_complete(
     assert out.read_bytes() == b"new film"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["two_rooms.mp4"]
 
-    def failing_film(policy, instance, path, size, noise):
+    def failing_film(policy, instance, path, size, noise, shadows):
         path.write_bytes(b"half a film")
         raise RuntimeError("the robot stopped")
 

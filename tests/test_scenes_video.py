@@ -27,6 +27,17 @@ def test_the_follow_camera_renders_frames_and_refuses_sizes_codecs_cannot_take()
         FollowCamera(scene.model, ROBOT_PREFIX + "base", 50, 48)
 
 
+def test_a_camera_can_draw_the_scene_without_shadows() -> None:
+    scene = compile_scene(TwoRooms("east-west", ((2, 2), (2, 2)), 0, (3, 1), (0, 0), "E"))
+    frames = []
+    for shadows in (True, False):
+        camera = FollowCamera(scene.model, ROBOT_PREFIX + "base", 64, 48, shadows=shadows)
+        frames.append(camera.render(scene.data).astype(int))
+        camera.close()
+    shadowed, plain = frames
+    assert plain.std() > 0 and abs(plain - shadowed).mean() > 1.0  # the flag took effect
+
+
 def test_overlays_darken_a_band_and_the_writer_makes_a_playable_mp4(tmp_path):
     frame = overlay(np.full((96, 64, 3), 200, np.uint8), ["D1", "F"])
     assert frame[1, 60].max() < 100 and frame[-1, -1].min() == 200
