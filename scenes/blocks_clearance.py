@@ -59,14 +59,25 @@ def cover_spheres(geom_type: int, size: np.ndarray) -> tuple[np.ndarray, float]:
 
 def box_distances(points: np.ndarray, box: SeenObject) -> np.ndarray:
     """Distances ``(K,)`` (m) of ``points`` ``(K, 3)`` from ``box``'s upright box (0 inside)."""
-    offset = points - box.position
-    cos, sin = np.cos(box.yaw), np.sin(box.yaw)
-    local = np.column_stack(
-        [cos * offset[:, 0] + sin * offset[:, 1], -sin * offset[:, 0] + cos * offset[:, 1]]
+    return boxes_distances(points, [box])[0]
+
+
+def boxes_distances(points: np.ndarray, boxes: Sequence[SeenObject]) -> np.ndarray:
+    """Distances ``(B, K)`` (m) of ``points`` ``(K, 3)`` from each of the ``B`` ``boxes``'
+    upright boxes (0 inside)."""
+    offset = points[None] - np.array([box.position for box in boxes])[:, None]
+    cos = np.array([np.cos(box.yaw) for box in boxes])[:, None]
+    sin = np.array([np.sin(box.yaw) for box in boxes])[:, None]
+    local = np.stack(
+        [
+            cos * offset[..., 0] + sin * offset[..., 1],
+            -sin * offset[..., 0] + cos * offset[..., 1],
+            offset[..., 2],
+        ],
+        axis=-1,
     )
-    local = np.column_stack([local, offset[:, 2]])
-    outside = np.maximum(np.abs(local) - box.half_size, 0.0)
-    return np.linalg.norm(outside, axis=1)
+    outside = np.maximum(np.abs(local) - np.array([box.half_size for box in boxes])[:, None], 0.0)
+    return np.linalg.norm(outside, axis=-1)
 
 
 class ArmClearance:
@@ -80,28 +91,37 @@ class ArmClearance:
         self.kinematics = kinematics
         model = kinematics.model
         self._data = mujoco.MjData(model)
-        self._parts: dict[str, list[tuple[int, np.ndarray, float, bool]]] = {}
-        """Per side: geom id, sphere centres in the geom frame, radius, whether a hand part."""
+        self._parts: dict[str, list[tuple[int, np.ndarray]]] = {}
+        """Per side: geom id and the sphere centres in the geom frame."""
+        self._radii: dict[str, np.ndarray] = {}
+        """Per side: the radius of each sphere, m."""
+        self._hand: dict[str, np.ndarray] = {}
+        """Per side: whether each sphere covers a hand part."""
         for side in SIDES:
-            self._parts[side] = []
+            self._parts[side], radii, hand = [], [], []
             for part in ARM_PARTS:
                 geom = model.geom(f"{side}_{part}")
                 centres, radius = cover_spheres(int(geom.type[0]), geom.size)
-                self._parts[side].append((geom.id, centres, radius, part in HAND_PARTS))
+                self._parts[side].append((geom.id, centres))
+                radii.append(np.full(len(centres), radius))
+                hand.append(np.full(len(centres), part in HAND_PARTS))
+            self._radii[side], self._hand[side] = np.concatenate(radii), np.concatenate(hand)
 
     def spheres(self, side: str, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Centres ``(K, 3)`` (base frame, m), radii ``(K,)`` and hand flags ``(K,)`` of the
         spheres covering ``side``'s arm at joints ``q`` ``(14,)``."""
+        return self._centres(side, q), self._radii[side], self._hand[side]
+
+    def _centres(self, side: str, q: np.ndarray) -> np.ndarray:
         data = self._data
         data.qpos[:] = q
         mujoco.mj_kinematics(self.kinematics.model, data)
-        centres, radii, hand = [], [], []
-        for geom, local, radius, is_hand in self._parts[side]:
-            rotation = data.geom_xmat[geom].reshape(3, 3)
-            centres.append(data.geom_xpos[geom] + local @ rotation.T)
-            radii.append(np.full(len(local), radius))
-            hand.append(np.full(len(local), is_hand))
-        return np.vstack(centres), np.concatenate(radii), np.concatenate(hand)
+        return np.vstack(
+            [
+                data.geom_xpos[geom] + local @ data.geom_xmat[geom].reshape(3, 3).T
+                for geom, local in self._parts[side]
+            ]
+        )
 
     def at(
         self,
@@ -113,15 +133,7 @@ class ArmClearance:
         """Least distance (m, negative when overlapping) of ``side``'s arm at ``q``
         ``(14,)`` from ``blocks``; the hand parts are not checked against ``worked`` (the
         stack the hand grasps from or puts onto), the rest of the arm is."""
-        centres, radii, hand = self.spheres(side, q)
-        least = np.inf
-        for box in blocks:
-            distance = box_distances(centres, box) - radii
-            least = min(least, float(distance.min()))
-        for box in worked:
-            distance = box_distances(centres[~hand], box) - radii[~hand]
-            least = min(least, float(distance.min()))
-        return least
+        return self._least(side, [q], blocks, worked)
 
     def along(
         self,
@@ -133,11 +145,32 @@ class ArmClearance:
     ) -> float:
         """Least clearance (m, :meth:`at`) of ``side``'s arm moving from ``start`` ``(14,)``
         through the joint waypoints ``path`` ``(K, 14)`` in straight joint-space lines."""
-        least, previous = np.inf, np.asarray(start, dtype=float)
+        samples, previous = [], np.asarray(start, dtype=float)
         for waypoint in np.atleast_2d(path):
             count = max(1, int(np.ceil(np.abs(waypoint - previous).max() / SAMPLE_STEP)))
-            for fraction in np.arange(1, count + 1) / count:
-                q = previous + fraction * (waypoint - previous)
-                least = min(least, self.at(side, q, blocks, worked))
+            fractions = np.arange(1, count + 1) / count
+            samples.extend(previous + fractions[:, None] * (waypoint - previous))
             previous = waypoint
+        return self._least(side, samples, blocks, worked)
+
+    def _least(
+        self,
+        side: str,
+        samples: Sequence[np.ndarray],
+        blocks: Sequence[SeenObject],
+        worked: Sequence[SeenObject],
+    ) -> float:
+        """Least distance (m) of ``side``'s arm at any of the joints ``samples`` from
+        ``blocks``, and but for its hand parts from ``worked``; inf for none."""
+        if not samples:
+            return np.inf
+        centres = np.vstack([self._centres(side, q) for q in samples])
+        radii = np.tile(self._radii[side], len(samples))
+        least = np.inf
+        if blocks:
+            least = float((boxes_distances(centres, blocks) - radii).min())
+        if worked:
+            arm = ~np.tile(self._hand[side], len(samples))
+            distances = boxes_distances(centres[arm], worked) - radii[arm]
+            least = min(least, float(distances.min()))
         return least

@@ -15,9 +15,9 @@ stands) and a straight line in from there; the descent to the grasp is checked t
 
 from __future__ import annotations
 
-import contextlib
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
+from weakref import WeakKeyDictionary
 
 import mink
 import numpy as np
@@ -28,7 +28,7 @@ from scenes.blocks_scene import BLOCK_EDGE, BlocksScene, looking, smooth_prefix
 from scenes.workbench import TABLE_HEIGHT
 from skills.arm.arms import Arms
 from skills.arm.grasp import FINGER_BELOW_HAND, SURFACE_CLEARANCE, closing_yaw
-from skills.arm.ik import SIDES, HandTarget, line_targets, top_down_rotation
+from skills.arm.ik import SIDES, ArmKinematics, HandTarget, line_targets, top_down_rotation
 from skills.arm.result import ArmFailure, ArmResult
 from skills.errors import UnreachableTargetError
 
@@ -50,6 +50,10 @@ HIGH_STEP = 0.03
 FRONT_X = 0.16
 """Distance ahead of the base of the front of the row, where a hand comes down before
 going straight in to a grasp, metres (the row's blocks start at 0.32 m)."""
+
+
+_CLEARANCES: WeakKeyDictionary[ArmKinematics, ArmClearance] = WeakKeyDictionary()
+"""The clearance model of each arm model, built once (a move plans with several planners)."""
 
 
 def hand_for(y: float) -> str:
@@ -167,7 +171,10 @@ class ApproachPlanner:
 
     def __init__(self, arms: Arms) -> None:
         self.arms = arms
-        self.clearance = ArmClearance(arms.kinematics)
+        clearance = _CLEARANCES.get(arms.kinematics)
+        if clearance is None:
+            clearance = _CLEARANCES[arms.kinematics] = ArmClearance(arms.kinematics)
+        self.clearance = clearance
 
     def _line(
         self, side: str, start: HandTarget, end: HandTarget, seed: np.ndarray, turning=False
@@ -187,31 +194,44 @@ class ApproachPlanner:
             raise UnreachableTargetError("the IK turns the wrist over along the line")
         return path
 
-    def _ways_in(self, side: str, above: HandTarget) -> list[tuple[np.ndarray, ...]]:
-        """The joint moves to ``above`` other than the skill's own transfer: a line at
-        the higher of the hand's and ``above``'s heights, the hand turning, then down (the
-        transfer's joint move across sags); a joint move to the highest pose above
-        ``above`` the hand reaches and a line down; a joint move straight there; a joint
-        move to the front of the row and a line in."""
+    def _ways_in(self, side: str, above: HandTarget) -> Iterator[tuple[np.ndarray, ...]]:
+        """The joint moves to ``above`` other than the skill's own transfer, each planned
+        only when the ones before it were not taken: a line at the higher of the hand's
+        and ``above``'s heights, the hand turning, then down (the transfer's joint move
+        across sags); a joint move to the highest pose above ``above`` the hand reaches
+        and a line down; a joint move straight there; a joint move to the front of the
+        row and a line in. A way out of reach is left out."""
         arms, start = self.arms, self.arms.reference
-        ways = []
         here = HandTarget(*arms.kinematics.hand_pose(side, start))
         height = max(here.position[2], above.position[2])
         over = HandTarget(np.array([*above.position[:2], height]), above.rotation)
-        with contextlib.suppress(UnreachableTargetError):
-            across = self._line(side, here, over, start, turning=True)
-            down = height - above.position[2] > arms.line_spacing
-            ways.append((across, self._line(side, over, above, across[-1])) if down else (across,))
-        highest = self._highest_above(side, above, height)
-        if highest is not None:
-            ways.append(highest)
-        with contextlib.suppress(UnreachableTargetError):
-            ways.append((arms.solve({side: above}, seed=start),))
         front = HandTarget(np.array([FRONT_X, *above.position[1:]]), above.rotation)
-        with contextlib.suppress(UnreachableTargetError):
+
+        def across() -> tuple[np.ndarray, ...]:
+            path = self._line(side, here, over, start, turning=True)
+            if height - above.position[2] > arms.line_spacing:
+                return path, self._line(side, over, above, path[-1])
+            return (path,)
+
+        def highest() -> tuple[np.ndarray, ...]:
+            way = self._highest_above(side, above, height)
+            if way is None:
+                raise UnreachableTargetError("no pose straight above is reached")
+            return way
+
+        def straight() -> tuple[np.ndarray, ...]:
+            return (arms.solve({side: above}, seed=start),)
+
+        def by_front() -> tuple[np.ndarray, ...]:
             at_front = arms.solve({side: front}, seed=start)
-            ways.append((at_front, self._line(side, front, above, at_front)))
-        return ways
+            return at_front, self._line(side, front, above, at_front)
+
+        for way in (across, highest, straight, by_front):
+            try:
+                moves = way()
+            except UnreachableTargetError:
+                continue
+            yield moves
 
     def _highest_above(
         self, side: str, above: HandTarget, height: float
@@ -301,63 +321,90 @@ class ApproachPlanner:
         none does, the skill's own choice unless it touches a block, else the clearest.
         None if nothing reaches.
         """
-        reached, others = [], []
-        for yaw in yaws:
-            target = grasp_pose(yaw)
-            above = target.shifted([0.0, 0.0, approach_height])
-            try:
-                reached.append((yaw, target, above, tuple(self.arms.transfer(side, above))))
-            except UnreachableTargetError:
-                others.append((yaw, target, above, None))
         tried: list[Approach] = []
-        for yaw, target, above, transfer in [*reached, *others]:
-            ways = [] if transfer is None else [transfer]
-            for moves in [*ways, *self._ways_in(side, above)]:
-                try:
-                    clear = self._checked(side, moves, target, blocks, worked)
-                except UnreachableTargetError:
-                    continue
-                tried.append(Approach(yaw, () if moves is transfer else moves, clear))
-                if clear >= CLEAR_MARGIN:
-                    return tried[-1]
+        ways = self._candidates(side, grasp_pose, approach_height, yaws)
+        for yaw, target, moves, own in ways:
+            try:
+                clear = self._checked(side, moves, target, blocks, worked)
+            except UnreachableTargetError:
+                continue
+            tried.append(Approach(yaw, () if own else moves, clear))
+            if clear >= CLEAR_MARGIN:
+                return tried[-1]
         if not tried:
             return None
         if not tried[0].moves and tried[0].clearance >= 0.0:
             return tried[0]
         return max(tried, key=lambda approach: approach.clearance)
 
+    def _candidates(
+        self,
+        side: str,
+        grasp_pose: Callable[[float], HandTarget],
+        approach_height: float,
+        yaws: Sequence[float],
+    ) -> Iterator[tuple[float, HandTarget, tuple[np.ndarray, ...], bool]]:
+        """The ways in of :meth:`plan` in its order, each planned only when the ones
+        before it were not taken: ``(yaw, grasp pose, moves, whether the skill's own
+        transfer)``. A yaw whose transfer does not reach has its ways after those of
+        every yaw whose transfer does."""
+        unreached = []
+        for yaw in yaws:
+            target = grasp_pose(yaw)
+            above = target.shifted([0.0, 0.0, approach_height])
+            try:
+                transfer = tuple(self.arms.transfer(side, above))
+            except UnreachableTargetError:
+                unreached.append((yaw, target, above))
+                continue
+            yield yaw, target, transfer, True
+            for moves in self._ways_in(side, above):
+                yield yaw, target, moves, False
+        for yaw, target, above in unreached:
+            for moves in self._ways_in(side, above):
+                yield yaw, target, moves, False
+
     def way_back(
         self, scene: BlocksScene, side: str, blocks: Sequence[SeenObject], clear_of: float
     ) -> list[np.ndarray]:
         """The moves bringing ``side``'s hand back to the looking posture.
 
-        Tried in order: the scene's own (:meth:`BlocksScene.look_moves`: up, out beyond
-        the row when still below ``clear_of`` (m), a joint move); up and a joint move; up
-        and a line to the looking pose, the hand turning, then a joint move to the
-        posture; up and a line to the front of the row (:data:`FRONT_X`), then a joint
-        move. The first that keeps :data:`CLEAR_MARGIN` from ``blocks`` is taken, else
-        the scene's own unless it touches a block, else the clearest.
+        Tried in order (:meth:`_ways_back`), the first that keeps :data:`CLEAR_MARGIN`
+        from ``blocks`` is taken, else the scene's own unless it touches a block, else
+        the clearest.
         """
+        tried = []
+        for moves in self._ways_back(scene, side, clear_of):
+            clear = self.clearance.along(side, self.arms.reference, np.vstack(moves), blocks)
+            if clear >= CLEAR_MARGIN:
+                return moves
+            tried.append((clear, moves))
+        if tried[0][0] >= 0.0:
+            return tried[0][1]
+        return max(tried, key=lambda tried_way: tried_way[0])[1]
+
+    def _ways_back(
+        self, scene: BlocksScene, side: str, clear_of: float
+    ) -> Iterator[list[np.ndarray]]:
+        """The ways back to the looking posture, each planned only when the ones before
+        it were not taken: the scene's own (:meth:`BlocksScene.look_moves`: up, out
+        beyond the row when still below ``clear_of`` (m), a joint move); up and a joint
+        move; up and a line to the looking pose, the hand turning, then a joint move to
+        the posture; up and a line to the front of the row (:data:`FRONT_X`), then a
+        joint move (a line out of reach is left out)."""
         arms = self.arms
-        own = scene.look_moves(side, clear_of)
+        yield scene.look_moves(side, clear_of)
         up = scene.look_moves(side, TABLE_HEIGHT)[:-1]
         seed = up[-1][-1] if up else arms.reference
+        yield [*up, looking(side, seed)]
         here = HandTarget(*arms.kinematics.hand_pose(side, seed))
-        ways = [own, [*up, looking(side, seed)]]
         ends = (
             (HandTarget(*arms.kinematics.hand_pose(side, looking(side, seed))), True),
             (HandTarget(np.array([FRONT_X, *here.position[1:]]), here.rotation), False),
         )
         for end, turning in ends:
-            with contextlib.suppress(UnreachableTargetError):
+            try:
                 line = self._line(side, here, end, seed, turning=turning)
-                ways.append([*up, line, looking(side, line[-1])])
-        tried = []
-        for moves in ways:
-            clear = self.clearance.along(side, arms.reference, np.vstack(moves), blocks)
-            if clear >= CLEAR_MARGIN:
-                return moves
-            tried.append((clear, moves))
-        if tried[0][0] >= 0.0:
-            return own
-        return max(tried, key=lambda tried_way: tried_way[0])[1]
+            except UnreachableTargetError:
+                continue
+            yield [*up, line, looking(side, line[-1])]

@@ -34,7 +34,7 @@ class Skill(Protocol):
 
 
 def _warning_count(data: mujoco.MjData) -> int:
-    return sum(warning.number for warning in data.warning)
+    return int(data.warning.number.sum())
 
 
 class SkillRunner:

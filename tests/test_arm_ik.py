@@ -1,6 +1,9 @@
+from collections import OrderedDict
+
 import numpy as np
 import pytest
 
+import skills.arm.ik as ik
 from scenes.workbench import TORSO_LIFT, ready_posture
 from skills.arm.ik import (
     ArmKinematics,
@@ -43,6 +46,76 @@ def test_an_out_of_reach_target_raises_unreachable(kinematics):
     target = HandTarget(np.array([1.5, 0.0, 0.5]), top_down_rotation(0.0))
     with pytest.raises(UnreachableTargetError):
         kinematics.solve({"right": target}, ready_posture(kinematics))
+
+
+def _iterations(monkeypatch) -> list[int]:
+    """Counts the differential-IK steps of the solves made from now on."""
+    steps, solve_ik = [], ik.mink.solve_ik
+
+    def counted(*args, **kwargs):
+        steps.append(1)
+        return solve_ik(*args, **kwargs)
+
+    monkeypatch.setattr(ik.mink, "solve_ik", counted)
+    return steps
+
+
+def test_a_solve_with_the_same_inputs_is_remembered_on_any_arm_model(kinematics, monkeypatch):
+    seed = ready_posture(kinematics)
+    target = HandTarget(np.array([0.37, -0.21, 0.44]), top_down_rotation(1.4))
+    monkeypatch.setattr(ik, "_SOLVED", OrderedDict())
+    steps = _iterations(monkeypatch)
+    first = kinematics.solve({"right": target}, seed)
+    assert steps
+    solved = first.copy()
+    first[:] = 0.0  # the caller's copy
+    steps.clear()
+    again = ArmKinematics(TORSO_LIFT).solve({"right": target}, seed.copy())
+    assert not steps
+    assert np.array_equal(again, solved)
+
+
+def test_the_least_recently_used_solve_is_forgotten(kinematics, monkeypatch):
+    seed = ready_posture(kinematics)
+    first, second = (
+        HandTarget(np.array([0.37, y, 0.44]), top_down_rotation(1.4)) for y in (-0.22, -0.23)
+    )
+    monkeypatch.setattr(ik, "_SOLVED", OrderedDict())
+    monkeypatch.setattr(ik, "SOLVE_CACHE_SIZE", 1)
+    kinematics.solve({"right": first}, seed)
+    kinematics.solve({"right": second}, seed)
+    steps = _iterations(monkeypatch)
+    kinematics.solve({"right": first}, seed)
+    assert steps
+
+
+def test_another_torso_lift_seed_or_target_solves_again(kinematics, monkeypatch):
+    seed = ready_posture(kinematics)
+    target = HandTarget(np.array([0.37, -0.19, 0.44]), top_down_rotation(1.4))
+    kinematics.solve({"right": target}, seed)
+    steps = _iterations(monkeypatch)
+    other = ArmKinematics(TORSO_LIFT + 0.01)
+    other.solve({"right": target}, seed)
+    assert steps
+    steps.clear()
+    kinematics.solve({"right": target.shifted([0.0, 0.0, 1e-9])}, seed)
+    assert steps
+    steps.clear()
+    nudged = seed.copy()
+    nudged[8] += 1e-9
+    kinematics.solve({"right": target}, nudged)
+    assert steps
+
+
+def test_an_unreachable_target_is_remembered_with_its_message(kinematics, monkeypatch):
+    target = HandTarget(np.array([1.4, 0.1, 0.5]), top_down_rotation(0.0))
+    with pytest.raises(UnreachableTargetError) as first:
+        kinematics.solve({"right": target}, ready_posture(kinematics))
+    steps = _iterations(monkeypatch)
+    with pytest.raises(UnreachableTargetError) as again:
+        kinematics.solve({"right": target}, ready_posture(kinematics))
+    assert not steps
+    assert str(again.value) == str(first.value)
 
 
 def test_a_hand_target_needs_an_orthonormal_rotation():

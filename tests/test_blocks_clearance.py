@@ -7,7 +7,13 @@ import numpy as np
 import pytest
 
 from perception.objects import SeenObject
-from scenes.blocks_clearance import ArmClearance, box_distances, cover_spheres
+from scenes.blocks_clearance import (
+    SAMPLE_STEP,
+    ArmClearance,
+    box_distances,
+    boxes_distances,
+    cover_spheres,
+)
 from scenes.blocks_scene import look_posture
 from scenes.workbench import TABLE_HEIGHT
 from skills.arm.ik import ArmKinematics
@@ -63,3 +69,33 @@ def test_a_joint_move_through_a_block_is_caught_between_its_waypoints(clearance)
     block = _block(*clearance.kinematics.hand_pose("left", middle)[0])
     assert clearance.at("left", start, [block]) > 0.0 < clearance.at("left", end, [block])
     assert clearance.along("left", start, end[None], [block]) < 0.0
+
+
+def test_the_distances_from_several_boxes_are_each_box_s_own():
+    rng = np.random.default_rng(3)
+    points = rng.uniform([0.2, -0.3, 0.3], [0.5, 0.3, 0.6], (40, 3))
+    boxes = [
+        _block(*rng.uniform([0.3, -0.2, 0.4], [0.4, 0.2, 0.5]), rng.uniform(-1, 1))
+        for _ in range(4)
+    ]
+    distances = boxes_distances(points, boxes)
+    assert distances.shape == (4, 40)
+    for row, box in zip(distances, boxes, strict=True):
+        assert np.array_equal(row, box_distances(points, box))
+
+
+def test_a_path_s_clearance_is_the_least_at_its_samples_exactly(clearance):
+    start, end = look_posture(), look_posture()
+    end[0] -= 0.3
+    end[3] += 0.2
+    path = np.vstack([(start + end) / 2, end])
+    block = _block(*clearance.kinematics.hand_pose("left", path[0])[0])
+    table = _block(0.34, 0.1, TABLE_HEIGHT + 0.02, yaw=0.3)
+    samples, previous = [], start
+    for waypoint in path:
+        count = max(1, int(np.ceil(np.abs(waypoint - previous).max() / SAMPLE_STEP)))
+        samples += [previous + k / count * (waypoint - previous) for k in range(1, count + 1)]
+        previous = waypoint
+    assert len(samples) > 2 * len(path)
+    expected = min(clearance.at("left", q, [table], [block]) for q in samples)
+    assert clearance.along("left", start, path, [table], [block]) == expected

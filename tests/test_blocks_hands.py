@@ -127,3 +127,32 @@ def test_beside_a_three_high_stack_the_hand_comes_down_from_the_highest_pose_abo
         "right", lambda yaw: grasp_pose(block[0], yaw), 0.05, yaws, others, block
     )
     assert approach.clearance >= CLEAR_MARGIN
+
+
+def test_a_clear_transfer_is_taken_without_planning_the_other_ways(scene, monkeypatch):
+    block = _on_hand_over("B")
+    planner = ApproachPlanner(scene.arms)
+    planned = []
+    transfer = scene.arms.transfer
+    monkeypatch.setattr(
+        scene.arms, "transfer", lambda side, above: planned.append(above) or transfer(side, above)
+    )
+    monkeypatch.setattr(planner, "_ways_in", lambda side, above: planned.append("ways") or iter(()))
+    approach = planner.plan(
+        "left", lambda yaw: grasp_pose(block, yaw), 0.05, wrist_sides(0.0), [], [block]
+    )
+    assert approach.moves == () and approach.yaw == wrist_sides(0.0)[0]
+    assert len(planned) == 1  # the first wrist side's transfer alone
+
+
+def test_the_ways_back_after_a_clear_one_are_not_planned(scene, monkeypatch):
+    planner = ApproachPlanner(scene.arms)
+    looks = []
+    look_moves = scene.look_moves
+    monkeypatch.setattr(
+        scene,
+        "look_moves",
+        lambda side, clear_of: looks.append(clear_of) or look_moves(side, clear_of),
+    )
+    planner.way_back(scene, "right", [], 0.9)
+    assert looks == [0.9]

@@ -9,6 +9,7 @@ parameter of the model, set from the torso encoder before each solve.
 
 import dataclasses
 import functools
+from collections import OrderedDict
 
 import mink
 import mujoco
@@ -45,6 +46,11 @@ IK_JOINT_SPEED: float = 3.0
 POSTURE_COST: float = 1e-2
 """Weight of the posture task (stay near the seed) relative to the hand frame tasks."""
 
+SOLVE_CACHE_SIZE: int = 8192
+"""Most IK solves (solutions and failures) remembered, keyed on their exact inputs: planners
+check the ways they try, the skill then solves its own way again, and every move from the
+looking posture tries some of the same poses."""
+
 COLLISION_MARGIN: float = 0.02
 """Smallest distance kept between an arm and the body or the other arm, in metres."""
 
@@ -54,6 +60,13 @@ BODY_GEOMS: tuple[str, ...] = ("chest", "torso_column", "chassis", "head")
 ARM_GEOMS: tuple[str, ...] = ("forearm", "wrist", "palm", "finger_a", "finger_b")
 """Geom name suffixes of one arm checked for collisions (the upper arm hangs from the
 shoulder and cannot reach the body)."""
+
+
+_IDENTITY = np.eye(3)
+_ORTHONORMAL_TOLERANCE = 1e-6 + 1e-5 * _IDENTITY
+"""Largest deviation of each entry of ``R @ R.T`` from the identity for ``R`` to count as a
+rotation (``np.allclose(R @ R.T, I, atol=1e-6)``, written out: it is checked for every
+IK waypoint)."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -77,7 +90,7 @@ class HandTarget:
         rotation = np.asarray(self.rotation, dtype=float)
         if position.shape != (3,) or rotation.shape != (3, 3):
             raise SkillParameterError("a hand target needs a (3,) position and a (3, 3) rotation")
-        if not np.allclose(rotation @ rotation.T, np.eye(3), atol=1e-6):
+        if not np.all(np.abs(rotation @ rotation.T - _IDENTITY) <= _ORTHONORMAL_TOLERANCE):
             raise SkillParameterError("a hand target rotation must be orthonormal")
         object.__setattr__(self, "position", position)
         object.__setattr__(self, "rotation", rotation)
@@ -142,6 +155,14 @@ def top_down_rotation(yaw: float) -> np.ndarray:
         yaw: Heading of the closing axis in the base frame, in radians (0: closing along +x).
     """
     return hand_rotation(np.array([0.0, 0.0, -1.0]), np.array([np.cos(yaw), np.sin(yaw), 0.0]))
+
+
+_SOLVED: OrderedDict[bytes, np.ndarray | str] = OrderedDict()
+"""Solution, or the message of the failure, by the exact inputs of an ``ArmKinematics``
+solve, the least recently used first. Every arm model is compiled from the same XML
+(:func:`_arm_only_mjcf`) and differs only in its torso lift, so a solve is a deterministic
+function of the torso lift, the seed, the targets in order and whether collisions are
+avoided."""
 
 
 def _arm_only_model() -> mujoco.MjModel:
@@ -238,7 +259,9 @@ class ArmKinematics:
         Hands without a target stay near the seed (posture task). Differential IK: mink's QP
         with the hand frame tasks, the posture task, joint position and velocity limits and,
         optionally, collision avoidance between the arms and the body, integrated until the
-        hands are within ``POSITION_TOLERANCE`` and ``ORIENTATION_TOLERANCE``.
+        hands are within ``POSITION_TOLERANCE`` and ``ORIENTATION_TOLERANCE``. A solve with
+        the same inputs (torso lift, seed, targets, collision flag) as one of the last
+        ``SOLVE_CACHE_SIZE`` (of any arm model) gives that one's outcome without iterating.
 
         Args:
             targets: Hand target by side, one or both sides.
@@ -255,8 +278,42 @@ class ArmKinematics:
         """
         if not targets or not set(targets) <= set(SIDES):
             raise SkillParameterError(f"targets must be keyed by some of {SIDES}, got {targets}")
-        configuration = self.configuration
         seed = np.clip(np.asarray(seed, dtype=float), self.lower, self.upper)
+        key = b"".join(
+            [
+                self.model.body_pos[self._torso].tobytes(),
+                seed.tobytes(),
+                bytes([avoid_collisions]),
+                *(
+                    side.encode() + t.position.tobytes() + t.rotation.tobytes()
+                    for side, t in targets.items()
+                ),
+            ]
+        )
+        known = _SOLVED.get(key)
+        if known is None:
+            try:
+                known = self._solve(targets, seed, avoid_collisions)
+            except UnreachableTargetError as error:
+                known = str(error)
+            _SOLVED[key] = known
+            if len(_SOLVED) > SOLVE_CACHE_SIZE:
+                _SOLVED.popitem(last=False)
+        else:
+            _SOLVED.move_to_end(key)
+        if isinstance(known, str):
+            raise UnreachableTargetError(known)
+        return known.copy()
+
+    def _solve(
+        self, targets: dict[str, HandTarget], seed: np.ndarray, avoid_collisions: bool
+    ) -> np.ndarray:
+        """The differential IK of :meth:`solve` from ``seed`` (within the joint limits).
+
+        Raises:
+            UnreachableTargetError: If the solve does not converge.
+        """
+        configuration = self.configuration
         configuration.update(seed)
         self._posture.set_target(seed)
         tasks = [self._posture]

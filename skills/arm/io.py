@@ -45,9 +45,11 @@ class ArmIO:
             s: sensor_address(model, f"{prefix}{s}_gripper_encoder") for s in SIDES
         }
         self._touch = {
-            s: (
-                sensor_address(model, f"{prefix}{s}_fingertip_a"),
-                sensor_address(model, f"{prefix}{s}_fingertip_b"),
+            s: np.array(
+                [
+                    sensor_address(model, f"{prefix}{s}_fingertip_a"),
+                    sensor_address(model, f"{prefix}{s}_fingertip_b"),
+                ]
             )
             for s in SIDES
         }
@@ -77,11 +79,11 @@ class ArmIO:
         return self._slide(self._gripper_encoders[side])
 
     def _slide(self, address: int) -> float:
-        return float(joint_readings(self.data.sensordata[[address]], _SLIDE)[0])
+        return float(joint_readings(self.data.sensordata[address : address + 1], _SLIDE)[0])
 
     def fingertip_forces(self, side: str) -> tuple[float, float]:
         """Returns the normal forces on the two fingertip touch sensors of a hand, in newtons."""
-        a, b = touch_readings(self.data.sensordata[list(self._touch[side])])
+        a, b = touch_readings(self.data.sensordata[self._touch[side]])
         return float(a), float(b)
 
     def command_joints(self, ctrl: np.ndarray) -> None:
