@@ -50,13 +50,13 @@ def test_an_out_of_reach_target_raises_unreachable(kinematics):
 
 def _iterations(monkeypatch) -> list[int]:
     """Counts the differential-IK steps of the solves made from now on."""
-    steps, solve_ik = [], ik.mink.solve_ik
+    steps, velocity = [], ik.ik_velocity
 
     def counted(*args, **kwargs):
         steps.append(1)
-        return solve_ik(*args, **kwargs)
+        return velocity(*args, **kwargs)
 
-    monkeypatch.setattr(ik.mink, "solve_ik", counted)
+    monkeypatch.setattr(ik, "ik_velocity", counted)
     return steps
 
 

@@ -32,6 +32,10 @@ JOINT_MAX_JERK: float = 150.0
 """Joint jerk limit of arm trajectories, in rad/s^3."""
 
 
+_AT_REST = np.zeros(14)
+"""Joint velocities and accelerations (14,) of a held reference (read only)."""
+_AT_REST.setflags(write=False)
+
 LINE_SPACING: float = 0.01
 """Distance between the IK waypoints of straight hand moves, in metres."""
 
@@ -213,7 +217,7 @@ class Arms:
 
     def hold(self) -> None:
         """Keeps the arms at their current reference, at rest (see ``track``)."""
-        self.track(self.reference, np.zeros_like(self.reference), np.zeros_like(self.reference))
+        self.track(self.reference, _AT_REST, _AT_REST)
 
     def hand_lag(self, side: str) -> np.ndarray:
         """Returns the hand position of the reference minus that of the encoders, shape (3,).

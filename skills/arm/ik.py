@@ -17,6 +17,7 @@ import numpy as np
 
 from robot_model import load_robot
 from robot_model.specs import ARM_JOINT_SUFFIXES
+from skills.arm.ik_qp import ik_velocity
 from skills.errors import SkillParameterError, UnreachableTargetError
 
 SIDES: tuple[str, str] = ("left", "right")
@@ -204,6 +205,10 @@ class ArmKinematics:
         if self.model.nq != 2 * ARM_DOF:
             raise SkillParameterError(f"arm model has {self.model.nq} joints, expected 14")
         self._dynamics = mujoco.MjData(self.model)
+        dynamics = self._dynamics
+        self._inverse_views = (dynamics.qpos, dynamics.qvel, dynamics.qacc, dynamics.qfrc_inverse)
+        """Views of the inverse dynamics' inputs and output in ``_dynamics`` (made once: they
+        are read every control period)."""
         self._torso = self.model.body("torso").id
         self._torso_offset = np.array(self.model.body_pos[self._torso])
         self.configuration = mink.Configuration(self.model)
@@ -257,11 +262,12 @@ class ArmKinematics:
         """Solves for joint positions that put each given hand at its target.
 
         Hands without a target stay near the seed (posture task). Differential IK: mink's QP
-        with the hand frame tasks, the posture task, joint position and velocity limits and,
-        optionally, collision avoidance between the arms and the body, integrated until the
-        hands are within ``POSITION_TOLERANCE`` and ``ORIENTATION_TOLERANCE``. A solve with
-        the same inputs (torso lift, seed, targets, collision flag) as one of the last
-        ``SOLVE_CACHE_SIZE`` (of any arm model) gives that one's outcome without iterating.
+        (:func:`skills.arm.ik_qp.ik_velocity`) with the hand frame tasks, the posture task,
+        joint position and velocity limits and, optionally, collision avoidance between the
+        arms and the body, integrated until the hands are within ``POSITION_TOLERANCE`` and
+        ``ORIENTATION_TOLERANCE``. A solve with the same inputs (torso lift, seed, targets,
+        collision flag) as one of the last ``SOLVE_CACHE_SIZE`` (of any arm model) gives that
+        one's outcome without iterating.
 
         Args:
             targets: Hand target by side, one or both sides.
@@ -329,7 +335,7 @@ class ArmKinematics:
         for _ in range(IK_ITERATIONS):
             if self._converged(targets):
                 return np.array(configuration.q)
-            velocity = mink.solve_ik(configuration, tasks, IK_STEP, "daqp", 1e-3, limits=limits)
+            velocity = ik_velocity(configuration, tasks, IK_STEP, 1e-3, limits)
             configuration.integrate_inplace(velocity, IK_STEP)
         if self._converged(targets):
             return np.array(configuration.q)
@@ -362,9 +368,9 @@ class ArmKinematics:
         Returns:
             Joint torques, shape (14,), in newton-metres.
         """
-        data = self._dynamics
-        data.qpos[:] = q
-        data.qvel[:] = qd
-        data.qacc[:] = qdd
-        mujoco.mj_inverse(self.model, data)
-        return np.array(data.qfrc_inverse)
+        qpos, qvel, qacc, torques = self._inverse_views
+        qpos[:] = q
+        qvel[:] = qd
+        qacc[:] = qdd
+        mujoco.mj_inverse(self.model, self._dynamics)
+        return torques.copy()

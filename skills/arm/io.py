@@ -88,7 +88,9 @@ class ArmIO:
 
     def command_joints(self, ctrl: np.ndarray) -> None:
         """Sets the arm joint position commands, shape (14,), in radians (clipped to range)."""
-        self.data.ctrl[self._joint_actuators] = np.clip(ctrl, self.ctrl_low, self.ctrl_high)
+        self.data.ctrl[self._joint_actuators] = np.minimum(
+            np.maximum(ctrl, self.ctrl_low), self.ctrl_high
+        )  # np.clip, without its overhead on 14 values
 
     def command_gripper(self, side: str, opening: float) -> None:
         """Sets a gripper's finger position command, in metres from closed."""
