@@ -90,22 +90,26 @@ class ArmClearance:
     def __init__(self, kinematics: ArmKinematics) -> None:
         self.kinematics = kinematics
         model = kinematics.model
-        self._data = mujoco.MjData(model)
-        self._parts: dict[str, list[tuple[int, np.ndarray]]] = {}
-        """Per side: geom id and the sphere centres in the geom frame."""
+        self._geoms: dict[str, np.ndarray] = {}
+        """Per side: the ids of the covered geoms, in ``ARM_PARTS`` order."""
+        self._local: dict[str, list[np.ndarray]] = {}
+        """Per side: the sphere centres of each covered geom, in the geom's frame."""
         self._radii: dict[str, np.ndarray] = {}
         """Per side: the radius of each sphere, m."""
         self._hand: dict[str, np.ndarray] = {}
         """Per side: whether each sphere covers a hand part."""
         for side in SIDES:
-            self._parts[side], radii, hand = [], [], []
-            for part in ARM_PARTS:
-                geom = model.geom(f"{side}_{part}")
-                centres, radius = cover_spheres(int(geom.type[0]), geom.size)
-                self._parts[side].append((geom.id, centres))
-                radii.append(np.full(len(centres), radius))
-                hand.append(np.full(len(centres), part in HAND_PARTS))
-            self._radii[side], self._hand[side] = np.concatenate(radii), np.concatenate(hand)
+            geoms = [model.geom(f"{side}_{part}") for part in ARM_PARTS]
+            covers = [cover_spheres(int(geom.type[0]), geom.size) for geom in geoms]
+            self._geoms[side] = np.array([geom.id for geom in geoms])
+            self._local[side] = [centres for centres, _ in covers]
+            self._radii[side] = np.concatenate([np.full(len(c), r) for c, r in covers])
+            self._hand[side] = np.concatenate(
+                [
+                    np.full(len(c), part in HAND_PARTS)
+                    for (c, _), part in zip(covers, ARM_PARTS, strict=True)
+                ]
+            )
 
     def spheres(self, side: str, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Centres ``(K, 3)`` (base frame, m), radii ``(K,)`` and hand flags ``(K,)`` of the
@@ -113,13 +117,13 @@ class ArmClearance:
         return self._centres(side, q), self._radii[side], self._hand[side]
 
     def _centres(self, side: str, q: np.ndarray) -> np.ndarray:
-        data = self._data
-        data.qpos[:] = q
-        mujoco.mj_kinematics(self.kinematics.model, data)
+        positions, rotations = self.kinematics.geom_poses(q, self._geoms[side])
         return np.vstack(
             [
-                data.geom_xpos[geom] + local @ data.geom_xmat[geom].reshape(3, 3).T
-                for geom, local in self._parts[side]
+                position + local @ rotation.reshape(3, 3).T
+                for position, rotation, local in zip(
+                    positions, rotations, self._local[side], strict=True
+                )
             ]
         )
 

@@ -141,3 +141,13 @@ def test_feedforward_torques_hold_the_arms_against_gravity(kinematics):
     q = ready_posture(kinematics)
     torque = kinematics.feedforward_torques(q, np.zeros(14), np.zeros(14))
     assert np.abs(torque).max() > 0.1
+
+
+def test_a_remembered_top_down_rotation_is_a_fresh_copy_of_the_computed_one():
+    first = top_down_rotation(0.3)
+    first[:] = 0.0
+    for yaw in (0.3, -0.0, 0.0, np.float64(2.5)):
+        computed = hand_rotation(
+            np.array([0.0, 0.0, -1.0]), np.array([np.cos(yaw), np.sin(yaw), 0.0])
+        )
+        assert top_down_rotation(yaw).tobytes() == computed.tobytes()

@@ -8,6 +8,7 @@ import pytest
 
 from perception.objects import SeenObject
 from scenes.blocks_clearance import (
+    ARM_PARTS,
     SAMPLE_STEP,
     ArmClearance,
     box_distances,
@@ -99,3 +100,20 @@ def test_a_path_s_clearance_is_the_least_at_its_samples_exactly(clearance):
     assert len(samples) > 2 * len(path)
     expected = min(clearance.at("left", q, [table], [block]) for q in samples)
     assert clearance.along("left", start, path, [table], [block]) == expected
+
+
+def test_the_sphere_centres_follow_each_geom_s_pose_in_the_arm_model(clearance):
+    model = clearance.kinematics.model
+    data = mujoco.MjData(model)
+    q = look_posture()
+    q[9] += 0.4
+    data.qpos[:] = q
+    mujoco.mj_kinematics(model, data)
+    expected = []
+    for part in ARM_PARTS:
+        geom = model.geom(f"right_{part}")
+        local, _ = cover_spheres(int(geom.type[0]), geom.size)
+        expected.append(data.geom_xpos[geom.id] + local @ data.geom_xmat[geom.id].reshape(3, 3).T)
+    centres, radii, hand = clearance.spheres("right", q)
+    assert np.array_equal(centres, np.vstack(expected))
+    assert len(radii) == len(hand) == len(centres)

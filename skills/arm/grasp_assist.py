@@ -24,6 +24,7 @@ to assist is made from the touch sensors, the gripper encoder and its command al
 skills never see the weld.
 """
 
+import math
 from collections.abc import Iterable
 
 import mujoco
@@ -191,4 +192,7 @@ class GraspAssist:
     def _overloaded(self, weld: int) -> bool:
         data = self.data
         rows = np.flatnonzero(data.efc_id[: data.ne] == weld)  # equality rows come first
-        return bool(rows.size) and float(np.linalg.norm(data.efc_force[rows[:3]])) > BREAK_FORCE
+        if not rows.size:
+            return False
+        force = data.efc_force[rows[:3]]
+        return math.sqrt(force.dot(force)) > BREAK_FORCE  # np.linalg.norm's arithmetic

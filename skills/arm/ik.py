@@ -9,6 +9,7 @@ parameter of the model, set from the torso encoder before each solve.
 
 import dataclasses
 import functools
+import math
 from collections import OrderedDict
 
 import mink
@@ -155,6 +156,13 @@ def top_down_rotation(yaw: float) -> np.ndarray:
     Args:
         yaw: Heading of the closing axis in the base frame, in radians (0: closing along +x).
     """
+    return _top_down_rotation(float(yaw), math.copysign(1.0, yaw)).copy()
+
+
+@functools.lru_cache(maxsize=4096)
+def _top_down_rotation(yaw: float, sign: float) -> np.ndarray:
+    """:func:`top_down_rotation`, remembered by yaw and its sign (``0.0 == -0.0`` as a key,
+    but their sines differ in sign); planners ask for a few yaws often."""
     return hand_rotation(np.array([0.0, 0.0, -1.0]), np.array([np.cos(yaw), np.sin(yaw), 0.0]))
 
 
@@ -255,6 +263,15 @@ class ArmKinematics:
         mujoco.mj_kinematics(self.model, data)
         site = self._hand_sites[side]
         return np.array(data.site_xpos[site]), np.array(data.site_xmat[site]).reshape(3, 3)
+
+    def geom_poses(self, q: np.ndarray, geoms: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Returns the poses of the arm model's geoms ``geoms`` (ids, shape (G,)) for joint
+        positions ``q`` (14,): positions (G, 3) in metres and rotation matrices (G, 9) (row
+        major), in the base frame."""
+        data = self._dynamics
+        data.qpos[:] = q
+        mujoco.mj_kinematics(self.model, data)
+        return data.geom_xpos[geoms], data.geom_xmat[geoms]
 
     def solve(
         self, targets: dict[str, HandTarget], seed: np.ndarray, avoid_collisions: bool = True

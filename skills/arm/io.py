@@ -83,8 +83,8 @@ class ArmIO:
 
     def fingertip_forces(self, side: str) -> tuple[float, float]:
         """Returns the normal forces on the two fingertip touch sensors of a hand, in newtons."""
-        a, b = touch_readings(self.data.sensordata[self._touch[side]])
-        return float(a), float(b)
+        a, b = touch_readings(self.data.sensordata[self._touch[side]]).tolist()
+        return a, b
 
     def command_joints(self, ctrl: np.ndarray) -> None:
         """Sets the arm joint position commands, shape (14,), in radians (clipped to range)."""
