@@ -41,7 +41,7 @@ from perception.objects import (
     MIN_SATURATION,
     ColourLegend,
     hue_distance,
-    surface_normals,
+    masked_normals,
 )
 
 POSITION_TOLERANCE = 0.002
@@ -122,7 +122,7 @@ class WristCamera:
             hsv[..., 1] >= MIN_SATURATION
         )
         mask = colour & (np.abs(points) <= REACH).all(axis=-1)
-        normals = surface_normals(points)
+        normals = masked_normals(points, mask)
         top = mask & (np.abs(normals[..., 2]) >= np.cos(FACE_NORMAL))
         near = mask & (np.abs(normals[..., 0]) >= np.cos(FACE_NORMAL))
         for face, count in (("top", top.sum()), ("near", near.sum())):

@@ -360,6 +360,25 @@ def surface_normals(points: np.ndarray) -> np.ndarray:
         return np.nan_to_num(normals / lengths)
 
 
+def masked_normals(points: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    """Return :func:`surface_normals` of ``points`` ``(height, width, 3)`` where ``mask``
+    ``(height, width)`` is set, zero elsewhere.
+
+    Only the mask's bounding box grown by a pixel (within the image) is differentiated:
+    each masked pixel gets the same differences as in the whole image (central inside,
+    one-sided at the image's edges).
+    """
+    normals = np.zeros_like(points)
+    rows, columns = np.nonzero(mask.any(axis=1))[0], np.nonzero(mask.any(axis=0))[0]
+    if len(rows):
+        box = (
+            slice(max(rows[0] - 1, 0), rows[-1] + 2),
+            slice(max(columns[0] - 1, 0), columns[-1] + 2),
+        )
+        normals[box] = surface_normals(points[box])
+    return normals
+
+
 @dataclass(frozen=True)
 class Stacks:
     """Objects grouped by what stands on what.

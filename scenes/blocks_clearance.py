@@ -114,17 +114,22 @@ class ArmClearance:
     def spheres(self, side: str, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Centres ``(K, 3)`` (base frame, m), radii ``(K,)`` and hand flags ``(K,)`` of the
         spheres covering ``side``'s arm at joints ``q`` ``(14,)``."""
-        return self._centres(side, q), self._radii[side], self._hand[side]
+        return self._centres(side, [q])[0], self._radii[side], self._hand[side]
 
-    def _centres(self, side: str, q: np.ndarray) -> np.ndarray:
-        positions, rotations = self.kinematics.geom_poses(q, self._geoms[side])
-        return np.vstack(
+    def _centres(self, side: str, samples: Sequence[np.ndarray]) -> np.ndarray:
+        """The sphere centres ``(N, K, 3)`` of :meth:`spheres` at each of the ``N`` joint
+        ``samples``, the forward kinematics one sample at a time and each geom's spheres
+        placed for all samples at once."""
+        poses = [self.kinematics.geom_poses(q, self._geoms[side]) for q in samples]
+        positions = np.stack([position for position, _ in poses])
+        rotations = np.stack([rotation for _, rotation in poses])
+        rotations = rotations.reshape(*rotations.shape[:2], 3, 3).transpose(0, 1, 3, 2)
+        return np.concatenate(
             [
-                position + local @ rotation.reshape(3, 3).T
-                for position, rotation, local in zip(
-                    positions, rotations, self._local[side], strict=True
-                )
-            ]
+                positions[:, index, None] + local @ rotations[:, index]
+                for index, local in enumerate(self._local[side])
+            ],
+            axis=1,
         )
 
     def at(
@@ -168,7 +173,7 @@ class ArmClearance:
         ``blocks``, and but for its hand parts from ``worked``; inf for none."""
         if not samples:
             return np.inf
-        centres = np.vstack([self._centres(side, q) for q in samples])
+        centres = self._centres(side, samples).reshape(-1, 3)
         radii = np.tile(self._radii[side], len(samples))
         least = np.inf
         if blocks:

@@ -105,15 +105,19 @@ def test_a_path_s_clearance_is_the_least_at_its_samples_exactly(clearance):
 def test_the_sphere_centres_follow_each_geom_s_pose_in_the_arm_model(clearance):
     model = clearance.kinematics.model
     data = mujoco.MjData(model)
-    q = look_posture()
-    q[9] += 0.4
-    data.qpos[:] = q
-    mujoco.mj_kinematics(model, data)
-    expected = []
-    for part in ARM_PARTS:
-        geom = model.geom(f"right_{part}")
-        local, _ = cover_spheres(int(geom.type[0]), geom.size)
-        expected.append(data.geom_xpos[geom.id] + local @ data.geom_xmat[geom.id].reshape(3, 3).T)
-    centres, radii, hand = clearance.spheres("right", q)
-    assert np.array_equal(centres, np.vstack(expected))
+    rng = np.random.default_rng(5)
+    samples = [look_posture() + rng.normal(0.0, 0.3, 14) for _ in range(7)]
+    centres, radii, hand = clearance.spheres("right", samples[0])
     assert len(radii) == len(hand) == len(centres)
+    together = clearance._centres("right", samples)
+    for q, placed in zip(samples, together, strict=True):
+        data.qpos[:] = q
+        mujoco.mj_kinematics(model, data)
+        expected = []
+        for part in ARM_PARTS:
+            geom = model.geom(f"right_{part}")
+            local, _ = cover_spheres(int(geom.type[0]), geom.size)
+            rotation = data.geom_xmat[geom.id].reshape(3, 3)
+            expected.append(data.geom_xpos[geom.id] + local @ rotation.T)
+        assert np.array_equal(placed, np.vstack(expected))
+    assert np.array_equal(centres, together[0])

@@ -16,7 +16,9 @@ from perception.objects import (
     free_places,
     hue_and_saturation,
     hue_distance,
+    masked_normals,
     spread_colours,
+    surface_normals,
 )
 from tests.pan_tilt_head import COLOURS, NAMES, TABLE_TOP, pan_tilt_scene
 
@@ -172,3 +174,21 @@ def test_a_box_cut_by_the_images_edge_is_flagged_clipped_and_the_others_are_not(
     clipped = {item.name: item.clipped for item in detector.detect(data)}
     detector.close()
     assert clipped == {"A": False, "B": False, "C": True, "D": False}
+
+
+def test_the_normals_within_a_mask_are_those_of_the_whole_image():
+    rng = np.random.default_rng(4)
+    points = rng.normal(0.0, 1.0, (30, 40, 3))
+    full = surface_normals(points)
+    for rows, columns in (
+        (slice(5, 9), slice(10, 20)),
+        (slice(0, 3), slice(0, 1)),
+        (slice(27, 30), slice(35, 40)),
+        (slice(0, 30), slice(0, 40)),
+    ):
+        mask = np.zeros((30, 40), dtype=bool)
+        mask[rows, columns] = rng.random(mask[rows, columns].shape) < 0.7
+        mask[rows.start, columns.start] = True
+        normals = masked_normals(points, mask)
+        assert np.array_equal(normals[mask], full[mask])
+    assert not masked_normals(points, np.zeros((30, 40), dtype=bool)).any()
