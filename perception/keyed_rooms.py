@@ -8,7 +8,8 @@
   paint: a key's faces, a plate), carried into the base frame by the head encoders
   and levelled by the IMU (:class:`perception.head_views.HeadViews`);
 * keys: painted points between :data:`KEY_SPAN` heights, clustered
-  (:data:`KEY_CLUSTER`); a key's tile is its position rounded to whole tiles;
+  (:data:`KEY_CLUSTER`; a lone point near a larger cluster of its paint is a stray of it,
+  :data:`STRAY_REACH`); a key's tile is its position rounded to whole tiles;
 * doors: painted points above :data:`PLATE_MIN_HEIGHT`, two plates of one colour
   flanking an opening (:func:`door_from_plates`);
 * a key in the robot's bin: a connected patch of the bin camera's pixels of its paint is
@@ -56,6 +57,12 @@ PLATE_CLUSTER = 0.3
 """Largest distance between a plate's nearest point and its others, metres."""
 MIN_POINTS = 1
 """Least points of a cluster that count as a key or a plate."""
+STRAY_REACH = 0.25
+"""Distance within which a cluster of one point beside a larger cluster of its paint is a
+stray of that one (a one-pixel patch, in a camera that sees the key or plate small, whose
+depth is some sigmas off: 10 cm along the ray at 4 m was seen), not a key or a plate of its
+own, metres. Two keys of one colour stand at least 0.28 m apart (neighbouring tiles'
+adjacent corners); a door's two plates 0.7 m."""
 MIN_TOP_POINTS = 12
 """Least pixels of a key's top face in the bin camera's image that locate it."""
 
@@ -332,14 +339,21 @@ def _patch_depths(depth: np.ndarray, pixels: np.ndarray, paint: np.ndarray) -> n
 
 def _clusters(flat: np.ndarray, colour: str, radius: float, depth: float) -> list[Seen]:
     """Group ``(n, 2)`` points into clusters around the nearest point left: each at its
-    median moved ``depth`` metres away from the robot (the visible faces face it)."""
+    median moved ``depth`` metres away from the robot (the visible faces face it); a
+    cluster of one point within :data:`STRAY_REACH` of a larger one is left out."""
     flat = flat[np.argsort(np.hypot(flat[:, 0], flat[:, 1]), kind="stable")]
-    found = []
+    middles, sizes = [], []
     while len(flat):
         close = np.hypot(*(flat - flat[0]).T) < radius
         if close.sum() >= MIN_POINTS:
-            middle = np.median(flat[close], axis=0)
-            middle = middle + depth * middle / np.linalg.norm(middle)
-            found.append(Seen(colour, float(middle[0]), float(middle[1])))
+            middles.append(np.median(flat[close], axis=0))
+            sizes.append(int(close.sum()))
         flat = flat[~close]
+    found = []
+    for middle, size in zip(middles, sizes, strict=True):
+        larger = [other for other, count in zip(middles, sizes, strict=True) if count > size]
+        if size == 1 and any(math.dist(middle, other) < STRAY_REACH for other in larger):
+            continue
+        middle = middle + depth * middle / np.linalg.norm(middle)
+        found.append(Seen(colour, float(middle[0]), float(middle[1])))
     return found

@@ -5,7 +5,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from perception.keyed_rooms import KeyedRoomsPerception, door_from_plates
+from perception.keyed_rooms import KEY_CLUSTER, KeyedRoomsPerception, _clusters, door_from_plates
 from robot_model import noise
 from scenes.keyed_rooms import compile_scene
 from scenes.keyed_rooms_keys import KEY_HALF
@@ -36,6 +36,26 @@ def test_plates_on_north_south_and_west_walls_give_those_headings() -> None:
     assert door_from_plates((-0.425, -1.44), (0.425, -1.44)) == ((0, -1), 0)
     assert door_from_plates((0.575, 0.44), (1.425, 0.44)) == ((1, 0), 4)
     assert door_from_plates((-3.44, -0.425), (-3.44, 0.425)) == ((-3, 0), 6)
+
+
+def _key_points(centre: tuple[float, float], count: int) -> np.ndarray:
+    """``count`` points of a key's faces around ``centre`` (metres, base frame)."""
+    return np.array(centre) + np.random.default_rng(0).uniform(-0.02, 0.02, (count, 2))
+
+
+def test_a_lone_stray_point_beside_a_key_is_not_a_key_of_its_own() -> None:
+    key = (2.36, -3.36)  # 4.1 m away; the stray 15 cm farther along the ray
+    stray = np.array(key) * (1.0 + 0.15 / np.hypot(*key))
+    points = np.vstack([_key_points(key, 24), stray])
+    seen = _clusters(points, "blue", KEY_CLUSTER, 0.0)
+    assert len(seen) == 1 and np.allclose((seen[0].east, seen[0].north), key, atol=0.02)
+
+
+@pytest.mark.parametrize("apart", [0.28, 1.0])
+def test_keys_of_one_colour_apart_are_two_even_one_seen_as_a_single_point(apart: float) -> None:
+    points = np.vstack([_key_points((1.0, 1.0), 24), [(1.0 + apart, 1.0)]])
+    assert len(_clusters(points, "blue", KEY_CLUSTER, 0.0)) == 2
+    assert len(_clusters(points[-1:], "blue", KEY_CLUSTER, 0.0)) == 1  # alone: a key
 
 
 def test_every_paint_is_classified_as_itself_in_light_and_shade() -> None:
