@@ -43,10 +43,11 @@ from scenes.keyed_rooms_doors import DoorLocks
 from scenes.keyed_rooms_layout import OUTSIDE_TAG, TAG_PREFIX
 from scenes.keyed_rooms_paint import PAINT_HUES
 from scenes.keyed_rooms_robot import BIN_CENTRE
-from scenes.keyed_rooms_stage import DOOR_WAIT, TURN_STEP, KeyedRoomsStage, Pause
+from scenes.keyed_rooms_stage import DOOR_WAIT, TURN_STEP, KeyedRoomsStage
 from scenes.physical_env import PhysicalEnv, differences
 from scenes.two_rooms import heading_degrees
 from skills.base.mobile_base import make_mobile_base
+from skills.base.pause import Pause
 from worlds.env import StepResult, SymbolicEnv
 from worlds.grid import HEADINGS
 from worlds.keyed_rooms import KeyedRooms, KeyedRoomsConfig

@@ -60,7 +60,8 @@ from skills.arm.arms import Arms
 from skills.arm.ik import SIDES, HandTarget, top_down_rotation
 from skills.base.actions import CLEARANCE_MARGIN
 from skills.base.mobile_base import MobileBase, make_mobile_base
-from skills.result import SkillOutcome, SkillResult, SkillStatus
+from skills.base.pause import Pause
+from skills.result import SkillResult, SkillStatus
 from worlds.grid import HEADINGS
 from worlds.keyed_rooms import OUTSIDE_FEATURES, KeyedRooms, KeyedRoomsConfig, room_features
 
@@ -88,25 +89,6 @@ READY_HAND = (0.36, 0.36, 0.3)
 """Hand position (base frame, y mirrored) of the nominal posture IK retries from, metres."""
 HAND_TAG_RANGE = 0.05
 """Read range of a hand's RFID reader: only the tag of the key in the hand, metres."""
-
-
-class Pause:
-    """A skill that holds the base still for a while (scene mechanisms keep running)."""
-
-    def __init__(self, base: MobileBase, seconds: float) -> None:
-        self._base, self._seconds = base, seconds
-
-    def start(self) -> None:
-        """Stop the wheels."""
-        self._base.base_io.command_wheels(0.0, 0.0)
-
-    def control(self, time: float) -> SkillOutcome | None:
-        """Done once the time is up."""
-        return SkillOutcome(SkillStatus.DONE) if time >= self._seconds else None
-
-    def stop(self) -> None:
-        """Stop the wheels."""
-        self._base.base_io.command_wheels(0.0, 0.0)
 
 
 class KeyedRoomsStage:
