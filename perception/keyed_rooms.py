@@ -11,7 +11,7 @@
   (:data:`KEY_CLUSTER`; a lone point near a larger cluster of its paint is a stray of it,
   :data:`STRAY_REACH`); a key's tile is its position rounded to whole tiles;
 * doors: painted points above :data:`PLATE_MIN_HEIGHT`, two plates of one colour
-  flanking an opening (:func:`door_from_plates`);
+  flanking an opening (:mod:`perception.keyed_rooms_doors`);
 * a key in the robot's bin: a connected patch of the bin camera's pixels of its paint is
   its top face, back-projected into the base frame at the patch's median depth; its centre
   and turn (a minimum-area rectangle) are the key's (:class:`BinKey`), the nearest patch
@@ -110,29 +110,6 @@ class Look:
 
     keys: tuple[Seen, ...]
     plates: tuple[Seen, ...]
-
-
-def door_from_plates(
-    first: tuple[float, float], second: tuple[float, float]
-) -> tuple[tuple[int, int], int]:
-    """Locate a door from its two plates (tile-unit offsets of their visible faces).
-
-    The plates stand on the room's side of the wall, either side of the opening; the
-    wall runs along the axis on which they differ.
-
-    Returns:
-        The vector to the tile in front of the door and the heading through it
-        (0 N, 2 E, 4 S, 6 W).
-    """
-    middle = (0.5 * (first[0] + second[0]), 0.5 * (first[1] + second[1]))
-    across = 0 if abs(first[0] - second[0]) < abs(first[1] - second[1]) else 1
-    value = middle[across]
-    side = 1.0 if value > 0 else -1.0
-    vector = [0, 0]
-    vector[across] = round(value - 0.5 * side)
-    vector[1 - across] = round(middle[1 - across])
-    through = (2 if side > 0 else 6) if across == 0 else (4 if side > 0 else 0)
-    return (vector[0], vector[1]), through
 
 
 class KeyedRoomsPerception:

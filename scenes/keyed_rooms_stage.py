@@ -20,7 +20,6 @@ key tag in the bin (its colour and index), so a key lost from the bin is missed 
 from __future__ import annotations
 
 import contextlib
-import math
 from collections.abc import Callable, Iterator, Mapping
 from types import MappingProxyType
 from typing import Any, ClassVar
@@ -28,7 +27,8 @@ from typing import Any, ClassVar
 import mujoco
 import numpy as np
 
-from perception.keyed_rooms import KeyedRoomsPerception, Look, Seen, door_from_plates
+from perception.keyed_rooms import KeyedRoomsPerception, Look, Seen
+from perception.keyed_rooms_doors import exit_door
 from perception.rfid import AreaReader, RfidReader
 from robot_model import TILE_SIZE
 from robot_model.home import ROBOT_PREFIX
@@ -392,24 +392,13 @@ class KeyedRoomsStage:
         return later[0] if later else floor[0]
 
     def _door(self) -> tuple[tuple[int, int], int, str] | None:
-        """The exit door of the robot's room: the one pair of plates of its room (plates
-        that stand in another room, their sides seen through an opening, are left out)."""
-        room, tile = self._perceived_room(), self._tile()
-        doors = []
-        plates = [p for p in self._seen().plates if self._in_room(room, tile, p)]
-        for i, first in enumerate(plates):
-            for second in plates[i + 1 :]:
-                if first.colour != second.colour:
-                    continue
-                a, b = first.tile_offset(TILE_SIZE), second.tile_offset(TILE_SIZE)
-                if math.dist(a, b) > 1.6:
-                    continue
-                vector, through = door_from_plates(a, b)
-                if self.world.rooms[room].contains((tile[0] + vector[0], tile[1] + vector[1])):
-                    doors.append((vector, through, first.colour))
-        if len(doors) != 1:
-            return None
-        return doors[0]
+        """The exit door of the robot's room, from the plates seen and the robot's map of
+        the room: its size and its entry (:func:`perception.keyed_rooms_doors.exit_door`)."""
+        layout = self.world.rooms[self._perceived_room()]
+        entry = layout.entry
+        back = None if entry is None else (entry.tile, (HEADINGS.index(entry.heading) + 4) % 8)
+        size = (layout.width, layout.height)
+        return exit_door(self._seen().plates, size, self._tile(), back)
 
     def perceive(self) -> Percept[KeyedRoomsConfig]:
         """Return the perceived configuration, quantities and features."""

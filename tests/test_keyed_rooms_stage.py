@@ -1,5 +1,7 @@
 """The keyed-rooms stage: door refusal, pick-up and put-back, exit and backing in, a door seen
-along its wall, determinism."""
+along its wall or far off with a heading error, determinism."""
+
+import math
 
 import numpy as np
 import pytest
@@ -117,4 +119,28 @@ def test_a_door_seen_along_its_wall_four_tiles_away_is_perceived_with_noisy_sens
     env.reset(KeyedRooms.from_json(ALONG_THE_WALL))  # cross-checked: the door is seen
     with sensing(env.noise):
         assert env.stage.perceive().quantities["door"] == ((4, 0), 4, "purple")
+    env.close()
+
+
+FAR_DOOR = {
+    "rooms": [
+        {"size": [3, 3], "exit": [1, 3, "S", "blue"], "entry": None,
+         "keys": [[3, 3, "gold"], [2, 1, "blue"]]},
+        {"size": [5, 4], "exit": [2, 4, "S", "teal"], "entry": [2, 1, "S"],
+         "keys": [[1, 2, "purple"], [4, 4, "teal"], [5, 1, "purple"]]},
+    ],
+    "start": [2, 3, "E"],
+}  # fmt: skip
+"""A random instance of the 10,000-action benchmark: from the second room's tile (5, 1)
+facing west, its exit door stands 4.6 m away to the south-west; the blue plates of the
+first room's exit are seen just beyond the north wall, by the entry."""
+
+
+def test_a_door_four_and_a_half_metres_off_is_seen_with_a_two_degree_heading_error() -> None:
+    env = PhysicalEnv(KeyedRoomsStage(), np.random.default_rng(0))
+    env.reset(KeyedRooms.from_json(FAR_DOOR))
+    env.noise.heading_error = math.radians(2.0)  # the IMU's, as the walls leave it at worst
+    with sensing(env.noise):  # the robot looks as it is put down
+        env.stage.place(1, (5, 1), 6)
+        assert env.stage.perceive().quantities["door"] == ((-3, 3), 4, "teal")
     env.close()

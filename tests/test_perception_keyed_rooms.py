@@ -5,7 +5,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from perception.keyed_rooms import KEY_CLUSTER, KeyedRoomsPerception, _clusters, door_from_plates
+from perception.keyed_rooms import KEY_CLUSTER, KeyedRoomsPerception, _clusters
 from robot_model import noise
 from scenes.keyed_rooms import compile_scene
 from scenes.keyed_rooms_keys import KEY_HALF
@@ -24,18 +24,6 @@ ROOM = {
 
 
 BIN = (BIN_CAMERA, (160, 120))
-
-
-def test_two_plates_on_an_east_wall_locate_the_door_tile_and_its_heading() -> None:
-    # plates 0.425 tiles either side of the opening, on the face 0.44 tiles from the robot
-    assert door_from_plates((0.44, -0.425), (0.44, 0.425)) == ((0, 0), 2)
-    assert door_from_plates((2.44, 0.575), (2.44, 1.425)) == ((2, 1), 2)
-
-
-def test_plates_on_north_south_and_west_walls_give_those_headings() -> None:
-    assert door_from_plates((-0.425, -1.44), (0.425, -1.44)) == ((0, -1), 0)
-    assert door_from_plates((0.575, 0.44), (1.425, 0.44)) == ((1, 0), 4)
-    assert door_from_plates((-3.44, -0.425), (-3.44, 0.425)) == ((-3, 0), 6)
 
 
 def _key_points(centre: tuple[float, float], count: int) -> np.ndarray:
