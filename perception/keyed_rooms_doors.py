@@ -30,9 +30,11 @@ PLATE_SLACK = 0.3
 """Half-width of a wall's band, in which a plate seen belongs to a door of that wall, tile
 units: the plate's 0.05 to 0.1 m inside the wall line, plus 0.2 m of heading error's
 displacement (2.3 degrees at 5 m)."""
-PLATE_PAIR_REACH = 1.6
-"""Largest distance between a door's two plates as seen, tile units (they stand 0.85 m
-apart)."""
+PLATE_PAIR_SPAN = (0.5, 1.6)
+"""Least and largest distance between a door's two plates as seen, tile units: they stand
+0.85 m apart; one plate seen far off and edge-on can come out as two clusters some 0.15 m
+apart along the ray (its front and its side, at depths some sigmas apart), which are no
+door, while each of them and the other plate locate the same door."""
 
 
 def door_from_plates(
@@ -96,20 +98,21 @@ def exit_door(
 
     Returns:
         The vector from the robot's tile to the tile in front of the door, the heading
-        through the door and its colour; ``None`` unless exactly one door is seen.
+        through the door and its colour; ``None`` unless exactly one door is seen (by one
+        pair of plates or more).
     """
     offsets = [plate.tile_offset(TILE_SIZE) for plate in plates]
     walls = [walls_near((tile[0] + east, tile[1] + south), size) for east, south in offsets]
-    doors = []
+    doors = set()
     for i, first in enumerate(plates):
         for j in range(i + 1, len(plates)):
             if plates[j].colour != first.colour or not walls[i] & walls[j]:
                 continue
-            if math.dist(offsets[i], offsets[j]) > PLATE_PAIR_REACH:
+            if not PLATE_PAIR_SPAN[0] <= math.dist(offsets[i], offsets[j]) <= PLATE_PAIR_SPAN[1]:
                 continue
             vector, through = door_from_plates(offsets[i], offsets[j])
             door_tile = (tile[0] + vector[0], tile[1] + vector[1])
             inside = 1 <= door_tile[0] <= size[0] and 1 <= door_tile[1] <= size[1]
             if inside and (door_tile, through) != entry:
-                doors.append((vector, through, first.colour))
-    return doors[0] if len(doors) == 1 else None
+                doors.add((vector, through, first.colour))
+    return doors.pop() if len(doors) == 1 else None

@@ -60,6 +60,17 @@ def test_the_previous_rooms_plates_beyond_the_entry_are_not_an_exit() -> None:
     assert exit_door(BLUE, ROOM, (5, 1), ENTRY) is None
 
 
+def test_a_far_plate_seen_as_two_clusters_along_the_ray_still_gives_one_door() -> None:
+    # the benchmark's second mismatch: from tile (1, 1) of a 4 x 5 room facing east, the
+    # exit door south of tile (3, 5); its west plate seen twice, 0.15 m apart
+    plates = (
+        Seen("red", 1.5868, -4.3997),
+        Seen("red", 1.5821, -4.5534),
+        Seen("red", 2.4136, -4.3946),
+    )
+    assert exit_door(plates, (4, 5), (1, 1), None) == ((2, 4), 4, "red")
+
+
 def test_plates_on_two_walls_or_away_from_any_wall_are_no_door() -> None:
     corner = (_plate("red", -4.4, 0.5), _plate("red", -3.6, -0.4))  # west wall, north wall
     assert exit_door(corner, ROOM, (5, 1), None) is None
