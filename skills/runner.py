@@ -37,6 +37,30 @@ def _warning_count(data: mujoco.MjData) -> int:
     return int(data.warning.number.sum())
 
 
+def step_period(model: mujoco.MjModel, data: mujoco.MjData, steps: int) -> None:
+    """Advance the physics by ``steps`` steps, computing the sensors in the last one only.
+
+    The sensors feed nothing back into the physics, and each step's ``mj_forward``
+    overwrites the sensor data, so the state and every array of ``data`` come out
+    bit-identical to ``mj_step(model, data, nstep=steps)``; the sensors skipped (above all
+    the range finders' rays, tested against every geom: the binary_add board's ink pixels)
+    were a sixth of a step in the binary_add scene.
+
+    Args:
+        model: The compiled model (its disable flags are restored on return).
+        data: Its simulation data, advanced in place.
+        steps: Physics steps, at least 1.
+    """
+    if steps > 1:
+        flags = model.opt.disableflags
+        model.opt.disableflags = flags | int(mujoco.mjtDisableBit.mjDSBL_SENSOR)
+        try:
+            mujoco.mj_step(model, data, nstep=steps - 1)
+        finally:
+            model.opt.disableflags = flags
+    mujoco.mj_step(model, data)
+
+
 class SkillRunner:
     """Steps the physics between the control periods of a skill until it ends.
 
@@ -108,7 +132,7 @@ class SkillRunner:
                 break
             if self.observer is not None:
                 self.observer(data)
-            mujoco.mj_step(model, data, nstep=self.control_steps)
+            step_period(model, data, self.control_steps)
             periods += 1
         if _warning_count(data) != warnings_before:
             raise SimulationWarningError(f"MuJoCo warned while running {type(skill).__name__}")

@@ -2,12 +2,14 @@
 
 import math
 
+import mujoco
+import numpy as np
 import pytest
 
 from skills.base.drive import DriveStraight
 from skills.errors import SkillParameterError
 from skills.result import SkillStatus
-from skills.runner import SkillRunner
+from skills.runner import SkillRunner, step_period
 from tests.conftest import make_base
 
 
@@ -46,3 +48,19 @@ def test_the_robot_stays_upright_through_a_full_speed_drive() -> None:
     base.runner.observer = lambda _: uprightness.append(base.base_io.imu_uprightness())
     base.runner.run(DriveStraight(base.base_io, base.odometry, math.sqrt(2.0)))
     assert min(uprightness) > math.cos(math.radians(2.0))
+
+
+def test_a_period_with_the_sensors_in_its_last_step_only_equals_mj_step_bit_for_bit() -> None:
+    base = make_base()
+    model = base.model
+    base.data.ctrl[:2] = (3.0, -2.0)  # the wheels turning: range finders, IMU, encoders move
+    twin = mujoco.MjData(model)
+    mujoco.mj_copyData(twin, model, base.data)
+    flags = model.opt.disableflags
+    for _ in range(20):
+        step_period(model, base.data, 5)
+        mujoco.mj_step(model, twin, nstep=5)
+    assert model.opt.disableflags == flags
+    for name in ("qpos", "qvel", "act", "qacc_warmstart", "sensordata", "xpos", "cacc"):
+        assert np.array_equal(getattr(base.data, name), getattr(twin, name)), name
+    assert base.data.time == twin.time
