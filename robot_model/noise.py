@@ -179,10 +179,28 @@ class SensorNoise:
         spec = self.spec
         scale = np.where(prismatic, spec.screw_lead / (2.0 * math.pi), 1.0)
         count = 2.0 * math.pi / spec.joint_encoder_counts
-        shape = (*position.shape, spec.joint_encoder_samples)
-        noise = self.rng.normal(0.0, spec.joint_encoder_sigma / count, shape)
+        samples = spec.joint_encoder_samples
+        noise = self.rng.normal(0.0, spec.joint_encoder_sigma / count, (*position.shape, samples))
         counts = np.rint((position / scale / count)[..., None] + noise)
-        return counts.mean(axis=-1) * count * scale
+        return np.add.reduce(counts, -1) / samples * count * scale  # mean()'s arithmetic
+
+    def slide_encoder(self, position: float) -> float:
+        """Return one slide joint's encoder reading: :meth:`joint_encoder` of ``[position]``
+        with ``prismatic`` True, in the same arithmetic and draws, without the arrays.
+
+        Args:
+            position: The true slide position, metres.
+
+        Returns:
+            The reading, metres.
+        """
+        spec = self.spec
+        scale = spec.screw_lead / (2.0 * math.pi)
+        count = 2.0 * math.pi / spec.joint_encoder_counts
+        samples = spec.joint_encoder_samples
+        noise = self.rng.normal(0.0, spec.joint_encoder_sigma / count, samples)
+        counts = np.rint(position / scale / count + noise)
+        return float(np.add.reduce(counts)) / samples * count * scale
 
     def touch(self, forces: np.ndarray) -> np.ndarray:
         """Return fingertip force readings of ``forces`` (shape (n,), newtons), each with
@@ -244,6 +262,13 @@ def joint_readings(position: np.ndarray, prismatic: np.ndarray) -> np.ndarray:
     metres where ``prismatic``) as the sensors in force report them."""
     model = active()
     return position if model is None else model.joint_encoder(position, prismatic)
+
+
+def slide_reading(position: float) -> float:
+    """Return a slide joint's encoder reading of ``position`` (metres) as the sensors in
+    force report it."""
+    model = active()
+    return position if model is None else model.slide_encoder(position)
 
 
 def touch_readings(forces: np.ndarray) -> np.ndarray:

@@ -14,6 +14,7 @@ from robot_model.noise import (
     active,
     joint_readings,
     sensing,
+    slide_reading,
     touch_readings,
 )
 
@@ -69,6 +70,22 @@ def test_a_sliding_joint_reads_the_counts_of_its_drive_screw() -> None:
     reading = noise.joint_encoder(np.array([10.4 * step, 0.2]), np.array([True, False]))
     assert reading[0] == pytest.approx(10 * step)
     assert reading[1] == pytest.approx(round(0.2 / (2 * math.pi / 16384)) * 2 * math.pi / 16384)
+
+
+def test_a_slide_reading_is_the_joint_reading_of_one_slide_bit_for_bit() -> None:
+    spec = NoiseSpec()
+    values = np.random.default_rng(11).uniform(-0.05, 0.1, 300)
+    counts = np.arange(-150, 150) * (spec.screw_lead / spec.joint_encoder_counts)
+    vector, scalar = SensorNoise(np.random.default_rng(12)), SensorNoise(np.random.default_rng(12))
+    for position in (*values, *counts):
+        expected = vector.joint_encoder(np.array([position]), np.ones(1, dtype=bool))
+        reading = scalar.slide_encoder(float(position))
+        assert type(reading) is float
+        assert expected.tobytes() == np.array([reading]).tobytes()
+    assert vector.rng.bit_generator.state == scalar.rng.bit_generator.state
+    assert slide_reading(0.25) == 0.25
+    with sensing(SensorNoise(np.random.default_rng(13))):
+        assert slide_reading(0.25) != 0.25
 
 
 def test_fingertip_forces_get_the_stated_noise_and_never_read_below_zero() -> None:

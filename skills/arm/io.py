@@ -8,7 +8,7 @@ through the sensor noise in force (:func:`robot_model.noise.active`), if any.
 import mujoco
 import numpy as np
 
-from robot_model.noise import joint_readings, touch_readings
+from robot_model.noise import joint_readings, slide_reading, touch_readings
 from robot_model.specs import ARM_JOINT_SUFFIXES
 from skills.arm.ik import SIDES
 from skills.base.io import actuator_id, sensor_address
@@ -16,8 +16,6 @@ from skills.errors import SkillParameterError
 
 _HINGES = np.zeros(len(SIDES) * len(ARM_JOINT_SUFFIXES), dtype=bool)
 """Every arm joint is a hinge."""
-_SLIDE = np.ones(1, dtype=bool)
-"""The torso lift and a gripper's finger slide."""
 
 
 class ArmIO:
@@ -79,7 +77,7 @@ class ArmIO:
         return self._slide(self._gripper_encoders[side])
 
     def _slide(self, address: int) -> float:
-        return float(joint_readings(self.data.sensordata[address : address + 1], _SLIDE)[0])
+        return slide_reading(float(self.data.sensordata[address]))
 
     def fingertip_forces(self, side: str) -> tuple[float, float]:
         """Returns the normal forces on the two fingertip touch sensors of a hand, in newtons."""
