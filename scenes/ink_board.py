@@ -332,6 +332,10 @@ class InkBoard:
             ],
             axis=-1,
         ) + np.asarray(origin, dtype=float)
+        self._row_z = self._pixel_centres[:, 0, 2].copy()
+        """Height of each pixel row's centres (the same along a row), metres."""
+        self._column_y = self._pixel_centres[0, :, 1].copy()
+        """y of each pixel column's centres (the same down a column), metres."""
         self.ink = np.zeros((rows, columns), dtype=bool)
         """Inked pixels, shape ``pixel_shape``, row 0 at the top, column 0 at the left."""
 
@@ -357,21 +361,37 @@ class InkBoard:
     def update(self, data: mujoco.MjData) -> None:
         """Adds ink under tip contacts and clears it under the pad in contact."""
         contacts = data.contact  # arrays over the active contacts, read without a Python loop
-        pairs = np.stack([contacts.geom1, contacts.geom2], axis=-1)
-        on_board = np.flatnonzero((pairs == self._board).any(axis=-1))
+        first, second = contacts.geom1, contacts.geom2
+        on_board = np.flatnonzero((first == self._board) | (second == self._board))
         if not on_board.size:
             return
         before = self.ink.copy()
         for index in on_board:
-            if self._tip in pairs[index]:
-                distance = np.linalg.norm(self._pixel_centres - contacts.pos[index], axis=-1)
-                self.ink |= distance <= max(TIP_RADIUS, PIXEL_SIZE / 2)
-            elif self._pad in pairs[index]:
+            pair = (first[index], second[index])
+            if self._tip in pair:
+                self._ink_at(contacts.pos[index])
+            elif self._pad in pair:
                 self.ink &= ~self._under_pad(data)
         changed = before != self.ink
         if changed.any():
             geoms = self._pixel_geoms[changed]
             self.model.geom_rgba[geoms] = np.where(self.ink[changed][:, None], INK_RGBA, BLANK_RGBA)
+
+    def _ink_at(self, position: np.ndarray) -> None:
+        """Inks the pixels whose centres lie within the tip's reach of a contact ``position``.
+
+        Only the rows and columns of centres within a pixel more than the reach along the
+        board are measured (a pixel further off along the board is further off in space);
+        each distance is the same arithmetic on the same numbers as over the whole grid.
+        """
+        reach = max(TIP_RADIUS, PIXEL_SIZE / 2)
+        rows = np.flatnonzero(np.abs(self._row_z - position[2]) <= reach + PIXEL_SIZE)
+        columns = np.flatnonzero(np.abs(self._column_y - position[1]) <= reach + PIXEL_SIZE)
+        if not rows.size or not columns.size:
+            return
+        window = (slice(rows[0], rows[-1] + 1), slice(columns[0], columns[-1] + 1))
+        distance = np.linalg.norm(self._pixel_centres[window] - position, axis=-1)
+        self.ink[window] |= distance <= reach
 
     def _under_pad(self, data: mujoco.MjData) -> np.ndarray:
         local = (self._pixel_centres - data.geom_xpos[self._pad]) @ data.geom_xmat[
