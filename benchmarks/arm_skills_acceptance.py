@@ -336,15 +336,15 @@ def board() -> dict:
         if not result.done:
             failures.append({"write": cell, "reason": result.result.reason})
     park(arms, ["right"])
-    renderer = CameraRenderer(workbench.model, 640, 480)
+    renderer = CameraRenderer(workbench.render_model, 640, 480)
     reader = InkReader(renderer, f"{ROBOT_PREFIX}head_rgbd", f"{ROBOT_PREFIX}base", spec.form())
-    written = [reading.symbol.value for reading in reader.look(workbench.data).read(cells)]
+    written = [reading.symbol.value for reading in reader.look(workbench.render_data()).read(cells)]
     for cell in cells:
         result = erase(arms, "left", board_cell(*cell), ERASER_TOOL_LENGTH)
         if not result.done:
             failures.append({"erase": cell, "reason": result.result.reason})
     park(arms, ["left"])
-    erased = [reading.symbol.value for reading in reader.look(workbench.data).read(cells)]
+    erased = [reading.symbol.value for reading in reader.look(workbench.render_data()).read(cells)]
     renderer.close()
     return {
         "cells": len(cells),

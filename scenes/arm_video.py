@@ -58,7 +58,7 @@ def render_skill_video(
         )
     build, before, run = benchmarks[skill]
     workbench = build()
-    model, arms = workbench.model, workbench.arms
+    model, arms = workbench.render_model, workbench.arms
     model.vis.global_.offwidth = max(model.vis.global_.offwidth, width)
     model.vis.global_.offheight = max(model.vis.global_.offheight, height)
     for step in before:
@@ -85,7 +85,7 @@ def render_skill_video(
 
         def frame(observed: mujoco.MjData) -> None:
             if periods[0] % PERIODS_PER_FRAME == 0:
-                renderer.update_scene(observed, camera, options)
+                renderer.update_scene(workbench.render_data(observed), camera, options)
                 image = np.ascontiguousarray(renderer.render())
                 cv2.putText(image, skill, (12, 32), cv2.FONT_HERSHEY_SIMPLEX, 0.9, (20, 20, 20), 2)
                 writer.send(image)

@@ -24,6 +24,7 @@ Symbolic column ``c`` (``0`` the least significant digit, on the right) is board
 
 from __future__ import annotations
 
+import mujoco
 import numpy as np
 
 from robot_model.home import ROBOT_PREFIX
@@ -192,7 +193,9 @@ class BinaryAddScene:
             fovy=34.0,
         )
         self.workbench = Workbench(
-            arena, (lambda model: InkBoard(model, spec, ROBOT_POSITION),), self._posture
+            arena,
+            (lambda model, render: InkBoard(model, spec, ROBOT_POSITION, render),),
+            self._posture,
         )
         self.board: InkBoard = self.workbench.mechanism(InkBoard)
         reach = board_spec(min(width, REACH_DIGITS))  # the part of the board one stance works on
@@ -217,6 +220,16 @@ class BinaryAddScene:
     def data(self):
         """The simulation state."""
         return self.workbench.data
+
+    @property
+    def render_model(self) -> mujoco.MjModel:
+        """The model cameras and videos draw (the physics model with the ink pixels)."""
+        return self.workbench.render_model
+
+    def render_data(self, data: mujoco.MjData | None = None) -> mujoco.MjData:
+        """Return the data of :attr:`render_model` showing ``data`` (the scene's own unless
+        given)."""
+        return self.workbench.render_data(data)
 
     def _posture(self, kinematics: ArmKinematics) -> np.ndarray:
         """The nominal posture: the workbench's ready posture (the eraser hand's), with the

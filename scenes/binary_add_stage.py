@@ -150,7 +150,7 @@ class BinaryAddStage:
         start = world.start()
         if start.width not in self._scenes:
             scene = BinaryAddScene(start.width)
-            renderer = CameraRenderer(scene.model, *PERCEPTION_IMAGE_SIZE)
+            renderer = CameraRenderer(scene.render_model, *PERCEPTION_IMAGE_SIZE)
             reader = InkReader(
                 renderer, ROBOT_PREFIX + "head_rgbd", scene.base_body, scene.spec.form()
             )
@@ -182,7 +182,7 @@ class BinaryAddStage:
         return look
 
     def _look_now(self) -> tuple[BoardView, dict[str, object]]:
-        view = self._reader.look(self.scene.data)
+        view = self._reader.look(self.scene.render_data())
         form = view.board.form
         cells = [(column, row) for column in range(form.columns) for row in range(4)]
         readings = dict(zip(cells, view.read(cells), strict=True))
@@ -291,7 +291,7 @@ class BinaryAddStage:
             return _in_sequence(  # the base moves along the board first, then looks again
                 [
                     lambda: ArmResult(self._move_base(view, stance, config.width)),
-                    lambda: self._rest(self._reader.look(self.scene.data), column),
+                    lambda: self._rest(self._reader.look(self.scene.render_data()), column),
                 ]
             )
         if hand >= config.width:

@@ -46,18 +46,19 @@ class MuJoCoDeicticEnv(DeicticEnv):
         if self.render_mode != "rgb_array":
             return super().render()
         from robot_model.home import ROBOT_PREFIX
-        from scenes.video import FollowCamera
+        from scenes.video import FollowCamera, render_model
 
         scene = self.backend.stage.scene
-        if self._camera is None or self._camera.model is not scene.model:
+        if self._camera is None or self._camera.model is not render_model(scene):
             if self._camera is not None:
                 self._camera.close()
             self._camera = FollowCamera(
-                scene.model,
+                render_model(scene),
                 ROBOT_PREFIX + "base",
                 *FRAME_SIZE,
                 see_through=self.backend.stage.see_through,
             )
+            self._camera.view = getattr(scene, "render_data", None)
         return self._camera.render(scene.data)
 
     def close(self) -> None:

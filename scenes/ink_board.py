@@ -75,6 +75,9 @@ of only 0.37 mm, which encoder noise could push under ``skills.arm.write.CONTACT
 MARKER_TIP_SOLIMP: tuple[float, float, float] = (0.95, 0.99, 0.001)
 """Contact impedance of the marker tip on the board (as the robot's fingertips)."""
 
+PIXEL_PREFIX: str = "ink_"
+"""Name prefix of the ink pixel geoms: ``ink_<row>_<column>``."""
+
 FIDUCIAL_GAP: float = 0.025
 """Height of the fiducials' centres above the grid's top edge, in metres."""
 
@@ -200,7 +203,7 @@ def add_ink_board(worldbody: mjcf.Element, spec: BoardSpec, origin: np.ndarray) 
             z = spec.top_z - (row + 0.5) * PIXEL_SIZE
             worldbody.add(
                 "geom",
-                name=f"ink_{row}_{column}",
+                name=f"{PIXEL_PREFIX}{row}_{column}",
                 type="box",
                 pos=origin + np.array([spec.surface_x - 0.0003, y, z]),
                 size=(0.0002, PIXEL_SIZE / 2, PIXEL_SIZE / 2),
@@ -209,6 +212,28 @@ def add_ink_board(worldbody: mjcf.Element, spec: BoardSpec, origin: np.ndarray) 
                 conaffinity=0,
                 group=1,
             )
+
+
+def is_ink_pixel(name: str) -> bool:
+    """Whether a geom name is an ink pixel's (render-only: the physics model leaves the
+    pixels out, :mod:`scenes.render_twin`)."""
+    return name.startswith(PIXEL_PREFIX)
+
+
+def remove_ink_pixels(root: mjcf.RootElement) -> int:
+    """Removes the ink pixel geoms from a scene's MJCF (to compile its physics model).
+
+    Returns:
+        How many were removed (0 in a scene without a board).
+    """
+    pixels = [
+        geom
+        for geom in root.worldbody.find_all("geom", immediate_children_only=True)
+        if geom.name is not None and is_ink_pixel(geom.name)
+    ]
+    for geom in pixels:
+        geom.remove()
+    return len(pixels)
 
 
 def _add_sprung_end(body: mjcf.Element, name: str, offset: float) -> mjcf.Element:
@@ -307,21 +332,31 @@ class InkBoard:
     """The ink mechanism of a board (see module doc).
 
     Args:
-        model: Compiled model containing the board and tools built by this module.
+        model: Compiled physics model containing the board and tools built by this module.
         spec: The board's grid.
         origin: World position of the base frame origin, shape (3,), in metres.
+        render_model: The model with the ink pixel geoms, whose colours show the ink
+            (:mod:`scenes.render_twin`); ``model`` if it has them itself.
     """
 
-    def __init__(self, model: mujoco.MjModel, spec: BoardSpec, origin: np.ndarray) -> None:
-        self.model = model
+    def __init__(
+        self,
+        model: mujoco.MjModel,
+        spec: BoardSpec,
+        origin: np.ndarray,
+        render_model: mujoco.MjModel | None = None,
+    ) -> None:
+        self.model = model if render_model is None else render_model
+        """The model whose ink pixel geoms show the ink."""
         self.spec = spec
         self._board = model.geom(BOARD_GEOM).id
         self._tip = model.geom(MARKER_TIP_GEOM).id
         self._pad = model.geom(ERASER_PAD_GEOM).id
         rows, columns = spec.pixel_shape
-        first = model.geom("ink_0_0").id
+        first = self.model.geom(f"{PIXEL_PREFIX}0_0").id
         self._pixel_geoms = first + np.arange(rows * columns).reshape(rows, columns)
-        if model.geom(int(self._pixel_geoms[-1, -1])).name != f"ink_{rows - 1}_{columns - 1}":
+        last = self.model.geom(int(self._pixel_geoms[-1, -1])).name
+        if last != f"{PIXEL_PREFIX}{rows - 1}_{columns - 1}":
             raise ValueError("the ink pixel geoms must be consecutive in the model")
         grid_rows, grid_columns = np.indices((rows, columns))
         self._pixel_centres = np.stack(

@@ -9,7 +9,7 @@ only MPEG-4 Part 2).
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -64,6 +64,9 @@ class VideoCamera:
         self._camera = camera
         self._see_through = [model.material(name).id for name in see_through]
         self.shadows = shadows
+        self.view: Callable[[mujoco.MjData], mujoco.MjData] | None = None
+        """Maps the data given to :meth:`render` to ``model``'s (a scene's render twin,
+        :mod:`scenes.render_twin`); ``None``: the data is ``model``'s own."""
 
     def close(self) -> None:
         """Free the rendering context."""
@@ -71,6 +74,8 @@ class VideoCamera:
 
     def render(self, data: mujoco.MjData) -> np.ndarray:
         """Return the ``(height, width, 3)`` uint8 RGB frame of ``data``."""
+        if self.view is not None:
+            data = self.view(data)
         alphas = self.model.mat_rgba[self._see_through, 3].copy()
         self.model.mat_rgba[self._see_through, 3] = SEE_THROUGH_ALPHA
         try:
@@ -149,14 +154,25 @@ def stage_camera(stage: Stage[Any], width: int, height: int, shadows: bool = Tru
     entry, the camera that frames the work; with none, a camera following the robot's base
     from the stage's ``video_view`` (distance, elevation, azimuth) if it has one."""
     scene, see_through = stage.scene, stage.see_through
+    model = render_model(scene)
     if stage.video_cameras:
-        name = stage.video_cameras[0]
-        return SceneCamera(scene.model, name, width, height, see_through, shadows)
-    view = getattr(stage, "video_view", {})
-    base = ROBOT_PREFIX + "base"
-    return FollowCamera(
-        scene.model, base, width, height, see_through=see_through, shadows=shadows, **view
-    )
+        camera: VideoCamera = SceneCamera(
+            model, stage.video_cameras[0], width, height, see_through, shadows
+        )
+    else:
+        view = getattr(stage, "video_view", {})
+        base = ROBOT_PREFIX + "base"
+        camera = FollowCamera(
+            model, base, width, height, see_through=see_through, shadows=shadows, **view
+        )
+    camera.view = getattr(scene, "render_data", None)
+    return camera
+
+
+def render_model(scene: Any) -> mujoco.MjModel:
+    """Return the model a scene's cameras draw: its ``render_model`` (a render twin's, with
+    the ink pixels its physics model leaves out) if it has one, else its ``model``."""
+    return getattr(scene, "render_model", scene.model)
 
 
 def overlay(frame: np.ndarray, lines: Sequence[str]) -> np.ndarray:

@@ -17,7 +17,16 @@ from dm_control import mjcf
 from robot_model.home import reset_to_home
 from scenes.arena import ROBOT_PREFIX, build_arena
 from scenes.fixtures import ButtonMechanism, LidBoxSpec, add_button, add_lid_box, add_pallet
-from scenes.ink_board import BoardSpec, InkBoard, add_eraser, add_ink_board, add_marker
+from scenes.ink_board import (
+    BoardSpec,
+    InkBoard,
+    add_eraser,
+    add_ink_board,
+    add_marker,
+    is_ink_pixel,
+    remove_ink_pixels,
+)
+from scenes.render_twin import RenderTwin
 from skills.arm.arms import Arms, SceneMechanism
 from skills.arm.grasp import FINGER_INNER_OFFSET, grip
 from skills.arm.grasp_assist import add_assist_welds
@@ -217,9 +226,9 @@ def make_workbench(
     """
     mechanisms = []
     if board is not None:
-        mechanisms.append(lambda model: InkBoard(model, board, ROBOT_POSITION))
+        mechanisms.append(lambda model, render: InkBoard(model, board, ROBOT_POSITION, render))
     if button is not None:
-        mechanisms.append(ButtonMechanism)
+        mechanisms.append(lambda model, _: ButtonMechanism(model))
     arena = build_workbench_mjcf(objects, table, board, button, lid_box, pallets)
     return Workbench(arena, tuple(mechanisms))
 
@@ -229,7 +238,8 @@ class Workbench:
 
     Args:
         arena: The MJCF from ``build_workbench_mjcf`` with any fixtures added.
-        mechanisms: Builders of the scene mechanisms, called with the compiled model.
+        mechanisms: Builders of the scene mechanisms, called with the compiled physics model
+            and the render model.
         posture: The scene's nominal arm posture (14,) from the arm model at the workbench's
             torso lift; the arms start in it at every reset.
     """
@@ -237,13 +247,21 @@ class Workbench:
     def __init__(
         self,
         arena: mjcf.RootElement,
-        mechanisms: tuple[Callable[[mujoco.MjModel], SceneMechanism], ...] = (),
+        mechanisms: tuple[Callable[[mujoco.MjModel, mujoco.MjModel], SceneMechanism], ...] = (),
         posture: Callable[[ArmKinematics], np.ndarray] = ready_posture,
     ) -> None:
-        self.model = mujoco.MjModel.from_xml_string(arena.to_xml_string(), arena.get_assets())
+        assets = arena.get_assets()
+        self.render_model = mujoco.MjModel.from_xml_string(arena.to_xml_string(), assets)
+        """The model cameras and videos draw: the physics model with the ink pixels."""
+        self.model = self.render_model
+        """The physics model: the ink pixels left out (:mod:`scenes.render_twin`)."""
+        self._twin: RenderTwin | None = None
+        if remove_ink_pixels(arena):
+            self.model = mujoco.MjModel.from_xml_string(arena.to_xml_string(), assets)
+            self._twin = RenderTwin(self.model, self.render_model, is_ink_pixel)
         self.data = mujoco.MjData(self.model)
         self.mechanisms: tuple[SceneMechanism, ...] = tuple(
-            build(self.model) for build in mechanisms
+            build(self.model, self.render_model) for build in mechanisms
         )
         self._posture = posture
         self._ready: np.ndarray | None = None
@@ -317,6 +335,12 @@ class Workbench:
         result = grip(self.arms, side)
         if not result.done:
             raise RuntimeError(f"the {side} hand did not grip the {body}: {result.result.reason}")
+
+    def render_data(self, data: mujoco.MjData | None = None) -> mujoco.MjData:
+        """Return the data of :attr:`render_model` showing ``data`` (the workbench's own
+        unless given); the render twin's data, or ``data`` itself without ink pixels."""
+        data = self.data if data is None else data
+        return data if self._twin is None else self._twin.data(data)
 
     def mechanism(self, kind: type) -> SceneMechanism:
         """Returns the scene's mechanism of a type (``InkBoard``, ``ButtonMechanism``).

@@ -70,9 +70,9 @@ def test_the_head_camera_reads_every_cell_of_the_board():
         ]
         expected[(column, row)] = symbol
     board.set_ink(ink)
-    renderer = CameraRenderer(workbench.model, 640, 480)
+    renderer = CameraRenderer(workbench.render_model, 640, 480)
     reader = InkReader(renderer, f"{ROBOT_PREFIX}head_rgbd", f"{ROBOT_PREFIX}base", spec.form())
-    view = reader.look(workbench.data)
+    view = reader.look(workbench.render_data())
     readings = view.read(list(expected))
     renderer.close()
     assert [reading.symbol.value for reading in readings] == list(expected.values())

@@ -34,9 +34,9 @@ def test_the_board_has_a_column_per_digit_of_the_sum_and_one_left_of_it():
 
 def test_a_reset_prints_the_addends_right_aligned_and_grips_both_tools(scene):
     scene.reset(BinaryAdd("11", "01").start())  # 3 + 1 = 100: addends shown as 011, 001
-    renderer = CameraRenderer(scene.model, 480, 360)
+    renderer = CameraRenderer(scene.render_model, 480, 360)
     reader = InkReader(renderer, ROBOT_PREFIX + "head_rgbd", scene.base_body, scene.spec.form())
-    view = reader.look(scene.data)
+    view = reader.look(scene.render_data())
     cells = [(column, row) for row in (ADDEND1_ROW, ADDEND2_ROW, RESULT_ROW) for column in range(4)]
     symbols = "".join(
         {InkSymbol.ZERO: "0", InkSymbol.ONE: "1", InkSymbol.BLANK: "."}[reading.symbol]

@@ -10,7 +10,14 @@ from robot_model.home import ROBOT_PREFIX
 from scenes.errors import SceneError
 from scenes.registry import make_stage
 from scenes.two_rooms import compile_scene
-from scenes.video import FollowCamera, Mp4Writer, SceneCamera, overlay, stage_camera
+from scenes.video import (
+    FollowCamera,
+    Mp4Writer,
+    SceneCamera,
+    overlay,
+    render_model,
+    stage_camera,
+)
 from worlds.binary_add import BinaryAdd
 from worlds.name_tags import NameTags
 from worlds.two_rooms import TwoRooms
@@ -74,15 +81,18 @@ def test_the_stage_camera_is_the_scene_camera_that_sees_the_work_and_both_hands(
 ):
     stage = make_stage(world)
     stage.reset(instance)
-    model, data = stage.scene.model, stage.scene.data
+    scene = stage.scene
+    model = render_model(scene)  # binary_add: the render twin, with the ink pixels
+    data = getattr(scene, "render_data", lambda: scene.data)()
     camera = stage_camera(stage, 64, 48)
-    frame = camera.render(data)
+    frame = camera.render(scene.data)
     camera.close()
     fixed = SceneCamera(model, stage.video_cameras[0], 64, 48)
     assert np.array_equal(frame, fixed.render(data))
     fixed.close()
     seen = _seen(model, data, stage.video_cameras[0])
     assert (work or {f"tag_{name}" for name in instance.names}) <= seen
+    assert any(name.startswith("ink_") for name in seen) == (world == "binary_add")  # printed
     hands = {side: any(f"{side}_wrist" in name for name in seen) for side in ("left", "right")}
     assert hands == {"left": True, "right": True}
     stage.close()
