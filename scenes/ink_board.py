@@ -12,6 +12,7 @@ the robot (its normal is -x).
 """
 
 import dataclasses
+import math
 
 import mujoco
 import numpy as np
@@ -416,15 +417,24 @@ class InkBoard:
         """Inks the pixels whose centres lie within the tip's reach of a contact ``position``.
 
         Only the rows and columns of centres within a pixel more than the reach along the
-        board are measured (a pixel further off along the board is further off in space);
-        each distance is the same arithmetic on the same numbers as over the whole grid.
+        board are measured (a pixel further off along the board is further off in space;
+        the window may take in more, which the distance then leaves out); each distance is
+        the same arithmetic on the same numbers as over the whole grid.
         """
         reach = max(TIP_RADIUS, PIXEL_SIZE / 2)
-        rows = np.flatnonzero(np.abs(self._row_z - position[2]) <= reach + PIXEL_SIZE)
-        columns = np.flatnonzero(np.abs(self._column_y - position[1]) <= reach + PIXEL_SIZE)
-        if not rows.size or not columns.size:
+        span = reach / PIXEL_SIZE + 1.0  # pixels either side, one more than the reach
+        row = (self._row_z[0] - float(position[2])) / PIXEL_SIZE  # rows and columns run
+        column = (self._column_y[0] - float(position[1])) / PIXEL_SIZE  # down and right
+        rows = slice(
+            max(0, math.floor(row - span)), min(len(self._row_z), math.ceil(row + span) + 1)
+        )
+        columns = slice(
+            max(0, math.floor(column - span)),
+            min(len(self._column_y), math.ceil(column + span) + 1),
+        )
+        if rows.start >= rows.stop or columns.start >= columns.stop:
             return
-        window = (slice(rows[0], rows[-1] + 1), slice(columns[0], columns[-1] + 1))
+        window = (rows, columns)
         distance = np.linalg.norm(self._pixel_centres[window] - position, axis=-1)
         self.ink[window] |= distance <= reach
 

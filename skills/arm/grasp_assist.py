@@ -191,8 +191,9 @@ class GraspAssist:
 
     def _overloaded(self, weld: int) -> bool:
         data = self.data
-        rows = np.flatnonzero(data.efc_id[: data.ne] == weld)  # equality rows come first
-        if not rows.size:
+        rows = data.efc_id[: data.ne].tolist()  # equality rows come first, a weld's together
+        if weld not in rows:
             return False
-        force = data.efc_force[rows[:3]]
+        first = rows.index(weld)
+        force = data.efc_force[first : first + 3].copy()  # its force rows
         return math.sqrt(force.dot(force)) > BREAK_FORCE  # np.linalg.norm's arithmetic
