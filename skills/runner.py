@@ -42,9 +42,9 @@ def step_period(model: mujoco.MjModel, data: mujoco.MjData, steps: int) -> None:
 
     The sensors feed nothing back into the physics, and each step's ``mj_forward``
     overwrites the sensor data, so the state and every array of ``data`` come out
-    bit-identical to ``mj_step(model, data, nstep=steps)``; the sensors skipped (above all
-    the range finders' rays, tested against every geom: the binary_add board's ink pixels)
-    were a sixth of a step in the binary_add scene.
+    bit-identical to ``mj_step(model, data, nstep=steps)``, without the cost of the sensors
+    in the other steps (the range finders' rays are tested against every geom; with the
+    binary_add board's ink pixels in the physics model they were a sixth of a step).
 
     Args:
         model: The compiled model (its disable flags are restored on return).
