@@ -12,6 +12,7 @@ the robot (its normal is -x).
 """
 
 import dataclasses
+import math
 
 import mujoco
 import numpy as np
@@ -74,6 +75,9 @@ of only 0.37 mm, which encoder noise could push under ``skills.arm.write.CONTACT
 
 MARKER_TIP_SOLIMP: tuple[float, float, float] = (0.95, 0.99, 0.001)
 """Contact impedance of the marker tip on the board (as the robot's fingertips)."""
+
+PIXEL_PREFIX: str = "ink_"
+"""Name prefix of the ink pixel geoms: ``ink_<row>_<column>``."""
 
 FIDUCIAL_GAP: float = 0.025
 """Height of the fiducials' centres above the grid's top edge, in metres."""
@@ -200,7 +204,7 @@ def add_ink_board(worldbody: mjcf.Element, spec: BoardSpec, origin: np.ndarray) 
             z = spec.top_z - (row + 0.5) * PIXEL_SIZE
             worldbody.add(
                 "geom",
-                name=f"ink_{row}_{column}",
+                name=f"{PIXEL_PREFIX}{row}_{column}",
                 type="box",
                 pos=origin + np.array([spec.surface_x - 0.0003, y, z]),
                 size=(0.0002, PIXEL_SIZE / 2, PIXEL_SIZE / 2),
@@ -209,6 +213,28 @@ def add_ink_board(worldbody: mjcf.Element, spec: BoardSpec, origin: np.ndarray) 
                 conaffinity=0,
                 group=1,
             )
+
+
+def is_ink_pixel(name: str) -> bool:
+    """Whether a geom name is an ink pixel's (render-only: the physics model leaves the
+    pixels out, :mod:`scenes.render_twin`)."""
+    return name.startswith(PIXEL_PREFIX)
+
+
+def remove_ink_pixels(root: mjcf.RootElement) -> int:
+    """Removes the ink pixel geoms from a scene's MJCF (to compile its physics model).
+
+    Returns:
+        How many were removed (0 in a scene without a board).
+    """
+    pixels = [
+        geom
+        for geom in root.worldbody.find_all("geom", immediate_children_only=True)
+        if geom.name is not None and is_ink_pixel(geom.name)
+    ]
+    for geom in pixels:
+        geom.remove()
+    return len(pixels)
 
 
 def _add_sprung_end(body: mjcf.Element, name: str, offset: float) -> mjcf.Element:
@@ -307,21 +333,31 @@ class InkBoard:
     """The ink mechanism of a board (see module doc).
 
     Args:
-        model: Compiled model containing the board and tools built by this module.
+        model: Compiled physics model containing the board and tools built by this module.
         spec: The board's grid.
         origin: World position of the base frame origin, shape (3,), in metres.
+        render_model: The model with the ink pixel geoms, whose colours show the ink
+            (:mod:`scenes.render_twin`); ``model`` if it has them itself.
     """
 
-    def __init__(self, model: mujoco.MjModel, spec: BoardSpec, origin: np.ndarray) -> None:
-        self.model = model
+    def __init__(
+        self,
+        model: mujoco.MjModel,
+        spec: BoardSpec,
+        origin: np.ndarray,
+        render_model: mujoco.MjModel | None = None,
+    ) -> None:
+        self.model = model if render_model is None else render_model
+        """The model whose ink pixel geoms show the ink."""
         self.spec = spec
         self._board = model.geom(BOARD_GEOM).id
         self._tip = model.geom(MARKER_TIP_GEOM).id
         self._pad = model.geom(ERASER_PAD_GEOM).id
         rows, columns = spec.pixel_shape
-        first = model.geom("ink_0_0").id
+        first = self.model.geom(f"{PIXEL_PREFIX}0_0").id
         self._pixel_geoms = first + np.arange(rows * columns).reshape(rows, columns)
-        if model.geom(int(self._pixel_geoms[-1, -1])).name != f"ink_{rows - 1}_{columns - 1}":
+        last = self.model.geom(int(self._pixel_geoms[-1, -1])).name
+        if last != f"{PIXEL_PREFIX}{rows - 1}_{columns - 1}":
             raise ValueError("the ink pixel geoms must be consecutive in the model")
         grid_rows, grid_columns = np.indices((rows, columns))
         self._pixel_centres = np.stack(
@@ -332,6 +368,10 @@ class InkBoard:
             ],
             axis=-1,
         ) + np.asarray(origin, dtype=float)
+        self._row_z = self._pixel_centres[:, 0, 2].copy()
+        """Height of each pixel row's centres (the same along a row), metres."""
+        self._column_y = self._pixel_centres[0, :, 1].copy()
+        """y of each pixel column's centres (the same down a column), metres."""
         self.ink = np.zeros((rows, columns), dtype=bool)
         """Inked pixels, shape ``pixel_shape``, row 0 at the top, column 0 at the left."""
 
@@ -357,21 +397,46 @@ class InkBoard:
     def update(self, data: mujoco.MjData) -> None:
         """Adds ink under tip contacts and clears it under the pad in contact."""
         contacts = data.contact  # arrays over the active contacts, read without a Python loop
-        pairs = np.stack([contacts.geom1, contacts.geom2], axis=-1)
-        on_board = np.flatnonzero((pairs == self._board).any(axis=-1))
+        first, second = contacts.geom1, contacts.geom2
+        on_board = np.flatnonzero((first == self._board) | (second == self._board))
         if not on_board.size:
             return
         before = self.ink.copy()
         for index in on_board:
-            if self._tip in pairs[index]:
-                distance = np.linalg.norm(self._pixel_centres - contacts.pos[index], axis=-1)
-                self.ink |= distance <= max(TIP_RADIUS, PIXEL_SIZE / 2)
-            elif self._pad in pairs[index]:
+            pair = (first[index], second[index])
+            if self._tip in pair:
+                self._ink_at(contacts.pos[index])
+            elif self._pad in pair:
                 self.ink &= ~self._under_pad(data)
         changed = before != self.ink
         if changed.any():
             geoms = self._pixel_geoms[changed]
             self.model.geom_rgba[geoms] = np.where(self.ink[changed][:, None], INK_RGBA, BLANK_RGBA)
+
+    def _ink_at(self, position: np.ndarray) -> None:
+        """Inks the pixels whose centres lie within the tip's reach of a contact ``position``.
+
+        Only the rows and columns of centres within a pixel more than the reach along the
+        board are measured (a pixel further off along the board is further off in space;
+        the window may take in more, which the distance then leaves out); each distance is
+        the same arithmetic on the same numbers as over the whole grid.
+        """
+        reach = max(TIP_RADIUS, PIXEL_SIZE / 2)
+        span = reach / PIXEL_SIZE + 1.0  # pixels either side, one more than the reach
+        row = (self._row_z[0] - float(position[2])) / PIXEL_SIZE  # rows and columns run
+        column = (self._column_y[0] - float(position[1])) / PIXEL_SIZE  # down and right
+        rows = slice(
+            max(0, math.floor(row - span)), min(len(self._row_z), math.ceil(row + span) + 1)
+        )
+        columns = slice(
+            max(0, math.floor(column - span)),
+            min(len(self._column_y), math.ceil(column + span) + 1),
+        )
+        if rows.start >= rows.stop or columns.start >= columns.stop:
+            return
+        window = (rows, columns)
+        distance = np.linalg.norm(self._pixel_centres[window] - position, axis=-1)
+        self.ink[window] |= distance <= reach
 
     def _under_pad(self, data: mujoco.MjData) -> np.ndarray:
         local = (self._pixel_centres - data.geom_xpos[self._pad]) @ data.geom_xmat[
