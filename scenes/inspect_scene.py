@@ -68,7 +68,9 @@ class InspectScene(Workbench):
             raise ValueError(f"a cell holds 1 to {MAX_BOXES} boxes, got {boxes}")
         self.boxes = boxes
         super().__init__(
-            build_inspect_mjcf(boxes), (Conveyor,), partial(ready_posture, hand=READY_HAND)
+            build_inspect_mjcf(boxes),
+            (lambda model, _: Conveyor(model),),
+            partial(ready_posture, hand=READY_HAND),
         )
         self.conveyor: Conveyor = self.mechanisms[0]
 
