@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from perception.camera import Intrinsics, camera_points
+from perception.camera import Intrinsics, masked_points
 from perception.colour import find_blobs
 from perception.errors import FeatureNotSeenError
 from perception.kinematics import Transform
@@ -116,9 +116,10 @@ def fiducial_points(
         intrinsics: The camera's intrinsics.
         camera_pose: Camera-to-base transform (from the head encoders).
     """
-    cloud = camera_points(depth, intrinsics)
     return [
-        camera_pose.apply(np.median(cloud[blob.mask], axis=0)[None, :].astype(float))[0]
+        camera_pose.apply(
+            np.median(masked_points(depth, blob.mask, intrinsics), axis=0)[None, :].astype(float)
+        )[0]
         for blob in find_blobs(rgb, FIDUCIAL_COLOUR, MIN_FIDUCIAL_PIXELS)
     ]
 

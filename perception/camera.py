@@ -158,6 +158,51 @@ def camera_points(depth: np.ndarray, intrinsics: Intrinsics) -> np.ndarray:
         ``(height, width, 3)`` points ``(x, y, z)`` in the camera frame, metres.
     """
     rows, columns = np.indices(depth.shape, dtype=np.float32)
+    return _back_project(rows, columns, depth, intrinsics)
+
+
+def pixel_points(
+    depths: np.ndarray, pixels: np.ndarray, width: int, intrinsics: Intrinsics
+) -> np.ndarray:
+    """Back-project some pixels of a depth image into 3-D points in the camera frame.
+
+    Bit for bit the rows of :func:`camera_points` at those pixels, at a cost that grows
+    with the pixels asked for, not with the image.
+
+    Args:
+        depths: ``(n,)`` depth along the optical axis at each pixel, metres.
+        pixels: ``(n,)`` flat (row-major) indices of the pixels.
+        width: The image's width, pixels.
+        intrinsics: The camera's intrinsics.
+
+    Returns:
+        ``(n, 3)`` points ``(x, y, z)`` in the camera frame, metres.
+    """
+    rows, columns = np.divmod(pixels, width)
+    return _back_project(rows.astype(np.float32), columns.astype(np.float32), depths, intrinsics)
+
+
+def masked_points(depth: np.ndarray, mask: np.ndarray, intrinsics: Intrinsics) -> np.ndarray:
+    """Back-project the pixels of a depth image where ``mask`` holds: bit for bit
+    ``camera_points(depth, intrinsics)[mask]``.
+
+    Args:
+        depth: ``(height, width)`` depth along the optical axis, metres.
+        mask: ``(height, width)`` bool, the pixels wanted.
+        intrinsics: The camera's intrinsics.
+
+    Returns:
+        ``(n, 3)`` points ``(x, y, z)`` in the camera frame, metres, in row-major order.
+    """
+    pixels = np.flatnonzero(mask)
+    return pixel_points(depth.reshape(-1)[pixels], pixels, depth.shape[1], intrinsics)
+
+
+def _back_project(
+    rows: np.ndarray, columns: np.ndarray, depth: np.ndarray, intrinsics: Intrinsics
+) -> np.ndarray:
+    """Points ``(..., 3)`` in the camera frame of pixels at ``rows`` and ``columns``
+    (float32, any one shape) seen at ``depth`` (that shape, metres)."""
     x = (columns - intrinsics.centre_x) / intrinsics.focal * depth
     y = -(rows - intrinsics.centre_y) / intrinsics.focal * depth
     return np.stack([x, y, -depth], axis=-1)

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from perception.camera import CameraRenderer, camera_points
+from perception.camera import CameraRenderer, masked_points
 from perception.colour import colour_mask
 from perception.errors import UnknownSensorError
 from perception.kinematics import (
@@ -148,11 +148,11 @@ class HeadViews:
             masks = [(spec, colour_mask(rgb, spec.colour)) for spec in specs]
             if not any(mask.any() for _, mask in masks):
                 continue
-            cloud = camera_points(depth, self._intrinsics[camera])
             pose = self.camera_pose(data, camera)
             for spec, mask in masks:
                 if mask.any():
-                    points = pose.apply(cloud[mask].astype(float)) @ level.T
+                    cloud = masked_points(depth, mask, self._intrinsics[camera])
+                    points = pose.apply(cloud.astype(float)) @ level.T
                     keep = (np.hypot(points[:, 0], points[:, 1]) > MIN_RANGE) & (
                         points[:, 2] >= spec.min_height
                     )

@@ -32,7 +32,7 @@ import cv2
 import mujoco
 import numpy as np
 
-from perception.camera import camera_points
+from perception.camera import camera_points, pixel_points
 from perception.errors import FeatureNotSeenError
 from perception.head_views import MIN_RANGE, HeadViews
 from perception.rfid import RfidReader
@@ -195,13 +195,10 @@ class KeyedRoomsPerception:
                 pixels, paint = self.painted(rgb)
                 if not len(pixels):
                     continue
-                robust = depth.reshape(-1).copy()
-                robust[pixels] = _patch_depths(depth, pixels, paint)
-                cloud = camera_points(
-                    robust.reshape(depth.shape), views.renderer.intrinsics(camera)
-                )
-                cloud = cloud.reshape(-1, 3)
-                points = views.camera_pose(data, camera).apply(cloud[pixels].astype(float))
+                robust = _patch_depths(depth, pixels, paint)
+                intrinsics = views.renderer.intrinsics(camera)
+                cloud = pixel_points(robust, pixels, depth.shape[1], intrinsics)
+                points = views.camera_pose(data, camera).apply(cloud.astype(float))
                 clouds.append(points @ level.T)
                 labels.append(paint)
         if not clouds:
@@ -248,10 +245,9 @@ class KeyedRoomsPerception:
         pixels, paint = self.painted(rgb)
         mine = pixels[paint == self.names.index(colour)]
         count, patch = _patches(depth.shape, mine)
-        robust = depth.reshape(-1).copy()
-        robust[mine] = _patch_depths(depth, mine, np.zeros(len(mine), int))
-        cloud = camera_points(robust.reshape(depth.shape), views.renderer.intrinsics(camera))
-        points = views.camera_pose(data, camera).apply(cloud.reshape(-1, 3)[mine].astype(float))
+        robust = _patch_depths(depth, mine, np.zeros(len(mine), int))
+        cloud = pixel_points(robust, mine, depth.shape[1], views.renderer.intrinsics(camera))
+        points = views.camera_pose(data, camera).apply(cloud.astype(float))
         (x_low, x_high), (y_low, y_high) = region
         inside = (points[:, 0] >= x_low) & (points[:, 0] <= x_high)
         inside &= (points[:, 1] >= y_low) & (points[:, 1] <= y_high)

@@ -229,14 +229,21 @@ class SensorNoise:
 
     def rgb(self, image: np.ndarray) -> np.ndarray:
         """Return a ``(h, w, 3)`` uint8 image with Gaussian pixel noise, clipped to 0..255."""
-        noise = self.rng.normal(0.0, self.spec.rgb_sigma, image.shape)
-        return np.clip(np.rint(image + noise), 0, 255).astype(np.uint8)
+        noisy = self.rng.standard_normal(image.shape)  # in place: a frame is 0.5 M pixels
+        noisy *= self.spec.rgb_sigma
+        noisy += image
+        np.rint(noisy, out=noisy)
+        np.clip(noisy, 0, 255, out=noisy)
+        return noisy.astype(np.uint8)
 
     def depth(self, image: np.ndarray) -> np.ndarray:
         """Return a ``(h, w)`` float32 depth image (metres) with pixel noise growing with depth."""
-        sigma = self.spec.depth_sigma + self.spec.depth_sigma_relative * image
-        noisy = image + sigma * self.rng.standard_normal(image.shape, dtype=np.float32)
-        return np.maximum(noisy, 0.0).astype(np.float32)
+        sigma = self.spec.depth_sigma_relative * image
+        sigma += self.spec.depth_sigma
+        noisy = self.rng.standard_normal(image.shape, dtype=np.float32)
+        noisy *= sigma
+        noisy += image
+        return np.maximum(noisy, 0.0, out=noisy)
 
 
 _ACTIVE: ContextVar[SensorNoise | None] = ContextVar("sensor_noise", default=None)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import math
 
 import numpy as np
@@ -119,6 +120,20 @@ def test_images_get_pixel_noise_growing_with_depth() -> None:
     assert near.dtype == np.float32
     assert near.std() == pytest.approx(0.018, rel=0.1)
     assert far.std() == pytest.approx(0.021, rel=0.1)
+
+
+def test_a_pixel_is_its_ideal_value_plus_the_next_normal_draws_of_the_generator() -> None:
+    noise = SensorNoise(np.random.default_rng(4))
+    draws = copy.deepcopy(noise.rng)
+    image = np.random.default_rng(5).integers(0, 256, (30, 40, 3)).astype(np.uint8)
+    depth = np.linspace(0.0, 6.0, 30 * 40, dtype=np.float32).reshape(30, 40)
+    rgb, noisy_depth = noise.rgb(image), noise.depth(depth)
+    expected_rgb = np.clip(np.rint(image + draws.normal(0.0, 2.0, image.shape)), 0, 255)
+    sigma = np.float32(0.017) + np.float32(0.001) * depth
+    expected_depth = depth + sigma * draws.standard_normal(depth.shape, dtype=np.float32)
+    assert np.array_equal(rgb, expected_rgb.astype(np.uint8))  # 0 and 255 clipped too
+    assert np.array_equal(noisy_depth, np.maximum(expected_depth, 0.0))
+    assert noise.rng.bit_generator.state == draws.bit_generator.state
 
 
 def test_the_same_seed_gives_bit_identical_readings() -> None:

@@ -6,7 +6,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from perception.camera import CameraRenderer, camera_points
+from perception.camera import CameraRenderer, camera_points, masked_points, pixel_points
 from perception.errors import PerceptionError, UnknownSensorError
 from robot_model import noise
 
@@ -52,6 +52,20 @@ def test_depth_back_projects_to_the_box_face_in_the_camera_frame(scene) -> None:
     # Camera frame: x right, y up, -z forward. The face is 1.9 m ahead, 0.3 m to the left.
     assert np.allclose(np.median(-points[:, 2]), 1.9, atol=0.02)
     assert np.allclose(np.median(points[:, 0]), -0.3, atol=0.03)
+
+
+def test_some_pixels_back_project_bit_for_bit_as_the_whole_image_does(scene) -> None:
+    _, data, renderer = scene
+    rgb, depth = renderer.render_rgbd(data, "eye")
+    intrinsics = renderer.intrinsics("eye")
+    whole = camera_points(depth, intrinsics)
+    mask = _red(rgb)
+    mask[0, 0] = mask[-1, -1] = True  # the image's first and last pixels too
+    pixels = np.flatnonzero(mask)
+    some = pixel_points(depth.reshape(-1)[pixels], pixels, depth.shape[1], intrinsics)
+    assert some.dtype == whole.dtype and some.shape == (len(pixels), 3)
+    assert np.array_equal(some, whole[mask])
+    assert np.array_equal(masked_points(depth, mask, intrinsics), whole[mask])
 
 
 def test_the_one_pass_depth_is_a_separate_depth_pass_bit_for_bit(scene) -> None:
