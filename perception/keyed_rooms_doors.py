@@ -77,7 +77,8 @@ def walls_near(place: tuple[float, float], size: tuple[int, int]) -> frozenset[i
     return frozenset(
         heading
         for heading, (across, line, along, length) in lines.items()
-        if abs(across - line) <= PLATE_SLACK and 0.5 - PLATE_SLACK <= along <= length + 0.5
+        if abs(across - line) <= PLATE_SLACK
+        and 0.5 - PLATE_SLACK <= along <= length + 0.5 + PLATE_SLACK
     )
 
 

@@ -25,6 +25,18 @@ def test_a_point_by_a_corner_is_in_the_bands_of_both_its_walls_and_the_middle_in
     assert walls_near((2.0, 2.0), (3, 3)) == frozenset()
 
 
+def test_a_plate_pushed_past_its_walls_end_stays_in_its_band_as_past_its_start() -> None:
+    # the plates of a door on a wall's last tile, one pushed 0.2 tiles along by a heading
+    # error: past the wall's start or its end, it stays in the band of its own wall
+    assert walls_near((0.3, 0.55), (3, 3)) == {0, 6}
+    assert walls_near((3.7, 0.55), (3, 3)) == {0, 2}
+    assert walls_near((0.55, 3.7), (3, 3)) == {4, 6}
+    assert walls_near((3.9, 0.55), (3, 3)) == frozenset()  # past the band of either wall
+    # from tile (2, 1), the door north of tile (3, 1), its far plate pushed 0.2 tiles east
+    plates = [_plate("red", 0.575, -0.44), _plate("red", 1.625, -0.44)]
+    assert exit_door(plates, (3, 3), (2, 1), None) == ((1, 0), 0, "red")
+
+
 def _plate(colour: str, east: float, south: float, turn: float = 0.0) -> Seen:
     """A plate at ``(east, south)`` tiles from the robot (1 m tiles), seen with the IMU's
     heading ``turn`` radians off: the robot sees it turned by that angle about itself."""
