@@ -11,6 +11,7 @@ run, evaluation chunk and film is an independent :class:`~deictic.runner.Job`, s
 
 from __future__ import annotations
 
+import json
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -171,20 +172,28 @@ def learning_row(symbolic: LearnedRun, physics: LearnedRun) -> dict[str, Any]:
 
 
 def evaluate_on_physics(settings: Settings, policies: list[tuple[Policy, str]]) -> list[dict]:
-    """Run each policy on its world's held-out sample on physics, in chunks of :data:`CHUNK`."""
+    """Run each policy on its world's held-out sample on physics, in chunks of :data:`CHUNK`.
+
+    A policy that both learners found is one policy: it runs once, and its row names both
+    learners (``"learned on physics (memory, reversing)"``).
+    """
+    found: dict[tuple[str, str, str], tuple[Policy, list[str]]] = {}
+    for policy, algo in policies:
+        same = (policy.world, policy.variant, json.dumps(policy.to_json(), sort_keys=True))
+        found.setdefault(same, (policy, []))[1].append(algo)
     jobs, owners = [], []
-    for index, (policy, algo) in enumerate(policies):
+    for index, (policy, algos) in enumerate(found.values()):
         cls = get_world(policy.world)
         sample = held_out_sample(cls, policy.variant, settings.instances, settings.seed)
         for start in range(0, len(sample), CHUNK):
-            key = f"{policy.world} {policy.variant} {algo} {start}"
+            key = f"{policy.world} {policy.variant} {algos[0]} {start}"
             chunk = sample[start : start + CHUNK]
             arguments = (policy, chunk, "mujoco", settings.noise, settings.seed, key)
             jobs.append(Job(evaluate_job, arguments, key))
             owners.append(index)
     done = _run(settings, jobs, "evaluate")
     rows = []
-    for index, (policy, algo) in enumerate(policies):
+    for index, (policy, algos) in enumerate(found.values()):
         parts = [chunk for owner, chunk in zip(owners, done, strict=True) if owner == index]
         report = merge_reports([r for chunk in parts for r in chunk.reports])
         actions = sum(chunk.physical_actions for chunk in parts)
@@ -193,7 +202,7 @@ def evaluate_on_physics(settings: Settings, policies: list[tuple[Policy, str]]) 
             {
                 "world": policy.world,
                 "variant": policy.variant,
-                "policy": f"learned on physics ({algo})",
+                "policy": f"learned on physics ({', '.join(algos)})",
                 **report.to_json(),
                 "physical_actions": actions,
                 "sim_seconds": round(sum(chunk.sim_seconds for chunk in parts), 3),

@@ -9,8 +9,10 @@ import pytest
 
 from deictic import physics_reproduction
 from deictic.cli import main
-from deictic.jobs import LearnedRun, learn_job
+from deictic.jobs import LearnedRun, evaluate_job, learn_job
 from deictic.physics_reproduction import (
+    Settings,
+    evaluate_on_physics,
     film_job,
     format_report,
     held_out_sample,
@@ -67,6 +69,32 @@ def test_the_report_shows_both_backends_and_the_verdict_needs_every_instance_sol
         "job_wall_seconds",
         "wall_per_action",
     }
+
+
+def test_a_policy_both_learners_found_runs_once_and_its_row_names_both(
+    monkeypatch: pytest.MonkeyPatch, symbolic_run: LearnedRun
+) -> None:
+    keys = []
+
+    def on_the_model(policy, chunk, backend, noise, seed, key):
+        keys.append(key)
+        return evaluate_job(policy, chunk, "symbolic", noise, seed, key)
+
+    monkeypatch.setattr(physics_reproduction, "evaluate_job", on_the_model)
+    policy = symbolic_run.result.policy
+    other = policy.with_entry(0, 99, "F")  # a descriptor the runs never meet
+    settings = Settings(("two_rooms",), instances=6, noise=False)
+    rows = evaluate_on_physics(
+        settings, [(policy, "memory"), (other, "basic"), (policy, "reversing")]
+    )
+    assert [row["policy"] for row in rows] == [
+        "learned on physics (memory, reversing)",
+        "learned on physics (basic)",
+    ]
+    assert keys == [
+        f"two_rooms default {algo} {start}" for algo in ("memory", "basic") for start in (0, 4)
+    ]
+    assert [row["instances"] for row in rows] == [6, 6]
 
 
 def test_the_held_out_sample_is_drawn_by_the_seed_without_repeats() -> None:
