@@ -105,6 +105,9 @@ class ButtonMechanism:
         model: Compiled model with the button of ``add_button``.
     """
 
+    every_step: bool = False
+    """Updated once per control period."""
+
     def __init__(self, model: mujoco.MjModel) -> None:
         self._qpos = int(model.joint("button").qposadr[0])
         self.presses = 0

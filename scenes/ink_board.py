@@ -2,10 +2,11 @@
 
 The board's writing area is a grid of cells (one symbol each); in front of its surface lies a
 fine grid of thin, non-colliding *ink pixel* geoms, invisible while blank. ``InkBoard`` is the
-scene mechanism: after each control period it looks at the contacts between the board and the
-tools, darkens the pixels within ``TIP_RADIUS`` of a marker tip contact, and clears the pixels
-under the eraser pad while the pad touches the board. The ink lives only in this state and in
-the pixel geoms' colours; nothing else in the simulation is changed.
+scene mechanism: after every physics step (:attr:`InkBoard.every_step`) it looks at the contacts
+between the board and the tools, darkens the pixels within ``TIP_RADIUS`` of a marker tip
+contact, and clears the pixels under the eraser pad while the pad touches the board. The ink
+lives only in this state and in the pixel geoms' colours; nothing else in the simulation is
+changed.
 
 Geometry is given in the robot's base frame (see ``scenes.workbench``); the board surface faces
 the robot (its normal is -x).
@@ -339,6 +340,10 @@ class InkBoard:
         render_model: The model with the ink pixel geoms, whose colours show the ink
             (:mod:`scenes.render_twin`); ``model`` if it has them itself.
     """
+
+    every_step: bool = True
+    """The ink follows the tip's contacts after every physics step: the tip slides up to 4 mm
+    a control period, and one period's contact lost to a bounce left a gap in a 0's oval."""
 
     def __init__(
         self,

@@ -162,6 +162,9 @@ class Conveyor:
         model: The compiled cell.
     """
 
+    every_step: bool = False
+    """Updated once per control period."""
+
     def __init__(self, model: mujoco.MjModel) -> None:
         self._rollers = {
             belt: [

@@ -37,7 +37,15 @@ def _warning_count(data: mujoco.MjData) -> int:
     return int(data.warning.number.sum())
 
 
-def step_period(model: mujoco.MjModel, data: mujoco.MjData, steps: int) -> None:
+_NO_SENSORS = int(mujoco.mjtDisableBit.mjDSBL_SENSOR)
+
+
+def step_period(
+    model: mujoco.MjModel,
+    data: mujoco.MjData,
+    steps: int,
+    after_step: Callable[[mujoco.MjData], None] | None = None,
+) -> None:
     """Advance the physics by ``steps`` steps, computing the sensors in the last one only.
 
     The sensors feed nothing back into the physics, and each step's ``mj_forward``
@@ -50,15 +58,22 @@ def step_period(model: mujoco.MjModel, data: mujoco.MjData, steps: int) -> None:
         model: The compiled model (its disable flags are restored on return).
         data: Its simulation data, advanced in place.
         steps: Physics steps, at least 1.
+        after_step: Called with ``data`` after every step (a scene mechanism that follows
+            contacts as they happen); it must not change the physics.
     """
-    if steps > 1:
-        flags = model.opt.disableflags
-        model.opt.disableflags = flags | int(mujoco.mjtDisableBit.mjDSBL_SENSOR)
-        try:
-            mujoco.mj_step(model, data, nstep=steps - 1)
-        finally:
-            model.opt.disableflags = flags
-    mujoco.mj_step(model, data)
+    flags = model.opt.disableflags
+    batches = [steps - 1, 1] if after_step is None else [1] * steps
+    try:
+        for index, count in enumerate(batches):
+            if not count:
+                continue
+            last = index == len(batches) - 1
+            model.opt.disableflags = flags if last else flags | _NO_SENSORS
+            mujoco.mj_step(model, data, nstep=count)
+            if after_step is not None:
+                after_step(data)
+    finally:
+        model.opt.disableflags = flags
 
 
 class SkillRunner:
@@ -71,6 +86,7 @@ class SkillRunner:
         control_steps: Physics steps per control period, at least 1.
         observer: Called with the data after every control period, just before the physics
             advances (commands set, state not yet stepped); for logging and benchmarks.
+        after_step: Called with the data after every physics step (see :func:`step_period`).
 
     Raises:
         SkillParameterError: If ``control_steps`` is smaller than 1.
@@ -83,6 +99,7 @@ class SkillRunner:
         base_io: BaseIO,
         control_steps: int = DEFAULT_CONTROL_STEPS,
         observer: Callable[[mujoco.MjData], None] | None = None,
+        after_step: Callable[[mujoco.MjData], None] | None = None,
     ) -> None:
         if control_steps < 1:
             raise SkillParameterError(f"control_steps must be at least 1, got {control_steps}")
@@ -91,6 +108,7 @@ class SkillRunner:
         self.base_io = base_io
         self.control_steps = control_steps
         self.observer = observer
+        self.after_step = after_step
         self.control_period = control_steps * model.opt.timestep
         """Control period, in seconds."""
 
@@ -132,7 +150,7 @@ class SkillRunner:
                 break
             if self.observer is not None:
                 self.observer(data)
-            step_period(model, data, self.control_steps)
+            step_period(model, data, self.control_steps, self.after_step)
             periods += 1
         if _warning_count(data) != warnings_before:
             raise SimulationWarningError(f"MuJoCo warned while running {type(skill).__name__}")

@@ -64,3 +64,24 @@ def test_a_period_with_the_sensors_in_its_last_step_only_equals_mj_step_bit_for_
     for name in ("qpos", "qvel", "act", "qacc_warmstart", "sensordata", "xpos", "cacc"):
         assert np.array_equal(getattr(base.data, name), getattr(twin, name)), name
     assert base.data.time == twin.time
+
+
+def test_a_period_that_calls_back_after_each_step_equals_mj_step_bit_for_bit() -> None:
+    base = make_base()
+    model = base.model
+    base.data.ctrl[:2] = (3.0, -2.0)
+    twin = mujoco.MjData(model)
+    mujoco.mj_copyData(twin, model, base.data)
+    seen: list[tuple[float, bool]] = []
+
+    def after_step(data: mujoco.MjData) -> None:  # the time, and whether the sensors ran
+        seen.append((data.time, bool(model.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_SENSOR)))
+
+    for _ in range(4):
+        step_period(model, base.data, 5, after_step)
+        mujoco.mj_step(model, twin, nstep=5)
+    step = model.opt.timestep
+    assert [time for time, _ in seen] == pytest.approx([step * (i + 1) for i in range(20)])
+    assert [quiet for _, quiet in seen] == [True, True, True, True, False] * 4
+    for name in ("qpos", "qvel", "act", "qacc_warmstart", "sensordata", "xpos", "cacc"):
+        assert np.array_equal(getattr(base.data, name), getattr(twin, name)), name

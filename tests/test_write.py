@@ -1,7 +1,13 @@
 import numpy as np
 import pytest
 
-from scenes.ink_board import ERASER_TOOL_LENGTH, MARKER_TOOL_LENGTH, BoardSpec, InkBoard
+from scenes.ink_board import (
+    ERASER_TOOL_LENGTH,
+    MARKER_TOOL_LENGTH,
+    TIP_RADIUS,
+    BoardSpec,
+    InkBoard,
+)
 from scenes.workbench import make_workbench
 from skills.arm.park import park
 from skills.arm.result import ArmFailure
@@ -40,6 +46,23 @@ def test_a_zero_is_a_closed_loop_of_ink(workbench):
         middle.sum() >= 2
         and not middle[np.flatnonzero(middle)[0] + 1 : np.flatnonzero(middle)[-1]].all()
     )
+
+
+def test_the_ink_follows_the_tip_after_every_physics_step(workbench, monkeypatch):
+    board = workbench.mechanism(InkBoard)
+    inked = []
+    ink_at = InkBoard._ink_at
+
+    def record(self, position):
+        inked.append(np.array(position))
+        ink_at(self, position)
+
+    monkeypatch.setattr(InkBoard, "_ink_at", record)
+    assert write(workbench.arms, "right", _cell(board, 2, 0), "1", MARKER_TOOL_LENGTH).done
+    steps = np.linalg.norm(np.diff(inked, axis=0), axis=1)
+    # the bar is traced at up to 4 mm a control period: one contact a control period left
+    # 4 mm between inked points, and a gap in the stroke wherever a bounce lost one
+    assert len(inked) > 100 and steps.max() < TIP_RADIUS / 2
 
 
 def test_erasing_a_cell_leaves_it_blank(workbench):

@@ -9,7 +9,7 @@ servo's velocity damping do not make the arm sag or lag.
 """
 
 import dataclasses
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Protocol
 
 import mujoco
@@ -41,7 +41,15 @@ LINE_SPACING: float = 0.01
 
 
 class SceneMechanism(Protocol):
-    """A mechanism of the scene (ink board, button...) updated between simulation steps."""
+    """A mechanism of the scene (ink board, button...) updated between simulation steps.
+
+    Attributes:
+        every_step: Updated after every physics step while arm skills run (a marker's ink
+            follows its tip's contact as the tip slides, up to 4 mm a control period),
+            rather than once per control period.
+    """
+
+    every_step: bool
 
     def update(self, data: mujoco.MjData) -> None:
         """Updates the mechanism from the current simulation state."""
@@ -66,7 +74,8 @@ class Arms:
         model: Compiled model containing the robot.
         data: Its simulation data.
         prefix: Name prefix of the robot's elements.
-        mechanisms: Scene mechanisms updated once per control period while arm skills run.
+        mechanisms: Scene mechanisms updated while arm skills run: once per control period,
+            or after every physics step (:attr:`SceneMechanism.every_step`).
     """
 
     def __init__(
@@ -80,10 +89,14 @@ class Arms:
         self.data = data
         self.io = ArmIO(model, data, prefix)
         self.base_io = BaseIO(model, data, prefix)
-        self.runner = SkillRunner(model, data, self.base_io)
+        stepped = [mechanism.update for mechanism in mechanisms if mechanism.every_step]
+        self.runner = SkillRunner(
+            model, data, self.base_io, after_step=_each(stepped) if stepped else None
+        )
         self.kinematics = ArmKinematics(self.io.torso_lift())
         self.assist = GraspAssist(model, data, prefix, self.io)
-        self.mechanisms = mechanisms
+        self.mechanisms = tuple(mechanism for mechanism in mechanisms if not mechanism.every_step)
+        """The mechanisms updated once per control period."""
         self.held: dict[str, HeldObject | None] = dict.fromkeys(SIDES)
         self.reference = self.io.joint_positions()
         """Current joint reference, shape (14,), in radians."""
@@ -234,3 +247,15 @@ class Arms:
         for mechanism in self.mechanisms:
             mechanism.update(self.data)
         self.assist.update()
+
+
+def _each(
+    updates: list[Callable[[mujoco.MjData], None]],
+) -> Callable[[mujoco.MjData], None]:
+    """One call that makes each of ``updates``, in order."""
+
+    def update(data: mujoco.MjData) -> None:
+        for each in updates:
+            each(data)
+
+    return update
