@@ -104,6 +104,9 @@ class KeyedRoomsStage:
     """The video camera's distance (m), elevation and azimuth (degrees): close behind and
     above the robot, its tile's pedestals and the tiles around it in the frame."""
 
+    every_step: bool = False
+    """As a scene mechanism of its arms (:meth:`update`): once per control period."""
+
     def __init__(self) -> None:
         self.scene: CompiledScene | None = None
         self.perception: KeyedRoomsPerception | None = None

@@ -95,8 +95,7 @@ class Arms:
         )
         self.kinematics = ArmKinematics(self.io.torso_lift())
         self.assist = GraspAssist(model, data, prefix, self.io)
-        self.mechanisms = tuple(mechanism for mechanism in mechanisms if not mechanism.every_step)
-        """The mechanisms updated once per control period."""
+        self.mechanisms = mechanisms
         self.held: dict[str, HeldObject | None] = dict.fromkeys(SIDES)
         self.reference = self.io.joint_positions()
         """Current joint reference, shape (14,), in radians."""
@@ -245,7 +244,8 @@ class Arms:
     def update_mechanisms(self) -> None:
         """Updates the scene mechanisms and the GraspAssist; once per control period."""
         for mechanism in self.mechanisms:
-            mechanism.update(self.data)
+            if not mechanism.every_step:
+                mechanism.update(self.data)
         self.assist.update()
 
 
