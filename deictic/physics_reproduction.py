@@ -11,7 +11,6 @@ run, evaluation chunk and film is an independent :class:`~deictic.runner.Job`, s
 
 from __future__ import annotations
 
-import json
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -174,12 +173,13 @@ def learning_row(symbolic: LearnedRun, physics: LearnedRun) -> dict[str, Any]:
 def evaluate_on_physics(settings: Settings, policies: list[tuple[Policy, str]]) -> list[dict]:
     """Run each policy on its world's held-out sample on physics, in chunks of :data:`CHUNK`.
 
-    A policy that both learners found is one policy: it runs once, and its row names both
-    learners (``"learned on physics (memory, reversing)"``).
+    A policy that both learners found (the same table; only its ``source`` names the
+    learner) acts alike on every instance: it runs once, and its row names both learners
+    (``"learned on physics (memory, reversing)"``).
     """
-    found: dict[tuple[str, str, str], tuple[Policy, list[str]]] = {}
+    found: dict[tuple, tuple[Policy, list[str]]] = {}
     for policy, algo in policies:
-        same = (policy.world, policy.variant, json.dumps(policy.to_json(), sort_keys=True))
+        same = (policy.world, policy.variant, tuple(sorted(policy.entries.items())))
         found.setdefault(same, (policy, []))[1].append(algo)
     jobs, owners = [], []
     for index, (policy, algos) in enumerate(found.values()):

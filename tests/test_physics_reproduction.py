@@ -85,7 +85,12 @@ def test_a_policy_both_learners_found_runs_once_and_its_row_names_both(
     other = policy.with_entry(0, 99, "F")  # a descriptor the runs never meet
     settings = Settings(("two_rooms",), instances=6, noise=False)
     rows = evaluate_on_physics(
-        settings, [(policy, "memory"), (other, "basic"), (policy, "reversing")]
+        settings,
+        [
+            (policy, "memory"),
+            (other, "basic"),
+            (policy.with_source("learned (reversing)"), "reversing"),
+        ],
     )
     assert [row["policy"] for row in rows] == [
         "learned on physics (memory, reversing)",
