@@ -40,30 +40,21 @@ class CameraRenderer:
 
     Args:
         model: The compiled model.
-        width: Image width, pixels (at most the model's offscreen buffer width).
-        height: Image height, pixels (at most its offscreen buffer height).
+        width: Image width, pixels.
+        height: Image height, pixels.
 
     Raises:
-        ValueError: If the size is under 8 x 8 pixels or over the offscreen buffer.
+        ValueError: If the size is under 8 x 8 pixels.
     """
 
     def __init__(self, model: mujoco.MjModel, width: int = 160, height: int = 120) -> None:
-        buffer = (int(model.vis.global_.offwidth), int(model.vis.global_.offheight))
-        if width < 8 or height < 8 or width > buffer[0] or height > buffer[1]:
-            raise ValueError(
-                f"image size {width}x{height} is not between 8x8 and the model's offscreen "
-                f"buffer {buffer[0]}x{buffer[1]}"
-            )
+        if width < 8 or height < 8:
+            raise ValueError(f"image size {width}x{height} is under 8x8 pixels")
         self.model = model
         self.width, self.height = width, height
         self._gl = mujoco.GLContext(width, height)
         self._gl.make_current()
-        samples = model.vis.quality.offsamples
-        model.vis.quality.offsamples = 0  # one fragment a pixel: colour and depth agree
-        try:
-            self._context = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_150)
-        finally:
-            model.vis.quality.offsamples = samples
+        self._context = _perception_context(model, width, height)
         mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._context)
         self._context.readDepthMap = mujoco.mjtDepthMap.mjDEPTH_ZEROFAR
         self._scene = mujoco.MjvScene(model, maxgeom=10000)
@@ -206,6 +197,20 @@ def _back_project(
     x = (columns - intrinsics.centre_x) / intrinsics.focal * depth
     y = -(rows - intrinsics.centre_y) / intrinsics.focal * depth
     return np.stack([x, y, -depth], axis=-1)
+
+
+def _perception_context(model: mujoco.MjModel, width: int, height: int) -> mujoco.MjrContext:
+    """A rendering context of ``model`` whose offscreen buffer is one ``width`` x ``height``
+    image of one fragment a pixel (colour and depth agree). The model's own buffer settings,
+    sized for videos, are left as they were: a frame costs less in a buffer of its own size
+    (a 480 x 360 frame 1.5 ms less than in a 1280 x 960 one), and is the same bit for bit."""
+    visual = model.vis
+    settings = (visual.quality.offsamples, visual.global_.offwidth, visual.global_.offheight)
+    visual.quality.offsamples, visual.global_.offwidth, visual.global_.offheight = 0, width, height
+    try:
+        return mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_150)
+    finally:
+        visual.quality.offsamples, visual.global_.offwidth, visual.global_.offheight = settings
 
 
 def _near_far(model: mujoco.MjModel) -> tuple[np.float32, np.float32]:
