@@ -43,18 +43,22 @@ class DoorLocks:
     def __init__(self, model: mujoco.MjModel, colours: tuple[str, ...]) -> None:
         names = [model.site(i).name for i in range(model.nsite)]
         tags = [i for i, name in enumerate(names) if name.startswith(KEY_TAG_PREFIX)]
+        tag_colours = [names[i][len(KEY_TAG_PREFIX) :].rsplit("_", 1)[0] for i in tags]
         self.colours = colours
-        self.tag_sites = np.array(tags, dtype=int)
-        self.tag_colours = [names[i][len(KEY_TAG_PREFIX) :].rsplit("_", 1)[0] for i in tags]
         doors = range(len(colours))
-        self.readers = np.array([model.site(f"door_reader_{i}").id for i in doors], dtype=int)
-        self.far_readers = np.array(
-            [model.site(f"door_far_reader_{i}").id for i in doors], dtype=int
-        )
+        readers = [model.site(f"door_reader_{i}").id for i in doors]
+        far_readers = [model.site(f"door_far_reader_{i}").id for i in doors]
+        pairs = [
+            (d, t) for d in doors for t, c in zip(tags, tag_colours, strict=True) if c == colours[d]
+        ]
+        self.pair_doors = np.array([d for d, _ in pairs], dtype=int)
+        """``(pairs,)``: the door of each (door, tag of its colour) pair: only a tag of
+        its colour can open a door, so a reader's reads of other tags are not needed."""
+        self.pair_tags = np.array([t for _, t in pairs], dtype=int)
+        self.pair_readers = np.array([readers[d] for d, _ in pairs], dtype=int)
+        self.pair_far_readers = np.array([far_readers[d] for d, _ in pairs], dtype=int)
         self.beams = np.array([model.sensor(f"door_beam_{i}").adr[0] for i in doors], dtype=int)
         self.actuators = np.array([model.actuator(f"door_{i}").id for i in doors], dtype=int)
-        self.keys_of = np.array([[c == d for c in self.tag_colours] for d in colours], dtype=bool)
-        """``(doors, tags)``: whether a tag is of a door's colour."""
         self.last_sensed = np.full(len(colours), -math.inf)
         """Simulated time each door's readers last sensed a key of its colour, seconds."""
 
@@ -62,14 +66,15 @@ class DoorLocks:
         """Forget every sensing (the scene was reset with the doors shut)."""
         self.last_sensed = np.full(len(self.colours), -math.inf)
 
-    def _reads(self, data: mujoco.MjData) -> np.ndarray:
-        """``(doors, tags)``: whether either reader of a door reads a tag."""
-        tags = data.site_xpos[self.tag_sites]
-        near = tags[None] - data.site_xpos[self.readers][:, None]
-        below = (tags[None] - data.site_xpos[self.far_readers][:, None])[..., :2]
-        return (np.einsum("dtk,dtk->dt", near, near) <= READ_RANGE**2) | (
-            np.einsum("dtk,dtk->dt", below, below) <= FAR_READ_RADIUS**2
+    def _keyed(self, data: mujoco.MjData) -> np.ndarray:
+        """``(doors,)``: whether either reader of a door reads a tag of its colour."""
+        tags = data.site_xpos[self.pair_tags]
+        near = tags - data.site_xpos[self.pair_readers]
+        below = (tags - data.site_xpos[self.pair_far_readers])[:, :2]
+        reads = (np.einsum("pk,pk->p", near, near) <= READ_RANGE**2) | (
+            np.einsum("pk,pk->p", below, below) <= FAR_READ_RADIUS**2
         )
+        return np.bincount(self.pair_doors[reads], minlength=len(self.colours)) > 0
 
     def doorway_clear(self, data: mujoco.MjData, door: int) -> bool:
         """Whether door ``door``'s beam crosses the opening unbroken."""
@@ -77,7 +82,7 @@ class DoorLocks:
 
     def update(self, data: mujoco.MjData) -> None:
         """Command each door open or shut from what its readers and beam sense."""
-        keyed = (self._reads(data) & self.keys_of).any(axis=1)
+        keyed = self._keyed(data)
         self.last_sensed[keyed] = data.time
         recent = data.time - self.last_sensed <= CLOSE_DELAY
         keep = recent | (data.sensordata[self.beams] >= 0.0)
