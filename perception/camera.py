@@ -11,6 +11,8 @@ noise in force (:func:`robot_model.noise.active`), if any, when asked.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 import mujoco
@@ -76,7 +78,8 @@ class CameraRenderer:
         """The images' size, pixels (the window's)."""
         self._gl = mujoco.GLContext(width, rows)
         self._gl.make_current()
-        self._context = _perception_context(model, width, rows)
+        with offscreen_buffer(model, width, rows, samples=0):  # colour and depth agree
+            self._context = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_150)
         mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._context)
         self._context.readDepthMap = mujoco.mjtDepthMap.mjDEPTH_ZEROFAR
         self._scene = mujoco.MjvScene(model, maxgeom=10000)
@@ -233,16 +236,25 @@ def _back_project(
     return np.stack([x, y, -depth], axis=-1)
 
 
-def _perception_context(model: mujoco.MjModel, width: int, height: int) -> mujoco.MjrContext:
-    """A rendering context of ``model`` whose offscreen buffer is one ``width`` x ``height``
-    image of one fragment a pixel (colour and depth agree). The model's own buffer settings,
-    sized for videos, are left as they were: a frame costs less in a buffer of its own size
-    (a 480 x 360 frame 1.5 ms less than in a 1280 x 960 one), and is the same bit for bit."""
+@contextmanager
+def offscreen_buffer(
+    model: mujoco.MjModel, width: int, height: int, samples: int | None = None
+) -> Iterator[None]:
+    """Give ``model`` an offscreen buffer of ``width`` x ``height`` pixels (and ``samples``
+    fragments a pixel, if given) while the block runs; its own settings, sized for the
+    largest video, are restored after.
+
+    A rendering context made in the block has a buffer of its frames' size: a frame costs
+    less there than in a larger buffer (a 480 x 360 frame 1.5 ms less than in a 1280 x 960
+    one), and is the same bit for bit.
+    """
     visual = model.vis
     settings = (visual.quality.offsamples, visual.global_.offwidth, visual.global_.offheight)
-    visual.quality.offsamples, visual.global_.offwidth, visual.global_.offheight = 0, width, height
+    visual.global_.offwidth, visual.global_.offheight = width, height
+    if samples is not None:
+        visual.quality.offsamples = samples
     try:
-        return mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_150)
+        yield
     finally:
         visual.quality.offsamples, visual.global_.offwidth, visual.global_.offheight = settings
 

@@ -15,6 +15,7 @@ import mujoco
 import numpy as np
 
 from scenes.arm_bench import BENCHMARKS
+from scenes.video import frame_renderer
 from scenes.workbench import ROBOT_POSITION
 from skills.errors import SkillParameterError
 
@@ -59,8 +60,6 @@ def render_skill_video(
     build, before, run = benchmarks[skill]
     workbench = build()
     model, arms = workbench.render_model, workbench.arms
-    model.vis.global_.offwidth = max(model.vis.global_.offwidth, width)
-    model.vis.global_.offheight = max(model.vis.global_.offheight, height)
     for step in before:
         if not step(arms).done:
             raise SkillParameterError(f"a prerequisite of {skill!r} did not finish")
@@ -81,7 +80,7 @@ def render_skill_video(
     options = mujoco.MjvOption()
     options.flags[mujoco.mjtVisFlag.mjVIS_RANGEFINDER] = False
     periods = [0]
-    with mujoco.Renderer(model, height=height, width=width) as renderer:
+    with frame_renderer(model, width, height) as renderer:
 
         def frame(observed: mujoco.MjData) -> None:
             if periods[0] % PERIODS_PER_FRAME == 0:

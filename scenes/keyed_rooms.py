@@ -48,8 +48,6 @@ def build_scene(world: KeyedRooms) -> mjcf.RootElement:
     root.visual.headlight.ambient = (0.45, 0.45, 0.45)
     root.visual.rgba.rangefinder = (1.0, 1.0, 0.1, 0.0)
     root.visual.quality.offsamples = 0
-    root.visual.__getattr__("global").offwidth = 1280
-    root.visual.__getattr__("global").offheight = 960
     add_materials(root, colours)
     body = root.worldbody
     width, depth = place.columns * TILE_SIZE, place.rows * TILE_SIZE

@@ -12,6 +12,7 @@ import numpy as np
 
 from robot_model.home import reset_to_home
 from scenes.arena import ROBOT_PREFIX, build_arena, tile_centre
+from scenes.video import frame_renderer
 
 VIEWS: tuple[tuple[str, float, float], ...] = (
     ("front", 180.0, -10.0),
@@ -59,8 +60,6 @@ def render_robot_views(out_path: pathlib.Path, width: int = 640, height: int = 4
     if width <= 0 or height <= 0:
         raise ValueError(f"view size must be positive, got {width} x {height}")
     arena = build_arena(3, 3, robot_tile=(1, 1), robot_heading_deg=0.0, outer_walls=False)
-    framebuffer = arena.visual.get_children("global")
-    framebuffer.offwidth, framebuffer.offheight = max(width, 640), max(height, 480)
     model = mujoco.MjModel.from_xml_string(arena.to_xml_string(), arena.get_assets())
     data = mujoco.MjData(model)
     _pose_for_views(model, data)
@@ -71,7 +70,7 @@ def render_robot_views(out_path: pathlib.Path, width: int = 640, height: int = 4
     camera.lookat[:] = (x, y, LOOK_AT_HEIGHT)
     camera.distance = CAMERA_DISTANCE
     images = []
-    with mujoco.Renderer(model, height=height, width=width) as renderer:
+    with frame_renderer(model, width, height) as renderer:
         for name, azimuth, elevation in VIEWS:
             camera.azimuth, camera.elevation = azimuth, elevation
             renderer.update_scene(data, camera)

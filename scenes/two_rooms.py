@@ -232,8 +232,6 @@ def build_scene(world: TwoRooms) -> mjcf.RootElement:
     root = scene_root("two_rooms", ambient=0.45)
     root.visual.rgba.rangefinder = (1.0, 1.0, 0.1, 0.0)  # rays drawn invisible
     root.visual.quality.offsamples = 0  # one fragment a pixel: colour and depth agree
-    root.visual.__getattr__("global").offwidth = 1280
-    root.visual.__getattr__("global").offheight = 960
     add_floor(root, cols, place.rows, light_height=6.0, look=FLOOR)
     _materials(root)
     body = root.worldbody

@@ -18,6 +18,7 @@ import imageio_ffmpeg
 import mujoco
 import numpy as np
 
+from perception.camera import offscreen_buffer
 from robot_model.home import ROBOT_PREFIX
 from scenes.errors import SceneError
 from scenes.stage import Stage
@@ -26,6 +27,13 @@ FPS = 20
 """Frames per second of the videos."""
 SEE_THROUGH_ALPHA = 0.3
 """Opacity of the materials a :class:`VideoCamera` draws translucent."""
+
+
+def frame_renderer(model: mujoco.MjModel, width: int, height: int) -> mujoco.Renderer:
+    """A renderer of ``width`` x ``height`` frames (pixels) in an offscreen buffer of that
+    size (:func:`perception.camera.offscreen_buffer`), whatever the model's own."""
+    with offscreen_buffer(model, width, height):
+        return mujoco.Renderer(model, height, width)
 
 
 class VideoCamera:
@@ -58,7 +66,7 @@ class VideoCamera:
             raise SceneError(f"frame size {width}x{height} must be positive multiples of 16")
         self.model = model
         self.width, self.height = width, height
-        self._renderer = mujoco.Renderer(model, height, width)
+        self._renderer = frame_renderer(model, width, height)
         self._options = mujoco.MjvOption()
         self._options.flags[mujoco.mjtVisFlag.mjVIS_RANGEFINDER] = False
         self._camera = camera

@@ -14,6 +14,7 @@ from scenes.video import (
     FollowCamera,
     Mp4Writer,
     SceneCamera,
+    frame_renderer,
     overlay,
     render_model,
     stage_camera,
@@ -43,6 +44,20 @@ def test_a_camera_can_draw_the_scene_without_shadows() -> None:
         camera.close()
     shadowed, plain = frames
     assert plain.std() > 0 and abs(plain - shadowed).mean() > 1.0  # the flag took effect
+
+
+def test_a_frame_renders_alike_in_a_buffer_of_its_size_and_takes_any_size() -> None:
+    scene = compile_scene(TwoRooms("east-west", ((2, 2), (2, 2)), 0, (3, 1), (0, 0), "E"))
+    model = scene.model
+    buffer = (model.vis.global_.offwidth, model.vis.global_.offheight)
+    frames = []
+    for renderer in (mujoco.Renderer(model, 48, 64), frame_renderer(model, 64, 48)):
+        renderer.update_scene(scene.data)
+        frames.append(renderer.render())
+        renderer.close()
+    assert np.array_equal(*frames) and frames[0].std() > 0
+    frame_renderer(model, 2 * buffer[0], 32).close()  # wider than the model's buffer
+    assert (model.vis.global_.offwidth, model.vis.global_.offheight) == buffer  # restored
 
 
 def test_overlays_darken_a_band_and_the_writer_makes_a_playable_mp4(tmp_path):
