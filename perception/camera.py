@@ -207,8 +207,8 @@ def offscreen_buffer(
     model: mujoco.MjModel, width: int, height: int, samples: int | None = None
 ) -> Iterator[None]:
     """Give ``model`` an offscreen buffer of ``width`` x ``height`` pixels (and ``samples``
-    fragments a pixel, if given) while the block runs; its own settings, sized for the
-    largest video, are restored after.
+    fragments a pixel, if given) while the block runs; its own settings (the robot model's
+    1280 x 960, for renderers made outside this package) are restored after.
 
     A rendering context made in the block has a buffer of its frames' size: a frame costs
     less there than in a larger buffer (a 480 x 360 frame 1.5 ms less than in a 1280 x 960
