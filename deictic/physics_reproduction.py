@@ -132,7 +132,7 @@ def reproduce(settings: Settings) -> dict[str, Any]:
     rows = [learning_row(on_model, on_robot) for on_model, on_robot in pairs]
     policies = [(p.result.policy, p.result.algo) for _, p in pairs if p.result is not None]
     evaluation = evaluate_on_physics(settings, policies)
-    films = film_runs(settings, policies)
+    films = film_runs(settings, policies, evaluation)
     return {
         "learning": rows,
         "evaluation": evaluation,
@@ -213,18 +213,27 @@ def evaluate_on_physics(settings: Settings, policies: list[tuple[Policy, str]]) 
     return rows
 
 
-def film_runs(settings: Settings, policies: list[tuple[Policy, str]]) -> list[dict[str, Any]]:
-    """Film the first physics policy of each world on its first held-out instance."""
+def film_runs(
+    settings: Settings, policies: list[tuple[Policy, str]], evaluation: list[dict[str, Any]]
+) -> list[dict[str, Any]]:
+    """Film the first physics policy of each world on its first held-out instance.
+
+    The films whose worlds' held-out runs (``evaluation``'s rows) took the most simulated
+    time start first, so that no long film starts last.
+    """
     if settings.out is None:
         return []
     firsts: dict[str, Policy] = {}
     for policy, _ in policies:
         firsts.setdefault(policy.world, policy)
+    simulated = {(row["world"], row["variant"]): row["sim_seconds"] for row in evaluation}
     jobs = []
     for world, policy in firsts.items():
         instance = held_out_sample(get_world(world), policy.variant, 1, settings.seed)[0]
         out = settings.out / f"{world}.mp4"
-        jobs.append(Job(film_job, (policy, instance, out, settings.noise, settings.seed)))
+        arguments = (policy, instance, out, settings.noise, settings.seed)
+        cost = simulated.get((world, policy.variant), 0.0)
+        jobs.append(Job(film_job, arguments, f"film {world}", cost))
     return _run(settings, jobs, "film")
 
 

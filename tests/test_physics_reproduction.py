@@ -20,6 +20,7 @@ from deictic.physics_reproduction import (
     succeeded,
     untimed,
 )
+from deictic.runner import start_order
 from scenes.inspect_layout import MAX_BOXES
 from tests.conftest import staged_but_inspect
 from worlds.box_inspection import Inspect
@@ -169,3 +170,24 @@ def test_a_film_is_written_beside_its_place_and_renamed_only_when_complete(
         film_job(policy, instance, out, noise=False, seed=0)
     assert out.read_bytes() == b"new film"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["two_rooms.mp4"]
+
+
+def test_films_start_longest_first_by_their_worlds_held_out_simulated_time(
+    monkeypatch: pytest.MonkeyPatch, symbolic_run: LearnedRun, tmp_path: Path
+) -> None:
+    started = []
+
+    def record(settings, jobs, what):  # the jobs as the runner would start them
+        started.extend(jobs[index].label for index in start_order(jobs))
+        return [None] * len(jobs)
+
+    monkeypatch.setattr(physics_reproduction, "_run", record)
+    green_box = learn_job("green_box", "default", "memory").result.policy
+    policies = [(symbolic_run.result.policy, "memory"), (green_box, "memory")]
+    evaluation = [
+        {"world": "two_rooms", "variant": "default", "sim_seconds": 30.0},
+        {"world": "green_box", "variant": "default", "sim_seconds": 90.0},
+    ]
+    settings = Settings(("two_rooms", "green_box"), noise=False, out=tmp_path)
+    physics_reproduction.film_runs(settings, policies, evaluation)
+    assert started == ["film green_box", "film two_rooms"]
