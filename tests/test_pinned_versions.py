@@ -12,7 +12,7 @@ ROOT = Path(__file__).resolve().parent.parent
 TRAJECTORY_PACKAGES = (
     "mujoco",
     "mujoco-core",
-    "dm_control",
+    "dm-control",
     "numpy",
     "scipy",
     "mink",
@@ -20,7 +20,8 @@ TRAJECTORY_PACKAGES = (
     "ruckig",
     "opencv-python-headless",
 )
-"""Physics, scene compilation, noise draws, IK, trajectories and perception."""
+"""Physics, scene compilation, noise draws, IK, trajectories and perception (names as
+:func:`constraints` spells them: lower case, ``-`` for ``_``)."""
 
 
 def constraints() -> dict[str, str]:
@@ -30,9 +31,9 @@ def constraints() -> dict[str, str]:
 
 def test_every_package_that_shapes_a_trajectory_is_pinned_and_installed_at_its_pin() -> None:
     pins = constraints()
-    names = [name.lower().replace("_", "-") for name in TRAJECTORY_PACKAGES]
-    assert [name for name in names if name not in pins] == []
-    assert {name: version(name) for name in names} == {name: pins[name] for name in names}
+    assert [name for name in TRAJECTORY_PACKAGES if name not in pins] == []
+    installed = {name: version(name) for name in TRAJECTORY_PACKAGES}
+    assert installed == {name: pins[name] for name in TRAJECTORY_PACKAGES}
 
 
 def test_pyproject_requires_exactly_the_mujoco_of_the_constraints() -> None:
