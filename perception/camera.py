@@ -40,23 +40,45 @@ class Intrinsics:
 class CameraRenderer:
     """Renders named perspective cameras of one model at a fixed resolution.
 
+    A renderer may read out a window of its sensor's rows (a region of interest, as
+    machine-vision sensors read out a band of rows): its images are then the window's rows
+    only, each pixel the same ray as in the whole sensor's image, at the cost of the rows
+    read (the rendering, the readout and the pixel noise).
+
     Args:
         model: The compiled model.
-        width: Image width, pixels.
-        height: Image height, pixels.
+        width: Sensor width, pixels.
+        height: Sensor height, pixels.
+        window: ``(first_row, rows)``: the band of sensor rows read out, from the top;
+            ``None`` for the whole sensor.
 
     Raises:
-        ValueError: If the size is under 8 x 8 pixels.
+        ValueError: If the size is under 8 x 8 pixels, or the window is under 8 rows or
+            not on the sensor.
     """
 
-    def __init__(self, model: mujoco.MjModel, width: int = 160, height: int = 120) -> None:
+    def __init__(
+        self,
+        model: mujoco.MjModel,
+        width: int = 160,
+        height: int = 120,
+        window: tuple[int, int] | None = None,
+    ) -> None:
         if width < 8 or height < 8:
             raise ValueError(f"image size {width}x{height} is under 8x8 pixels")
+        first_row, rows = (0, height) if window is None else window
+        if rows < 8 or first_row < 0 or first_row + rows > height:
+            raise ValueError(
+                f"window of rows {first_row} to {first_row + rows - 1} is not 8 or more "
+                f"of the sensor's rows 0 to {height - 1}"
+            )
         self.model = model
-        self.width, self.height = width, height
-        self._gl = mujoco.GLContext(width, height)
+        self.sensor_height, self.first_row = height, first_row
+        self.width, self.height = width, rows
+        """The images' size, pixels (the window's)."""
+        self._gl = mujoco.GLContext(width, rows)
         self._gl.make_current()
-        with offscreen_buffer(model, width, height, samples=0):  # colour and depth agree
+        with offscreen_buffer(model, width, rows, samples=0):  # colour and depth agree
             self._context = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_150)
         mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._context)
         self._context.readDepthMap = mujoco.mjtDepthMap.mjDEPTH_ZEROFAR
@@ -68,7 +90,7 @@ class CameraRenderer:
         self._options.flags[mujoco.mjtVisFlag.mjVIS_RANGEFINDER] = False
         self._camera = mujoco.MjvCamera()
         self._camera.type = mujoco.mjtCamera.mjCAMERA_FIXED
-        self._viewport = mujoco.MjrRect(0, 0, width, height)
+        self._viewport = mujoco.MjrRect(0, 0, width, rows)
         self._near_far = _near_far(model)
 
     def close(self) -> None:
@@ -93,10 +115,12 @@ class CameraRenderer:
         return index
 
     def intrinsics(self, camera: str) -> Intrinsics:
-        """Return the pinhole intrinsics of ``camera`` at this resolution."""
+        """Return the pinhole intrinsics of ``camera`` at this resolution (in the
+        window's pixels: the principal point's row counts from the window's first row)."""
         fovy = np.deg2rad(self.model.cam_fovy[self.camera_id(camera)])
-        focal = 0.5 * self.height / np.tan(0.5 * fovy)
-        return Intrinsics(focal, (self.width - 1) / 2.0, (self.height - 1) / 2.0)
+        focal = 0.5 * self.sensor_height / np.tan(0.5 * fovy)
+        centre_y = (self.sensor_height - 1) / 2.0 - self.first_row
+        return Intrinsics(focal, (self.width - 1) / 2.0, centre_y)
 
     def render_rgbd(
         self, data: mujoco.MjData, camera: str, noisy: bool = False
@@ -131,12 +155,22 @@ class CameraRenderer:
             mujoco.mjtCatBit.mjCAT_ALL,
             self._scene,
         )
+        if self.height < self.sensor_height:
+            self._frame_window()
         self._gl.make_current()
         rgb = np.empty((self.height, self.width, 3), dtype=np.uint8)
         buffer = np.empty((self.height, self.width), dtype=np.float32)
         mujoco.mjr_render(self._viewport, self._scene, self._context)
         mujoco.mjr_readPixels(rgb, buffer, self._viewport, self._context)
         return np.flipud(rgb).copy(), np.flipud(_metres(buffer, *self._near_far)).copy()
+
+    def _frame_window(self) -> None:
+        """Narrow the scene camera's frustum from the whole sensor's rows to the window's
+        (its width follows from the viewport's aspect, so the columns stay the sensor's)."""
+        for camera in self._scene.camera:
+            top, span = camera.frustum_top, camera.frustum_top - camera.frustum_bottom
+            camera.frustum_top = top - span * self.first_row / self.sensor_height
+            camera.frustum_bottom = top - span * (self.first_row + self.height) / self.sensor_height
 
 
 def camera_points(depth: np.ndarray, intrinsics: Intrinsics) -> np.ndarray:

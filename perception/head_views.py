@@ -85,6 +85,8 @@ class HeadViews:
         cameras: Head camera names, without the prefix.
         width: Image width, pixels.
         height: Image height, pixels.
+        window: ``(first_row, rows)`` of the sensor rows read out, or ``None`` for all
+            (:class:`perception.camera.CameraRenderer`).
 
     Raises:
         UnknownSensorError: If a camera or a sensor of the kinematic chain is missing.
@@ -97,11 +99,12 @@ class HeadViews:
         cameras: Sequence[str],
         width: int = 160,
         height: int = 120,
+        window: tuple[int, int] | None = None,
     ) -> None:
         self.model = model
         self.prefix = prefix
         self.cameras = [prefix + name for name in cameras]
-        self.renderer = CameraRenderer(model, width, height)
+        self.renderer = CameraRenderer(model, width, height, window)
         self._base = prefix + "base"
         self._orientation = _sensor(model, prefix + "imu_orientation")
         imu_site = model.sensor(prefix + "imu_orientation").objid[0]

@@ -119,7 +119,8 @@ class KeyedRoomsPerception:
         model: The compiled scene.
         prefix: Name prefix of the robot's elements.
         cameras: Groups of camera names (without the prefix) with the ``(width, height)``
-            of their images, pixels; together they see all round.
+            of their sensors, pixels, and the ``(first_row, rows)`` read out of them (or
+            ``None``: all); together they see all round.
         paints: OpenCV hue (0..179) of each paint name.
         tag_prefix: Site-name prefix of the floor tags.
         bin_camera: Name (without the prefix) and image ``(width, height)`` of the camera
@@ -130,12 +131,14 @@ class KeyedRoomsPerception:
         self,
         model: mujoco.MjModel,
         prefix: str,
-        cameras: tuple[tuple[tuple[str, ...], tuple[int, int]], ...],
+        cameras: tuple[tuple[tuple[str, ...], tuple[int, int], tuple[int, int] | None], ...],
         paints: Mapping[str, int],
         tag_prefix: str,
         bin_camera: tuple[str, tuple[int, int]],
     ) -> None:
-        self.views = tuple(HeadViews(model, prefix, names, *size) for names, size in cameras)
+        self.views = tuple(
+            HeadViews(model, prefix, names, *size, window) for names, size, window in cameras
+        )
         self.bin_view = HeadViews(model, prefix, (bin_camera[0],), *bin_camera[1])
         self.tile_reader = RfidReader(model, prefix + "base_rfid_reader", prefix=tag_prefix)
         self.names = tuple(paints)

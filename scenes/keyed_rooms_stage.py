@@ -78,8 +78,15 @@ DOOR_WAIT = 0.5
 """Time F waits at rest before sensing ahead when the front range finder sees something
 within a tile, seconds (a door opens in about 0.3 s)."""
 HEAD_IMAGE_SIZE = (480, 360)
-"""Width and height of the head cameras' perception images, pixels: a key 6 m away is
-still a few pixels across in the 112-degree cameras."""
+"""Width and height of the head cameras' sensors, pixels: a key 6 m away is still a few
+pixels across in the 112-degree cameras."""
+HEAD_WINDOW = (150, 210)
+"""First row and rows of the head sensors read out (a region of interest): from 29.5 rows
+above the horizon (row 179.5: 10 degrees in the 96-degree cameras, 5 in the forward
+58-degree one) to the bottom, 58% of the pixels. The cameras look level from 0.855 m, so
+keys (0.15 to 0.28 m) lie wholly below the horizon, and door plates (0.3 to 1.6 m) are
+seen at any distance over at least their lower 0.55 m; above, nothing the robot looks for
+stands."""
 CORNER_IMAGE_SIZE = (160, 120)
 """Width and height of the corner cameras' images, pixels (they look 0.3 m away)."""
 BIN_IMAGE_SIZE = (160, 120)
@@ -142,7 +149,10 @@ class KeyedRoomsStage:
             self.perception = KeyedRoomsPerception(
                 self.scene.model,
                 ROBOT_PREFIX,
-                ((HEAD_CAMERAS, HEAD_IMAGE_SIZE), (CORNER_CAMERAS, CORNER_IMAGE_SIZE)),
+                (
+                    (HEAD_CAMERAS, HEAD_IMAGE_SIZE, HEAD_WINDOW),
+                    (CORNER_CAMERAS, CORNER_IMAGE_SIZE, None),
+                ),
                 PAINT_HUES,
                 TAG_PREFIX,
                 (BIN_CAMERA, BIN_IMAGE_SIZE),

@@ -136,3 +136,26 @@ def test_an_orthographic_camera_is_refused_by_name() -> None:
     with pytest.raises(PerceptionError, match="camera 'eye' is orthographic"):
         renderer.render_rgbd(mujoco.MjData(model), "eye")
     renderer.close()
+
+
+def test_a_window_of_sensor_rows_sees_those_rows_of_the_whole_image(scene) -> None:
+    model, data, renderer = scene
+    rgb, depth = renderer.render_rgbd(data, "eye")
+    window = CameraRenderer(model, width=96, height=72, window=(30, 20))
+    try:
+        band_rgb, band_depth = window.render_rgbd(data, "eye")
+        band_points = camera_points(band_depth, window.intrinsics("eye"))
+    finally:
+        window.close()
+    assert band_rgb.shape == (20, 96, 3) and band_depth.shape == (20, 96)
+    assert np.array_equal(_red(band_rgb), _red(rgb[30:50])) and _red(band_rgb).any()
+    assert np.allclose(band_depth, depth[30:50], rtol=1e-5)
+    whole = camera_points(depth, renderer.intrinsics("eye"))[30:50]
+    assert np.allclose(band_points, whole, rtol=1e-5, atol=1e-6)
+
+
+@pytest.mark.parametrize("window", [(0, 7), (-1, 20), (60, 20)])
+def test_a_window_off_the_sensor_or_under_8_rows_is_refused(scene, window) -> None:
+    model, _, _ = scene
+    with pytest.raises(ValueError, match="window of rows"):
+        CameraRenderer(model, width=96, height=72, window=window)

@@ -12,6 +12,8 @@ from scenes.keyed_rooms_keys import KEY_HALF
 from scenes.keyed_rooms_layout import TAG_PREFIX
 from scenes.keyed_rooms_paint import PAINT_HUES, paint_rgb
 from scenes.keyed_rooms_robot import BIN_CAMERA, BIN_CENTRE, BIN_HALF, BIN_SPOTS
+from scenes.keyed_rooms_stage import HEAD_IMAGE_SIZE, HEAD_WINDOW
+from scenes.two_rooms import HEAD_CAMERAS
 from worlds.keyed_rooms import KeyedRooms
 
 ROOM = {
@@ -49,7 +51,12 @@ def test_keys_of_one_colour_apart_are_two_even_one_seen_as_a_single_point(apart:
 def test_every_paint_is_classified_as_itself_in_light_and_shade() -> None:
     scene = compile_scene(KeyedRooms.from_json(ROOM))
     perception = KeyedRoomsPerception(
-        scene.model, "deictic_robot/", ((("head_rgbd",), (16, 12)),), PAINT_HUES, TAG_PREFIX, BIN
+        scene.model,
+        "deictic_robot/",
+        ((("head_rgbd",), (16, 12), None),),
+        PAINT_HUES,
+        TAG_PREFIX,
+        BIN,
     )
     for shade in (0.4, 1.0):
         pixels = np.array(
@@ -67,7 +74,7 @@ def test_the_robot_sees_both_keys_and_the_door_from_its_start(noisy: bool) -> No
     perception = KeyedRoomsPerception(
         scene.model,
         "deictic_robot/",
-        ((("head_rgbd", "head_left_rgbd", "head_rear_rgbd", "head_right_rgbd"), (480, 360)),),
+        ((HEAD_CAMERAS, HEAD_IMAGE_SIZE, HEAD_WINDOW),),
         PAINT_HUES,
         TAG_PREFIX,
         BIN,
@@ -90,7 +97,7 @@ def test_a_key_lying_turned_in_the_bin_is_located_by_its_top_face_within_3_mm(
     scene = compile_scene(KeyedRooms.from_json(ROOM))
     model, data = scene.model, scene.data
     perception = KeyedRoomsPerception(
-        model, "deictic_robot/", ((("head_rgbd",), (16, 12)),), PAINT_HUES, TAG_PREFIX, BIN
+        model, "deictic_robot/", ((("head_rgbd",), (16, 12), None),), PAINT_HUES, TAG_PREFIX, BIN
     )
     x, y = scene.placement.centre(scene.placement.global_tile(0, (1, 2)))  # robot faces east
     address = model.jnt_qposadr[model.joint("key_1").id]  # the red key, put in the bin
@@ -122,7 +129,7 @@ def test_the_bin_camera_sees_a_keys_top_over_its_spot_and_the_floor_over_an_empt
     scene = compile_scene(KeyedRooms.from_json(ROOM))
     model, data = scene.model, scene.data
     perception = KeyedRoomsPerception(
-        model, "deictic_robot/", ((("head_rgbd",), (16, 12)),), PAINT_HUES, TAG_PREFIX, BIN
+        model, "deictic_robot/", ((("head_rgbd",), (16, 12), None),), PAINT_HUES, TAG_PREFIX, BIN
     )
     x, y = scene.placement.centre(scene.placement.global_tile(0, (1, 2)))  # robot faces east
     address = model.jnt_qposadr[model.joint("key_1").id]
