@@ -51,6 +51,10 @@ RELEASE_GAP = 0.005
 """Gap between a lowered key's bottom and what it is set down on when the hand opens,
 metres (the lowest the hand reaches over the bin's floor is about 1 cm above a key's
 centre there, so a key cannot be pressed down to touch)."""
+LOWEST_KEY = BIN_CENTRE[2] + BIN_WALL + KEY_HALF[2]
+"""Height of the centre of a key lying on the bin's floor, base frame, metres: the lowest a
+key in the bin can lie, so a grasp in the bin aims no lower (near the torso the hand reaches
+down to about 5 mm below it, so a top face seen a centimetre low put it out of reach)."""
 SPOT_HALF = 0.015
 """Half side of the square over a pocket whose median height the bin camera reads as the
 pocket's top, metres. A key goes into the half with the lowest pocket (the bin's floor, or
@@ -299,6 +303,7 @@ class KeyHands:
         if seen is None:
             return SkillResult(SkillStatus.FAILED, f"no {key.colour} key seen in the bin", 0.0, 0)
         centre = np.array(seen.top) - np.array([0.0, 0.0, KEY_HALF[2]])
+        centre[2] = max(centre[2], LOWEST_KEY)
         # close across the bin (along y): the wrist's natural direction, clear of the walls
         yaw = min(
             (closing_yaw(seen.yaw + turn) for turn in (0.0, 0.5 * math.pi)),

@@ -5,6 +5,7 @@ hand of its half; a key set onto the lower half of a full bin, the piles kept in
 while the robot drives."""
 
 import math
+from dataclasses import replace
 
 import mujoco
 import numpy as np
@@ -230,4 +231,23 @@ def test_a_robot_drifted_off_its_tile_centre_re_centres_from_its_keys_picks_and_
     assert abs(key[0] - BIN_CENTRE[0]) < BIN_HALF[0] and abs(key[1]) < BIN_HALF[1]
     assert np.hypot(*(scene.data.qpos[address : address + 2] - centre)) < 0.01  # re-centred
     assert env.act("D").changed  # cross-checked: back on its pedestal, seen there
+    env.close()
+
+
+def test_a_key_on_the_bins_floor_seen_a_centimetre_low_is_still_grasped_at_the_floor() -> None:
+    env = PhysicalEnv(KeyedRoomsStage())
+    env.reset(KeyedRooms.from_json(ROOM))  # facing east, the red key's pedestal ahead right
+    _into_bin(env, {2: [1]})  # on the floor of the right half's rear pocket, near the torso
+    perception = env.stage.perception
+    seen_by_camera = perception.bin_key
+
+    def seen_low(*arguments, **keywords):  # as a noisy depth once gave it
+        seen = seen_by_camera(*arguments, **keywords)
+        x, y, z = seen.top
+        return replace(seen, top=(x, y, z - 0.012))
+
+    perception.bin_key = seen_low
+    result = env.stage.hands.put_back(BinnedKey("red", "red_1", (0.36, -0.36)))
+    assert result.done, result.reason
+    assert np.allclose(_in_base(env, "key_1")[:2], (0.36, -0.36), atol=0.01)
     env.close()
