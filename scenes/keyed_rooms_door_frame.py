@@ -1,8 +1,10 @@
 """The exit doors of a keyed-rooms scene, as built (their lock is
 :mod:`scenes.keyed_rooms_doors`).
 
-Each exit door is a sliding panel (a slide joint with its own position actuator) on the
-far face of the wall, covering an opening of :data:`OPENING` between two jambs, and an
+Each exit door is a pocket door: a sliding panel (a slide joint with its own position
+actuator) that runs in a pocket inside the wall, its outer face flush with the wall's far
+face (:data:`PANEL_THICKNESS`), covering an opening of :data:`OPENING` between two jambs;
+shut, it is a stretch of wall to the range finders of a robot beyond it. There is an
 RFID lock reader (site ``door_reader_<i>``) in the door frame on the near side; two
 painted plates of the door's colour standing out of the jambs (:data:`PLATE_DEPTH`) flank
 the opening on the near face only, so a door's colour is seen from the room it leads out
@@ -41,6 +43,12 @@ along the wall from a few tiles away sees the plates' sides, not just their fron
 (a 0.1 m front 4 m away along the wall is a fraction of a pixel wide)."""
 DOOR_HEIGHT = 1.2
 """Height of a door panel, metres."""
+PANEL_THICKNESS = 0.04
+"""Thickness of a door panel, metres: it fills the far part of the wall's thickness, and
+the doorway beam runs clear of it along the wall's centre line."""
+PANEL_RECESS = 0.001
+"""How far the panel's outer face stands back from the wall's far face, metres (so the
+jambs' faces, not the panel, are drawn where they overlap)."""
 READER_INSET = 0.1
 """Distance of a door's lock reader from the wall face into the room, metres."""
 READER_HEIGHT = BIN_CENTRE[2] + 0.03
@@ -121,7 +129,8 @@ def add_door(root: mjcf.RootElement, site: DoorSite) -> None:
             ),
             material=f"paint_{site.colour}",
         )
-    panel = body.add("body", name=f"door_{site.index}", pos=(*at(0.0, -face - 0.025), 0.0))
+    panel_inward = -face + PANEL_RECESS + 0.5 * PANEL_THICKNESS
+    panel = body.add("body", name=f"door_{site.index}", pos=(*at(0.0, panel_inward), 0.0))
     panel.add(
         "joint",
         name=f"door_{site.index}",
@@ -135,7 +144,7 @@ def add_door(root: mjcf.RootElement, site: DoorSite) -> None:
         name=f"door_{site.index}",
         type="box",
         pos=(0, 0, 0.5 * DOOR_HEIGHT + 0.005),
-        size=(*flat(0.5 * OPENING + 0.05, 0.02), 0.5 * DOOR_HEIGHT),
+        size=(*flat(0.5 * OPENING + 0.05, 0.5 * PANEL_THICKNESS), 0.5 * DOOR_HEIGHT),
         material="door",
         mass=5.0,
         contype=8,

@@ -101,6 +101,22 @@ def test_the_beam_keeps_a_door_open_while_the_robot_is_in_the_doorway(scene) -> 
     assert data.ctrl[model.actuator("door_0").id] == DOOR_TRAVEL
 
 
+def test_a_shut_door_is_flush_with_its_wall_to_a_ray_from_the_room_beyond(scene) -> None:
+    model, data = scene.model, scene.data
+    scene.reset((1, 1), 4)
+    x, y = scene.placement.centre(scene.placement.global_tile(1, (1, 3)))  # beyond door 0
+    hits = {}
+    for along in (0.0, 0.3, -0.3, 0.45, -0.45):  # the panel, then the wall beside it
+        geom = np.zeros(1, dtype=np.int32)
+        start = np.array([x, y + along, 0.6])
+        distance = mujoco.mj_ray(model, data, start, np.array([-1.0, 0, 0]), None, 1, -1, geom)
+        hits[along] = (model.geom(int(geom[0])).name, distance)
+    assert {hits[a][0] for a in (0.0, 0.3, -0.3)} == {"door_0"}
+    assert "door_0" not in {hits[a][0] for a in (0.45, -0.45)}
+    distances = [distance for _, distance in hits.values()]
+    assert max(distances) - min(distances) < 0.002
+
+
 def test_a_door_opening_for_its_key_run_twice_from_one_reset_is_bit_identical(scene) -> None:
     model, data = scene.model, scene.data
     slide = model.jnt_qposadr[model.joint("door_0").id]
