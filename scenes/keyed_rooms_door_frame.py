@@ -2,17 +2,17 @@
 :mod:`scenes.keyed_rooms_doors`).
 
 Each exit door is a pocket door: a sliding panel (a slide joint with its own position
-actuator) that runs in a pocket inside the wall, its outer face flush with the wall's far
-face (:data:`PANEL_THICKNESS`), covering an opening of :data:`OPENING` between two jambs;
-shut, it is a stretch of wall to the range finders of a robot beyond it. There is an
-RFID lock reader (site ``door_reader_<i>``) in the door frame on the near side; two
-painted plates of the door's colour standing out of the jambs (:data:`PLATE_DEPTH`) flank
-the opening on the near face only, so a door's colour is seen from the room it leads out
-of, even looking along its wall. Beyond the door, an overhead
-reader (site ``door_far_reader_<i>``, looking down) reads the keys in the bin of a robot that
-came through and stands on the tile there facing on, so the door opens for it to back through
-(``B``); a light beam across the opening (a range finder ``door_beam_<i>``) keeps the door
-open while anything is in the doorway.
+actuator) :data:`PANEL_THICKNESS` thick that runs in a pocket inside the wall, its outer
+face flush with the wall's far face (:data:`PANEL_RECESS` behind it), covering an opening
+of :data:`OPENING` between two jambs; shut, it is a stretch of wall to the range finders
+of a robot beyond it. There is an RFID lock reader (site ``door_reader_<i>``) in the
+door frame on the near side; two painted plates of the door's colour standing out of the
+jambs (:data:`PLATE_DEPTH`) flank the opening on the near face only, so a door's colour is
+seen from the room it leads out of, even looking along its wall. Beyond the door, an
+overhead reader (site ``door_far_reader_<i>``, looking down) reads the keys in the bin of a
+robot that came through and stands on the tile there facing on, so the door opens for it to
+back through (``B``); a light beam across the opening (a range finder ``door_beam_<i>``)
+keeps the door open while anything is in the doorway.
 """
 
 from __future__ import annotations
