@@ -29,6 +29,7 @@ from deictic.jobs import (
 )
 from deictic.outputs import OutputSet
 from deictic.runner import Job, run_jobs
+from deictic.speed_reference import raw_step_microseconds
 from learner.held_out_sets import held_out
 from learner.policy import Policy
 from worlds.base import World
@@ -41,7 +42,7 @@ CHUNK = 4
 #: Keys of a learning run's statistics compared between the backends.
 COMPARED = ("physical_actions", "mental_actions", "episodes", "trials", "training_cost")
 #: Keys that are timings (they differ from run to run; everything else is bit-identical).
-TIMINGS = frozenset({"wall_seconds", "job_wall_seconds", "wall_per_action"})
+TIMINGS = frozenset({"wall_seconds", "job_wall_seconds", "wall_per_action", "reference_step_us"})
 #: Width and height of the films, pixels. They are drawn without shadows: on a software
 #: renderer a frame with them costs about five times as much (``deictic render`` keeps them).
 FILM_SIZE = (320, 240)
@@ -110,8 +111,11 @@ def reproduce(settings: Settings) -> dict[str, Any]:
 
     The document has ``learning`` (one row per world, variant and algorithm, symbolic
     and physics side by side, with ``agree``), ``evaluation`` (one row per physics
-    policy), ``films`` and the total ``wall_seconds``.
+    policy), ``films``, the total ``wall_seconds`` and the machine's
+    ``reference_step_us`` (:func:`~deictic.speed_reference.raw_step_microseconds`,
+    timed before any job starts).
     """
+    reference = raw_step_microseconds()
     began = time.perf_counter()
     runs = [
         (world, variant, algo)
@@ -140,6 +144,7 @@ def reproduce(settings: Settings) -> dict[str, Any]:
         "noise": settings.noise,
         "seed": settings.seed,
         "wall_seconds": round(time.perf_counter() - began, 3),
+        "reference_step_us": reference,
     }
 
 
@@ -304,7 +309,12 @@ def format_report(document: dict[str, Any]) -> str:
         lines += ["", "## Films\n"]
         lines += [f"- {f['world']}: {f['file']} ({f['frames']} frames)" for f in document["films"]]
     noise = "on" if document["noise"] else "off"
-    lines += ["", f"Sensor noise {noise}; total wall time {document['wall_seconds']:.0f} s."]
+    lines += [
+        "",
+        f"Sensor noise {noise}; total wall time {document['wall_seconds']:.0f} s; the "
+        f"machine's raw mj_step of two_rooms' scene {document['reference_step_us']:.0f} us "
+        "(its speed reference).",
+    ]
     return "\n".join(lines) + "\n"
 
 

@@ -61,11 +61,14 @@ def test_the_report_shows_both_backends_and_the_verdict_needs_every_instance_sol
     }
     document = {"learning": [row], "evaluation": [evaluation], "films": [], "noise": True}
     document["wall_seconds"] = 12.0
+    document["reference_step_us"] = 95.0
     text = format_report(document)
     assert "| two_rooms | default | memory | 237 | 237 | 12 | 12 |" in text
     assert "| 4/4 |" in text and "Sensor noise on" in text
+    assert "raw mj_step of two_rooms' scene 95 us" in text
     assert succeeded(document)
     assert not succeeded({**document, "evaluation": [{**evaluation, "solved": 3}]})
+    assert "reference_step_us" not in untimed(document)
     assert untimed(document)["evaluation"][0].keys() == evaluation.keys() - {
         "job_wall_seconds",
         "wall_per_action",
