@@ -164,11 +164,18 @@ def test_an_instance_of_another_variant_is_refused() -> None:
         ({"size": -1}, SizeOutOfRangeError, "tags=-1 is out of range for name_tags; valid: 2"),
         ({"size": 2.5}, GymArgumentError, "size 2.5 must be an integer or None"),
         ({"size": "6"}, GymArgumentError, "size '6' must be an integer or None"),
-        ({"render_mode": "human"}, GymArgumentError,
-         "render_mode 'human' is not supported; valid: None, 'ansi'"),
         ({"variant": "fast"}, UnknownVariantError, "unknown variant 'fast' for name_tags"),
     ],
 )  # fmt: skip
 def test_a_bad_make_argument_is_refused_naming_the_valid_values(kwargs, error, message) -> None:
     with pytest.raises(error, match=re.escape(message)):
         gymnasium.make("deictic/NameTags-v0", **kwargs)
+
+
+def test_an_unsupported_render_mode_is_refused_after_gymnasium_warns_of_it() -> None:
+    message = "render_mode 'human' is not supported; valid: None, 'ansi'"
+    with (
+        pytest.warns(UserWarning, match="render_mode='human' that is not in the possible"),
+        pytest.raises(GymArgumentError, match=re.escape(message)),
+    ):
+        gymnasium.make("deictic/NameTags-v0", render_mode="human")
